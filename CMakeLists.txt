@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(vppsim VERSION 0.1 LANGUAGES CXX)
+
+# Planar legged locomotion (TSLIP / XTSLIP) on Simbody. One library per layer;
+# a layer links only the layers below it in DESIGN.md's table, so an upward
+# include fails to link.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Debian's libSimTK is built without NDEBUG; inline StateImpl code compiled
+# with NDEBUG disagrees with the library and crashes (DESIGN.md pitfalls).
+foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
+endforeach()
+
+find_package(Simbody REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+function(vppsim_layer name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARGN})
+endfunction()
+
+add_subdirectory(bodies)
+add_subdirectory(controllers)
+add_subdirectory(forces)
+add_subdirectory(events)
+add_subdirectory(analysis)
+add_subdirectory(io)
+add_subdirectory(app)
+
+option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+if(VPPSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,247 @@
+// Dormand-Prince 5(4) with dense output and event location; see
+// event_stepper.h for the method and its references.
+#include "analysis/event_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vppsim {
+namespace {
+// Butcher tableau of RK5(4)7M (Dormand & Prince 1980).
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                 a76 = 11.0 / 84;
+// Error coefficients b - b_hat.
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+// Continuous extension (Hairer's dense output for DOPRI5).
+constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
+                 d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
+                 d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
+
+bool allFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+}  // namespace
+
+EventStepper::EventStepper(const SimTK::MultibodySystem& system,
+                           std::vector<SimTK::TriggeredEventHandler*> handlers)
+    : system_(system), handlers_(std::move(handlers)) {
+  for (auto* h : handlers_) {
+    rising_.push_back(h->getTriggerInfo().shouldTriggerOnRisingSignTransition());
+    falling_.push_back(h->getTriggerInfo().shouldTriggerOnFallingSignTransition());
+  }
+}
+
+void EventStepper::loadState(SimTK::State& s, double t, const std::vector<double>& y) const {
+  s.updTime() = t;
+  SimTK::Vector& q = s.updQ();
+  for (int i = 0; i < nq_; ++i) q[i] = y[i];
+  SimTK::Vector& u = s.updU();
+  for (int i = 0; i < nu_; ++i) u[i] = y[nq_ + i];
+}
+
+void EventStepper::readState(const SimTK::State& s, std::vector<double>& y) const {
+  const SimTK::Vector& q = s.getQ();
+  const SimTK::Vector& u = s.getU();
+  for (int i = 0; i < nq_; ++i) y[i] = q[i];
+  for (int i = 0; i < nu_; ++i) y[nq_ + i] = u[i];
+}
+
+void EventStepper::derivative(SimTK::State& s, double t, const std::vector<double>& y,
+                              std::vector<double>& dy) {
+  loadState(s, t, y);
+  system_.realize(s, SimTK::Stage::Acceleration);
+  ++stats_.realizations;
+  const SimTK::Vector& qdot = s.getQDot();
+  const SimTK::Vector& udot = s.getUDot();
+  for (int i = 0; i < nq_; ++i) dy[i] = qdot[i];
+  for (int i = 0; i < nu_; ++i) dy[nq_ + i] = udot[i];
+}
+
+double EventStepper::rkStep(SimTK::State& s, double t, double h, double acc) {
+  auto& k = k_;
+  auto stage = [&](auto&& combine) {
+    for (int i = 0; i < n_; ++i) ytmp_[i] = y0_[i] + h * combine(i);
+  };
+  stage([&](int i) { return a21 * k[0][i]; });
+  derivative(s, t + c2 * h, ytmp_, k[1]);
+  stage([&](int i) { return a31 * k[0][i] + a32 * k[1][i]; });
+  derivative(s, t + c3 * h, ytmp_, k[2]);
+  stage([&](int i) { return a41 * k[0][i] + a42 * k[1][i] + a43 * k[2][i]; });
+  derivative(s, t + c4 * h, ytmp_, k[3]);
+  stage([&](int i) { return a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]; });
+  derivative(s, t + c5 * h, ytmp_, k[4]);
+  stage([&](int i) {
+    return a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i];
+  });
+  derivative(s, t + h, ytmp_, k[5]);
+  for (int i = 0; i < n_; ++i)
+    y1_[i] = y0_[i] + h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] +
+                           a76 * k[5][i]);
+  derivative(s, t + h, y1_, k[6]);  // FSAL: k7 = f(t + h, y1), next step's k1
+  double sum = 0;
+  for (int i = 0; i < n_; ++i) {
+    err_[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] +
+                   e7 * k[6][i]);
+    const double scale = acc + acc * std::max(std::fabs(y0_[i]), std::fabs(y1_[i]));
+    sum += (err_[i] / scale) * (err_[i] / scale);
+  }
+  return std::sqrt(sum / n_);
+}
+
+void EventStepper::prepareDenseOutput(double h) {
+  for (int i = 0; i < n_; ++i) {
+    const double dy = y1_[i] - y0_[i];
+    const double bspl = h * k_[0][i] - dy;
+    dense_[0][i] = y0_[i];
+    dense_[1][i] = dy;
+    dense_[2][i] = bspl;
+    dense_[3][i] = dy - h * k_[6][i] - bspl;
+    dense_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
+                        d6 * k_[5][i] + d7 * k_[6][i]);
+  }
+}
+
+void EventStepper::interpolate(double theta, std::vector<double>& y) const {
+  const double theta1 = 1.0 - theta;
+  for (int i = 0; i < n_; ++i)
+    y[i] = dense_[0][i] +
+           theta * (dense_[1][i] +
+                    theta1 * (dense_[2][i] + theta * (dense_[3][i] + theta1 * dense_[4][i])));
+}
+
+double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
+  loadState(s, t, y);
+  system_.realize(s, handlers_[handler]->getRequiredStage());
+  return handlers_[handler]->getValue(s);
+}
+
+StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
+  nq_ = s.getNQ();
+  nu_ = s.getNU();
+  n_ = nq_ + nu_;
+  for (auto* v : {&y0_, &y1_, &ytmp_, &err_}) v->assign(n_, 0.0);
+  k_.assign(7, std::vector<double>(n_, 0.0));
+  dense_.assign(5, std::vector<double>(n_, 0.0));
+  const int nh = static_cast<int>(handlers_.size());
+  w0_.assign(nh, 0.0);
+  w1_.assign(nh, 0.0);
+  stats_ = StepperStats{};
+  const double acc = set.accuracy;
+  const double time_tol = std::min(1e-10, acc * 1e-3);
+
+  double t = s.getTime();
+  // (Re)starts after the initial state or an event: f(t, y0) and witnesses.
+  auto restart = [&]() {
+    readState(s, y0_);
+    derivative(s, t, y0_, k_[0]);
+    for (int j = 0; j < nh; ++j) w0_[j] = handlers_[j]->getValue(s);
+  };
+  restart();
+  // Sampler bookkeeping: samples at t_start + k * interval.
+  const double t_start = t;
+  long sample_index = 0;
+  auto sampleThrough = [&](double t0, double h) {
+    if (!sampler || set.sample_interval <= 0) return;
+    for (;;) {
+      const double ts = t_start + sample_index * set.sample_interval;
+      if (ts > t0 + h + 1e-15) break;
+      interpolate(h > 0 ? std::clamp((ts - t0) / h, 0.0, 1.0) : 0.0, ytmp_);
+      loadState(s, ts, ytmp_);
+      system_.realize(s, SimTK::Stage::Velocity);
+      sampler(s);
+      ++sample_index;
+    }
+  };
+  if (sampler && set.sample_interval > 0) {
+    system_.realize(s, SimTK::Stage::Velocity);
+    sampler(s);
+    sample_index = 1;
+  }
+
+  double h = std::min(set.max_step, 1e-3);
+  while (t < set.t_end) {
+    const bool last = t + h >= set.t_end;
+    if (last) h = set.t_end - t;
+    const double err = rkStep(s, t, h, acc);
+    if (!allFinite(y1_)) return StepperStop::NonFinite;
+    if (err > 1.0) {
+      ++stats_.rejected;
+      h *= std::max(0.2, 0.9 * std::pow(err, -0.2));
+      if (h < 1e-14 * std::max(1.0, std::fabs(t))) return StepperStop::StepSizeTooSmall;
+      continue;
+    }
+    ++stats_.steps;
+    prepareDenseOutput(h);
+
+    // Earliest triggered witness in this step, located on the interpolant.
+    int fired = -1;
+    double t_event = t + h;
+    // The FSAL evaluation left (t + h, y1) realized in the state.
+    for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->getValue(s);
+    for (int j = 0; j < nh; ++j) {
+      const bool crossed = (rising_[j] && w0_[j] < 0 && w1_[j] >= 0) ||
+                           (falling_[j] && w0_[j] > 0 && w1_[j] <= 0);
+      if (!crossed) continue;
+      // Illinois: keep [lo, hi] bracketing the sign change.
+      double lo = t, hi = t + h, wlo = w0_[j], whi = w1_[j];
+      int side = 0;
+      while (hi - lo > time_tol) {
+        double tm = (lo * whi - hi * wlo) / (whi - wlo);
+        if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+        interpolate((tm - t) / h, ytmp_);
+        const double wm = witness(s, j, tm, ytmp_);
+        if ((wm < 0) == (wlo < 0) && wm != 0) {
+          lo = tm, wlo = wm;
+          if (side == -1) whi *= 0.5;
+          side = -1;
+        } else {
+          hi = tm, whi = wm;
+          if (side == 1) wlo *= 0.5;
+          side = 1;
+        }
+      }
+      if (hi < t_event || fired < 0) {
+        t_event = hi;
+        fired = j;
+      }
+    }
+
+    if (fired < 0) {
+      sampleThrough(t, h);
+      t += h;
+      y0_.swap(y1_);
+      k_[0].swap(k_[6]);
+      w0_.swap(w1_);
+      loadState(s, t, y0_);
+      const double factor = std::min(5.0, std::max(0.2, 0.9 * std::pow(std::max(err, 1e-10), -0.2)));
+      h = std::min(set.max_step, h * factor);
+      continue;
+    }
+
+    // A fresh step to the event time gives the state there to full order.
+    const double h_event = t_event - t;
+    rkStep(s, t, h_event, acc);
+    prepareDenseOutput(h_event);
+    sampleThrough(t, h_event);
+    t = t_event;
+    loadState(s, t, y1_);
+    system_.realize(s, handlers_[fired]->getRequiredStage());
+    bool terminate = false;
+    handlers_[fired]->handleEvent(s, acc, terminate);
+    ++stats_.events;
+    if (terminate) return StepperStop::Terminated;
+    restart();
+  }
+  return StepperStop::TimeLimit;
+}
+
+}  // namespace vppsim

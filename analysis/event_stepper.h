@@ -1,0 +1,81 @@
+// vppsim's integration seam: an adaptive Dormand-Prince 5(4) integrator with
+// dense output that drives a Simbody system (derivatives from
+// realize(Acceleration)) and locates the zero crossings of Simbody
+// TriggeredEventHandler witnesses on the interpolant.
+//
+// Why not Simbody's TimeStepper: on this machine class its integrators spend
+// most of a hop copying States and localising events (DESIGN.md, "Simbody
+// 3.7 pitfalls"); this loop works in one State, in place, with no copies and
+// no allocation per step. The same handlers also run under TimeStepper
+// (IntegratorKind::SimbodyMerson / SimbodyCpodes), which the tests use as an
+// independent second integration of the same model.
+//
+// Method: Dormand & Prince (1980) RK5(4)7M, FSAL, with Hairer's 4th-order
+// continuous extension (Hairer, Norsett, Wanner, Solving ODEs I, II.6);
+// error norm RMS of e_i / (acc + acc max(|y0_i|, |y1_i|)); step factor
+// 0.9 err^(-1/5) clamped to [0.2, 5]. An event is located by the Illinois
+// method on the interpolant to a time tolerance of min(1e-10, acc/1000) s;
+// the state at the event is then computed by a fresh RK step to that time.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Simbody.h>
+
+namespace vppsim {
+
+struct StepperSettings {
+  double accuracy = 1e-8;
+  double max_step = 0.1;    // s; bounds steps so no witness crosses twice in one
+  double t_end = 60.0;      // s
+  double sample_interval = 0;  // s between sampler calls; 0: none
+};
+
+struct StepperStats {
+  long steps = 0;           // accepted steps
+  long rejected = 0;
+  long realizations = 0;    // realize(Acceleration) calls
+  long events = 0;
+};
+
+enum class StepperStop { Terminated, TimeLimit, StepSizeTooSmall, NonFinite };
+
+class EventStepper {
+ public:
+  using Sampler = std::function<void(const SimTK::State&)>;
+
+  EventStepper(const SimTK::MultibodySystem& system,
+               std::vector<SimTK::TriggeredEventHandler*> handlers);
+
+  // Advances `state` in place until a handler asks to terminate or t_end.
+  // The sampler, if any, sees the state at t0 and every sample_interval
+  // after (interpolated; the discrete variables are those in force).
+  StepperStop run(SimTK::State& state, const StepperSettings& settings,
+                  const Sampler& sampler = nullptr);
+
+  const StepperStats& stats() const { return stats_; }
+
+ private:
+  void derivative(SimTK::State& s, double t, const std::vector<double>& y, std::vector<double>& dy);
+  void loadState(SimTK::State& s, double t, const std::vector<double>& y) const;
+  void readState(const SimTK::State& s, std::vector<double>& y) const;
+  // One RK step of size h from (t, y0) with k[0] = f(t, y0): fills y1, k[1..6]
+  // and the error estimate; returns the scaled error norm.
+  double rkStep(SimTK::State& s, double t, double h, double accuracy);
+  void interpolate(double theta, std::vector<double>& y) const;
+  void prepareDenseOutput(double h);
+  double witness(SimTK::State& s, int handler, double t, std::vector<double>& y);
+
+  const SimTK::MultibodySystem& system_;
+  std::vector<SimTK::TriggeredEventHandler*> handlers_;
+  std::vector<bool> rising_, falling_;
+  int nq_ = 0, nu_ = 0, n_ = 0;
+  std::vector<double> y0_, y1_, ytmp_, err_;
+  std::vector<std::vector<double>> k_;      // 7 stages
+  std::vector<std::vector<double>> dense_;  // 5 coefficient vectors
+  std::vector<double> w0_, w1_;             // witness values at step ends
+  StepperStats stats_;
+};
+
+}  // namespace vppsim

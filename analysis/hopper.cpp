@@ -1,0 +1,188 @@
+// Assembly of model, forces, laws and events, and the run loop; see hopper.h.
+#include "analysis/hopper.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "forces/tslip_forces.h"
+
+namespace vppsim {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
+  static const std::map<Slot, std::string> defaults = {{Slot::LegPlacement, "vbla"},
+                                                       {Slot::HipTorque, "none"},
+                                                       {Slot::VppAdaptation, "fixed"},
+                                                       {Slot::Height, "none"}};
+  const auto it = control.find(slot);
+  const std::string& name = it == control.end() ? defaults.at(slot) : it->second.name;
+  const LawEntry* entry = findLaw(slot, name);
+  if (!entry)
+    throw std::invalid_argument(std::string("unknown ") + slotName(slot) + " law '" + name +
+                                "'; registered: " + lawNames(slot));
+  return *entry;
+}
+
+// The law's parameters: the selection's values over the declared defaults.
+ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& control) {
+  ParamValues values;
+  for (const auto& spec : entry.params) values[spec.name] = spec.default_value;
+  const auto it = control.find(slot);
+  if (it != control.end())
+    for (const auto& [name, value] : it->second.params) values[name] = value;
+  for (const auto& spec : entry.params)
+    if (!spec.inRange(values[spec.name]))
+      throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " +
+                                  spec.rangeText() + ", got " + formatValue(spec, values[spec.name]));
+  return values;
+}
+}  // namespace
+
+Hopper::Hopper(const ModelParams& params, const ControlSelection& selection)
+    : model_(std::make_unique<TslipModel>(params)) {
+  const LawContext context{model_->params()};
+  for (Slot slot : allSlots()) {
+    const LawEntry& entry = lawFor(slot, selection);
+    const ParamValues values = paramsFor(entry, slot, selection);
+    switch (slot) {
+      case Slot::LegPlacement: control_.leg_placement = entry.make_leg_placement(values, context); break;
+      case Slot::HipTorque:
+        control_.hip_torque = entry.make_hip_torque(values, context);
+        if (values.count("gamma")) nominal_gamma_ = values.at("gamma");
+        break;
+      case Slot::VppAdaptation: control_.vpp_adaptation = entry.make_vpp_adaptation(values, context); break;
+      case Slot::Height: control_.height = entry.make_height(values, context); break;
+    }
+  }
+  SimTK::Force::Custom(model_->forces(), new LegSpringForce(*model_));
+  SimTK::Force::Custom(model_->forces(), new HipActuatorForce(*model_, *control_.hip_torque));
+  context_.reset(new HopContext{*model_, control_, nominal_gamma_, {}});
+  handlers_ = addHopEvents(*model_, *context_);
+  default_state_ = model_->system().realizeTopology();
+  model_->system().realizeModel(default_state_);
+  stepper_ = std::make_unique<EventStepper>(model_->system(), handlers_);
+}
+
+TrajectorySample Hopper::sample(const SimTK::State& s) const {
+  const TslipModel& m = *model_;
+  TrajectorySample out{};
+  out.t = s.getTime();
+  out.phase = m.phase(s);
+  out.x = m.comX(s);
+  out.y = m.comY(s);
+  out.phi = m.trunkAngle(s);
+  out.vx = m.comVx(s);
+  out.vy = m.comVy(s);
+  out.phidot = m.trunkRate(s);
+  out.rest_length = m.restLength(s);
+  out.vpp_angle = m.vppAngle(s);
+  out.energy = m.mechanicalEnergy(s);
+  if (inStance(out.phase)) {
+    const StanceLeg leg = m.stanceLeg(s);
+    out.leg_length = leg.length;
+    out.leg_angle = leg.angle;
+    out.leg_force = m.legForce(leg, out.rest_length);
+    out.hip_torque = stanceHipTorque(m, *control_.hip_torque, s);
+    const Force2 grf = masslessLegGrf(leg, out.leg_force, out.hip_torque);
+    out.grf_x = grf.x;
+    out.grf_y = grf.y;
+    out.foot_x = m.footX(s);
+  } else {
+    const Direction2 d = flightFootDirection(*context_, s);
+    out.leg_length = out.rest_length;
+    out.leg_angle = std::atan2(-d.y, -d.x);
+    out.foot_x = m.hipX(s) + out.rest_length * d.x;
+  }
+  return out;
+}
+
+RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
+  SimTK::State s = default_state_;
+  HopLog& log = context_->log;
+  log.reset(settings.hops);
+  const double gamma0 = control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_);
+  model_->setApex(s, initial, gamma0);
+  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN});
+
+  RunResult result;
+  const Direction2 d = flightFootDirection(*context_, s);
+  if (model_->hipY(s) + model_->restLength(s) * d.y <= 0.0) {
+    result.outcome = Outcome::NoTouchdown;
+    result.reason = "at the initial apex the leg placement puts the foot below the ground";
+  } else if (settings.integrator == Integrator::Dopri5) {
+    StepperSettings ss;
+    ss.accuracy = settings.accuracy;
+    ss.t_end = settings.max_time;
+    ss.sample_interval = settings.trajectory_interval;
+    EventStepper::Sampler sampler;
+    if (settings.trajectory_interval > 0)
+      sampler = [&](const SimTK::State& st) { result.trajectory.push_back(sample(st)); };
+    const StepperStop stop = stepper_->run(s, ss, sampler);
+    result.stats = stepper_->stats();
+    result.t_end = s.getTime();
+    switch (stop) {
+      case StepperStop::Terminated: result.outcome = log.outcome; break;
+      case StepperStop::TimeLimit: result.outcome = Outcome::TimeLimit; break;
+      case StepperStop::StepSizeTooSmall:
+        result.outcome = Outcome::IntegratorFailure;
+        result.reason = "step size fell below 1e-14 s at t = " + std::to_string(s.getTime()) + " s";
+        break;
+      case StepperStop::NonFinite:
+        result.outcome = Outcome::NonFinite;
+        result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
+        break;
+    }
+  } else {
+    const RunResult stepped = runWithTimeStepper(s, settings);
+    result.outcome = stepped.outcome;
+    result.reason = stepped.reason;
+    result.trajectory = stepped.trajectory;
+    result.t_end = stepped.t_end;
+    result.stats = stepped.stats;
+  }
+  if (result.outcome == Outcome::TimeLimit)
+    result.reason = "max_time " + std::to_string(settings.max_time) + " s reached after " +
+                    std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) +
+                    " hops, in " + phaseName(model_->phase(s));
+  if (result.reason.empty()) result.reason = log.reason;
+  result.apexes = log.apexes;
+  result.events = log.events;
+  return result;
+}
+
+RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& settings) {
+  std::unique_ptr<SimTK::Integrator> integ;
+  if (settings.integrator == Integrator::SimbodyMerson)
+    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(model_->system());
+  else
+    integ = std::make_unique<SimTK::CPodesIntegrator>(model_->system(), SimTK::CPodes::Adams,
+                                                      SimTK::CPodes::Functional);
+  integ->setAccuracy(settings.accuracy);
+  SimTK::TimeStepper stepper(model_->system(), *integ);
+  stepper.initialize(s);
+  RunResult result;
+  const double interval = settings.trajectory_interval;
+  if (interval > 0) result.trajectory.push_back(sample(stepper.getState()));
+  for (long k = 1;; ++k) {
+    const double target = interval > 0 ? std::min(settings.max_time, k * interval) : settings.max_time;
+    const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(target);
+    if (interval > 0) result.trajectory.push_back(sample(stepper.getState()));
+    if (status == SimTK::Integrator::EndOfSimulation) {
+      result.outcome = context_->log.outcome;
+      break;
+    }
+    if (stepper.getTime() >= settings.max_time) {
+      result.outcome = Outcome::TimeLimit;
+      break;
+    }
+  }
+  s = stepper.getState();
+  result.t_end = s.getTime();
+  result.stats.steps = integ->getNumStepsTaken();
+  result.stats.realizations = integ->getNumRealizations();
+  return result;
+}
+
+}  // namespace vppsim

@@ -1,0 +1,87 @@
+// One controlled hopper, built once and run many times: the TSLIP model, its
+// force elements, the four control laws and the hop events, assembled into
+// one Simbody system. A run starts from an apex state and produces the apex
+// sequence, the event log, an optional trajectory and an outcome. Nothing
+// is rebuilt between runs, so the apex return map (one hop from a given
+// apex) costs one hop.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "analysis/event_stepper.h"
+#include "bodies/tslip_model.h"
+#include "controllers/registry.h"
+#include "events/hop_events.h"
+
+namespace vppsim {
+
+enum class Integrator { Dopri5, SimbodyMerson, SimbodyCpodes };
+
+struct RunSettings {
+  int hops = 20;
+  double max_time = 60.0;        // s
+  double accuracy = 1e-8;
+  Integrator integrator = Integrator::Dopri5;
+  double trajectory_interval = 0;  // s; 0: no trajectory
+};
+
+// One trajectory.csv row (SI, radians).
+struct TrajectorySample {
+  double t;
+  Phase phase;
+  double x, y, phi, vx, vy, phidot;
+  double leg_length, leg_angle, leg_force, hip_torque, grf_x, grf_y;
+  double foot_x, rest_length, vpp_angle;
+  double energy;
+};
+
+struct RunResult {
+  Outcome outcome = Outcome::Running;
+  std::string reason;
+  std::vector<ApexRecord> apexes;  // apexes[0] is the initial apex
+  std::vector<EventRecord> events;
+  std::vector<TrajectorySample> trajectory;
+  double t_end = 0;
+  StepperStats stats;
+};
+
+// Chosen laws with their parameter values, one per slot.
+struct LawSelection {
+  std::string name;
+  ParamValues params;
+};
+using ControlSelection = std::map<Slot, LawSelection>;
+
+class Hopper {
+ public:
+  // Throws std::invalid_argument for an unknown law or invalid parameters.
+  Hopper(const ModelParams& model, const ControlSelection& control);
+  Hopper(const Hopper&) = delete;
+  Hopper& operator=(const Hopper&) = delete;
+
+  RunResult run(const ApexState& initial, const RunSettings& settings);
+
+  const TslipModel& model() const { return *model_; }
+  const ControlSet& control() const { return control_; }
+  double nominalGamma() const { return nominal_gamma_; }
+  // A sample of the current state, for trajectories and tests.
+  TrajectorySample sample(const SimTK::State& s) const;
+
+ private:
+  RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings);
+
+  std::unique_ptr<TslipModel> model_;
+  ControlSet control_;
+  double nominal_gamma_ = 0;
+  std::unique_ptr<HopContext> context_;
+  std::vector<SimTK::TriggeredEventHandler*> handlers_;
+  std::unique_ptr<EventStepper> stepper_;
+  SimTK::State default_state_;
+};
+
+}  // namespace vppsim

@@ -1,0 +1,85 @@
+#include "analysis/metrics.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace vppsim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double deviation(const ApexState& s, SettlingSignal signal) {
+  switch (signal) {
+    case SettlingSignal::TrunkAngle: return std::fabs(s.phi - kPi / 2);
+    case SettlingSignal::Vx: return std::fabs(s.vx);
+    case SettlingSignal::TrunkRate: return std::fabs(s.phidot);
+  }
+  return kNaN;
+}
+}  // namespace
+
+SettlingSignal settlingSignalFromName(const std::string& name) {
+  if (name == "trunk_angle") return SettlingSignal::TrunkAngle;
+  if (name == "vx") return SettlingSignal::Vx;
+  if (name == "trunk_rate") return SettlingSignal::TrunkRate;
+  throw std::invalid_argument("unknown signal '" + name + "'; allowed: trunk_angle, vx, trunk_rate");
+}
+
+const char* settlingSignalName(SettlingSignal s) {
+  switch (s) {
+    case SettlingSignal::TrunkAngle: return "trunk_angle";
+    case SettlingSignal::Vx: return "vx";
+    case SettlingSignal::TrunkRate: return "trunk_rate";
+  }
+  return "?";
+}
+
+double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal, double fraction) {
+  if (apexes.empty()) return kNaN;
+  const double band = fraction * deviation(apexes.front().state, signal);
+  if (band == 0.0) return 0.0;
+  // Walk back from the end to the last apex outside the band.
+  for (std::size_t k = apexes.size(); k-- > 0;) {
+    if (deviation(apexes[k].state, signal) > band) {
+      if (k + 1 == apexes.size()) return kNaN;  // still outside at the end
+      return apexes[k + 1].t;
+    }
+  }
+  return apexes.front().t;
+}
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = {
+      "hops", "t_end", "final_apex.y", "final_apex.phi", "final_apex.vx", "final_apex.phidot",
+      "max_trunk_deviation", "settling_time.trunk_angle", "settling_time.vx",
+      "settling_time.trunk_rate", "mean_hop_period", "steps_per_hop"};
+  return names;
+}
+
+Metrics computeMetrics(const RunResult& r) {
+  Metrics m;
+  for (const auto& name : metricNames()) m[name] = kNaN;
+  const int hops = r.apexes.empty() ? 0 : static_cast<int>(r.apexes.size()) - 1;
+  m["hops"] = hops;
+  m["t_end"] = r.t_end;
+  if (!r.apexes.empty()) {
+    const ApexState& f = r.apexes.back().state;
+    m["final_apex.y"] = f.y;
+    m["final_apex.phi"] = f.phi;
+    m["final_apex.vx"] = f.vx;
+    m["final_apex.phidot"] = f.phidot;
+    double worst = 0;
+    for (const auto& a : r.apexes) worst = std::max(worst, std::fabs(a.state.phi - kPi / 2));
+    m["max_trunk_deviation"] = worst;
+    for (SettlingSignal s : {SettlingSignal::TrunkAngle, SettlingSignal::Vx, SettlingSignal::TrunkRate})
+      m[std::string("settling_time.") + settlingSignalName(s)] = settlingTime(r.apexes, s, 0.05);
+  }
+  if (hops > 0) {
+    m["mean_hop_period"] = (r.apexes.back().t - r.apexes.front().t) / hops;
+    m["steps_per_hop"] = static_cast<double>(r.stats.steps) / hops;
+  }
+  return m;
+}
+
+}  // namespace vppsim

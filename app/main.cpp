@@ -1,0 +1,211 @@
+// vppsim: the command line.
+//
+//   vppsim                      run the bundled default scenario, print its summary
+//   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots]
+//   vppsim check FILE...        run scenarios and evaluate their <expect> elements
+//   vppsim validate FILE...     read and validate only
+//   vppsim list                 every registered control law with its parameters
+//   vppsim bench                milliseconds per hop at several accuracies
+//
+// Exit status: 0 success (outcome "completed" or "time_limit": the run
+// ended at its hop or time limit); 1 an expectation failed; 2 bad input
+// (nothing is written); 3 the simulation failed (fell, no touchdown,
+// integrator failure, non-finite state), reported with its reason.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "analysis/hopper.h"
+#include "analysis/metrics.h"
+#include "io/results.h"
+#include "io/scenario.h"
+
+namespace {
+using namespace vppsim;
+
+constexpr int kExitExpectationFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitOutcome = 3;
+const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml";
+
+std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
+  std::vector<Override> out;
+  for (const auto& t : texts) out.push_back(parseOverride(t));
+  return out;
+}
+
+RunSettings settingsOf(const Scenario& sc, bool with_trajectory) {
+  RunSettings rs;
+  rs.hops = sc.simulate.hops;
+  rs.max_time = sc.simulate.max_time;
+  rs.accuracy = sc.simulate.accuracy;
+  rs.integrator = sc.simulate.integrator;
+  rs.trajectory_interval = with_trajectory ? sc.output.trajectory_interval : 0.0;
+  return rs;
+}
+
+RunResult simulate(const Scenario& sc, bool with_trajectory) {
+  Hopper hopper(sc.model, sc.control);
+  return hopper.run(sc.initial, settingsOf(sc, with_trajectory));
+}
+
+int runCommand(const std::string& file, const std::string& out_dir,
+               const std::vector<std::string>& sets, bool plots) {
+  const Scenario sc = readScenarioFile(file, parseOverrides(sets));
+  const RunResult r = simulate(sc, true);
+  const Metrics m = computeMetrics(r);
+  const auto expectations = evaluateExpectations(sc, r, m);
+  writeRunOutputs(out_dir, sc, r, m, expectations);
+  std::cout << summaryText(sc, r, m);
+  if (plots && sc.output.plots) {
+    const std::string problem = writePlots(out_dir, sc);
+    if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
+  }
+  std::cout << "results   " << out_dir << "/ (summary.json, apex.csv, events.csv"
+            << (r.trajectory.empty() ? "" : ", trajectory.csv")
+            << (plots && sc.output.plots ? ", plots" : "") << ")\n";
+  const bool ended_normally = r.outcome == Outcome::Completed || r.outcome == Outcome::TimeLimit;
+  return ended_normally ? 0 : kExitOutcome;
+}
+
+int checkCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  const auto overrides = parseOverrides(sets);
+  // Validate every file before running any, so bad input fails fast.
+  std::vector<Scenario> scenarios;
+  for (const auto& f : files) scenarios.push_back(readScenarioFile(f, overrides));
+  int failed = 0;
+  for (const auto& sc : scenarios) {
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r = simulate(sc, false);
+    const Metrics m = computeMetrics(r);
+    const auto results = evaluateExpectations(sc, r, m);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bool ok = !results.empty();
+    for (const auto& e : results) ok = ok && e.passed;
+    std::printf("%s %s (%d hops, %.2f s)\n", ok ? "PASS" : "FAIL", sc.file.c_str(),
+                static_cast<int>(m.at("hops")), s);
+    if (results.empty()) std::printf("  FAIL no <expect> elements: nothing to check\n");
+    for (const auto& e : results)
+      std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
+    failed += ok ? 0 : 1;
+  }
+  std::printf("%zu passed, %d failed\n", scenarios.size() - failed, failed);
+  return failed ? kExitExpectationFailed : 0;
+}
+
+int validateCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  const auto overrides = parseOverrides(sets);
+  for (const auto& f : files) {
+    readScenarioFile(f, overrides);
+    std::printf("valid %s\n", f.c_str());
+  }
+  return 0;
+}
+
+int listCommand() {
+  for (Slot slot : allSlots()) {
+    std::printf("<%s>\n", slotName(slot));
+    for (const LawEntry& law : lawsOf(slot)) {
+      std::printf("  <%s>  %s\n", law.name.c_str(), law.summary.c_str());
+      std::string sensors;
+      for (const auto& s : sensorNames(law.sensors)) sensors += (sensors.empty() ? "" : ", ") + s;
+      std::printf("      senses: %s\n", sensors.empty() ? "nothing" : sensors.c_str());
+      for (const ParamSpec& p : law.params)
+        std::printf("      %-12s %-8s default %-10s range %-22s %s\n", p.name.c_str(),
+                    unitSymbol(p.unit), formatValue(p, p.default_value).c_str(),
+                    p.rangeText().c_str(), p.meaning.c_str());
+    }
+  }
+  return 0;
+}
+
+// Milliseconds per TSLIP hop, with steps and realisations per hop, and the
+// apex error after 10 hops against a 1e-12 reference ([P1] Fig. 6 start).
+int benchCommand(int hops) {
+  const Scenario sc = readScenarioFile(kDefaultScenario);
+  Hopper hopper(sc.model, sc.control);
+  auto runAt = [&](double accuracy, int n) {
+    RunSettings rs = settingsOf(sc, false);
+    rs.hops = n;
+    rs.accuracy = accuracy;
+    rs.max_time = 1e4;
+    return hopper.run(sc.initial, rs);
+  };
+  const ApexState ref = runAt(1e-12, 10).apexes.back().state;
+  std::printf("TSLIP VPPC-FP hop from the [P1] Fig. 6 perturbation, %d hops per accuracy\n", hops);
+  std::printf("%-10s %-10s %-12s %-16s %s\n", "accuracy", "ms/hop", "steps/hop", "realize/hop",
+              "apex error after 10 hops");
+  for (double acc : {1e-6, 1e-8, 1e-10}) {
+    const ApexState a = runAt(acc, 10).apexes.back().state;
+    const double err = std::max({std::fabs(a.y - ref.y), std::fabs(a.phi - ref.phi),
+                                 std::fabs(a.vx - ref.vx), std::fabs(a.phidot - ref.phidot)});
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r = runAt(acc, hops);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double n = static_cast<double>(r.apexes.size() - 1);
+    std::printf("%-10.0e %-10.3f %-12.1f %-16.1f %.2e\n", acc, ms / n, r.stats.steps / n,
+                r.stats.realizations / n, err);
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vppsim: planar hopping with virtual pivot point posture control"};
+  app.require_subcommand(0, 1);
+  std::string out_dir = "vppsim-out";
+  std::vector<std::string> sets;
+  bool no_plots = false;
+
+  std::string run_file;
+  auto* run = app.add_subcommand("run", "run a scenario and write its results");
+  run->add_option("FILE", run_file, "scenario XML file")->required();
+  run->add_option("--out", out_dir, "output folder")->capture_default_str();
+  run->add_option("--set", sets, "override a value: path@attr=value");
+  run->add_flag("--no-plots", no_plots, "do not render PNG plots");
+
+  std::vector<std::string> files;
+  auto* check = app.add_subcommand("check", "run scenarios and evaluate their <expect> elements");
+  check->add_option("FILE", files, "scenario XML files")->required();
+  check->add_option("--set", sets, "override a value in every file: path@attr=value");
+
+  auto* validate = app.add_subcommand("validate", "read and validate scenarios without running");
+  validate->add_option("FILE", files, "scenario XML files")->required();
+  validate->add_option("--set", sets, "override a value: path@attr=value");
+
+  auto* list = app.add_subcommand("list", "print every registered control law");
+  int bench_hops = 200;
+  auto* bench = app.add_subcommand("bench", "milliseconds per hop at several accuracies");
+  bench->add_option("--hops", bench_hops, "hops per measurement")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run) return runCommand(run_file, out_dir, sets, !no_plots);
+    if (*check) return checkCommand(files, sets);
+    if (*validate) return validateCommand(files, sets);
+    if (*list) return listCommand();
+    if (*bench) return benchCommand(bench_hops);
+    return runCommand(kDefaultScenario, out_dir, {}, true);
+  } catch (const ScenarioError& e) {
+    std::cerr << "vppsim: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "vppsim: invalid input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "vppsim: error: " << e.what() << "\n";
+    return 4;
+  }
+}

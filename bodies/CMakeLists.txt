@@ -1,0 +1,1 @@
+vppsim_layer(vppsim_bodies SimTKsimbody Eigen3::Eigen)

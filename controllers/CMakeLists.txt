@@ -1,0 +1,1 @@
+vppsim_layer(vppsim_controllers vppsim_bodies)

@@ -1,0 +1,69 @@
+// The control-law interfaces, one per slot ([P1] section 2.2, Fig. 2).
+//
+// A law turns signals into one output: a leg direction (leg placement, in
+// flight), a hip torque (stance), a rest length (height control, at maximum
+// leg compression) or a VPP angle (VPP adaptation, at apex). Laws build no
+// Simbody objects and hold no mutable state; whatever must persist between
+// events lives in the Simbody State (rest length, VPP angle).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "bodies/parameters.h"
+#include "bodies/signals.h"
+
+namespace vppsim {
+
+// Unit vector in the ground frame, x forward, y up.
+struct Direction2 {
+  double x = 0, y = -1;
+};
+
+class ControlLaw {
+ public:
+  virtual ~ControlLaw() = default;
+  // The signals this law reads; its SignalView enforces it.
+  virtual SensorSet sensors() const = 0;
+};
+
+class LegPlacementLaw : public ControlLaw {
+ public:
+  // Direction from hip to foot during flight.
+  virtual Direction2 footDirection(const SignalView& s) const = 0;
+};
+
+class HipTorqueLaw : public ControlLaw {
+ public:
+  // Hip torque tau in stance, counter-clockwise on the trunk (N m).
+  virtual double stanceTorque(const SignalView& s) const = 0;
+};
+
+class HeightLaw : public ControlLaw {
+ public:
+  // New leg rest length at maximum leg compression, or nothing to keep it.
+  virtual std::optional<double> restLengthAtMaxCompression(const SignalView& s) const = 0;
+};
+
+class VppAdaptationLaw {
+ public:
+  virtual ~VppAdaptationLaw() = default;
+  // VPP angle gamma for the stance after this apex (rad); nominal_gamma is
+  // the hip-torque law's own gamma, gamma* of [P1] eq. (3).
+  virtual double vppAngleAtApex(const ApexState& apex, double nominal_gamma) const = 0;
+};
+
+}  // namespace vppsim
+
+namespace vppsim {
+
+// The four laws that control one hopper, one per slot.
+struct ControlSet {
+  std::unique_ptr<LegPlacementLaw> leg_placement;
+  std::unique_ptr<HipTorqueLaw> hip_torque;
+  std::unique_ptr<VppAdaptationLaw> vpp_adaptation;
+  std::unique_ptr<HeightLaw> height;
+};
+
+}  // namespace vppsim

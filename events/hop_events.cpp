@@ -1,0 +1,187 @@
+// Witness functions and handlers of the hop events; see hop_events.h.
+#include "events/hop_events.h"
+
+#include <cmath>
+#include <limits>
+
+#include "forces/tslip_forces.h"
+
+namespace vppsim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInactive = 1.0;  // witness value outside the event's phase
+
+int currentHop(const HopContext& ctx) { return ctx.log.hops_done + 1; }
+
+void logEvent(HopContext& ctx, const SimTK::State& s, const char* name) {
+  ctx.log.events.push_back({s.getTime(), name, currentHop(ctx)});
+}
+
+double footHeightInFlight(const HopContext& ctx, const SimTK::State& s) {
+  const Direction2 d = flightFootDirection(ctx, s);
+  return ctx.model.hipY(s) + ctx.model.restLength(s) * d.y;
+}
+
+// Base: a handler with a fixed trigger direction and a reference to the hop.
+class HopEvent : public SimTK::TriggeredEventHandler {
+ public:
+  HopEvent(HopContext& ctx, SimTK::Stage stage, bool rising) : TriggeredEventHandler(stage), ctx_(ctx) {
+    getTriggerInfo().setTriggerOnRisingSignTransition(rising);
+    getTriggerInfo().setTriggerOnFallingSignTransition(!rising);
+  }
+
+ protected:
+  HopContext& ctx_;
+};
+
+void takeOff(HopContext& ctx, SimTK::State& s, bool& terminate) {
+  ctx.model.setPhase(s, Phase::FlightAscent);
+  logEvent(ctx, s, "takeoff");
+  // Leaving the ground while already descending: this instant is the apex.
+  if (ctx.model.comVy(s) <= 0.0) terminate = closeHopAtApex(ctx, s);
+}
+
+class TouchdownEvent : public HopEvent {
+ public:
+  explicit TouchdownEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
+  SimTK::Real getValue(const SimTK::State& s) const override {
+    if (ctx_.model.phase(s) != Phase::FlightDescent) return kInactive;
+    return footHeightInFlight(ctx_, s);
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
+    const Direction2 d = flightFootDirection(ctx_, s);
+    ctx_.model.setFootX(s, ctx_.model.hipX(s) + ctx_.model.restLength(s) * d.x);
+    ctx_.model.setPhase(s, Phase::StanceCompression);
+    logEvent(ctx_, s, "touchdown");
+  }
+};
+
+class MaxCompressionEvent : public HopEvent {
+ public:
+  explicit MaxCompressionEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, true) {}
+  SimTK::Real getValue(const SimTK::State& s) const override {
+    if (ctx_.model.phase(s) != Phase::StanceCompression) return -kInactive;
+    return ctx_.model.stanceLeg(s).rate;
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    const HeightLaw& law = *ctx_.control.height;
+    const Signals signals = ctx_.model.readSignals(s, 0.0, -1.0);
+    if (auto rest = law.restLengthAtMaxCompression(SignalView(signals, law.sensors())))
+      ctx_.model.setRestLength(s, *rest);
+    ctx_.log.mlc_rest_length = ctx_.model.restLength(s);
+    ctx_.model.setPhase(s, Phase::StanceDecompression);
+    logEvent(ctx_, s, "max_compression");
+    // A rest length below the current leg length pulls: the foot leaves now.
+    if (verticalGrf(ctx_, s) <= 0.0) takeOff(ctx_, s, terminate);
+  }
+};
+
+class TakeoffEvent : public HopEvent {
+ public:
+  explicit TakeoffEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
+  SimTK::Real getValue(const SimTK::State& s) const override {
+    if (!inStance(ctx_.model.phase(s))) return kInactive;
+    return verticalGrf(ctx_, s);
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    takeOff(ctx_, s, terminate);
+  }
+};
+
+class ApexEvent : public HopEvent {
+ public:
+  explicit ApexEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
+  SimTK::Real getValue(const SimTK::State& s) const override {
+    if (ctx_.model.phase(s) != Phase::FlightAscent) return kInactive;
+    return ctx_.model.comVy(s);
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    terminate = closeHopAtApex(ctx_, s);
+  }
+};
+
+class FallEvent : public HopEvent {
+ public:
+  explicit FallEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Position, false) {}
+  SimTK::Real getValue(const SimTK::State& s) const override {
+    const double phi = ctx_.model.trunkAngle(s);
+    return std::min({ctx_.model.hipY(s), phi, kPi - phi});
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    logEvent(ctx_, s, "fall");
+    ctx_.log.outcome = Outcome::Fell;
+    ctx_.log.reason = ctx_.model.hipY(s) <= 1e-9 ? "the hip reached the ground"
+                                                 : "the trunk turned horizontal";
+    terminate = true;
+  }
+};
+}  // namespace
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::Running: return "running";
+    case Outcome::Completed: return "completed";
+    case Outcome::TimeLimit: return "time_limit";
+    case Outcome::Fell: return "fell";
+    case Outcome::NoTouchdown: return "no_touchdown";
+    case Outcome::IntegratorFailure: return "integrator_failure";
+    case Outcome::NonFinite: return "non_finite";
+  }
+  return "?";
+}
+
+void HopLog::reset(int max_hops_) {
+  events.clear();
+  apexes.clear();
+  hops_done = 0;
+  max_hops = max_hops_;
+  mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
+  outcome = Outcome::Running;
+  reason.clear();
+}
+
+Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s) {
+  const LegPlacementLaw& law = *ctx.control.leg_placement;
+  const Signals signals = ctx.model.readSignals(s, 0.0, -1.0);
+  return law.footDirection(SignalView(signals, law.sensors()));
+}
+
+double verticalGrf(const HopContext& ctx, const SimTK::State& s) {
+  const StanceLeg leg = ctx.model.stanceLeg(s);
+  const double force = ctx.model.legForce(leg, ctx.model.restLength(s));
+  const double tau = stanceHipTorque(ctx.model, *ctx.control.hip_torque, s);
+  return masslessLegGrf(leg, force, tau).y;
+}
+
+bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
+  HopLog& log = ctx.log;
+  logEvent(ctx, s, "apex");
+  ++log.hops_done;
+  const ApexState apex = ctx.model.apexState(s);
+  const double gamma = ctx.control.vpp_adaptation->vppAngleAtApex(apex, ctx.nominal_gamma);
+  log.apexes.push_back({log.hops_done, s.getTime(), apex, gamma, log.mlc_rest_length});
+  ctx.model.setRestLength(s, ctx.model.params().leg.rest_length);
+  ctx.model.setVppAngle(s, gamma);
+  ctx.model.setPhase(s, Phase::FlightDescent);
+  if (log.hops_done >= log.max_hops) {
+    log.outcome = Outcome::Completed;
+    return true;
+  }
+  if (footHeightInFlight(ctx, s) <= 0.0) {
+    log.outcome = Outcome::NoTouchdown;
+    log.reason = "at the apex of hop " + std::to_string(log.hops_done) +
+                 " the leg placement puts the foot below the ground";
+    return true;
+  }
+  return false;
+}
+
+std::vector<SimTK::TriggeredEventHandler*> addHopEvents(TslipModel& model, HopContext& ctx) {
+  std::vector<SimTK::TriggeredEventHandler*> handlers = {
+      new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
+      new ApexEvent(ctx), new FallEvent(ctx)};
+  for (auto* h : handlers) model.system().addEventHandler(h);
+  return handlers;
+}
+
+}  // namespace vppsim

@@ -1,0 +1,86 @@
+// The hybrid events of a hop as Simbody event handlers ([P1] 2.2.1):
+//
+//   touchdown        foot height crosses zero downward in descending flight
+//   max_compression  leg length rate crosses zero upward in stance (MLC);
+//                    the height law may set a new rest length (eqs. 16-17)
+//   takeoff          vertical GRF crosses zero downward in stance
+//   apex             vertical CoM velocity crosses zero downward in flight;
+//                    closes a hop: logs the apex state S_k (eq. 1), resets
+//                    the rest length to l_0 and asks the VPP adaptation law
+//                    for the next VPP angle
+//   fall             the hip reaches the ground or the trunk turns
+//                    horizontal: ends the run as "fell"
+//
+// Each witness is active only in its phase (a constant 1 elsewhere), so an
+// event can only follow the one before it. The handlers are driven either by
+// Simbody's TimeStepper or by vppsim's own event-locating integrator
+// (analysis/event_stepper.h); both call getValue() and handleEvent().
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "bodies/tslip_model.h"
+#include "controllers/laws.h"
+
+namespace vppsim {
+
+enum class Outcome {
+  Running,           // not finished yet
+  Completed,         // the requested number of hops
+  TimeLimit,         // max_time reached first
+  Fell,              // hip on the ground or trunk horizontal
+  NoTouchdown,       // the leg cannot be placed above the ground at apex
+  IntegratorFailure, // the integrator could not continue
+  NonFinite          // NaN or infinite state
+};
+const char* outcomeName(Outcome o);
+
+struct EventRecord {
+  double t;
+  const char* event;  // "touchdown", "max_compression", "takeoff", "apex", "fall"
+  int hop;            // the hop the event belongs to, 1-based
+};
+
+struct ApexRecord {
+  int hop;            // 0 for the initial apex
+  double t;
+  ApexState state;
+  double gamma;       // VPP angle chosen for the next stance (rad)
+  double rest_length; // rest length set at the preceding MLC (m); NaN for hop 0
+};
+
+struct HopLog {
+  std::vector<EventRecord> events;
+  std::vector<ApexRecord> apexes;
+  int hops_done = 0;
+  int max_hops = 1;
+  double mlc_rest_length = 0;
+  Outcome outcome = Outcome::Running;
+  std::string reason;
+  void reset(int max_hops_);
+};
+
+// Everything the handlers read and the log they write.
+struct HopContext {
+  const TslipModel& model;
+  const ControlSet& control;
+  double nominal_gamma;  // gamma* of the hip-torque law
+  HopLog log;
+};
+
+// Leg direction (hip -> foot) in flight, from the leg placement law.
+Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s);
+// Vertical GRF in stance (N).
+double verticalGrf(const HopContext& ctx, const SimTK::State& s);
+// Records an apex and chooses the next VPP angle; sets the state descending.
+// Returns true when the run should stop.
+bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
+
+// Adds the five handlers to the model's system (which owns them) and returns
+// them in a fixed order for the integrator.
+std::vector<SimTK::TriggeredEventHandler*> addHopEvents(TslipModel& model, HopContext& ctx);
+
+}  // namespace vppsim

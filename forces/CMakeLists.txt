@@ -1,0 +1,1 @@
+vppsim_layer(vppsim_forces vppsim_controllers)

@@ -1,0 +1,87 @@
+// A scenario: the unit users write, share, compare and test (DESIGN.md,
+// "Scenario files"). The reader is strict: every element and attribute is
+// known, every value is range-checked against its declaration, and every
+// error names file, line, element, attribute, what is wrong and what is
+// allowed. Nothing is simulated before the whole file has been validated.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "analysis/hopper.h"
+#include "bodies/parameters.h"
+#include "controllers/laws.h"
+#include "controllers/registry.h"
+
+namespace vppsim {
+
+// Bad input: the CLI prints what() and exits with status 2.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A chosen law: registered element name and every declared parameter, with
+// defaults filled in.
+using LawChoice = LawSelection;
+using IntegratorKind = Integrator;
+const char* integratorName(IntegratorKind k);
+
+struct SimulateOptions {
+  int hops = 20;            // stop after this many apex-to-apex hops
+  double max_time = 60.0;   // s, stop at this time at the latest
+  double accuracy = 1e-8;   // relative accuracy of the integration
+  IntegratorKind integrator = IntegratorKind::Dopri5;
+};
+
+struct OutputOptions {
+  double trajectory_interval = 0.005;  // s between trajectory.csv rows; 0: none
+  bool plots = true;
+};
+
+// One <expect> entry. kind: "outcome", "near", "less", "greater",
+// "settling_time".
+struct Expectation {
+  std::string kind;
+  std::string metric;       // metric name (near / less / greater)
+  std::string outcome;      // expected outcome name (outcome)
+  std::string signal;       // settling_time: trunk_angle, vx or trunk_rate
+  double value = 0;         // near: expected value; less/greater: bound
+  double tolerance = 0;     // near
+  double fraction = 0.05;   // settling_time
+  double below = 0;         // settling_time: upper bound (s)
+  double above = 0;         // settling_time: lower bound (s), 0: none
+  int line = 0;             // where it was written, for messages
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;                  // path it was read from ("" for built-ins)
+  ModelParams model;
+  std::map<Slot, LawChoice> control; // every slot present (default "none"/"fixed")
+  ApexState initial;                 // SI, radians
+  SimulateOptions simulate;
+  OutputOptions output;
+  std::vector<Expectation> expects;
+};
+
+// A command-line override "path@attr=value", e.g.
+// "control/leg_placement/vbla@mu=0.3" (path relative to <scenario>).
+struct Override {
+  std::string path;
+  std::string attribute;
+  std::string value;
+  std::string text;  // as written, for messages
+};
+Override parseOverride(const std::string& text);  // throws ScenarioError
+
+// Reads, applies the overrides to the document, and validates. Throws
+// ScenarioError with "file:line: <element> attr: ..." on any problem.
+Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides = {});
+Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
+                          const std::vector<Override>& overrides = {});
+
+}  // namespace vppsim

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(vppsim_tests ${test_sources})
+target_link_libraries(vppsim_tests PRIVATE vppsim_io GTest::gtest GTest::gtest_main)
+target_compile_definitions(vppsim_tests PRIVATE
+  VPPSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  VPPSIM_BINARY="$<TARGET_FILE:vppsim>")
+add_dependencies(vppsim_tests vppsim)
+gtest_discover_tests(vppsim_tests DISCOVERY_TIMEOUT 60)

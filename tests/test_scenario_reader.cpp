@@ -1,0 +1,422 @@
+// Scenario reader: SI values, defaults, degree conversion and derived
+// stiffness of a valid file; for each kind of bad input, an error that names
+// file, line, element and attribute; --set overrides on the document.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+
+#include "io/scenario.h"
+
+namespace vppsim {
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+const char* kFull = R"(<scenario name="full">
+  <description>  [P1] Fig. 6 </description>
+  <model type="tslip">
+    <trunk mass="80" inertia="10.5" hip_to_com="0.075"/>
+    <leg rest_length="1" relative_stiffness="20" damping_ratio="0.1"/>
+    <gravity g="9.81"/>
+  </model>
+  <control>
+    <leg_placement><vbla mu="0.25"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08" gamma="10deg"/></hip_torque>
+    <vpp_adaptation><fixed/></vpp_adaptation>
+    <height><rest_length_at_mlc apex_height="1.2"/></height>
+  </control>
+  <initial><apex height="1.125" vx="2" trunk_angle="110deg" trunk_rate="50deg/s"/></initial>
+  <simulate hops="100" max_time="200" accuracy="1e-9" integrator="simbody_merson"/>
+  <output trajectory_interval="0" plots="false"/>
+  <expect outcome="completed">
+    <near metric="final_apex.y" value="1.125" tolerance="1e-3"/>
+    <less metric="lambda_max" than="1"/>
+    <greater metric="hops" than="99"/>
+    <settling_time signal="trunk_angle" below="2.0" above="0.5"/>
+  </expect>
+</scenario>
+)";
+
+// Builds "<scenario name="s">" + lines + "</scenario>", one entry a line, so
+// that lines[i] is on line i + 2.
+std::string scenarioWith(const std::vector<std::string>& lines) {
+  std::string xml = "<scenario name=\"s\">\n";
+  for (const auto& l : lines) xml += l + "\n";
+  return xml + "</scenario>\n";
+}
+
+// The message of the ScenarioError that reading xml throws, "" if none.
+std::string errorOf(const std::string& xml, const std::vector<std::string>& sets = {}) {
+  try {
+    std::vector<Override> overrides;
+    for (const auto& s : sets) overrides.push_back(parseOverride(s));
+    readScenarioText(xml, "t.xml", overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectContains(const std::string& message, std::initializer_list<const char*> parts) {
+  EXPECT_FALSE(message.empty()) << "no error";
+  for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << message;
+}
+
+TEST(ScenarioReader, FullScenarioInSiUnits) {
+  const Scenario s = readScenarioText(kFull, "full.xml");
+  EXPECT_EQ(s.name, "full");
+  EXPECT_EQ(s.description, "[P1] Fig. 6");
+  EXPECT_EQ(s.file, "");
+  EXPECT_DOUBLE_EQ(s.model.trunk.mass, 80.0);
+  EXPECT_DOUBLE_EQ(s.model.trunk.inertia, 10.5);
+  EXPECT_DOUBLE_EQ(s.model.trunk.hip_to_com, 0.075);
+  EXPECT_DOUBLE_EQ(s.model.leg.rest_length, 1.0);
+  EXPECT_NEAR(s.model.leg.stiffness, 20.0 * 80.0 * 9.81 / 1.0, 1e-9);  // 15696 N/m
+  EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.1);
+  EXPECT_DOUBLE_EQ(s.model.gravity, 9.81);
+
+  ASSERT_EQ(s.control.size(), 4u);
+  EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.25);
+  EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.08);
+  EXPECT_NEAR(s.control.at(Slot::HipTorque).params.at("gamma"), 10 * kDeg, 1e-15);
+  EXPECT_EQ(s.control.at(Slot::VppAdaptation).name, "fixed");
+  EXPECT_EQ(s.control.at(Slot::Height).name, "rest_length_at_mlc");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::Height).params.at("apex_height"), 1.2);
+
+  EXPECT_DOUBLE_EQ(s.initial.y, 1.125);
+  EXPECT_DOUBLE_EQ(s.initial.vx, 2.0);
+  EXPECT_NEAR(s.initial.phi, 110 * kDeg, 1e-15);
+  EXPECT_NEAR(s.initial.phidot, 50 * kDeg, 1e-15);
+
+  EXPECT_EQ(s.simulate.hops, 100);
+  EXPECT_DOUBLE_EQ(s.simulate.max_time, 200.0);
+  EXPECT_DOUBLE_EQ(s.simulate.accuracy, 1e-9);
+  EXPECT_EQ(s.simulate.integrator, IntegratorKind::SimbodyMerson);
+  EXPECT_DOUBLE_EQ(s.output.trajectory_interval, 0.0);
+  EXPECT_FALSE(s.output.plots);
+
+  ASSERT_EQ(s.expects.size(), 5u);
+  EXPECT_EQ(s.expects[0].kind, "outcome");
+  EXPECT_EQ(s.expects[0].outcome, "completed");
+  EXPECT_EQ(s.expects[0].line, 17);
+  EXPECT_EQ(s.expects[1].kind, "near");
+  EXPECT_EQ(s.expects[1].metric, "final_apex.y");
+  EXPECT_DOUBLE_EQ(s.expects[1].value, 1.125);
+  EXPECT_DOUBLE_EQ(s.expects[1].tolerance, 1e-3);
+  EXPECT_EQ(s.expects[1].line, 18);
+  EXPECT_EQ(s.expects[2].kind, "less");
+  EXPECT_EQ(s.expects[2].metric, "lambda_max");
+  EXPECT_DOUBLE_EQ(s.expects[2].value, 1.0);
+  EXPECT_EQ(s.expects[3].kind, "greater");
+  EXPECT_DOUBLE_EQ(s.expects[3].value, 99.0);
+  EXPECT_EQ(s.expects[4].kind, "settling_time");
+  EXPECT_EQ(s.expects[4].signal, "trunk_angle");
+  EXPECT_DOUBLE_EQ(s.expects[4].fraction, 0.05);
+  EXPECT_DOUBLE_EQ(s.expects[4].below, 2.0);
+  EXPECT_DOUBLE_EQ(s.expects[4].above, 0.5);
+  EXPECT_EQ(s.expects[4].line, 21);
+}
+
+TEST(ScenarioReader, DefaultsForEverythingAbsent) {
+  const Scenario s = readScenarioText("<scenario name=\"min\"/>", "min.xml");
+  EXPECT_DOUBLE_EQ(s.model.trunk.mass, 80.0);
+  EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.0);
+  ASSERT_EQ(s.control.size(), 4u);
+  EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.36);
+  EXPECT_EQ(s.control.at(Slot::HipTorque).name, "none");
+  EXPECT_EQ(s.control.at(Slot::VppAdaptation).name, "fixed");
+  EXPECT_EQ(s.control.at(Slot::Height).name, "none");
+  EXPECT_DOUBLE_EQ(s.initial.y, 1.125);
+  EXPECT_DOUBLE_EQ(s.initial.vx, 0.0);
+  EXPECT_NEAR(s.initial.phi, 90 * kDeg, 1e-15);
+  EXPECT_DOUBLE_EQ(s.initial.phidot, 0.0);
+  EXPECT_EQ(s.simulate.hops, 20);
+  EXPECT_DOUBLE_EQ(s.simulate.max_time, 60.0);
+  EXPECT_DOUBLE_EQ(s.simulate.accuracy, 1e-8);
+  EXPECT_EQ(s.simulate.integrator, IntegratorKind::Dopri5);
+  EXPECT_DOUBLE_EQ(s.output.trajectory_interval, 0.005);
+  EXPECT_TRUE(s.output.plots);
+  EXPECT_TRUE(s.expects.empty());
+}
+
+TEST(ScenarioReader, LawDefaultsFilledIn) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<control><hip_torque><vppc/></hip_torque></control>"}), "t.xml");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.08);
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("gamma"), 0.0);
+}
+
+TEST(ScenarioReader, StiffnessGivenDirectly) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model><trunk mass=\"70\"/><leg stiffness=\"20000\"/></model>"}), "t.xml");
+  EXPECT_DOUBLE_EQ(s.model.leg.stiffness, 20000.0);
+}
+
+TEST(ScenarioReader, RelativeStiffnessUsesMassGravityAndRestLength) {
+  // The order of the elements must not matter: k needs all three.
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model><leg rest_length=\"0.9\" relative_stiffness=\"10\"/>"
+                    "<gravity g=\"9\"/><trunk mass=\"60\"/></model>"}),
+      "t.xml");
+  EXPECT_NEAR(s.model.leg.stiffness, 10 * 60 * 9 / 0.9, 1e-9);
+}
+
+TEST(ScenarioReader, IntegratorNames) {
+  EXPECT_STREQ(integratorName(IntegratorKind::Dopri5), "dopri5");
+  EXPECT_STREQ(integratorName(IntegratorKind::SimbodyMerson), "simbody_merson");
+  EXPECT_STREQ(integratorName(IntegratorKind::SimbodyCpodes), "simbody_cpodes");
+  const Scenario s = readScenarioText(
+      scenarioWith({"<simulate integrator=\"simbody_cpodes\"/>"}), "t.xml");
+  EXPECT_EQ(s.simulate.integrator, IntegratorKind::SimbodyCpodes);
+}
+
+TEST(ScenarioReader, ReadsFileAndRecordsPath) {
+  const std::string path = testing::TempDir() + "vppsim_reader_full.xml";
+  std::ofstream(path) << kFull;
+  const Scenario s = readScenarioFile(path);
+  EXPECT_EQ(s.file, path);
+  EXPECT_EQ(s.name, "full");
+  std::remove(path.c_str());
+}
+
+TEST(ScenarioReaderErrors, UnreadableFile) {
+  try {
+    readScenarioFile("/nonexistent/dir/x.xml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    expectContains(e.what(), {"/nonexistent/dir/x.xml: cannot read: "});
+  }
+}
+
+TEST(ScenarioReaderErrors, UnknownElement) {
+  const std::string m = errorOf(scenarioWith({
+      "<control>",
+      "  <leg_placement><vbla/></leg_placement>",
+      "",
+      "  <foo/>",
+      "</control>"}));
+  EXPECT_EQ(m, "t.xml:5: <control> unknown element <foo>; allowed: leg_placement, hip_torque, "
+               "vpp_adaptation, height");
+}
+
+TEST(ScenarioReaderErrors, UnknownElementAtTopLevel) {
+  expectContains(errorOf(scenarioWith({"<simulate/>", "<simulation/>"})),
+                 {"t.xml:3: <scenario> unknown element <simulation>; allowed: description"});
+}
+
+TEST(ScenarioReaderErrors, DuplicateElement) {
+  expectContains(errorOf(scenarioWith({"<simulate/>", "<output/>", "<simulate/>"})),
+                 {"t.xml:4: <scenario> duplicate element <simulate>"});
+}
+
+TEST(ScenarioReaderErrors, UnknownAttribute) {
+  const std::string m = errorOf(scenarioWith({
+      "<model>", "  <trunk mass=\"80\"/>", "  <leg/>", "  <gravity g=\"9.81\" h=\"1\"/>",
+      "</model>"}));
+  EXPECT_EQ(m, "t.xml:5: <gravity> h: unknown attribute; allowed: g");
+}
+
+TEST(ScenarioReaderErrors, UnknownLawAttributeListsParameters) {
+  expectContains(
+      errorOf(scenarioWith({"<control>", "<hip_torque>", "", "<vppc r_vpp=\"0.1\" rvpp=\"1\"/>",
+                            "</hip_torque>", "</control>"})),
+      {"t.xml:5: <vppc> rvpp: unknown attribute; allowed: r_vpp, gamma"});
+}
+
+TEST(ScenarioReaderErrors, MissingScenarioName) {
+  const std::string m = errorOf("<scenario>\n</scenario>\n");
+  EXPECT_EQ(m.rfind("t.xml:1: <scenario> name: required", 0), 0u) << m;
+}
+
+TEST(ScenarioReaderErrors, MissingRequiredExpectValue) {
+  expectContains(
+      errorOf(scenarioWith({"<expect>", "", "", "  <settling_time signal=\"vx\"/>", "</expect>"})),
+      {"t.xml:5: <settling_time> below: required"});
+}
+
+TEST(ScenarioReaderErrors, MalformedNumbers) {
+  for (const char* bad : {"1.2.3", "abc", "", "nan", "inf", " 1", "1 ", "0x10", "1e", "2m"}) {
+    const std::string m = errorOf(scenarioWith({
+        "<model>", "", "", "  <trunk mass=\"" + std::string(bad) + "\"/>", "</model>"}));
+    expectContains(m, {"t.xml:5: <trunk> mass: malformed number", "kg"});
+    EXPECT_NE(m.find("\"" + std::string(bad) + "\""), std::string::npos) << m;
+  }
+}
+
+TEST(ScenarioReaderErrors, OutOfRange) {
+  EXPECT_EQ(errorOf(scenarioWith({"<control>", "", "",
+                                  "<leg_placement><vbla mu=\"1.7\"/></leg_placement>",
+                                  "</control>"})),
+            "t.xml:5: <vbla> mu: must be in [0, 1], got 1.7");
+}
+
+TEST(ScenarioReaderErrors, AngleOutOfRangeInDegrees) {
+  expectContains(errorOf(scenarioWith({"", "", "", "<initial><apex trunk_angle=\"180deg\"/></initial>"})),
+                 {"t.xml:5: <apex> trunk_angle: must be in (0deg, 180deg), got 180deg"});
+}
+
+TEST(ScenarioReaderErrors, UnknownLaw) {
+  EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque>", "",
+                                  "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
+            "t.xml:5: <hip_torque> unknown law <vpc>; registered: none, vppc");
+}
+
+TEST(ScenarioReaderErrors, SlotWithoutOrWithTwoLaws) {
+  expectContains(errorOf(scenarioWith({"<control><height/></control>"})),
+                 {"t.xml:2: <height> needs one law element; registered: none, rest_length_at_mlc"});
+  expectContains(errorOf(scenarioWith({"<control><height>", "<none/>", "<none/>",
+                                       "</height></control>"})),
+                 {"t.xml:4: <height> second law element <none>"});
+}
+
+TEST(ScenarioReaderErrors, StiffnessTogetherWithRelativeStiffness) {
+  expectContains(errorOf(scenarioWith({"<model>", "", "",
+                                       "  <leg stiffness=\"20000\" relative_stiffness=\"20\"/>",
+                                       "</model>"})),
+                 {"t.xml:5: <leg> stiffness:", "relative_stiffness"});
+}
+
+TEST(ScenarioReaderErrors, DampingRatioOne) {
+  EXPECT_EQ(errorOf(scenarioWith({"<model>", "", "", "  <leg damping_ratio=\"1.0\"/>",
+                                  "</model>"})),
+            "t.xml:5: <leg> damping_ratio: must be in [0, 1), got 1");
+}
+
+TEST(ScenarioReaderErrors, XmlSyntaxError) {
+  const std::string m = errorOf(scenarioWith({"<model>", "", "", "  <trunk mass=\"80\">",
+                                              "</model>"}));
+  expectContains(m, {"t.xml:5: XML syntax error: XML_ERROR_MISMATCHED_ELEMENT"});
+}
+
+TEST(ScenarioReaderErrors, WrongRootElement) {
+  EXPECT_EQ(errorOf("<?xml version=\"1.0\"?>\n<scenarios name=\"x\"/>\n"),
+            "t.xml:2: root element is <scenarios>; expected <scenario>");
+}
+
+TEST(ScenarioReaderErrors, DegreesOnALength) {
+  expectContains(errorOf(scenarioWith({"<model>", "", "", "  <leg rest_length=\"1deg\"/>",
+                                       "</model>"})),
+                 {"t.xml:5: <leg> rest_length:", "deg", "\"1deg\"", "m"});
+}
+
+TEST(ScenarioReaderErrors, DegreeSuffixMustMatchAngleOrRate) {
+  expectContains(errorOf(scenarioWith({"<initial><apex trunk_rate=\"50deg\"/></initial>"})),
+                 {"t.xml:2: <apex> trunk_rate:", "deg/s"});
+  expectContains(errorOf(scenarioWith({"<initial><apex trunk_angle=\"90deg/s\"/></initial>"})),
+                 {"t.xml:2: <apex> trunk_angle:", "suffix deg"});
+}
+
+TEST(ScenarioReaderErrors, NonIntegerHops) {
+  EXPECT_EQ(errorOf(scenarioWith({"", "", "", "<simulate hops=\"2.5\"/>"})),
+            "t.xml:5: <simulate> hops: must be an integer, got \"2.5\"");
+}
+
+TEST(ScenarioReaderErrors, UnknownChoice) {
+  expectContains(errorOf(scenarioWith({"<simulate integrator=\"rk4\"/>"})),
+                 {"t.xml:2: <simulate> integrator: got \"rk4\", allowed: dopri5, simbody_merson, "
+                  "simbody_cpodes"});
+  expectContains(errorOf(scenarioWith({"<output plots=\"yes\"/>"})),
+                 {"t.xml:2: <output> plots:", "true, false"});
+  expectContains(errorOf(scenarioWith({"<model type=\"xtslip\"/>"})),
+                 {"t.xml:2: <model> type:", "tslip"});
+}
+
+TEST(ScenarioReaderErrors, SettlingTimeWindow) {
+  expectContains(
+      errorOf(scenarioWith({"<expect><settling_time signal=\"vx\" below=\"1\" above=\"2\"/></expect>"})),
+      {"t.xml:2: <settling_time> above: must be less than below"});
+  expectContains(
+      errorOf(scenarioWith({"<expect><settling_time signal=\"vx\" below=\"1\" fraction=\"1\"/></expect>"})),
+      {"t.xml:2: <settling_time> fraction: must be in (0, 1)"});
+}
+
+TEST(ScenarioReaderErrors, TextWhereOnlyElementsBelong) {
+  expectContains(errorOf(scenarioWith({"<simulate>", "hops=5", "</simulate>"})),
+                 {"t.xml:3: <simulate> unexpected text"});
+}
+
+TEST(ScenarioOverrides, ParseOverride) {
+  const Override o = parseOverride("control/leg_placement/vbla@mu=0.3");
+  EXPECT_EQ(o.path, "control/leg_placement/vbla");
+  EXPECT_EQ(o.attribute, "mu");
+  EXPECT_EQ(o.value, "0.3");
+  EXPECT_EQ(o.text, "control/leg_placement/vbla@mu=0.3");
+  const Override root = parseOverride("@name=other");
+  EXPECT_EQ(root.path, "");
+  EXPECT_EQ(root.attribute, "name");
+  EXPECT_EQ(root.value, "other");
+}
+
+TEST(ScenarioOverrides, MalformedOverrideText) {
+  for (const char* bad : {"control/leg_placement/vbla", "control/leg_placement/vbla@mu",
+                          "control/leg_placement/vbla=0.3", "control//vbla@mu=1",
+                          "control/leg_placement/vbla@=1", "/control@x=1", "a b@c=1"}) {
+    try {
+      parseOverride(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const ScenarioError& e) {
+      expectContains(e.what(), {"path@attribute=value"});
+      EXPECT_EQ(std::string(e.what()).rfind(std::string("--set ") + bad + ":", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(ScenarioOverrides, ChangesValues) {
+  const Scenario s = readScenarioText(
+      kFull, "full.xml",
+      {parseOverride("control/leg_placement/vbla@mu=0.3"), parseOverride("@name=renamed"),
+       parseOverride("initial/apex@trunk_angle=100deg"),
+       parseOverride("model/leg@relative_stiffness=10")});
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.3);
+  EXPECT_EQ(s.name, "renamed");
+  EXPECT_NEAR(s.initial.phi, 100 * kDeg, 1e-15);
+  EXPECT_NEAR(s.model.leg.stiffness, 10 * 80 * 9.81, 1e-9);
+  EXPECT_DOUBLE_EQ(s.initial.vx, 2.0);  // untouched attributes keep their file values
+}
+
+TEST(ScenarioOverrides, CreatesMissingElements) {
+  const Scenario s = readScenarioText("<scenario name=\"min\"/>", "min.xml",
+                                      {parseOverride("initial/apex@vx=2"),
+                                       parseOverride("model/leg@stiffness=1e4")});
+  EXPECT_DOUBLE_EQ(s.initial.vx, 2.0);
+  EXPECT_DOUBLE_EQ(s.model.leg.stiffness, 1e4);
+}
+
+TEST(ScenarioOverrides, SwitchesLaw) {
+  const std::string xml =
+      scenarioWith({"<control><hip_torque><none/></hip_torque></control>"});
+  const Scenario s = readScenarioText(xml, "t.xml", {parseOverride("control/hip_torque/vppc@r_vpp=0.1")});
+  EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.1);
+  EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("gamma"), 0.0);
+  EXPECT_EQ(s.control.at(Slot::Height).name, "none");
+}
+
+TEST(ScenarioOverrides, BadValueNamesTheOverride) {
+  EXPECT_EQ(errorOf(kFull, {"control/leg_placement/vbla@mu=1.7"}),
+            "--set control/leg_placement/vbla@mu=1.7: <vbla> mu: must be in [0, 1], got 1.7");
+  expectContains(errorOf(kFull, {"initial/apex@speed=1"}),
+                 {"--set initial/apex@speed=1: <apex> speed: unknown attribute"});
+  expectContains(errorOf(kFull, {"control/hip_torque/vpc@r_vpp=0.1"}),
+                 {"--set control/hip_torque/vpc@r_vpp=0.1: <hip_torque> unknown law <vpc>"});
+  expectContains(errorOf(kFull, {"model/leg@stiffness=1e4"}),
+                 {"--set model/leg@stiffness=1e4: <leg> stiffness:", "relative_stiffness"});
+  expectContains(errorOf(kFull, {"simulaet@hops=3"}),
+                 {"--set simulaet@hops=3: <scenario> unknown element <simulaet>"});
+}
+
+TEST(ScenarioOverrides, FileErrorsStillNameTheFileLine) {
+  // An override elsewhere in the document does not hide the file's own error.
+  expectContains(errorOf(scenarioWith({"<simulate hops=\"0\"/>"}), {"simulate@max_time=5"}),
+                 {"t.xml:2: <simulate> hops: must be in [1, 1000000], got 0"});
+}
+}  // namespace
+}  // namespace vppsim
