@@ -52,6 +52,8 @@ class TouchdownEvent : public HopEvent {
     const Direction2 d = flightFootDirection(ctx_, s);
     ctx_.model.setFootX(s, ctx_.model.hipX(s) + ctx_.model.restLength(s) * d.x);
     ctx_.model.setPhase(s, Phase::StanceCompression);
+    // A stance that ends before MLC sets no rest length.
+    ctx_.log.mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
     logEvent(ctx_, s, "touchdown");
   }
 };

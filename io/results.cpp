@@ -176,13 +176,13 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const Ru
         const double v = it->second;
         if (e.kind == "near") {
           out.passed = std::fabs(v - e.value) <= e.tolerance;
-          d << e.metric << " = " << num(v) << ", expected " << e.value << " +- " << e.tolerance;
+          d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
         } else if (e.kind == "less") {
           out.passed = v < e.value;
-          d << e.metric << " = " << num(v) << ", expected < " << e.value;
+          d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
         } else {
           out.passed = v > e.value;
-          d << e.metric << " = " << num(v) << ", expected > " << e.value;
+          d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
         }
       }
     }

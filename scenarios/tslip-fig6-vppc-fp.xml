@@ -14,4 +14,15 @@
   <initial><apex height="1.125" vx="2" trunk_angle="110deg" trunk_rate="50deg/s"/></initial>
   <simulate hops="1000" max_time="150" accuracy="1e-8"/>
   <output trajectory_interval="0.005" plots="true"/>
+  <!-- [P1] 3.1.1: "more than 95 s are needed to reject 95% of the perturbation on phi".
+       Measured here (accuracy 1e-8): trunk angle settles at 105.7 s, vx at 47.1 s, trunk
+       rate at 103.7 s (apex samples, 5 % band); the bounds bracket these by a few hops
+       (one hop is 0.51 s) so that a change in the dynamics fails the check. -->
+  <expect outcome="time_limit">
+    <settling_time signal="trunk_angle" fraction="0.05" above="95" below="110"/>
+    <settling_time signal="vx" fraction="0.05" above="40" below="55"/>
+    <settling_time signal="trunk_rate" fraction="0.05" above="95" below="110"/>
+    <!-- Dead-beat height control holds the apex at 1.125 m throughout. -->
+    <near metric="final_apex.y" value="1.125" tolerance="1e-4"/>
+  </expect>
 </scenario>

@@ -9,3 +9,11 @@ target_compile_definitions(vppsim_tests PRIVATE
   VPPSIM_BINARY="$<TARGET_FILE:vppsim>")
 add_dependencies(vppsim_tests vppsim)
 gtest_discover_tests(vppsim_tests DISCOVERY_TIMEOUT 60)
+
+# Every bundled scenario is a test: `vppsim check` runs it and evaluates its
+# <expect> elements.
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.xml)
+foreach(scenario ${scenario_files})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME scenario.${name} COMMAND vppsim check ${scenario})
+endforeach()

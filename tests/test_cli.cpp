@@ -1,0 +1,110 @@
+// The command line as a user meets it: exit statuses, bad input rejected
+// with file:line and nothing written, results written for a good run.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status;
+  std::string output;
+};
+
+CommandResult runVppsim(const std::string& args) {
+  const std::string cmd = std::string(VPPSIM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) out += buf;
+  const int raw = pclose(pipe);
+  return {WEXITSTATUS(raw), out};
+}
+
+fs::path scratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vppsim-cli-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cli, BadScenarioExitsTwoWithLineAndWritesNothing) {
+  const fs::path dir = scratchDir("bad");
+  const fs::path file = dir / "bad.xml";
+  std::ofstream(file) << "<scenario name=\"bad\">\n"
+                         "  <control>\n"
+                         "    <leg_placement><vbla mu=\"1.7\"/></leg_placement>\n"
+                         "  </control>\n"
+                         "</scenario>\n";
+  const fs::path out = dir / "out";
+  const CommandResult r = runVppsim("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.xml:3: <vbla> mu: must be in [0, 1], got 1.7"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadOverrideExitsTwoNamingTheOverride) {
+  const CommandResult r = runVppsim(std::string("validate ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-hop-in-place.xml --set control/height/rest_length_at_mlc@apex_height=-1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--set control/height/rest_length_at_mlc@apex_height=-1"), std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, RunWritesResultFilesWithDocumentedColumns) {
+  const fs::path out = scratchDir("run") / "out";
+  const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-hop-in-place.xml --no-plots --out " + out.string() +
+                                    " --set simulate@hops=3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string apex = readFile(out / "apex.csv");
+  EXPECT_EQ(apex.substr(0, apex.find('\n')), "hop,t,y,phi,vx,phidot,gamma,rest_length");
+  // Header, the initial apex and three hops.
+  EXPECT_EQ(std::count(apex.begin(), apex.end(), '\n'), 5);
+  const std::string events = readFile(out / "events.csv");
+  EXPECT_EQ(events.substr(0, events.find('\n')), "t,event,hop");
+  const std::string traj = readFile(out / "trajectory.csv");
+  EXPECT_EQ(traj.substr(0, traj.find('\n')),
+            "t,phase,x,y,phi,vx,vy,phidot,leg_length,leg_angle,leg_force,hip_torque,grf_x,grf_y,"
+            "foot_x,rest_length,vpp_angle,energy");
+  const std::string summary = readFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"completed\""), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().extension() == ".tmp", false) << entry.path();
+}
+
+TEST(Cli, SameScenarioGivesIdenticalFiles) {
+  const fs::path base = scratchDir("determinism");
+  for (const char* name : {"a", "b"}) {
+    const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                                      "/tslip-fig6-vppc-fp.xml --no-plots --set simulate@max_time=5 --out " +
+                                      (base / name).string());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  for (const char* file : {"apex.csv", "events.csv", "trajectory.csv"})
+    EXPECT_EQ(readFile(base / "a" / file), readFile(base / "b" / file)) << file;
+}
+
+TEST(Cli, CheckFailsWithExpectedAndMeasured) {
+  const CommandResult r = runVppsim(std::string("check ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-hop-in-place.xml --set simulate@hops=3");
+  // The scenario expects 20 hops; three hops must fail and say both numbers.
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("hops = 3, expected 20"), std::string::npos) << r.output;
+}
+}  // namespace
