@@ -8,7 +8,9 @@
 //   tau = F_s l (r_CoM sin psi + r_VPP sin(psi - gamma))
 //             / (l + r_CoM cos psi + r_VPP cos(psi - gamma)),
 // with psi = phi_l - phi the leg angle relative to the trunk. It needs only
-// F_s, l and psi, never the absolute trunk angle.
+// F_s, l and psi, never the absolute trunk angle. With leg damping the law
+// uses the whole leg force F_leg = F_s + F_d: the GRF's component along the
+// leg is F_leg, so the GRF still points at the VPP.
 #pragma once
 
 #include "controllers/laws.h"
