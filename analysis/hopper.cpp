@@ -62,6 +62,9 @@ Hopper::Hopper(const ModelParams& params, const ControlSelection& selection)
   handlers_ = addHopEvents(*model_, *context_);
   default_state_ = model_->system().realizeTopology();
   model_->system().realizeModel(default_state_);
+  // TslipModel reads the trunk's q and u as the State's own (one mobilizer).
+  if (default_state_.getNQ() != 3 || default_state_.getNU() != 3)
+    throw std::logic_error("TSLIP system must have exactly the trunk's 3 q and 3 u");
   stepper_ = std::make_unique<EventStepper>(model_->system(), handlers_);
 }
 

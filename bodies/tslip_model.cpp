@@ -88,7 +88,7 @@ Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x,
     out.hip_angle = leg.angle - out.trunk_angle;
     out.hip_rate = leg.angle_rate - out.trunk_rate;
     out.leg_force = legForce(leg, out.rest_length);
-    out.foot_x = footX(s);
+    out.foot_x = hipX(s) - leg.length * leg.ex;
   } else {
     // The free massless leg: rest length, no force, pointing hip -> foot.
     out.leg_length = out.rest_length;

@@ -61,13 +61,16 @@ class TslipModel {
   double vppAngle(const SimTK::State& s) const { return vpp_angle_.getValue(s); }
   void setVppAngle(SimTK::State& s, double g) const { vpp_angle_.setValue(s, g); }
 
-  // Kinematics straight from q and u (valid from Stage::Model on).
-  double trunkAngle(const SimTK::State& s) const { return trunk_.getOneQ(s, 0); }
-  double trunkRate(const SimTK::State& s) const { return trunk_.getOneU(s, 0); }
-  double comX(const SimTK::State& s) const { return trunk_.getOneQ(s, 1); }
-  double comY(const SimTK::State& s) const { return trunk_.getOneQ(s, 2); }
-  double comVx(const SimTK::State& s) const { return trunk_.getOneU(s, 1); }
-  double comVy(const SimTK::State& s) const { return trunk_.getOneU(s, 2); }
+  // Kinematics straight from q and u (valid from Stage::Model on). The trunk
+  // is the system's only mobilizer, so its q and u are the State's q and u;
+  // reading them directly avoids MobilizedBody::getOneQ's subsystem lookups,
+  // which cost a tenth of a hop when called in every force evaluation.
+  double trunkAngle(const SimTK::State& s) const { return s.getQ()[0]; }
+  double trunkRate(const SimTK::State& s) const { return s.getU()[0]; }
+  double comX(const SimTK::State& s) const { return s.getQ()[1]; }
+  double comY(const SimTK::State& s) const { return s.getQ()[2]; }
+  double comVx(const SimTK::State& s) const { return s.getU()[1]; }
+  double comVy(const SimTK::State& s) const { return s.getU()[2]; }
   double hipX(const SimTK::State& s) const;
   double hipY(const SimTK::State& s) const;
 

@@ -1,5 +1,7 @@
 #include "forces/tslip_forces.h"
 
+#include <cmath>
+
 namespace vppsim {
 
 double stanceHipTorque(const TslipModel& model, const HipTorqueLaw& law, const SimTK::State& s) {
@@ -29,14 +31,15 @@ void HipActuatorForce::calcForce(const SimTK::State& s,
                                  SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   if (!inStance(model_.phase(s))) return;
-  const double tau = stanceHipTorque(model_, law_, s);
+  const Signals signals = model_.readSignals(s, 0.0, -1.0);
+  const double tau = law_.stanceTorque(SignalView(signals, law_.sensors()));
   if (tau == 0.0) return;
-  const StanceLeg leg = model_.stanceLeg(s);
-  const double perpendicular = tau / leg.length;
+  // n = e turned clockwise, e = [cos phi_l, sin phi_l] (foot -> hip).
+  const double perpendicular = tau / signals.leg_length;
+  const double ex = std::cos(signals.leg_angle), ey = std::sin(signals.leg_angle);
   model_.trunk().applyBodyTorque(s, SimTK::Vec3(0, 0, tau), body_forces);
   model_.trunk().applyForceToBodyPoint(
-      s, model_.hipStation(), SimTK::Vec3(perpendicular * leg.ey, -perpendicular * leg.ex, 0),
-      body_forces);
+      s, model_.hipStation(), SimTK::Vec3(perpendicular * ey, -perpendicular * ex, 0), body_forces);
 }
 
 }  // namespace vppsim
