@@ -149,12 +149,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   // Sampler bookkeeping: samples at t_start + k * interval.
   const double t_start = t;
   long sample_index = 0;
-  auto sampleThrough = [&](double t0, double h) {
+  // Samples in (t0, t_stop] of the step [t0, t0 + h] from its interpolant.
+  auto sampleThrough = [&](double t0, double h, double t_stop) {
     if (!sampler || set.sample_interval <= 0) return;
     for (;;) {
       const double ts = t_start + sample_index * set.sample_interval;
-      if (ts > t0 + h + 1e-15) break;
-      interpolate(h > 0 ? std::clamp((ts - t0) / h, 0.0, 1.0) : 0.0, ytmp_);
+      if (ts > t_stop + 1e-15) break;
+      interpolate(std::clamp((ts - t0) / h, 0.0, 1.0), ytmp_);
       loadState(s, ts, ytmp_);
       system_.realize(s, SimTK::Stage::Velocity);
       sampler(s);
@@ -216,7 +217,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     }
 
     if (fired < 0) {
-      sampleThrough(t, h);
+      sampleThrough(t, h, t + h);
       t += h;
       y0_.swap(y1_);
       k_[0].swap(k_[6]);
@@ -227,11 +228,9 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       continue;
     }
 
-    // A fresh step to the event time gives the state there to full order.
-    const double h_event = t_event - t;
-    rkStep(s, t, h_event, acc);
-    prepareDenseOutput(h_event);
-    sampleThrough(t, h_event);
+    // The state at the event from the accepted step's interpolant.
+    sampleThrough(t, h, t_event);
+    interpolate((t_event - t) / h, y1_);
     t = t_event;
     loadState(s, t, y1_);
     system_.realize(s, handlers_[fired]->getRequiredStage());

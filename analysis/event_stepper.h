@@ -14,8 +14,10 @@
 // continuous extension (Hairer, Norsett, Wanner, Solving ODEs I, II.6);
 // error norm RMS of e_i / (acc + acc max(|y0_i|, |y1_i|)); step factor
 // 0.9 err^(-1/5) clamped to [0.2, 5]. An event is located by the Illinois
-// method on the interpolant to a time tolerance of min(1e-10, acc/1000) s;
-// the state at the event is then computed by a fresh RK step to that time.
+// method on the interpolant to a time tolerance of min(1e-10, acc/1000) s,
+// and the state handed to the handler is the interpolant's there (a fresh RK
+// step to the event time cost 6 realisations per event and changed the
+// apex states after 10 hops by less than the integration error).
 #pragma once
 
 #include <functional>
