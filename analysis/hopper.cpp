@@ -12,12 +12,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
-  static const std::map<Slot, std::string> defaults = {{Slot::LegPlacement, "vbla"},
-                                                       {Slot::HipTorque, "none"},
-                                                       {Slot::VppAdaptation, "fixed"},
-                                                       {Slot::Height, "none"}};
   const auto it = control.find(slot);
-  const std::string& name = it == control.end() ? defaults.at(slot) : it->second.name;
+  const std::string name = it == control.end() ? defaultLawName(slot) : it->second.name;
   const LawEntry* entry = findLaw(slot, name);
   if (!entry)
     throw std::invalid_argument(std::string("unknown ") + slotName(slot) + " law '" + name +

@@ -67,8 +67,17 @@ double TslipModel::legForce(const StanceLeg& leg, double rest_length) const {
   return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
 }
 
+Signals TslipModel::stanceSignals(const SimTK::State& s, const StanceLeg& leg) const {
+  return readSignals(s, 0.0, -1.0, &leg);
+}
+
 Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x,
                                 double flight_dir_y) const {
+  return readSignals(s, flight_dir_x, flight_dir_y, nullptr);
+}
+
+Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y,
+                                const StanceLeg* known_leg) const {
   Signals out;
   out.t = s.getTime();
   out.phase = phase(s);
@@ -81,7 +90,7 @@ Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x,
   out.rest_length = restLength(s);
   out.vpp_angle = vppAngle(s);
   if (inStance(out.phase)) {
-    const StanceLeg leg = stanceLeg(s);
+    const StanceLeg leg = known_leg ? *known_leg : stanceLeg(s);
     out.leg_length = leg.length;
     out.leg_rate = leg.rate;
     out.leg_angle = leg.angle;

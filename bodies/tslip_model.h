@@ -82,6 +82,8 @@ class TslipModel {
   // Every signal a law may read; in flight the leg fields describe the
   // free leg at its rest length with the given direction (hip -> foot).
   Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const;
+  // The same in stance, from a stance leg the caller already has.
+  Signals stanceSignals(const SimTK::State& s, const StanceLeg& leg) const;
 
   // Puts the model at an apex: CoM at (0, y), vertical velocity zero,
   // descending flight, rest length l_0, VPP angle gamma.
@@ -92,6 +94,9 @@ class TslipModel {
   double mechanicalEnergy(const SimTK::State& s) const;
 
  private:
+  Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y,
+                      const StanceLeg* known_leg) const;
+
   ModelParams params_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;

@@ -15,6 +15,16 @@ namespace vppsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// An entry with its name, summary and sensors; the caller adds parameters
+// and the factory of its slot.
+LawEntry entry(std::string name, std::string summary, SensorSet sensors) {
+  LawEntry e;
+  e.name = std::move(name);
+  e.summary = std::move(summary);
+  e.sensors = sensors;
+  return e;
+}
+
 std::vector<LawEntry> sorted(std::vector<LawEntry> entries) {
   std::sort(entries.begin(), entries.end(),
             [](const LawEntry& a, const LawEntry& b) { return a.name < b.name; });
@@ -22,7 +32,7 @@ std::vector<LawEntry> sorted(std::vector<LawEntry> entries) {
 }
 
 std::vector<LawEntry> legPlacementLaws() {
-  LawEntry vbla{"vbla", "velocity-based leg adjustment, [P1] eq. 14", {}, Vbla::kSensors};
+  LawEntry vbla = entry("vbla", "velocity-based leg adjustment, [P1] eq. 14", Vbla::kSensors);
   vbla.params = {{"mu", Unit::None, 0.36, 0.0, 1.0, true, true,
                   "weight of gravity against CoM velocity in the leg direction"}};
   vbla.make_leg_placement = [](const ParamValues& p, const LawContext& c) {
@@ -32,12 +42,12 @@ std::vector<LawEntry> legPlacementLaws() {
 }
 
 std::vector<LawEntry> hipTorqueLaws() {
-  LawEntry none{"none", "no hip torque", {}, NoHipTorque::kSensors};
+  LawEntry none = entry("none", "no hip torque", NoHipTorque::kSensors);
   none.make_hip_torque = [](const ParamValues&, const LawContext&) {
     return std::make_unique<NoHipTorque>();
   };
-  LawEntry vppc{"vppc", "virtual pendulum posture control, [P1] eq. 2 (aVPPC on XTSLIP)", {},
-                Vppc::kSensors};
+  LawEntry vppc =
+      entry("vppc", "virtual pendulum posture control, [P1] eq. 2", Vppc::kSensors);
   vppc.params = {
       {"r_vpp", Unit::Meter, 0.08, -0.5, 2.0, true, true,
        "distance CoM to VPP; positive puts the VPP above the CoM"},
@@ -51,7 +61,7 @@ std::vector<LawEntry> hipTorqueLaws() {
 }
 
 std::vector<LawEntry> vppAdaptationLaws() {
-  LawEntry fixed{"fixed", "VPPC-FP: the VPP angle stays gamma*, [P1] 2.3.2", {}, 0};
+  LawEntry fixed = entry("fixed", "VPPC-FP: the VPP angle stays gamma*, [P1] 2.3.2", 0);
   fixed.make_vpp_adaptation = [](const ParamValues&, const LawContext&) {
     return std::make_unique<FixedVpp>();
   };
@@ -59,14 +69,13 @@ std::vector<LawEntry> vppAdaptationLaws() {
 }
 
 std::vector<LawEntry> heightLaws() {
-  LawEntry none{"none", "rest length stays l_0", {}, NoHeightControl::kSensors};
+  LawEntry none = entry("none", "rest length stays l_0", NoHeightControl::kSensors);
   none.make_height = [](const ParamValues&, const LawContext&) {
     return std::make_unique<NoHeightControl>();
   };
-  LawEntry mlc{"rest_length_at_mlc",
-               "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
-               {},
-               RestLengthAtMlc::kSensors};
+  LawEntry mlc = entry("rest_length_at_mlc",
+                       "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
+                       RestLengthAtMlc::kSensors);
   mlc.params = {{"apex_height", Unit::Meter, 1.125, 0.0, 10.0, false, true,
                  "desired CoM height y_d at apex"}};
   mlc.make_height = [](const ParamValues& p, const LawContext& c) {
@@ -84,6 +93,16 @@ const char* slotName(Slot slot) {
     case Slot::Height: return "height";
   }
   return "?";
+}
+
+const char* defaultLawName(Slot slot) {
+  switch (slot) {
+    case Slot::LegPlacement: return "vbla";
+    case Slot::HipTorque: return "none";
+    case Slot::VppAdaptation: return "fixed";
+    case Slot::Height: return "none";
+  }
+  return "none";
 }
 
 const std::vector<Slot>& allSlots() {

@@ -16,6 +16,8 @@ namespace vppsim {
 
 enum class Slot { LegPlacement, HipTorque, VppAdaptation, Height };
 const char* slotName(Slot slot);  // the XML element name: "leg_placement", ...
+// The law a scenario gets when it leaves the slot out.
+const char* defaultLawName(Slot slot);
 const std::vector<Slot>& allSlots();
 
 // Everything a factory may read besides the law's own parameters.

@@ -132,6 +132,17 @@ const char* outcomeName(Outcome o) {
   return "?";
 }
 
+const std::vector<std::string>& finalOutcomeNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown,
+                      Outcome::IntegratorFailure, Outcome::NonFinite})
+      out.emplace_back(outcomeName(o));
+    return out;
+  }();
+  return names;
+}
+
 void HopLog::reset(int max_hops_) {
   events.clear();
   apexes.clear();
@@ -150,9 +161,9 @@ Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s) {
 
 double verticalGrf(const HopContext& ctx, const SimTK::State& s) {
   const StanceLeg leg = ctx.model.stanceLeg(s);
-  const double force = ctx.model.legForce(leg, ctx.model.restLength(s));
-  const double tau = stanceHipTorque(ctx.model, *ctx.control.hip_torque, s);
-  return masslessLegGrf(leg, force, tau).y;
+  const Signals signals = ctx.model.stanceSignals(s, leg);
+  const double tau = stanceHipTorque(*ctx.control.hip_torque, signals);
+  return masslessLegGrf(leg, signals.leg_force, tau).y;
 }
 
 bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {

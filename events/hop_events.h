@@ -37,6 +37,8 @@ enum class Outcome {
   NonFinite          // NaN or infinite state
 };
 const char* outcomeName(Outcome o);
+// The names a finished run can end with (every outcome but "running").
+const std::vector<std::string>& finalOutcomeNames();
 
 struct EventRecord {
   double t;

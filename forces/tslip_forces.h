@@ -22,6 +22,8 @@ namespace vppsim {
 
 // Hip torque of the law at this state; zero outside stance.
 double stanceHipTorque(const TslipModel& model, const HipTorqueLaw& law, const SimTK::State& s);
+// The same from stance signals already read.
+double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals);
 
 class LegSpringForce : public SimTK::Force::Custom::Implementation {
  public:

@@ -151,7 +151,6 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const RunResult& r,
                                                     const Metrics& metrics) {
   std::vector<ExpectationResult> results;
-  const std::string where = sc.file.empty() ? sc.name : sc.file;
   for (const Expectation& e : sc.expects) {
     ExpectationResult out;
     std::ostringstream d;
@@ -166,24 +165,17 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const Ru
         << (std::isfinite(t) ? num(t) + " s" : std::string("not settled by the end of the run"))
         << ", expected in [" << e.above << ", " << e.below << "] s";
     } else {
-      const auto it = metrics.find(e.metric);
-      if (it == metrics.end()) {
-        std::string known;
-        for (const auto& name : metricNames()) known += (known.empty() ? "" : ", ") + name;
-        d << where << ":" << e.line << ": <" << e.kind << "> metric: unknown metric '" << e.metric
-          << "'; known: " << known;
+      // The reader admits only names from metricNames().
+      const double v = metrics.at(e.metric);
+      if (e.kind == "near") {
+        out.passed = std::fabs(v - e.value) <= e.tolerance;
+        d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
+      } else if (e.kind == "less") {
+        out.passed = v < e.value;
+        d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
       } else {
-        const double v = it->second;
-        if (e.kind == "near") {
-          out.passed = std::fabs(v - e.value) <= e.tolerance;
-          d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
-        } else if (e.kind == "less") {
-          out.passed = v < e.value;
-          d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
-        } else {
-          out.passed = v > e.value;
-          d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
-        }
+        out.passed = v > e.value;
+        d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
       }
     }
     out.description = d.str();

@@ -6,6 +6,8 @@
 // "--set path@attr=value" for text an override put into the document.
 #include "io/scenario.h"
 
+#include "analysis/metrics.h"
+
 #include <tinyxml2.h>
 
 #include <cctype>
@@ -94,7 +96,7 @@ struct ExpectSchema {
 };
 
 const std::vector<ExpectSchema>& expectSchemas() {
-  static const TextSpec metric{"metric", true, "", {}};
+  static const TextSpec metric{"metric", true, "", metricNames()};
   static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf, kInf, false, false,
                               "bound on the metric"};
   static const std::vector<ExpectSchema> schemas = {
@@ -112,16 +114,6 @@ const std::vector<ExpectSchema>& expectSchemas() {
        {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}}},
   };
   return schemas;
-}
-
-std::string defaultLaw(Slot slot) {
-  switch (slot) {
-    case Slot::LegPlacement: return "vbla";
-    case Slot::HipTorque: return "none";
-    case Slot::VppAdaptation: return "fixed";
-    case Slot::Height: return "none";
-  }
-  return "none";
 }
 
 std::string join(const std::vector<std::string>& names) {
@@ -465,8 +457,8 @@ class Reader {
 
   LawChoice law(Slot slot, const XMLElement* e) const {
     if (!e) {
-      const LawEntry* entry = findLaw(slot, defaultLaw(slot));
-      if (!entry) throw std::logic_error("default law " + defaultLaw(slot) + " not registered");
+      const LawEntry* entry = findLaw(slot, defaultLawName(slot));
+      if (!entry) throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
       return {entry->name, read(nullptr, entry->params).numbers};
     }
     checkAttributes(e, {});
@@ -514,7 +506,7 @@ class Reader {
     if (!e) return list;
     checkAttributes(e, {"outcome"});
     checkNoText(e);
-    const std::string outcome = text(e, {"outcome", false, "", {}});
+    const std::string outcome = text(e, {"outcome", false, "", finalOutcomeNames()});
     if (!outcome.empty()) {
       Expectation x;
       x.kind = "outcome";

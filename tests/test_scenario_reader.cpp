@@ -33,7 +33,7 @@ const char* kFull = R"(<scenario name="full">
   <output trajectory_interval="0" plots="false"/>
   <expect outcome="completed">
     <near metric="final_apex.y" value="1.125" tolerance="1e-3"/>
-    <less metric="lambda_max" than="1"/>
+    <less metric="max_trunk_deviation" than="1"/>
     <greater metric="hops" than="99"/>
     <settling_time signal="trunk_angle" below="2.0" above="0.5"/>
   </expect>
@@ -111,7 +111,7 @@ TEST(ScenarioReader, FullScenarioInSiUnits) {
   EXPECT_DOUBLE_EQ(s.expects[1].tolerance, 1e-3);
   EXPECT_EQ(s.expects[1].line, 18);
   EXPECT_EQ(s.expects[2].kind, "less");
-  EXPECT_EQ(s.expects[2].metric, "lambda_max");
+  EXPECT_EQ(s.expects[2].metric, "max_trunk_deviation");
   EXPECT_DOUBLE_EQ(s.expects[2].value, 1.0);
   EXPECT_EQ(s.expects[3].kind, "greater");
   EXPECT_DOUBLE_EQ(s.expects[3].value, 99.0);
@@ -418,5 +418,18 @@ TEST(ScenarioOverrides, FileErrorsStillNameTheFileLine) {
   expectContains(errorOf(scenarioWith({"<simulate hops=\"0\"/>"}), {"simulate@max_time=5"}),
                  {"t.xml:2: <simulate> hops: must be in [1, 1000000], got 0"});
 }
+
+// <expect> names are checked when the file is read, not after the run.
+TEST(ScenarioReaderErrors, UnknownMetricInExpect) {
+  expectContains(errorOf(scenarioWith({"<expect>", "  <less metric=\"lambda_maks\" than=\"1\"/>",
+                                       "</expect>"})),
+                 {"t.xml:3: <less> metric: got \"lambda_maks\", allowed: hops, t_end"});
+}
+
+TEST(ScenarioReaderErrors, UnknownOutcomeInExpect) {
+  expectContains(errorOf(scenarioWith({"<expect outcome=\"complete\"/>"})),
+                 {"t.xml:2: <expect> outcome: got \"complete\", allowed: completed, time_limit, fell"});
+}
+
 }  // namespace
 }  // namespace vppsim
