@@ -1,0 +1,298 @@
+// Robustness evaluation of [P1] section 2.5 (Definition 1 and the tolerable
+// perturbations): probe loop, limit search, and the three TSLIP/XTSLIP
+// perturbation kinds. See robustness.h for the semantics and the choices.
+#include "analysis/robustness.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace vppsim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+bool constrained(double half_width) { return std::isfinite(half_width); }
+
+bool insideBox(const Eigen::VectorXd& s, const ProbeSpec& spec, double fraction) {
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const double w = spec.half_widths[i];
+    if (constrained(w) && !(std::fabs(s[i] - spec.fixed_point[i]) < fraction * w)) return false;
+  }
+  return true;
+}
+
+std::string componentText(const ProbeSpec& spec, Eigen::Index i) {
+  if (spec.labels.empty()) return "S[" + std::to_string(i) + "]";
+  return spec.labels[static_cast<std::size_t>(i)].name;
+}
+
+std::string valueText(const ProbeSpec& spec, Eigen::Index i, double v) {
+  std::ostringstream out;
+  out.precision(4);
+  if (spec.labels.empty()) {
+    out << v;
+  } else {
+    const ComponentLabel& l = spec.labels[static_cast<std::size_t>(i)];
+    out << v * l.scale;
+    if (!l.unit.empty()) out << ' ' << l.unit;
+  }
+  return out.str();
+}
+
+// The constrained component furthest outside relative to its half-width.
+std::string worstViolation(const Eigen::VectorXd& s, const ProbeSpec& spec) {
+  Eigen::Index worst = -1;
+  double worst_ratio = -1;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const double w = spec.half_widths[i];
+    if (!constrained(w)) continue;
+    const double ratio = std::fabs(s[i] - spec.fixed_point[i]) / w;
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      worst = i;
+    }
+  }
+  const double dev = std::fabs(s[worst] - spec.fixed_point[worst]);
+  return componentText(spec, worst) + ": |deviation| " + valueText(spec, worst, dev) +
+         " >= " + valueText(spec, worst, spec.half_widths[worst]);
+}
+
+void validate(const ProbeSpec& spec) {
+  const Eigen::Index n = spec.fixed_point.size();
+  if (n == 0) throw std::invalid_argument("runProbe: empty fixed point");
+  if (!spec.fixed_point.allFinite()) throw std::invalid_argument("runProbe: non-finite fixed point");
+  if (spec.component < 0 || spec.component >= n)
+    throw std::invalid_argument("runProbe: component " + std::to_string(spec.component) +
+                                " out of range for a " + std::to_string(n) + "-D state");
+  if (!std::isfinite(spec.perturbation))
+    throw std::invalid_argument("runProbe: non-finite perturbation");
+  if (spec.half_widths.size() != n)
+    throw std::invalid_argument("runProbe: " + std::to_string(spec.half_widths.size()) +
+                                " half-widths for a " + std::to_string(n) + "-D state");
+  bool any = false;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = spec.half_widths[i];
+    if (!(w > 0)) // also rejects NaN
+      throw std::invalid_argument("runProbe: half-width " + std::to_string(i) + " is " +
+                                  std::to_string(w) + "; must be > 0 or +inf");
+    any = any || constrained(w);
+  }
+  if (!any) throw std::invalid_argument("runProbe: every half-width is +inf; the region constrains nothing");
+  if (spec.horizon < 0 || spec.hold_hops < 0 ||
+      spec.horizon > std::numeric_limits<int>::max() - spec.hold_hops)
+    throw std::invalid_argument("runProbe: horizon " + std::to_string(spec.horizon) + " and hold_hops " +
+                                std::to_string(spec.hold_hops) + " must be >= 0 with a representable sum");
+  if (!(spec.settled_fraction >= 0 && spec.settled_fraction < 1))
+    throw std::invalid_argument("runProbe: settled_fraction " + std::to_string(spec.settled_fraction) +
+                                " not in [0, 1)");
+  if (!spec.labels.empty() && static_cast<Eigen::Index>(spec.labels.size()) != n)
+    throw std::invalid_argument("runProbe: " + std::to_string(spec.labels.size()) +
+                                " labels for a " + std::to_string(n) + "-D state");
+}
+
+void validate(const SearchSettings& s, const char* what) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!positive(s.cap) || !positive(s.scan_step) || !positive(s.tolerance)) {
+    std::ostringstream out;
+    out << what << ": cap " << s.cap << ", scan_step " << s.scan_step << ", tolerance " << s.tolerance
+        << " must all be finite and > 0";
+    throw std::invalid_argument(out.str());
+  }
+}
+
+}  // namespace
+
+const char* probeVerdictName(ProbeVerdict v) {
+  switch (v) {
+    case ProbeVerdict::Converged: return "converged";
+    case ProbeVerdict::TooSlow: return "too_slow";
+    case ProbeVerdict::Failed: return "failed";
+  }
+  return "?";
+}
+
+ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
+  validate(spec);
+  ProbeResult r;
+  r.perturbation = spec.perturbation;
+  const int last_hop = spec.horizon + spec.hold_hops;
+
+  Eigen::VectorXd s = spec.fixed_point;
+  s[spec.component] += spec.perturbation;
+  int stint_start = -1;  // the last stay inside that ended, for the reason
+  int stint_exit = -1;
+  for (int k = 0;; ++k) {
+    // s is S_k; k hops have been simulated.
+    const bool in = insideBox(s, spec, 1.0);
+    if (in && r.entered_at < 0) {
+      r.entered_at = k;
+    } else if (!in && r.entered_at >= 0) {
+      stint_start = r.entered_at;
+      stint_exit = k;
+      r.entered_at = -1;
+    }
+    // Inside at hop k >= horizon means inside at every hop since one <=
+    // horizon (an earlier exit after the horizon would have stopped the
+    // loop), so both endings below satisfy Definition 1.
+    if (in && (insideBox(s, spec, spec.settled_fraction) || k == last_hop)) {
+      r.verdict = ProbeVerdict::Converged;
+      r.outcome = probeVerdictName(r.verdict);
+      return r;
+    }
+    if (!in && k >= spec.horizon) {
+      r.verdict = ProbeVerdict::TooSlow;
+      r.outcome = probeVerdictName(r.verdict);
+      std::ostringstream why;
+      if (stint_exit >= 0)
+        why << "inside from hop " << stint_start << ", left the region at hop " << stint_exit << "; ";
+      why << "outside at hop " << k << " (horizon " << spec.horizon << "): " << worstViolation(s, spec);
+      r.reason = why.str();
+      return r;
+    }
+
+    MapStep step = map(s);
+    r.hops = k + 1;
+    if (!step.ok) {
+      r.verdict = ProbeVerdict::Failed;
+      r.outcome = step.outcome.empty() ? probeVerdictName(r.verdict) : step.outcome;
+      r.reason = "hop " + std::to_string(k + 1) + ": " + step.reason;
+      return r;
+    }
+    if (step.next.size() != s.size())
+      throw std::invalid_argument("runProbe: the return map returned a " + std::to_string(step.next.size()) +
+                                  "-D state for a " + std::to_string(s.size()) + "-D one");
+    if (!step.next.allFinite()) {
+      r.verdict = ProbeVerdict::Failed;
+      r.outcome = "non_finite";
+      r.reason = "hop " + std::to_string(k + 1) + ": the return map produced a non-finite state";
+      return r;
+    }
+    s = std::move(step.next);
+  }
+}
+
+SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings) {
+  validate(settings, "searchLimit");
+  SearchResult out;
+  const auto run = [&](double p) {
+    ProbeResult r = probe(p);
+    r.perturbation = p;
+    out.hops += r.hops;
+    const bool ok = r.verdict == ProbeVerdict::Converged;
+    out.probes.push_back(std::move(r));
+    return ok;
+  };
+
+  // Coarse scan. p = i * scan_step, not a running sum, so that the grid has
+  // no accumulated rounding; a grid point within rounding of the cap is the cap.
+  double p_s = 0;
+  double p_f = kInf;
+  for (long i = 1; !std::isfinite(p_f); ++i) {
+    double p = static_cast<double>(i) * settings.scan_step;
+    const bool last = p >= settings.cap * (1 - 1e-9);
+    if (last) p = settings.cap;
+    if (run(p)) {
+      p_s = p;
+      if (last) {
+        out.limit = p_s;
+        out.capped = true;
+        return out;
+      }
+    } else {
+      p_f = p;
+    }
+  }
+
+  // Bisection keeps p_s converged and p_f not.
+  while (p_f - p_s > settings.tolerance) {
+    const double mid = 0.5 * (p_s + p_f);
+    if (run(mid)) p_s = mid;
+    else p_f = mid;
+  }
+  out.limit = p_s;
+  return out;
+}
+
+RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& fixed_point,
+                                   const ApexComponents& idx, const RobustnessSettings& settings) {
+  const int n = static_cast<int>(fixed_point.size());
+  const int indices[] = {idx.y, idx.phi, idx.vx, idx.phidot};
+  for (int a = 0; a < 4; ++a) {
+    if (indices[a] < 0 || indices[a] >= n)
+      throw std::invalid_argument("analyseRobustness: component index " + std::to_string(indices[a]) +
+                                  " out of range for a " + std::to_string(n) + "-D apex state");
+    for (int b = 0; b < a; ++b)
+      if (indices[a] == indices[b])
+        throw std::invalid_argument("analyseRobustness: component index " + std::to_string(indices[a]) +
+                                    " used twice");
+  }
+  const double widths[] = {settings.y, settings.phi, settings.vx, settings.phidot,
+                           settings.phi_reduction, settings.phidot_final};
+  for (double w : widths)
+    if (!(std::isfinite(w) && w > 0))
+      throw std::invalid_argument("analyseRobustness: neighbourhood widths, phi_reduction and phidot_final "
+                                  "must be finite and > 0");
+  validate(settings.vx_search, "analyseRobustness vx_search");
+  validate(settings.phi_search, "analyseRobustness phi_search");
+  validate(settings.phidot_search, "analyseRobustness phidot_search");
+
+  ProbeSpec base;
+  base.fixed_point = fixed_point;
+  base.half_widths = Eigen::VectorXd::Constant(n, kInf);
+  base.half_widths[idx.y] = settings.y;
+  base.half_widths[idx.phi] = settings.phi;
+  base.half_widths[idx.vx] = settings.vx;
+  base.half_widths[idx.phidot] = settings.phidot;
+  base.horizon = settings.horizon;
+  base.hold_hops = settings.hold_hops;
+  base.settled_fraction = settings.settled_fraction;
+  base.labels.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) base.labels[static_cast<std::size_t>(i)] = {"S[" + std::to_string(i) + "]", "", 1};
+  base.labels[static_cast<std::size_t>(idx.y)] = {"y", "m", 1};
+  base.labels[static_cast<std::size_t>(idx.phi)] = {"phi", "deg", kRadToDeg};
+  base.labels[static_cast<std::size_t>(idx.vx)] = {"vx", "m/s", 1};
+  base.labels[static_cast<std::size_t>(idx.phidot)] = {"phidot", "deg/s", kRadToDeg};
+
+  RobustnessResult result;
+
+  // Delta xdot_max: IC = [xdot_0, 90deg, 0], region A_n.
+  ProbeSpec vx = base;
+  vx.component = idx.vx;
+  result.dvx = searchLimit(
+      [&](double p) {
+        vx.perturbation = p;
+        return runProbe(map, vx);
+      },
+      settings.vx_search);
+
+  // Delta phi_max: IC = [0, 90deg + dphi_0, 0], and |phi - phi*| must fall
+  // below dphi_0 / 10, so the region depends on the perturbation tried.
+  ProbeSpec phi = base;
+  phi.component = idx.phi;
+  result.dphi = searchLimit(
+      [&](double p) {
+        phi.perturbation = p;
+        phi.half_widths[idx.phi] = std::min(settings.phi, p * settings.phi_reduction);
+        return runProbe(map, phi);
+      },
+      settings.phi_search);
+
+  // Delta phidot_max: IC = [0, 90deg, phidot_0], |phidot| below 5 deg/s.
+  ProbeSpec phidot = base;
+  phidot.component = idx.phidot;
+  phidot.half_widths[idx.phidot] = std::min(settings.phidot, settings.phidot_final);
+  result.dphidot = searchLimit(
+      [&](double p) {
+        phidot.perturbation = p;
+        return runProbe(map, phidot);
+      },
+      settings.phidot_search);
+
+  return result;
+}
+
+}  // namespace vppsim
