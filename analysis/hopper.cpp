@@ -24,14 +24,22 @@ const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
 // The law's parameters: the selection's values over the declared defaults.
 ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& control) {
   ParamValues values;
-  for (const auto& spec : entry.params) values[spec.name] = spec.default_value;
-  const auto it = control.find(slot);
-  if (it != control.end())
-    for (const auto& [name, value] : it->second.params) values[name] = value;
   for (const auto& spec : entry.params)
-    if (!spec.inRange(values[spec.name]))
+    if (!spec.list) values[spec.name] = spec.default_value;
+  const auto it = control.find(slot);
+  if (it != control.end()) {
+    for (const auto& [name, value] : it->second.params) values[name] = value;
+    values.lists = it->second.params.lists;
+  }
+  for (const auto& spec : entry.params) {
+    const auto bad = [&](double v) {
       throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " +
-                                  spec.rangeText() + ", got " + formatValue(spec, values[spec.name]));
+                                  spec.rangeText() + ", got " + formatValue(spec, v));
+    };
+    if (!spec.list && !spec.inRange(values[spec.name])) bad(values[spec.name]);
+    for (double v : values.list(spec.name))
+      if (!spec.inRange(v)) bad(v);
+  }
   return values;
 }
 }  // namespace
@@ -101,13 +109,18 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   SimTK::State s = default_state_;
   HopLog& log = context_->log;
   log.reset(settings.hops);
-  const double gamma0 = control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_);
+  const double gamma0 = std::isnan(settings.initial_vpp_angle)
+                            ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
+                            : settings.initial_vpp_angle;
   model_->setApex(s, initial, gamma0);
   log.apexes.push_back({0, 0.0, initial, gamma0, kNaN});
 
   RunResult result;
   const Direction2 d = flightFootDirection(*context_, s);
-  if (model_->hipY(s) + model_->restLength(s) * d.y <= 0.0) {
+  if (fallMargin(*model_, s) <= 0.0) {
+    result.outcome = Outcome::Fell;
+    result.reason = "the initial apex is already fallen: trunk horizontal or hip on the ground";
+  } else if (model_->hipY(s) + model_->restLength(s) * d.y <= 0.0) {
     result.outcome = Outcome::NoTouchdown;
     result.reason = "at the initial apex the leg placement puts the foot below the ground";
   } else if (settings.integrator == Integrator::Dopri5) {

@@ -6,6 +6,7 @@
 // apex) costs one hop.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,6 +29,9 @@ struct RunSettings {
   double accuracy = 1e-8;
   Integrator integrator = Integrator::Dopri5;
   double trajectory_interval = 0;  // s; 0: no trajectory
+  // VPP angle for the first stance (rad); NaN: the VPP adaptation law
+  // decides at the initial apex. The apex map's input B_gamma uses it.
+  double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One trajectory.csv row (SI, radians).

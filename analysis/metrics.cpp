@@ -57,6 +57,26 @@ const std::vector<std::string>& metricNames() {
   return names;
 }
 
+const std::vector<std::string>& stabilityMetricNames() {
+  static const std::vector<std::string> names = {"lambda_max"};
+  return names;
+}
+
+const std::vector<std::string>& robustnessMetricNames() {
+  static const std::vector<std::string> names = {"dvx_max", "dphi_max", "dphidot_max"};
+  return names;
+}
+
+const std::vector<std::string>& allMetricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = metricNames();
+    for (const auto* group : {&stabilityMetricNames(), &robustnessMetricNames()})
+      all.insert(all.end(), group->begin(), group->end());
+    return all;
+  }();
+  return names;
+}
+
 Metrics computeMetrics(const RunResult& r) {
   Metrics m;
   for (const auto& name : metricNames()) m[name] = kNaN;

@@ -38,4 +38,12 @@ Metrics computeMetrics(const RunResult& result);
 // The metric names computeMetrics() provides, for validating <expect>.
 const std::vector<std::string>& metricNames();
 
+// Metrics of the analyses (<analysis>): lambda_max from <stability/>,
+// dvx_max, dphi_max, dphidot_max from <robustness/>.
+const std::vector<std::string>& stabilityMetricNames();
+const std::vector<std::string>& robustnessMetricNames();
+// Run metrics followed by the analysis metrics: every name <expect> and
+// <sweep metrics> accept.
+const std::vector<std::string>& allMetricNames();
+
 }  // namespace vppsim

@@ -45,7 +45,13 @@ const char* unitSymbol(Unit unit) {
   return "?";
 }
 
-bool ParamSpec::required() const { return std::isnan(default_value); }
+bool ParamSpec::required() const { return !list && std::isnan(default_value); }
+
+const std::vector<double>& ParamValues::list(const std::string& name) const {
+  static const std::vector<double> empty;
+  const auto it = lists.find(name);
+  return it == lists.end() ? empty : it->second;
+}
 
 bool ParamSpec::inRange(double v) const {
   if (!std::isfinite(v)) return false;

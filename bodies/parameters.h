@@ -22,7 +22,8 @@ enum class Unit {
 
 const char* unitSymbol(Unit unit);
 
-// One declared, range-checked scalar parameter.
+// One declared, range-checked parameter: a scalar, or a list of numbers
+// written as one attribute ("8 1 1"), each element in the range.
 struct ParamSpec {
   std::string name;
   Unit unit;
@@ -32,6 +33,9 @@ struct ParamSpec {
   bool min_inclusive;
   bool max_inclusive;
   std::string meaning;
+  // A list parameter has no scalar default; absent, it is an empty list
+  // (the law then derives the value, e.g. an LQR gain from its design).
+  bool list = false;
 
   bool required() const;
   bool inRange(double value) const;
@@ -39,8 +43,14 @@ struct ParamSpec {
   std::string rangeText() const;
 };
 
-// Parameter values of one element, after defaults are filled in.
-using ParamValues = std::map<std::string, double>;
+// Parameter values of one element, after defaults are filled in: scalars by
+// name, and the list parameters beside them.
+struct ParamValues : std::map<std::string, double> {
+  using std::map<std::string, double>::map;
+  std::map<std::string, std::vector<double>> lists;
+  // The list, empty when it was not given.
+  const std::vector<double>& list(const std::string& name) const;
+};
 
 // Formats a value in the parameter's unit for messages ("1.7", "110deg").
 std::string formatValue(const ParamSpec& spec, double value);

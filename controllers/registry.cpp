@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "controllers/height_control.h"
+#include "controllers/hzd.h"
 #include "controllers/vbla.h"
 #include "controllers/vpp_adaptation.h"
 #include "controllers/vppc.h"
@@ -14,6 +15,7 @@
 namespace vppsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // An entry with its name, summary and sensors; the caller adds parameters
 // and the factory of its slot.
@@ -57,7 +59,21 @@ std::vector<LawEntry> hipTorqueLaws() {
   vppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vppc>(p.at("r_vpp"), c.model.trunk.hip_to_com);
   };
-  return {none, vppc};
+  LawEntry hzd = entry("hzd",
+                       "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3",
+                       Hzd::kSensors);
+  hzd.params = {
+      {"kp", Unit::None, 400.0, 0.0, 1e6, true, true,
+       "stiffness of the trunk-angle error dynamics (1/s^2); ours, [P1] gives none"},
+      {"kd", Unit::None, 40.0, 0.0, 1e4, true, true,
+       "damping of the trunk-angle error dynamics (1/s); ours, [P1] gives none"},
+      {"phi_ref", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+       "desired trunk angle phi_ref, counter-clockwise from +x; 90deg is upright"},
+  };
+  hzd.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
+    return std::make_unique<Hzd>(p.at("kp"), p.at("kd"), p.at("phi_ref"), c.model.trunk);
+  };
+  return {none, vppc, hzd};
 }
 
 std::vector<LawEntry> vppAdaptationLaws() {
@@ -65,7 +81,33 @@ std::vector<LawEntry> vppAdaptationLaws() {
   fixed.make_vpp_adaptation = [](const ParamValues&, const LawContext&) {
     return std::make_unique<FixedVpp>();
   };
-  return {fixed};
+  // The lqr gain is designed by the study (analysis/lqr_design.h) before the
+  // hopper is built, which fills in gain and reference; the design settings
+  // are parameters here so that a scenario holds them in one place.
+  LawEntry lqr = entry("lqr", "VPPC-LQR: gamma = gamma* - K X at each apex, [P1] eqs. 8-13",
+                       kTrunkAngle | kTrunkRate | kComVelocity);
+  lqr.params = {
+      {"weights", Unit::None, kNaN, 0.0, 1e6, true, true,
+       "diagonal of W, Q = W^T W, one per state [phi, vx, phidot] in SI/rad; default 8 1 1",
+       true},
+      {"r", Unit::None, 0.0, 0.0, 1e9, true, true, "input weight R on gamma (rad); 0 allowed"},
+      {"gain", Unit::None, kNaN, -1e9, 1e9, true, true,
+       "K given explicitly (rad per SI unit of each state); default: designed", true},
+      {"reference", Unit::None, kNaN, -1e3, 1e3, true, true,
+       "X* = fixed-point [phi, vx, phidot] (rad, m/s, rad/s); default: designed", true},
+      {"design_accuracy", Unit::None, 1e-10, 1e-14, 1e-4, true, true,
+       "integration accuracy of the linearisation"},
+  };
+  lqr.make_vpp_adaptation = [](const ParamValues& p, const LawContext&) {
+    if (p.list("gain").empty())
+      throw std::invalid_argument(
+          "<lqr> gain: not designed; the study designs it from the linearised apex map before "
+          "building the hopper, or give gain=\"k_phi k_vx k_phidot\"");
+    std::vector<double> reference = p.list("reference");
+    if (reference.empty()) reference = {kPi / 2, 0.0, 0.0};
+    return std::make_unique<LqrVpp>(p.list("gain"), reference);
+  };
+  return {fixed, lqr};
 }
 
 std::vector<LawEntry> heightLaws() {

@@ -105,10 +105,7 @@ class ApexEvent : public HopEvent {
 class FallEvent : public HopEvent {
  public:
   explicit FallEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Position, false) {}
-  SimTK::Real getValue(const SimTK::State& s) const override {
-    const double phi = ctx_.model.trunkAngle(s);
-    return std::min({ctx_.model.hipY(s), phi, kPi - phi});
-  }
+  SimTK::Real getValue(const SimTK::State& s) const override { return fallMargin(ctx_.model, s); }
   void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
     logEvent(ctx_, s, "fall");
     ctx_.log.outcome = Outcome::Fell;
@@ -118,6 +115,11 @@ class FallEvent : public HopEvent {
   }
 };
 }  // namespace
+
+double fallMargin(const TslipModel& model, const SimTK::State& s) {
+  const double phi = model.trunkAngle(s);
+  return std::min({model.hipY(s), phi, kPi - phi});
+}
 
 const char* outcomeName(Outcome o) {
   switch (o) {

@@ -37,6 +37,9 @@ enum class Outcome {
   NonFinite          // NaN or infinite state
 };
 const char* outcomeName(Outcome o);
+
+// The fall witness: min(hip height, phi, pi - phi); fallen at or below 0.
+double fallMargin(const TslipModel& model, const SimTK::State& s);
 // The names a finished run can end with (every outcome but "running").
 const std::vector<std::string>& finalOutcomeNames();
 

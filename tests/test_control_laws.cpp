@@ -272,6 +272,12 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
       // the declared defaults declares the catalogue's sensors.
       ParamValues defaults;
       for (const auto& spec : e.params) {
+        // A list parameter has no scalar default; give one TSLIP-sized list
+        // (an lqr gain, for instance) so that the factory can build the law.
+        if (spec.list) {
+          defaults.lists[spec.name] = {spec.min, spec.max, 0.5 * (spec.min + spec.max)};
+          continue;
+        }
         EXPECT_TRUE(spec.inRange(spec.default_value)) << e.name << "@" << spec.name;
         defaults[spec.name] = spec.default_value;
       }

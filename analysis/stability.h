@@ -1,0 +1,51 @@
+// Stability of a periodic gait ([P1] section 2.2.2): the fixed point S* of
+// the apex return map F, the Jacobian A = dF/dS (S*) by central differences,
+// its eigenvalues and lambda_max = max_j |lambda_j|; asymptotically stable
+// when lambda_max < 1.
+//
+// Finite-difference steps (defaultJacobianSteps): 1e-4 in every component
+// (m, rad, m/s, rad/s). The map is integrated at accuracy 1e-10, so its
+// value carries an error of order 1e-10 that is nearly the same for
+// neighbouring starts; the truncation error of central differences is
+// O(h^2) F''' ~ 1e-8 for the smooth hop. tests/test_stability.cpp checks the
+// choice with a step-size study (1e-2 ... 1e-6): the Jacobian entries agree
+// across 1e-3 ... 1e-5 to the accuracy stated there.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "analysis/apex_map.h"
+#include "analysis/finite_difference.h"
+
+namespace vppsim {
+
+Eigen::VectorXd defaultJacobianSteps();
+
+// The map as a VectorMap for the finite-difference tools: nullopt on failure.
+VectorMap vectorMapOf(const ApexMap& map);
+
+struct StabilitySettings {
+  Eigen::VectorXd steps;  // empty: defaultJacobianSteps()
+  bool refine = true;     // Newton from the start; false: the start is S* as given
+  NewtonSettings newton;
+};
+
+struct StabilityResult {
+  bool ok = false;
+  std::string failure;
+  Eigen::VectorXd start;        // where the search started (or the given S*)
+  Eigen::VectorXd fixed_point;  // S*
+  double residual = 0;          // max |F(S*) - S*|
+  int newton_iterations = 0;
+  bool refined = false;
+  Eigen::VectorXd steps;
+  Eigen::MatrixXd jacobian;
+  EigenSummary eigen;
+};
+
+StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
+                                 const StabilitySettings& settings);
+
+}  // namespace vppsim
