@@ -1,1 +1,2 @@
-vppsim_layer(vppsim_analysis vppsim_events)
+find_package(Threads REQUIRED)
+vppsim_layer(vppsim_analysis vppsim_events Threads::Threads)
