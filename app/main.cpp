@@ -1,7 +1,8 @@
 // vppsim: the command line.
 //
 //   vppsim                      run the bundled default scenario, print its summary
-//   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots]
+//   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots] [--threads N] [--quiet]
+//   vppsim sweep FILE ...       the same, for a scenario with a <sweep>
 //   vppsim check FILE...        run scenarios and evaluate their <expect> elements
 //   vppsim validate FILE...     read and validate only
 //   vppsim list                 every registered control law with its parameters
@@ -25,6 +26,9 @@
 #include "analysis/metrics.h"
 #include "io/results.h"
 #include "io/scenario.h"
+#include "io/study.h"
+#include "io/sweep_output.h"
+#include "io/sweep_run.h"
 
 namespace {
 using namespace vppsim;
@@ -40,41 +44,65 @@ std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   return out;
 }
 
-RunSettings settingsOf(const Scenario& sc, bool with_trajectory) {
-  RunSettings rs;
-  rs.hops = sc.simulate.hops;
-  rs.max_time = sc.simulate.max_time;
-  rs.accuracy = sc.simulate.accuracy;
-  rs.integrator = sc.simulate.integrator;
-  rs.trajectory_interval = with_trajectory ? sc.output.trajectory_interval : 0.0;
-  return rs;
+// Prints the expectation lines; true when there were some and all passed.
+bool reportExpectations(const std::vector<ExpectationResult>& results) {
+  bool ok = !results.empty();
+  for (const auto& e : results) ok = ok && e.passed;
+  if (results.empty()) std::printf("  FAIL no <expect> elements: nothing to check\n");
+  for (const auto& e : results)
+    std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
+  return ok;
 }
 
-RunResult simulate(const Scenario& sc, bool with_trajectory) {
-  Hopper hopper(sc.model, sc.control);
-  return hopper.run(sc.initial, settingsOf(sc, with_trajectory));
+int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const SweepRunOptions& opt) {
+  const SweepResult sweep = runSweep(sc, opt);
+  const auto expectations = evaluateSweepExpectations(sc, sweep);
+  writeSweepCsv(out_dir, sweep);
+  writeSweepSummary(out_dir, sc, sweep, expectations);
+  std::size_t failed = 0;
+  for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
+  std::printf("scenario  %s%s\n", sc.name.c_str(), sc.description.empty() ? "" : (" — " + sc.description).c_str());
+  std::printf("sweep     %zu grid points (%zu failed) on %u threads in %.1f s\n", sweep.points.size(),
+              failed, sweep.threads, sweep.seconds);
+  if (plots && sc.output.plots) {
+    const std::string problem = writeSweepPlots(out_dir, sweep);
+    if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
+  }
+  std::printf("results   %s/ (summary.json, sweep.csv%s)\n", out_dir.c_str(),
+              plots && sc.output.plots ? ", plots" : "");
+  return 0;
 }
 
 int runCommand(const std::string& file, const std::string& out_dir,
-               const std::vector<std::string>& sets, bool plots) {
+               const std::vector<std::string>& sets, bool plots, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
-  const RunResult r = simulate(sc, true);
-  const Metrics m = computeMetrics(r);
-  const auto expectations = evaluateExpectations(sc, r, m);
-  writeRunOutputs(out_dir, sc, r, m, expectations);
-  std::cout << summaryText(sc, r, m);
+  if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, opt);
+  const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc));
+  const auto expectations = evaluateExpectations(sc, runs);
+  writeStudyOutputs(out_dir, sc, runs, expectations);
+  std::cout << summaryText(sc, runs);
   if (plots && sc.output.plots) {
-    const std::string problem = writePlots(out_dir, sc);
+    const std::string problem = writePlots(out_dir, sc, runs);
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
-  std::cout << "results   " << out_dir << "/ (summary.json, apex.csv, events.csv"
-            << (r.trajectory.empty() ? "" : ", trajectory.csv")
+  std::cout << "results   " << out_dir << "/ (summary.json"
+            << (sc.variants.empty() ? ", apex.csv, events.csv, trajectory.csv" : ", compare.csv, variants/")
             << (plots && sc.output.plots ? ", plots" : "") << ")\n";
-  const bool ended_normally = r.outcome == Outcome::Completed || r.outcome == Outcome::TimeLimit;
+  bool ended_normally = true;
+  for (const StudyRun& r : runs) ended_normally = ended_normally && r.endedNormally();
   return ended_normally ? 0 : kExitOutcome;
 }
 
-int checkCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+int sweepCommand(const std::string& file, const std::string& out_dir,
+                 const std::vector<std::string>& sets, bool plots, const SweepRunOptions& opt) {
+  const Scenario sc = readScenarioFile(file, parseOverrides(sets));
+  if (sc.sweep.parameters.empty())
+    throw ScenarioError(file + ": has no <sweep>; `vppsim run` runs it");
+  return sweepRun(sc, out_dir, plots, opt);
+}
+
+int checkCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets,
+                 const SweepRunOptions& opt) {
   const auto overrides = parseOverrides(sets);
   // Validate every file before running any, so bad input fails fast.
   std::vector<Scenario> scenarios;
@@ -82,18 +110,27 @@ int checkCommand(const std::vector<std::string>& files, const std::vector<std::s
   int failed = 0;
   for (const auto& sc : scenarios) {
     const auto start = std::chrono::steady_clock::now();
-    const RunResult r = simulate(sc, false);
-    const Metrics m = computeMetrics(r);
-    const auto results = evaluateExpectations(sc, r, m);
+    std::vector<ExpectationResult> results;
+    std::string what;
+    if (!sc.sweep.parameters.empty()) {
+      const SweepResult sweep = runSweep(sc, opt);
+      results = evaluateSweepExpectations(sc, sweep);
+      what = std::to_string(sweep.points.size()) + " grid points";
+    } else {
+      StudyOptions options = studyOptionsOf(sc);
+      options.trajectory = false;
+      const std::vector<StudyRun> runs = runScenario(sc, options);
+      results = evaluateExpectations(sc, runs);
+      what = sc.variants.empty() ? std::to_string(static_cast<int>(runs.front().metrics.at("hops"))) + " hops"
+                                 : std::to_string(runs.size()) + " variants";
+    }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    bool ok = !results.empty();
-    for (const auto& e : results) ok = ok && e.passed;
-    std::printf("%s %s (%d hops, %.2f s)\n", ok ? "PASS" : "FAIL", sc.file.c_str(),
-                static_cast<int>(m.at("hops")), s);
-    if (results.empty()) std::printf("  FAIL no <expect> elements: nothing to check\n");
-    for (const auto& e : results)
-      std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
-    failed += ok ? 0 : 1;
+    std::printf("%s %s (%s, %.2f s)\n", [&] {
+      bool ok = !results.empty();
+      for (const auto& e : results) ok = ok && e.passed;
+      return ok ? "PASS" : "FAIL";
+    }(), sc.file.c_str(), what.c_str(), s);
+    failed += reportExpectations(results) ? 0 : 1;
   }
   std::printf("%zu passed, %d failed\n", scenarios.size() - failed, failed);
   return failed ? kExitExpectationFailed : 0;
@@ -131,7 +168,7 @@ int benchCommand(int hops) {
   const Scenario sc = readScenarioFile(kDefaultScenario);
   Hopper hopper(sc.model, sc.control);
   auto runAt = [&](double accuracy, int n) {
-    RunSettings rs = settingsOf(sc, false);
+    RunSettings rs = runSettingsOf(sc, false);
     rs.hops = n;
     rs.accuracy = accuracy;
     rs.max_time = 1e4;
@@ -164,16 +201,30 @@ int main(int argc, char** argv) {
   bool no_plots = false;
 
   std::string run_file;
-  auto* run = app.add_subcommand("run", "run a scenario and write its results");
+  unsigned threads = 0;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a scenario (a single run, a <compare> or a <sweep>)");
   run->add_option("FILE", run_file, "scenario XML file")->required();
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a value: path@attr=value");
   run->add_flag("--no-plots", no_plots, "do not render PNG plots");
+  run->add_option("--threads", threads, "worker threads of a sweep; 0: every core");
+  run->add_flag("--quiet", quiet, "no progress output");
+
+  auto* sweep = app.add_subcommand("sweep", "run the parameter map of a scenario with a <sweep>");
+  sweep->add_option("FILE", run_file, "scenario XML file")->required();
+  sweep->add_option("--out", out_dir, "output folder")->capture_default_str();
+  sweep->add_option("--set", sets, "override a value: path@attr=value");
+  sweep->add_flag("--no-plots", no_plots, "do not render PNG plots");
+  sweep->add_option("--threads", threads, "worker threads; 0: every core");
+  sweep->add_flag("--quiet", quiet, "no progress output");
 
   std::vector<std::string> files;
   auto* check = app.add_subcommand("check", "run scenarios and evaluate their <expect> elements");
   check->add_option("FILE", files, "scenario XML files")->required();
   check->add_option("--set", sets, "override a value in every file: path@attr=value");
+  check->add_option("--threads", threads, "worker threads of sweeps; 0: every core");
+  check->add_flag("--quiet", quiet, "no progress output");
 
   auto* validate = app.add_subcommand("validate", "read and validate scenarios without running");
   validate->add_option("FILE", files, "scenario XML files")->required();
@@ -192,12 +243,16 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return runCommand(run_file, out_dir, sets, !no_plots);
-    if (*check) return checkCommand(files, sets);
+    SweepRunOptions sweep_options;
+    sweep_options.threads = threads;
+    sweep_options.progress = quiet ? Progress::Mode::Quiet : Progress::Mode::Auto;
+    if (*run) return runCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+    if (*sweep) return sweepCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+    if (*check) return checkCommand(files, sets, sweep_options);
     if (*validate) return validateCommand(files, sets);
     if (*list) return listCommand();
     if (*bench) return benchCommand(bench_hops);
-    return runCommand(kDefaultScenario, out_dir, {}, true);
+    return runCommand(kDefaultScenario, out_dir, {}, true, sweep_options);
   } catch (const ScenarioError& e) {
     std::cerr << "vppsim: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,5 +1,6 @@
 #include "io/results.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,13 +15,7 @@ namespace vppsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return formatNumber(v); }
 
 // JSON has no NaN: an unavailable number is null.
 nlohmann::json jsonNumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -59,15 +54,106 @@ std::string trajectoryCsv(const RunResult& r) {
 nlohmann::json lawJson(const LawChoice& law) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : law.params) params[name] = jsonNumber(value);
+  for (const auto& [name, values] : law.params.lists) {
+    nlohmann::json list = nlohmann::json::array();
+    for (double v : values) list.push_back(jsonNumber(v));
+    params[name] = list;
+  }
   return {{"law", law.name}, {"params", params}};
 }
 
-nlohmann::json summaryJson(const Scenario& sc, const RunResult& r, const Metrics& metrics,
-                           const std::vector<ExpectationResult>& expectations) {
+nlohmann::json vectorJson(const Eigen::VectorXd& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(jsonNumber(v[i]));
+  return j;
+}
+
+nlohmann::json matrixJson(const Eigen::MatrixXd& m) {
+  nlohmann::json j = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) j.push_back(vectorJson(m.row(i).transpose()));
+  return j;
+}
+
+// Eigenvalues as [re, im] pairs, largest magnitude first.
+nlohmann::json eigenJson(const EigenSummary& e) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& z : e.values) j.push_back({jsonNumber(z.real()), jsonNumber(z.imag())});
+  return j;
+}
+
+nlohmann::json lqrJson(const LqrDesign& d) {
   nlohmann::json j;
-  j["scenario"] = {{"name", sc.name}, {"file", sc.file}, {"description", sc.description}};
-  j["outcome"] = outcomeName(r.outcome);
-  j["reason"] = r.reason;
+  j["ok"] = d.ok;
+  if (!d.ok) j["failure"] = d.failure;
+  j["fixed_point"] = vectorJson(d.fixed_point);
+  j["fixed_point_residual"] = jsonNumber(d.residual);
+  nlohmann::json states = nlohmann::json::array();
+  for (int i : d.states) states.push_back(apexComponentNames()[i]);
+  j["states"] = states;
+  j["A"] = matrixJson(d.A);
+  j["B"] = matrixJson(d.B);
+  j["Q"] = matrixJson(d.Q);
+  j["R"] = matrixJson(d.R);
+  j["K"] = matrixJson(d.lqr.K);
+  j["P"] = matrixJson(d.lqr.P);
+  j["riccati_iterations"] = d.lqr.iterations;
+  j["riccati_residual"] = jsonNumber(d.lqr.residual);
+  j["open_loop_eigenvalues"] = eigenJson(d.open_loop);
+  j["closed_loop_eigenvalues"] = eigenJson(d.lqr.closed_loop);
+  j["closed_loop_lambda_max"] = jsonNumber(d.lqr.closed_loop.lambda_max);
+  j["dropped_height_coupling"] = jsonNumber(d.dropped_coupling);
+  j["A_full"] = matrixJson(d.A_full);
+  j["B_full"] = vectorJson(d.B_full);
+  j["units"] = "states [rad, m/s, rad/s], gamma in rad";
+  return j;
+}
+
+nlohmann::json stabilityJson(const StabilityResult& r) {
+  nlohmann::json j;
+  j["ok"] = r.ok;
+  if (!r.ok) j["failure"] = r.failure;
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& n : apexComponentNames()) names.push_back(n);
+  j["components"] = names;
+  j["start"] = vectorJson(r.start);
+  j["fixed_point"] = vectorJson(r.fixed_point);
+  j["fixed_point_residual"] = jsonNumber(r.residual);
+  j["newton_iterations"] = r.newton_iterations;
+  j["refined"] = r.refined;
+  j["steps"] = vectorJson(r.steps);
+  j["jacobian"] = matrixJson(r.jacobian);
+  j["eigenvalues"] = eigenJson(r.eigen);
+  j["lambda_max"] = jsonNumber(r.eigen.lambda_max);
+  return j;
+}
+
+nlohmann::json searchJson(const SearchResult& s) {
+  nlohmann::json probes = nlohmann::json::array();
+  for (const ProbeResult& p : s.probes) {
+    nlohmann::json q = {{"perturbation", jsonNumber(p.perturbation)},
+                        {"verdict", probeVerdictName(p.verdict)},
+                        {"outcome", p.outcome},
+                        {"hops", p.hops},
+                        {"entered_at", p.entered_at}};
+    if (!p.reason.empty()) q["reason"] = p.reason;
+    probes.push_back(q);
+  }
+  return {{"limit", jsonNumber(s.limit)}, {"capped", s.capped}, {"hops", s.hops}, {"probes", probes}};
+}
+
+nlohmann::json robustnessJson(const RobustnessResult& r) {
+  nlohmann::json j;
+  j["dvx_max"] = jsonNumber(r.dvx.limit);
+  j["dphi_max"] = jsonNumber(r.dphi.limit);
+  j["dphidot_max"] = jsonNumber(r.dphidot.limit);
+  j["units"] = "dvx_max m/s, dphi_max rad, dphidot_max rad/s";
+  j["searches"] = {{"vx", searchJson(r.dvx)}, {"phi", searchJson(r.dphi)},
+                   {"phidot", searchJson(r.dphidot)}};
+  return j;
+}
+
+nlohmann::json configJson(const Scenario& sc) {
+  nlohmann::json j;
   const ModelParams& p = sc.model;
   j["model"] = {{"type", "tslip"},
                 {"trunk", {{"mass", p.trunk.mass}, {"inertia", p.trunk.inertia},
@@ -84,58 +170,133 @@ nlohmann::json summaryJson(const Scenario& sc, const RunResult& r, const Metrics
   j["simulate"] = {{"hops", sc.simulate.hops}, {"max_time", sc.simulate.max_time},
                    {"accuracy", sc.simulate.accuracy},
                    {"integrator", integratorName(sc.simulate.integrator)}};
-  nlohmann::json m = nlohmann::json::object();
-  for (const auto& [name, value] : metrics) m[name] = jsonNumber(value);
-  j["metrics"] = m;
-  j["integration"] = {{"steps", r.stats.steps}, {"rejected_steps", r.stats.rejected},
-                      {"realizations", r.stats.realizations}};
-  nlohmann::json ex = nlohmann::json::array();
-  for (const auto& e : expectations) ex.push_back({{"passed", e.passed}, {"check", e.description}});
-  j["expectations"] = ex;
-  j["units"] = "SI, angles in radians";
   return j;
 }
 
-std::string plotScript(const Scenario& sc, bool have_trajectory) {
+// One run's part of summary.json: outcome, configuration, metrics, analyses.
+nlohmann::json runJson(const StudyRun& run) {
+  nlohmann::json j = configJson(run.scenario);
+  j["outcome"] = run.outcome();
+  j["reason"] = run.reason();
+  nlohmann::json m = nlohmann::json::object();
+  for (const auto& [name, value] : run.metrics) m[name] = jsonNumber(value);
+  j["metrics"] = m;
+  if (run.simulated)
+    j["integration"] = {{"steps", run.run.stats.steps}, {"rejected_steps", run.run.stats.rejected},
+                        {"realizations", run.run.stats.realizations}};
+  if (run.lqr) j["lqr"] = lqrJson(*run.lqr);
+  if (run.stability) j["stability"] = stabilityJson(*run.stability);
+  if (run.robustness) j["robustness"] = robustnessJson(*run.robustness);
+  return j;
+}
+
+nlohmann::json expectationsJson(const std::vector<ExpectationResult>& expectations) {
+  nlohmann::json ex = nlohmann::json::array();
+  for (const auto& e : expectations) ex.push_back({{"passed", e.passed}, {"check", e.description}});
+  return ex;
+}
+
+nlohmann::json scenarioJson(const Scenario& sc) {
+  return {{"name", sc.name}, {"file", sc.file}, {"description", sc.description}};
+}
+
+// The run an expectation checks: its variant's, or the only one.
+const StudyRun& runFor(const Expectation& e, const std::vector<StudyRun>& runs) {
+  if (!e.variant.empty())
+    for (const StudyRun& r : runs)
+      if (r.name == e.variant) return r;
+  return runs.front();
+}
+
+// near / less / greater against a value; false for an undefined value.
+bool compare(const Expectation& e, double v, std::ostringstream& d) {
+  if (e.kind == "near") {
+    d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
+    return std::fabs(v - e.value) <= e.tolerance;
+  }
+  if (e.kind == "less") {
+    d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
+    return v < e.value;
+  }
+  d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
+  return v > e.value;
+}
+
+std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs, bool compare_runs) {
   std::ostringstream g;
   g << "set datafile separator ','\n"
-       "set terminal pngcairo size 1000,700 font ',10'\n"
-       "set key autotitle columnhead\nset grid\n"
+       "set terminal pngcairo size 1200,800 font ',10'\n"
+       "set grid\nset key top right\n"
        "d = 180.0 / pi\n";
-  const std::string title = sc.name;
-  if (have_trajectory) {
-    g << "set output 'time_response.png'\n"
-         "set multiplot layout 2,2 title '"
-      << title
-      << " — time response'\n"
-         "set xlabel 't (s)'\n"
-         "set ylabel 'trunk angle {/Symbol f} (deg)'\n"
-         "plot 'trajectory.csv' using 1:($5*d) with lines title 'trunk angle'\n"
-         "set ylabel 'trunk rate (deg/s)'\n"
-         "plot 'trajectory.csv' using 1:($8*d) with lines title 'trunk rate'\n"
-         "set ylabel 'forward speed v_x (m/s)'\n"
-         "plot 'trajectory.csv' using 1:6 with lines title 'v_x'\n"
-         "set ylabel 'CoM height y (m)'\n"
-         "plot 'trajectory.csv' using 1:4 with lines title 'y'\n"
-         "unset multiplot\n";
+  // (file, title) per curve
+  std::vector<std::pair<std::string, std::string>> sources;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string folder = compare_runs ? variantFolder(k, runs[k].name) + "/" : "";
+    std::string title = compare_runs ? runs[k].name : sc.name;
+    for (char& c : title)
+      if (c == '\'') c = '"';
+    sources.push_back({folder, title});
   }
-  g << "set output 'apex_sequence.png'\n"
-       "set multiplot layout 2,2 title '"
-    << title
-    << " — apex states per hop'\n"
-       "set xlabel 'hop'\n"
-       "set ylabel 'apex height y (m)'\n"
-       "plot 'apex.csv' using 1:3 with linespoints title 'y'\n"
-       "set ylabel 'trunk angle {/Symbol f} (deg)'\n"
-       "plot 'apex.csv' using 1:($4*d) with linespoints title '{/Symbol f}'\n"
-       "set ylabel 'forward speed v_x (m/s)'\n"
-       "plot 'apex.csv' using 1:5 with linespoints title 'v_x'\n"
-       "set ylabel 'trunk rate (deg/s)'\n"
-       "plot 'apex.csv' using 1:($6*d) with linespoints title 'trunk rate'\n"
-       "unset multiplot\n";
+  const auto panel = [&](const std::string& file, const std::string& using_, const char* style,
+                         const std::string& ylabel) {
+    g << "set ylabel '" << ylabel << "'\nplot ";
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      g << (k ? ", " : "") << "'" << sources[k].first << file << "' using " << using_
+        << " with " << style << " title '" << sources[k].second << "'";
+    g << "\n";
+  };
+  std::string title = sc.name;
+  for (char& c : title)
+    if (c == '\'') c = '"';
+  bool have_trajectory = true;
+  for (const StudyRun& r : runs) have_trajectory = have_trajectory && !r.run.trajectory.empty();
+  if (have_trajectory) {
+    g << "set output 'time_response.png'\nset multiplot layout 2,2 title '" << title
+      << " — time response'\nset xlabel 't (s)'\n";
+    panel("trajectory.csv", "1:($5*d)", "lines", "trunk angle {/Symbol f} (deg)");
+    panel("trajectory.csv", "1:($8*d)", "lines", "trunk rate (deg/s)");
+    panel("trajectory.csv", "1:6", "lines", "forward speed v_x (m/s)");
+    panel("apex.csv", "2:3", "linespoints pt 7 ps 0.3", "apex height y (m)");
+    g << "unset multiplot\n";
+  }
+  g << "set output 'apex_sequence.png'\nset multiplot layout 2,2 title '" << title
+    << " — apex states per hop'\nset xlabel 'hop'\n";
+  panel("apex.csv", "1:3", "linespoints pt 7 ps 0.4", "apex height y (m)");
+  panel("apex.csv", "1:($4*d)", "linespoints pt 7 ps 0.4", "trunk angle {/Symbol f} (deg)");
+  panel("apex.csv", "1:5", "linespoints pt 7 ps 0.4", "forward speed v_x (m/s)");
+  panel("apex.csv", "1:($6*d)", "linespoints pt 7 ps 0.4", "trunk rate (deg/s)");
+  g << "unset multiplot\n";
   return g.str();
 }
+
+std::string compareCsv(const std::vector<StudyRun>& runs) {
+  std::ostringstream os;
+  os << "variant,outcome";
+  for (const auto& m : allMetricNames()) os << ',' << m;
+  os << '\n';
+  for (const StudyRun& r : runs) {
+    os << '"' << r.name << "\"," << r.outcome();
+    for (const auto& m : allMetricNames()) os << ',' << num(r.metrics.at(m));
+    os << '\n';
+  }
+  return os.str();
+}
+
+void writeRunFiles(const std::filesystem::path& d, const RunResult& r) {
+  std::filesystem::create_directories(d);
+  writeFileAtomically((d / "apex.csv").string(), apexCsv(r));
+  writeFileAtomically((d / "events.csv").string(), eventsCsv(r));
+  if (!r.trajectory.empty()) writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(r));
+}
 }  // namespace
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -148,35 +309,34 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const RunResult& r,
-                                                    const Metrics& metrics) {
+std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc,
+                                                    const std::vector<StudyRun>& runs) {
   std::vector<ExpectationResult> results;
   for (const Expectation& e : sc.expects) {
+    const StudyRun& run = runFor(e, runs);
     ExpectationResult out;
     std::ostringstream d;
+    if (!e.variant.empty()) d << "[" << e.variant << "] ";
     if (e.kind == "outcome") {
-      out.passed = e.outcome == outcomeName(r.outcome);
-      d << "outcome = " << outcomeName(r.outcome) << ", expected " << e.outcome;
-      if (!out.passed && !r.reason.empty()) d << " (" << r.reason << ")";
+      // <expect outcome="..."> of a comparison holds for every variant.
+      out.passed = true;
+      for (const StudyRun& r : runs) {
+        const bool ok = e.outcome == r.outcome();
+        out.passed = out.passed && ok;
+        d << (&r == &runs.front() ? "" : "; ") << (runs.size() > 1 ? "[" + r.name + "] " : "")
+          << "outcome = " << r.outcome() << ", expected " << e.outcome;
+        if (!ok && !r.reason().empty()) d << " (" << r.reason() << ")";
+      }
     } else if (e.kind == "settling_time") {
-      const double t = settlingTime(r.apexes, settlingSignalFromName(e.signal), e.fraction);
+      const double t = settlingTime(run.run.apexes, settlingSignalFromName(e.signal), e.fraction);
       out.passed = std::isfinite(t) && t <= e.below && t >= e.above;
       d << "settling_time(" << e.signal << ", " << e.fraction << ") = "
         << (std::isfinite(t) ? num(t) + " s" : std::string("not settled by the end of the run"))
         << ", expected in [" << e.above << ", " << e.below << "] s";
     } else {
-      // The reader admits only names from metricNames().
-      const double v = metrics.at(e.metric);
-      if (e.kind == "near") {
-        out.passed = std::fabs(v - e.value) <= e.tolerance;
-        d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
-      } else if (e.kind == "less") {
-        out.passed = v < e.value;
-        d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
-      } else {
-        out.passed = v > e.value;
-        d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
-      }
+      // The reader admits only names from allMetricNames(); a metric of an
+      // analysis the scenario did not ask for is NaN and fails.
+      out.passed = compare(e, run.metrics.at(e.metric), d);
     }
     out.description = d.str();
     results.push_back(out);
@@ -184,56 +344,192 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const Ru
   return results;
 }
 
-void writeRunOutputs(const std::string& dir, const Scenario& sc, const RunResult& r,
-                     const Metrics& metrics, const std::vector<ExpectationResult>& expectations) {
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path d(dir);
-  writeFileAtomically((d / "apex.csv").string(), apexCsv(r));
-  writeFileAtomically((d / "events.csv").string(), eventsCsv(r));
-  if (!r.trajectory.empty()) writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(r));
-  writeFileAtomically((d / "summary.json").string(),
-                      summaryJson(sc, r, metrics, expectations).dump(2) + "\n");
+std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc,
+                                                         const SweepResult& sweep) {
+  std::vector<ExpectationResult> results;
+  for (const Expectation& e : sc.expects) {
+    ExpectationResult out;
+    std::ostringstream d;
+    if (e.at_all) {
+      out.passed = true;
+      std::size_t bad = 0;
+      std::ostringstream first;
+      for (const SweepPoint& p : sweep.points) {
+        std::ostringstream one;
+        const bool ok = compare(e, p.metrics.count(e.metric) ? p.metrics.at(e.metric) : std::nan(""), one);
+        if (!ok && bad++ == 0) {
+          first << one.str() << " at";
+          for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+            first << ' ' << sweep.axes[a].path << '=' << num(p.values[a]);
+        }
+        out.passed = out.passed && ok;
+      }
+      d << e.metric << " at all " << sweep.points.size() << " grid points: "
+        << (bad ? std::to_string(bad) + " fail, first: " + first.str() : std::string("all pass"));
+    } else if (e.at_point < 0) {
+      out.passed = false;
+      d << e.metric << " at " << e.at << ": the grid has no such point";
+    } else {
+      const SweepPoint& p = sweep.points.at(static_cast<std::size_t>(e.at_point));
+      out.passed = compare(e, p.metrics.count(e.metric) ? p.metrics.at(e.metric) : std::nan(""), d);
+      d << " at " << e.at;
+      if (p.outcome != "ok") d << " (point " << p.outcome << ": " << p.reason << ")";
+    }
+    out.description = d.str();
+    results.push_back(out);
+  }
+  return results;
 }
 
-std::string writePlots(const std::string& dir, const Scenario& sc) {
+std::string variantFolder(std::size_t k, const std::string& name) {
+  std::string slug;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) slug += static_cast<char>(std::tolower(u));
+    else if (!slug.empty() && slug.back() != '-') slug += '-';
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return "variants/" + std::to_string(k + 1) + (slug.empty() ? "" : "-" + slug);
+}
+
+void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
+                       const std::vector<ExpectationResult>& expectations) {
   const std::filesystem::path d(dir);
-  const bool have_trajectory = std::filesystem::exists(d / "trajectory.csv");
-  writeFileAtomically((d / "plots.gp").string(), plotScript(sc, have_trajectory));
+  std::filesystem::create_directories(d);
+  nlohmann::json j;
+  j["scenario"] = scenarioJson(sc);
+  if (sc.variants.empty()) {
+    const StudyRun& run = runs.front();
+    if (run.simulated) writeRunFiles(d, run.run);
+    const nlohmann::json one = runJson(run);
+    for (const auto& [key, value] : one.items()) j[key] = value;
+  } else {
+    nlohmann::json variants = nlohmann::json::array();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::string folder = variantFolder(k, runs[k].name);
+      if (runs[k].simulated) writeRunFiles(d / folder, runs[k].run);
+      nlohmann::json v = runJson(runs[k]);
+      v["name"] = runs[k].name;
+      v["folder"] = folder;
+      variants.push_back(v);
+    }
+    j["variants"] = variants;
+    writeFileAtomically((d / "compare.csv").string(), compareCsv(runs));
+  }
+  j["expectations"] = expectationsJson(expectations);
+  j["units"] = "SI, angles in radians";
+  writeFileAtomically((d / "summary.json").string(), j.dump(2) + "\n");
+}
+
+void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepResult& sweep,
+                       const std::vector<ExpectationResult>& expectations) {
+  nlohmann::json j;
+  j["scenario"] = scenarioJson(sc);
+  nlohmann::json axes = nlohmann::json::array();
+  for (const SweepAxis& a : sweep.axes) axes.push_back({{"path", a.path}, {"values", a.values}});
+  std::size_t failed = 0;
+  for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
+  j["sweep"] = {{"axes", axes},
+                {"metrics", sweep.metrics},
+                {"points", sweep.points.size()},
+                {"failed_points", failed},
+                {"threads", sweep.threads},
+                {"seconds", sweep.seconds},
+                {"file", "sweep.csv"}};
+  j["base"] = configJson(sc);
+  j["expectations"] = expectationsJson(expectations);
+  j["units"] = "SI, angles in radians";
+  writeFileAtomically((std::filesystem::path(dir) / "summary.json").string(), j.dump(2) + "\n");
+}
+
+std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script) {
+  const std::filesystem::path d(dir);
+  writeFileAtomically((d / name).string(), script);
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
-  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp 2>gnuplot.log";
+  const std::string cmd = "cd '" + dir + "' && gnuplot '" + name + "' 2>gnuplot.log";
   if (std::system(cmd.c_str()) != 0) return "gnuplot failed; see " + (d / "gnuplot.log").string();
   std::filesystem::remove(d / "gnuplot.log");
   return "";
 }
 
-std::string summaryText(const Scenario& sc, const RunResult& r, const Metrics& m) {
-  std::ostringstream os;
-  os.precision(6);
-  const int hops = static_cast<int>(m.at("hops"));
-  os << "scenario  " << sc.name << (sc.description.empty() ? "" : " — " + sc.description) << "\n";
-  os << "outcome   " << outcomeName(r.outcome) << (r.reason.empty() ? "" : " (" + r.reason + ")")
-     << "\n";
-  os << "hops      " << hops << " in " << r.t_end << " s, " << m.at("steps_per_hop")
-     << " integration steps per hop\n";
-  if (!r.apexes.empty()) {
-    const ApexState& a = r.apexes.front().state;
-    const ApexState& f = r.apexes.back().state;
-    os << "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
-    char line[160];
-    std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y,
-                  a.phi * 180 / kPi, a.vx, a.phidot * 180 / kPi);
-    os << line;
-    std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y,
-                  f.phi * 180 / kPi, f.vx, f.phidot * 180 / kPi);
+std::string writePlots(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs) {
+  bool simulated = true;
+  for (const StudyRun& r : runs) simulated = simulated && r.simulated;
+  if (!simulated) return "";
+  return runGnuplot(dir, "plots.gp", apexPlotScript(sc, runs, !sc.variants.empty()));
+}
+
+namespace {
+std::string settleText(const Metrics& m, const char* name) {
+  const double t = m.at(std::string("settling_time.") + name);
+  return std::isfinite(t) ? num(std::round(t * 1000) / 1000) + " s" : std::string("not settled");
+}
+
+void runText(std::ostringstream& os, const StudyRun& run) {
+  const Metrics& m = run.metrics;
+  os << "outcome   " << run.outcome() << (run.reason().empty() ? "" : " (" + run.reason() + ")") << "\n";
+  if (run.lqr && run.lqr->ok) {
+    const Eigen::MatrixXd& K = run.lqr->lqr.K;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "lqr       K = [%.6g, %.6g, %.6g] (rad per rad, m/s, rad/s), closed-loop lambda_max %.4f\n",
+                  K(0, 0), K(0, 1), K(0, 2), run.lqr->lqr.closed_loop.lambda_max);
     os << line;
   }
-  auto settle = [&](const char* name) {
-    const double t = m.at(std::string("settling_time.") + name);
-    return std::isfinite(t) ? num(std::round(t * 1000) / 1000) + " s" : std::string("not settled");
-  };
-  os << "settling  (5 % of the initial deviation, at apexes) trunk angle " << settle("trunk_angle")
-     << ", vx " << settle("vx") << ", trunk rate " << settle("trunk_rate") << "\n";
+  if (run.simulated) {
+    const RunResult& r = run.run;
+    os << "hops      " << static_cast<int>(m.at("hops")) << " in " << r.t_end << " s, "
+       << m.at("steps_per_hop") << " integration steps per hop\n";
+    if (!r.apexes.empty()) {
+      const ApexState& a = r.apexes.front().state;
+      const ApexState& f = r.apexes.back().state;
+      os << "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
+      char line[160];
+      std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y,
+                    a.phi * 180 / kPi, a.vx, a.phidot * 180 / kPi);
+      os << line;
+      std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y,
+                    f.phi * 180 / kPi, f.vx, f.phidot * 180 / kPi);
+      os << line;
+    }
+    os << "settling  (5 % of the initial deviation, at apexes) trunk angle "
+       << settleText(m, "trunk_angle") << ", vx " << settleText(m, "vx") << ", trunk rate "
+       << settleText(m, "trunk_rate") << "\n";
+  }
+  if (run.stability) {
+    if (run.stability->ok)
+      os << "stability lambda_max " << num(run.stability->eigen.lambda_max) << " ("
+         << (run.stability->eigen.lambda_max < 1 ? "asymptotically stable" : "not asymptotically stable")
+         << "), fixed point residual " << num(run.stability->residual) << "\n";
+    else
+      os << "stability failed: " << run.stability->failure << "\n";
+  }
+  if (run.robustness) {
+    const RobustnessResult& r = *run.robustness;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "robust    dvx_max %.3g m/s%s, dphi_max %.3g deg%s, dphidot_max %.3g deg/s%s\n",
+                  r.dvx.limit, r.dvx.capped ? " (cap)" : "", r.dphi.limit * 180 / kPi,
+                  r.dphi.capped ? " (cap)" : "", r.dphidot.limit * 180 / kPi,
+                  r.dphidot.capped ? " (cap)" : "");
+    os << line;
+  }
+}
+}  // namespace
+
+std::string summaryText(const Scenario& sc, const std::vector<StudyRun>& runs) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "scenario  " << sc.name << (sc.description.empty() ? "" : " — " + sc.description) << "\n";
+  if (sc.variants.empty()) {
+    runText(os, runs.front());
+    return os.str();
+  }
+  for (const StudyRun& run : runs) {
+    os << "\n[" << run.name << "]\n";
+    runText(os, run);
+  }
   return os.str();
 }
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/hopper.h"
-#include "analysis/metrics.h"
+#include "analysis/sweep_types.h"
 #include "io/scenario.h"
+#include "io/study.h"
 
 namespace vppsim {
 
@@ -20,23 +20,46 @@ struct ExpectationResult {
   std::string description;  // "final_apex.y = 1.1250003 near 1.125 +- 0.001"
 };
 
-// Checks every <expect> of the scenario; an unknown metric name fails with
-// a message listing the known ones.
+// Checks every <expect> of the scenario against its runs (one, or one per
+// <compare> variant, chosen by the expectation's variant attribute).
 std::vector<ExpectationResult> evaluateExpectations(const Scenario& scenario,
-                                                    const RunResult& result,
-                                                    const Metrics& metrics);
+                                                    const std::vector<StudyRun>& runs);
+// Checks every <expect> of a <sweep> scenario against the grid points it names.
+std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& scenario,
+                                                         const SweepResult& sweep);
 
-void writeRunOutputs(const std::string& dir, const Scenario& scenario, const RunResult& result,
-                     const Metrics& metrics, const std::vector<ExpectationResult>& expectations);
+// summary.json, apex.csv, events.csv, trajectory.csv for a plain scenario;
+// for a comparison, summary.json and compare.csv in dir and each variant's
+// CSV files in dir/variants/<k>-<name>/ (see docs/conventions.md).
+void writeStudyOutputs(const std::string& dir, const Scenario& scenario,
+                       const std::vector<StudyRun>& runs,
+                       const std::vector<ExpectationResult>& expectations);
+// summary.json of a sweep (sweep.csv is written by io/sweep_output.h).
+void writeSweepSummary(const std::string& dir, const Scenario& scenario, const SweepResult& sweep,
+                       const std::vector<ExpectationResult>& expectations);
 
-// Renders the PNG plots with gnuplot from the CSV files in dir. Returns an
-// explanation when plotting was not possible (gnuplot missing or failing).
-std::string writePlots(const std::string& dir, const Scenario& scenario);
+// The folder of variant k (0-based) below a comparison's output folder.
+std::string variantFolder(std::size_t k, const std::string& name);
 
-// A few lines for a person: outcome, hops, final apex, settling times.
-std::string summaryText(const Scenario& scenario, const RunResult& result, const Metrics& metrics);
+// Renders the PNG plots with gnuplot from the CSV files in dir: time
+// response and apex sequence, overlaid over the variants of a comparison.
+// Returns an explanation when plotting was not possible.
+std::string writePlots(const std::string& dir, const Scenario& scenario,
+                       const std::vector<StudyRun>& runs);
+
+// A few lines for a person: outcome, hops, final apex, settling times and
+// the analyses; a table for a comparison.
+std::string summaryText(const Scenario& scenario, const std::vector<StudyRun>& runs);
+
+// A number as the result files write it: 17 significant digits (the same
+// run gives the same bytes), "nan", "inf", "-inf".
+std::string formatNumber(double v);
 
 // Writes text to path atomically (temporary file + rename).
 void writeFileAtomically(const std::string& path, const std::string& text);
+
+// Runs gnuplot on script (written to dir/name) inside dir; "" on success,
+// else why not.
+std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script);
 
 }  // namespace vppsim

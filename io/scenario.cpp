@@ -88,6 +88,41 @@ const std::vector<ParamSpec>& outputSpecs() {
   return specs;
 }
 
+const std::vector<ParamSpec>& analysisSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"accuracy", Unit::None, 1e-10, 1e-14, 1e-4, true, true,
+       "integration accuracy of the apex map in the analyses"},
+  };
+  return specs;
+}
+
+// The apex-state components of <analysis fixed_point>, in vector order
+// [y, phi, vx, phidot] ([P1] eq. 1).
+const std::vector<ParamSpec>& apexComponentSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"fixed_point", Unit::Meter, kNoDefault, 0.0, 100.0, false, true, "y"},
+      {"fixed_point", Unit::Radian, kNoDefault, 0.0, kPi, false, false, "phi"},
+      {"fixed_point", Unit::MeterPerSecond, kNoDefault, -50.0, 50.0, true, true, "vx"},
+      {"fixed_point", Unit::RadianPerSecond, kNoDefault, -50.0, 50.0, true, true, "phidot"},
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& stabilitySpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"steps", Unit::None, kNoDefault, 0.0, 1.0, false, true,
+       "central-difference steps, one per apex component (SI, rad); default 1e-4 each", true},
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& sweepSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"threads", Unit::Count, 0, 0, 1024, true, true, "worker threads; 0: every core"},
+  };
+  return specs;
+}
+
 // One <expect> child: its numeric and text attributes.
 struct ExpectSchema {
   std::string element;
@@ -96,22 +131,24 @@ struct ExpectSchema {
 };
 
 const std::vector<ExpectSchema>& expectSchemas() {
-  static const TextSpec metric{"metric", true, "", metricNames()};
+  static const TextSpec metric{"metric", true, "", allMetricNames()};
   static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf, kInf, false, false,
                               "bound on the metric"};
+  static const TextSpec variant{"variant", false, "", {}};
+  static const TextSpec at{"at", false, "", {}};
   static const std::vector<ExpectSchema> schemas = {
       {"near",
        {{"value", Unit::None, kNoDefault, -kInf, kInf, false, false, "expected value"},
         {"tolerance", Unit::None, kNoDefault, 0.0, kInf, true, false, "allowed |error|"}},
-       {metric}},
-      {"less", {than}, {metric}},
-      {"greater", {than}, {metric}},
+       {metric, variant, at}},
+      {"less", {than}, {metric, variant, at}},
+      {"greater", {than}, {metric, variant, at}},
       {"settling_time",
        {{"fraction", Unit::None, 0.05, 0.0, 1.0, false, false,
          "settled: within this fraction of the initial deviation"},
         {"below", Unit::Second, kNoDefault, 0.0, kInf, false, false, "upper bound"},
         {"above", Unit::Second, 0.0, 0.0, kInf, true, false, "lower bound, 0: none"}},
-       {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}}},
+       {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}, variant}},
   };
   return schemas;
 }
@@ -170,7 +207,34 @@ std::vector<std::string> splitPath(const std::string& path) {
 }
 
 std::string overrideText(const Override& o) {
+  if (!o.origin.empty()) return o.origin;
   return "--set " + (o.text.empty() ? o.path + "@" + o.attribute + "=" + o.value : o.text);
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> list;
+  std::size_t begin = text.find_first_not_of(" \t\r\n");
+  while (begin != std::string::npos) {
+    const std::size_t end = text.find_first_of(" \t\r\n", begin);
+    list.push_back(text.substr(begin, end - begin));
+    begin = end == std::string::npos ? end : text.find_first_not_of(" \t\r\n", end);
+  }
+  return list;
+}
+
+// A swept value: a plain number, or degrees with suffix deg or deg/s
+// (converted to radians); the scenario read at each grid point checks it
+// against the attribute it sets.
+std::optional<double> sweepValue(const std::string& text) {
+  std::string t = text;
+  double scale = 1;
+  if (endsWith(t, "deg/s") || endsWith(t, "deg")) {
+    t.resize(t.size() - (endsWith(t, "deg/s") ? 5 : 3));
+    scale = kPi / 180.0;
+  }
+  const std::optional<double> v = parsePlain(t);
+  if (!v) return std::nullopt;
+  return *v * scale;
 }
 
 struct Values {
@@ -204,16 +268,155 @@ class Reader {
     Scenario s;
     checkAttributes(root, {"name"});
     s.name = text(root, {"name", true, "", {}});
-    const Children c = children(
-        root, {"description", "model", "control", "initial", "simulate", "output", "expect"});
+    const Children c =
+        children(root, {"description", "model", "control", "initial", "simulate", "output",
+                        "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
     s.control = control(find(c, "control"));
     s.initial = initial(find(c, "initial"));
     s.simulate = simulate(find(c, "simulate"));
     s.output = output(find(c, "output"));
-    s.expects = expects(find(c, "expect"));
+    s.analysis = analysis(find(c, "analysis"));
+    std::vector<std::string> variant_names;
+    if (const XMLElement* compare = find(c, "compare")) {
+      if (find(c, "sweep"))
+        failElem(root, "has both <compare> and <sweep>; a scenario is a comparison or a map",
+                 compare);
+      for (const XMLElement* v : variants(compare)) variant_names.push_back(v->Attribute("name"));
+    }
+    if (const XMLElement* sw = find(c, "sweep")) s.sweep = sweep(sw);
+    s.expects = expects(find(c, "expect"), variant_names, s.sweep);
     return s;
+  }
+
+  // A <set path="a/b@attr" value="v"/> of a <variant>, as an override that
+  // names the <set> element in messages.
+  Override setOverride(const XMLElement* e) const {
+    checkAttributes(e, {"path", "value"});
+    children(e, {});
+    const std::string path = text(e, {"path", true, "", {}});
+    const std::string value = text(e, {"value", true, "", {}});
+    Override o;
+    try {
+      o = parseOverride(path + "=" + value);
+    } catch (const ScenarioError&) {
+      failAttr(e, "path", "got \"" + path + "\"; expected path@attribute, e.g. "
+                          "control/leg_placement/vbla@mu");
+    }
+    o.origin = where(e) + ": <set path=\"" + path + "\" value=\"" + value + "\">";
+    return o;
+  }
+
+  // The <variant> elements of a <compare>, checked; their names are unique.
+  std::vector<const XMLElement*> variants(const XMLElement* e) const {
+    checkAttributes(e, {});
+    checkNoText(e);
+    std::vector<const XMLElement*> list;
+    std::set<std::string> names;
+    for (const XMLElement* v = e->FirstChildElement(); v; v = v->NextSiblingElement()) {
+      if (std::strcmp(v->Name(), "variant") != 0)
+        failElem(e, std::string("unknown element <") + v->Name() + ">; allowed: variant", v);
+      checkAttributes(v, {"name"});
+      checkNoText(v);
+      const std::string name = text(v, {"name", true, "", {}});
+      if (!names.insert(name).second)
+        failAttr(v, "name", "duplicate variant name \"" + name + "\"; names must be unique");
+      for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (std::strcmp(c->Name(), "set") == 0)
+          setOverride(c);
+        else if (std::strcmp(c->Name(), "control") != 0)
+          failElem(v, std::string("unknown element <") + c->Name() + ">; allowed: set, control", c);
+      }
+      list.push_back(v);
+    }
+    if (list.empty()) failElem(e, "needs at least one <variant>");
+    return list;
+  }
+
+  // A <sweep>'s attributes and parameters; the grid points are read later.
+  SweepOptions sweep(const XMLElement* e) const {
+    checkAttributes(e, {"metrics", "threads"});
+    checkNoText(e);
+    SweepOptions o;
+    o.threads = static_cast<unsigned>(number(e, sweepSpecs()[0]).value_or(0.0));
+    const std::string metrics = text(e, {"metrics", true, "", {}});
+    for (const std::string& m : words(metrics)) {
+      bool known = false;
+      for (const auto& name : allMetricNames()) known = known || name == m;
+      if (!known) failAttr(e, "metrics", "unknown metric \"" + m + "\"; known: " + join(allMetricNames()));
+      o.metrics.push_back(m);
+    }
+    if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
+    std::set<std::string> paths;
+    for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
+      if (std::strcmp(p->Name(), "parameter") != 0)
+        failElem(e, std::string("unknown element <") + p->Name() + ">; allowed: parameter", p);
+      o.parameters.push_back(sweepParameter(p));
+      if (!paths.insert(o.parameters.back().path).second)
+        failAttr(p, "path", "this path is already swept");
+    }
+    if (o.parameters.empty()) failElem(e, "needs at least one <parameter>");
+    return o;
+  }
+
+  // One grid point's overrides, named after the <parameter> in messages.
+  std::vector<Override> pointOverrides(const XMLElement* sweep_element, const SweepOptions& o,
+                                       const std::vector<std::size_t>& index) const {
+    std::vector<Override> list;
+    const XMLElement* p = sweep_element->FirstChildElement("parameter");
+    for (std::size_t a = 0; a < o.parameters.size(); ++a, p = p->NextSiblingElement("parameter")) {
+      const SweepParameter& axis = o.parameters[a];
+      char value[32];
+      std::snprintf(value, sizeof value, "%.17g", axis.values[index[a]]);
+      Override ov = parseOverride(axis.path + "=" + value);
+      ov.origin = where(p) + ": <parameter path=\"" + axis.path + "\"> value " + value;
+      list.push_back(ov);
+    }
+    return list;
+  }
+
+  // An expectation's at="..." resolved to a grid point, or at="all".
+  void resolveAt(const XMLElement* e, Expectation& x, const SweepOptions& o) const {
+    if (o.parameters.empty()) {
+      if (!x.at.empty()) failAttr(e, "at", "only a scenario with a <sweep> has grid points");
+      return;
+    }
+    if (x.kind == "settling_time")
+      failElem(e, "a sweep checks metrics at grid points; use <near>, <less> or <greater> with "
+                  "metric=\"settling_time.*\" and at=\"...\"");
+    bool swept = false;
+    for (const auto& m : o.metrics) swept = swept || m == x.metric;
+    if (!swept) failAttr(e, "metric", "\"" + x.metric + "\" is not among the sweep's metrics: " + join(o.metrics));
+    if (x.at.empty()) failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
+    if (x.at == "all") {
+      x.at_all = true;
+      return;
+    }
+    std::vector<double> wanted(o.parameters.size(), kNoDefault);
+    for (const std::string& word : words(x.at)) {
+      const std::size_t eq = word.rfind('=');
+      std::size_t a = 0;
+      while (a < o.parameters.size() && (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq))) ++a;
+      if (a == o.parameters.size())
+        failAttr(e, "at", "\"" + word + "\" names no swept parameter; write path@attr=value with a path of the <sweep>");
+      const std::optional<double> v = sweepValue(word.substr(eq + 1));
+      if (!v) failAttr(e, "at", "malformed value in \"" + word + "\"");
+      wanted[a] = *v;
+    }
+    // A grid changed by --set may no longer hold the point: then the
+    // expectation fails when checked (at_point stays -1), it does not stop
+    // the map from running.
+    std::size_t point = 0;
+    for (std::size_t a = 0; a < o.parameters.size(); ++a) {
+      const std::vector<double>& values = o.parameters[a].values;
+      if (std::isnan(wanted[a])) failAttr(e, "at", "gives no value for " + o.parameters[a].path);
+      std::size_t k = 0;
+      while (k < values.size() && std::fabs(values[k] - wanted[a]) > 1e-9 * std::max(1.0, std::fabs(values[k]))) ++k;
+      if (k == values.size()) return;
+      point = point * values.size() + k;
+    }
+    x.at_point = static_cast<int>(point);
   }
 
  private:
@@ -313,8 +516,30 @@ class Reader {
   std::optional<double> number(const XMLElement* e, const ParamSpec& spec) const {
     const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
     if (!raw) return std::nullopt;
+    return convert(e, spec, raw);
+  }
+
+  // A list attribute: numbers separated by blanks, each converted and
+  // range-checked like a scalar; empty when absent.
+  std::vector<double> numberList(const XMLElement* e, const ParamSpec& spec) const {
+    std::vector<double> values;
+    const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
+    if (!raw) return values;
+    const std::string text = raw;
+    std::size_t begin = text.find_first_not_of(" \t\r\n");
+    while (begin != std::string::npos) {
+      const std::size_t end = text.find_first_of(" \t\r\n", begin);
+      values.push_back(convert(e, spec, text.substr(begin, end - begin)));
+      begin = end == std::string::npos ? end : text.find_first_not_of(" \t\r\n", end);
+    }
+    if (values.empty()) failAttr(e, spec.name, "empty list; expected numbers separated by blanks");
+    return values;
+  }
+
+  // One number in the parameter's unit, degrees converted for angles.
+  double convert(const XMLElement* e, const ParamSpec& spec, const std::string& raw) const {
     std::string text = raw;
-    const std::string got = std::string("got \"") + raw + "\"";
+    const std::string got = "got \"" + raw + "\"";
     double scale = 1.0;
     const bool deg_s = endsWith(text, "deg/s");
     if (deg_s || endsWith(text, "deg")) {
@@ -331,12 +556,14 @@ class Reader {
     }
     const std::optional<double> plain = parsePlain(text);
     if (!plain)
-      failAttr(e, spec.name, "malformed number, " + got + "; expected " + expectedForm(spec.unit));
+      failAttr(e, spec.name, "malformed number, " + got + "; expected " + expectedForm(spec.unit) +
+                                 (spec.list ? ", or a list of them separated by blanks" : ""));
     const double value = *plain * scale;
     if (spec.unit == Unit::Count && value != std::floor(value))
       failAttr(e, spec.name, "must be an integer, " + got);
     if (!spec.inRange(value))
-      failAttr(e, spec.name, "must be in " + spec.rangeText() + ", got " + formatValue(spec, value));
+      failAttr(e, spec.name, std::string(spec.list ? "each element " : "") + "must be in " +
+                                 spec.rangeText() + ", got " + formatValue(spec, value));
     return value;
   }
 
@@ -369,6 +596,10 @@ class Reader {
     }
     Values v;
     for (const ParamSpec& spec : numbers) {
+      if (spec.list) {
+        v.numbers.lists[spec.name] = numberList(e, spec);
+        continue;
+      }
       const std::optional<double> x = number(e, spec);
       if (!x && spec.required()) {
         if (!e) throw std::logic_error("no default for required parameter " + spec.name);
@@ -501,12 +732,16 @@ class Reader {
     return {v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true"};
   }
 
-  std::vector<Expectation> expects(const XMLElement* e) const {
+  std::vector<Expectation> expects(const XMLElement* e, const std::vector<std::string>& variant_names,
+                                   const SweepOptions& sweep_options) const {
     std::vector<Expectation> list;
     if (!e) return list;
     checkAttributes(e, {"outcome"});
     checkNoText(e);
     const std::string outcome = text(e, {"outcome", false, "", finalOutcomeNames()});
+    if (!outcome.empty() && !sweep_options.parameters.empty())
+      failAttr(e, "outcome", "not for a sweep: each grid point's outcome is in sweep.csv, and a "
+                             "check at a failed point fails");
     if (!outcome.empty()) {
       Expectation x;
       x.kind = "outcome";
@@ -523,9 +758,93 @@ class Reader {
       if (!schema)
         failElem(e, std::string("unknown element <") + c->Name() + ">; allowed: " + join(allowed),
                  c);
-      list.push_back(expectation(c, *schema));
+      Expectation x = expectation(c, *schema);
+      resolveAt(c, x, sweep_options);
+      if (variant_names.empty() && !x.variant.empty())
+        failAttr(c, "variant", "only a scenario with a <compare> has variants");
+      if (!variant_names.empty()) {
+        bool known = false;
+        for (const auto& n : variant_names) known = known || n == x.variant;
+        if (!known)
+          failAttr(c, "variant", (x.variant.empty() ? std::string("required in a comparison") : "unknown variant \"" + x.variant + "\"") +
+                                     "; variants: " + join(variant_names));
+      }
+      list.push_back(x);
     }
     return list;
+  }
+
+  AnalysisOptions analysis(const XMLElement* e) const {
+    AnalysisOptions o;
+    if (!e) return o;
+    checkAttributes(e, {"accuracy", "fixed_point", "refine"});
+    o.accuracy = number(e, analysisSpecs()[0]).value_or(o.accuracy);
+    o.refine = text(e, {"refine", false, "true", {"true", "false"}}) == "true";
+    if (const char* raw = e->Attribute("fixed_point")) {
+      const std::vector<std::string> parts = words(raw);
+      const std::vector<ParamSpec>& specs = apexComponentSpecs();
+      if (parts.size() != specs.size())
+        failAttr(e, "fixed_point", "needs " + std::to_string(specs.size()) +
+                                       " values [y, phi, vx, phidot], got " + std::to_string(parts.size()));
+      for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
+    }
+    const Children c = children(e, {"stability", "robustness"});
+    if (const XMLElement* st = find(c, "stability")) {
+      o.stability = true;
+      o.steps = read(st, stabilitySpecs()).numbers.list("steps");
+      if (!o.steps.empty() && o.steps.size() != apexComponentSpecs().size())
+        failAttr(st, "steps", "needs " + std::to_string(apexComponentSpecs().size()) +
+                                  " values, one per apex component [y, phi, vx, phidot]");
+    }
+    if (const XMLElement* ro = find(c, "robustness")) {
+      o.robustness = true;
+      o.robustness_params = read(ro, robustnessSpecs()).numbers;
+    }
+    return o;
+  }
+
+  // A <parameter> of a <sweep>: path@attr and either from/to/steps or values.
+  SweepParameter sweepParameter(const XMLElement* e) const {
+    checkAttributes(e, {"path", "from", "to", "steps", "values"});
+    children(e, {});
+    SweepParameter p;
+    p.line = e->GetLineNum();
+    p.path = text(e, {"path", true, "", {}});
+    try {
+      parseOverride(p.path + "=0");
+    } catch (const ScenarioError&) {
+      failAttr(e, "path", "got \"" + p.path + "\"; expected path@attribute as for --set, e.g. "
+                          "control/leg_placement/vbla@mu");
+    }
+    const auto value = [&](const char* attr) {
+      const char* raw = e->Attribute(attr);
+      if (!raw) failAttr(e, attr, "required with from/to/steps");
+      const std::optional<double> v = sweepValue(raw);
+      if (!v) failAttr(e, attr, std::string("malformed number, got \"") + raw + "\"; expected a plain number, or degrees with suffix deg or deg/s");
+      if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
+      return *v;
+    };
+    if (const char* list = e->Attribute("values")) {
+      if (e->Attribute("from") || e->Attribute("to") || e->Attribute("steps"))
+        failAttr(e, "values", "give either values or from/to/steps, not both");
+      for (const std::string& word : words(list)) {
+        const std::optional<double> v = sweepValue(word);
+        if (!v) failAttr(e, "values", "malformed number \"" + word + "\"");
+        if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
+        p.values.push_back(*v);
+      }
+      if (p.values.empty()) failAttr(e, "values", "empty list");
+      return p;
+    }
+    const double from = value("from");
+    const double to = value("to");
+    const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, 1, 10000, true, true, "grid points"};
+    const std::optional<double> steps = number(e, steps_spec);
+    if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
+    const int n = static_cast<int>(*steps);
+    if (n == 1 && from != to) failAttr(e, "steps", "1 step needs from = to");
+    for (int k = 0; k < n; ++k) p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+    return p;
   }
 
   Expectation expectation(const XMLElement* e, const ExpectSchema& schema) const {
@@ -535,6 +854,8 @@ class Reader {
     x.kind = schema.element;
     x.line = e->GetLineNum();
     if (v.texts.count("metric")) x.metric = v.texts.at("metric");
+    if (v.texts.count("variant")) x.variant = v.texts.at("variant");
+    if (v.texts.count("at")) x.at = v.texts.at("at");
     if (x.kind == "near") {
       x.value = n.at("value");
       x.tolerance = n.at("tolerance");
@@ -560,6 +881,44 @@ class Reader {
 };
 }  // namespace
 
+const std::vector<ParamSpec>& robustnessSpecs() {
+  constexpr double deg = kPi / 180.0;
+  static const std::vector<ParamSpec> specs = {
+      {"horizon", Unit::Count, 100, 1, 1e5, true, true,
+       "hops within which the state must enter the neighbourhood ([P1] Definition 1)"},
+      {"hold", Unit::Count, 20, 0, 1e5, true, true,
+       "further hops it must stay there, unless settled earlier"},
+      {"settled_fraction", Unit::None, 0.01, 0.0, 1.0, false, true,
+       "inside this fraction of the neighbourhood a probe counts as settled"},
+      {"accuracy", Unit::None, 1e-8, 1e-14, 1e-4, true, true, "integration accuracy of the probes"},
+      {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, 0.0, 10.0, false, true, "A_n: |vx| below"},
+      {"neighbourhood_y", Unit::Meter, 0.005, 0.0, 10.0, false, true, "A_n: |y - y*| below"},
+      {"neighbourhood_phi", Unit::Radian, 2 * deg, 0.0, kPi, false, true, "A_n: |phi - phi*| below"},
+      {"neighbourhood_phidot", Unit::RadianPerSecond, 10 * deg, 0.0, 100.0, false, true,
+       "A_n: |phidot| below"},
+      {"phi_reduction", Unit::None, 0.1, 0.0, 1.0, false, true,
+       "dphi_max: reduce the trunk deviation below this fraction of the initial one"},
+      {"phidot_final", Unit::RadianPerSecond, 5 * deg, 0.0, 100.0, false, true,
+       "dphidot_max: reduce the trunk rate below this"},
+      {"vx_cap", Unit::MeterPerSecond, 6.0, 0.0, 100.0, false, true, "largest vx perturbation tried"},
+      {"phi_cap", Unit::Radian, 90 * deg, 0.0, kPi / 2, false, true,
+       "largest trunk-angle perturbation tried"},
+      {"phidot_cap", Unit::RadianPerSecond, 230 * deg, 0.0, 100.0, false, true,
+       "largest trunk-rate perturbation tried"},
+      {"vx_step", Unit::MeterPerSecond, 0.25, 0.0, 100.0, false, true, "coarse scan step of vx"},
+      {"phi_step", Unit::Radian, 5 * deg, 0.0, kPi / 2, false, true, "coarse scan step of phi"},
+      {"phidot_step", Unit::RadianPerSecond, 10 * deg, 0.0, 100.0, false, true,
+       "coarse scan step of phidot"},
+      {"vx_tolerance", Unit::MeterPerSecond, 0.01, 0.0, 100.0, false, true,
+       "bisection resolution of vx"},
+      {"phi_tolerance", Unit::Radian, 0.5 * deg, 0.0, kPi / 2, false, true,
+       "bisection resolution of phi"},
+      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, 0.0, 100.0, false, true,
+       "bisection resolution of phidot"},
+  };
+  return specs;
+}
+
 const char* integratorName(IntegratorKind k) {
   for (const IntegratorEntry& i : kIntegrators)
     if (i.kind == k) return i.name;
@@ -572,7 +931,7 @@ Override parseOverride(const std::string& text) {
   bool ok = eq != std::string::npos;
   Override o;
   if (ok) {
-    o = {text.substr(0, at), text.substr(at + 1, eq - at - 1), text.substr(eq + 1), text};
+    o = {text.substr(0, at), text.substr(at + 1, eq - at - 1), text.substr(eq + 1), text, ""};
     ok = isXmlName(o.attribute);
     for (const std::string& part : splitPath(o.path)) ok = ok && isXmlName(part);
   }
@@ -583,9 +942,8 @@ Override parseOverride(const std::string& text) {
   return o;
 }
 
-Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
-                          const std::vector<Override>& overrides) {
-  XMLDocument doc;
+namespace {
+XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::string& name_for_messages) {
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     // ErrorStr() repeats name and line before the detail; keep only the detail.
     const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
@@ -604,9 +962,101 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
     throw ScenarioError(name_for_messages + ":" + std::to_string(second->GetLineNum()) +
                         ": second top-level element <" + second->Name() +
                         ">; a file holds one <scenario>");
+  return root;
+}
+
+void removeChild(XMLElement* root, const char* name) {
+  if (XMLElement* c = root->FirstChildElement(name)) root->DeleteChild(c);
+}
+
+// The scenario of one <variant>: the document with the variant's <control>
+// slots put in place of the base's (moved, so messages keep their lines) and
+// its <set>s applied after the command-line overrides.
+Scenario readVariant(const std::string& xml, const std::string& name, const std::vector<Override>& overrides,
+                     std::size_t index) {
+  XMLDocument doc;
+  XMLElement* root = parseRoot(doc, xml, name);
+  Reader reader(name);
+  reader.applyOverrides(root, overrides);
+  XMLElement* compare = root->FirstChildElement("compare");
+  XMLElement* variant = compare->FirstChildElement("variant");
+  for (std::size_t i = 0; i < index; ++i) variant = variant->NextSiblingElement("variant");
+  std::vector<Override> sets;
+  std::vector<XMLElement*> slots;
+  for (XMLElement* c = variant->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::strcmp(c->Name(), "set") == 0) sets.push_back(reader.setOverride(c));
+    if (std::strcmp(c->Name(), "control") == 0)
+      for (XMLElement* slot = c->FirstChildElement(); slot; slot = slot->NextSiblingElement())
+        slots.push_back(slot);
+  }
+  XMLElement* control = root->FirstChildElement("control");
+  if (!control && !slots.empty()) {
+    control = doc.NewElement("control");
+    root->InsertEndChild(control);
+  }
+  for (XMLElement* slot : slots) {
+    if (XMLElement* old = control->FirstChildElement(slot->Name())) control->DeleteChild(old);
+    control->InsertEndChild(slot);
+  }
+  root->DeleteChild(compare);
+  removeChild(root, "expect");
+  reader.applyOverrides(root, sets);
+  return reader.read(root);
+}
+
+// The scenario at one grid point of the <sweep>.
+Scenario readSweepPoint(const std::string& xml, const std::string& name, const std::vector<Override>& overrides,
+                        const SweepOptions& sweep, const std::vector<std::size_t>& index) {
+  XMLDocument doc;
+  XMLElement* root = parseRoot(doc, xml, name);
+  Reader reader(name);
+  reader.applyOverrides(root, overrides);
+  const std::vector<Override> point = reader.pointOverrides(root->FirstChildElement("sweep"), sweep, index);
+  removeChild(root, "sweep");
+  removeChild(root, "expect");
+  reader.applyOverrides(root, point);
+  return reader.read(root);
+}
+}  // namespace
+
+Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
+                          const std::vector<Override>& overrides) {
+  XMLDocument doc;
+  XMLElement* root = parseRoot(doc, xml, name_for_messages);
   Reader reader(name_for_messages);
   reader.applyOverrides(root, overrides);
-  return reader.read(root);
+  Scenario scenario = reader.read(root);
+  if (const XMLElement* compare = root->FirstChildElement("compare")) {
+    std::size_t index = 0;
+    for (const XMLElement* v = compare->FirstChildElement("variant"); v;
+         v = v->NextSiblingElement("variant"), ++index)
+      scenario.variants.push_back({v->Attribute("name"), v->GetLineNum(),
+                                   readVariant(xml, name_for_messages, overrides, index)});
+  }
+  SweepOptions& sweep = scenario.sweep;
+  if (!sweep.parameters.empty()) {
+    std::size_t total = 1;
+    for (const SweepParameter& p : sweep.parameters) total *= p.values.size();
+    constexpr std::size_t kMaxPoints = 1000000;
+    if (total > kMaxPoints)
+      throw ScenarioError(name_for_messages + ":" +
+                          std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
+                          ": <sweep> " + std::to_string(total) + " grid points; at most " +
+                          std::to_string(kMaxPoints));
+    std::vector<std::size_t> index(sweep.parameters.size(), 0);
+    for (std::size_t k = 0; k < total; ++k) {
+      std::size_t rest = k;
+      for (std::size_t a = sweep.parameters.size(); a-- > 0;) {
+        index[a] = rest % sweep.parameters[a].values.size();
+        rest /= sweep.parameters[a].values.size();
+      }
+      SweepGridPoint point;
+      for (std::size_t a = 0; a < index.size(); ++a) point.values.push_back(sweep.parameters[a].values[index[a]]);
+      point.scenario = readSweepPoint(xml, name_for_messages, overrides, sweep, index);
+      sweep.points.push_back(std::move(point));
+    }
+  }
+  return scenario;
 }
 
 Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides) {

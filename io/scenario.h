@@ -45,6 +45,12 @@ struct OutputOptions {
 // "settling_time".
 struct Expectation {
   std::string kind;
+  std::string variant;      // <compare>: the variant it checks
+  // <sweep>: the grid point it checks (index into sweep.points), or every
+  // point when at_all.
+  std::string at;           // as written: "all" or "path@attr=value ..."
+  int at_point = -1;
+  bool at_all = false;
   std::string metric;       // metric name (near / less / greater)
   std::string outcome;      // expected outcome name (outcome)
   std::string signal;       // settling_time: trunk_angle, vx or trunk_rate
@@ -56,6 +62,38 @@ struct Expectation {
   int line = 0;             // where it was written, for messages
 };
 
+// <analysis>: studies of the apex return map ([P1] 2.2.2, 2.5).
+struct AnalysisOptions {
+  // S* (refine false) or the start of the Newton search (refine true);
+  // empty: in-place hopping [y0, 90deg, 0, 0] with y0 the height law's apex
+  // height, or the initial apex height without one.
+  std::vector<double> fixed_point;
+  bool refine = true;
+  double accuracy = 1e-10;      // integration accuracy of the map
+  bool stability = false;       // <stability/>
+  std::vector<double> steps;    // finite-difference steps; empty: defaults
+  bool robustness = false;      // <robustness/>
+  ParamValues robustness_params;// <robustness> attributes, SI (see robustnessSpecs)
+};
+
+struct Variant;
+struct SweepGridPoint;
+
+// <sweep>: one axis per <parameter>.
+struct SweepParameter {
+  std::string path;             // "control/leg_placement/vbla@mu"
+  std::vector<double> values;   // SI
+  bool angle = false;           // written in degrees
+  int line = 0;
+};
+
+struct SweepOptions {
+  std::vector<SweepParameter> parameters;  // empty: no sweep
+  std::vector<std::string> metrics;
+  unsigned threads = 0;                    // 0: every core
+  std::vector<SweepGridPoint> points;      // grid order, first parameter slowest
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -65,8 +103,29 @@ struct Scenario {
   ApexState initial;                 // SI, radians
   SimulateOptions simulate;
   OutputOptions output;
+  AnalysisOptions analysis;
+  std::vector<Variant> variants;     // <compare>: empty when there is none
+  SweepOptions sweep;
   std::vector<Expectation> expects;
 };
+
+// One <variant> of a <compare>: the whole scenario with the variant's
+// changes applied (no compare, no sweep, no expects of its own).
+struct Variant {
+  std::string name;
+  int line = 0;
+  Scenario scenario;
+};
+
+// One point of a <sweep> grid: its parameter values and the scenario read
+// with them (validated like any scenario before anything is simulated).
+struct SweepGridPoint {
+  std::vector<double> values;
+  Scenario scenario;
+};
+
+// The attributes of <robustness>, with units, defaults and ranges.
+const std::vector<ParamSpec>& robustnessSpecs();
 
 // A command-line override "path@attr=value", e.g.
 // "control/leg_placement/vbla@mu=0.3" (path relative to <scenario>).
@@ -74,7 +133,8 @@ struct Override {
   std::string path;
   std::string attribute;
   std::string value;
-  std::string text;  // as written, for messages
+  std::string text;    // as written, for messages
+  std::string origin;  // where it came from when not the command line ("file:12: <set>")
 };
 Override parseOverride(const std::string& text);  // throws ScenarioError
 

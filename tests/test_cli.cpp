@@ -107,4 +107,64 @@ TEST(Cli, CheckFailsWithExpectedAndMeasured) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("hops = 3, expected 20"), std::string::npos) << r.output;
 }
+
+TEST(Cli, ComparisonWritesOneTableAndEachVariantsFiles) {
+  const fs::path out = scratchDir("compare") / "out";
+  const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-fig8-lqr-vs-hzd.xml --no-plots --out " + out.string() +
+                                    " --set simulate@max_time=3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string table = readFile(out / "compare.csv");
+  EXPECT_EQ(table.substr(0, table.find(',', table.find(',') + 1)), "variant,outcome");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
+  EXPECT_NE(table.find("\"VPPC-LQR\",time_limit,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\"HZD\",time_limit,"), std::string::npos) << table;
+  for (const char* folder : {"variants/1-vppc-lqr", "variants/2-hzd"})
+    for (const char* file : {"apex.csv", "events.csv", "trajectory.csv"})
+      EXPECT_TRUE(fs::exists(out / folder / file)) << folder << "/" << file;
+  const std::string summary = readFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"variants\""), std::string::npos);
+  EXPECT_NE(summary.find("\"closed_loop_eigenvalues\""), std::string::npos);
+  EXPECT_NE(summary.find("\"lambda_max\""), std::string::npos);
+}
+
+// A small map: the same sweep.csv bytes on one and on two threads.
+TEST(Cli, SweepGivesIdenticalFilesOnOneAndTwoThreads) {
+  const fs::path base = scratchDir("sweep");
+  const std::string map = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
+  for (const char* threads : {"1", "2"}) {
+    const CommandResult r = runVppsim("sweep " + map + " --threads " + threads + " --out " +
+                                      (base / threads).string() +
+                                      " --quiet --no-plots --set sweep/parameter@steps=4");
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const std::string one = readFile(base / "1" / "sweep.csv");
+  EXPECT_EQ(one, readFile(base / "2" / "sweep.csv"));
+  EXPECT_EQ(one.substr(0, one.find('\n')),
+            "control/leg_placement/vbla@mu,control/hip_torque/vppc@r_vpp,outcome,lambda_max,reason");
+  // 4 values of mu times 5 of r_VPP, and the header.
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 21);
+  EXPECT_TRUE(fs::exists(base / "2" / "summary.json"));
+}
+
+TEST(Cli, SweepOfAScenarioWithoutSweepIsBadInput) {
+  const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-hop-in-place.xml --out " +
+                                    (scratchDir("nosweep") / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("has no <sweep>"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadGridValueExitsTwoBeforeAnythingRuns) {
+  const fs::path dir = scratchDir("badgrid");
+  const fs::path out = dir / "out";
+  const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
+                                    "/tslip-fig4-fp-map.xml --out " + out.string() +
+                                    " --set sweep/parameter@to=1.5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("<parameter path=\"control/leg_placement/vbla@mu\"> value"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
 }  // namespace

@@ -13,6 +13,7 @@
 
 namespace vppsim {
 namespace {
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 const char* kFull = R"(<scenario name="full">
@@ -266,7 +267,7 @@ TEST(ScenarioReaderErrors, AngleOutOfRangeInDegrees) {
 TEST(ScenarioReaderErrors, UnknownLaw) {
   EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque>", "",
                                   "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
-            "t.xml:5: <hip_torque> unknown law <vpc>; registered: none, vppc");
+            "t.xml:5: <hip_torque> unknown law <vpc>; registered: hzd, none, vppc");
 }
 
 TEST(ScenarioReaderErrors, SlotWithoutOrWithTwoLaws) {
@@ -429,6 +430,213 @@ TEST(ScenarioReaderErrors, UnknownMetricInExpect) {
 TEST(ScenarioReaderErrors, UnknownOutcomeInExpect) {
   expectContains(errorOf(scenarioWith({"<expect outcome=\"complete\"/>"})),
                  {"t.xml:2: <expect> outcome: got \"complete\", allowed: completed, time_limit, fell"});
+}
+
+
+// --- list parameters, <analysis>, <compare>, <sweep> ----------------------
+
+TEST(ScenarioLists, LqrWeightsAndGainAreLists) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<control><vpp_adaptation>",
+                    "<lqr weights=\"8 1  1\" gain=\"0.1 -0.2 3e-1\"/>",
+                    "</vpp_adaptation></control>"}),
+      "t.xml");
+  const LawChoice& lqr = s.control.at(Slot::VppAdaptation);
+  EXPECT_EQ(lqr.name, "lqr");
+  EXPECT_EQ(lqr.params.list("weights"), (std::vector<double>{8, 1, 1}));
+  EXPECT_EQ(lqr.params.list("gain"), (std::vector<double>{0.1, -0.2, 0.3}));
+  EXPECT_TRUE(lqr.params.list("reference").empty());
+  EXPECT_EQ(lqr.params.at("r"), 0.0);
+}
+
+TEST(ScenarioLists, BadElementNamesTheAttribute) {
+  const auto with = [](const std::string& weights) {
+    return errorOf(scenarioWith({"<control><vpp_adaptation>", "<lqr weights=\"" + weights + "\"/>",
+                                 "</vpp_adaptation></control>"}));
+  };
+  expectContains(with("8 x 1"), {"t.xml:3: <lqr> weights: malformed number, got \"x\"",
+                                 "or a list of them separated by blanks"});
+  EXPECT_EQ(with("8 -1 1"), "t.xml:3: <lqr> weights: each element must be in [0, 1000000], got -1");
+  EXPECT_EQ(with("  "), "t.xml:3: <lqr> weights: empty list; expected numbers separated by blanks");
+}
+
+TEST(ScenarioAnalysis, FixedPointStepsAndRobustnessDefaults) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<analysis fixed_point=\"1.1 95deg 0.5 10deg/s\" refine=\"false\" accuracy=\"1e-9\">",
+                    "<stability steps=\"1e-5 1e-5 1e-4 1e-4\"/>",
+                    "<robustness horizon=\"50\" phi_cap=\"45deg\"/>", "</analysis>"}),
+      "t.xml");
+  const AnalysisOptions& a = s.analysis;
+  ASSERT_EQ(a.fixed_point.size(), 4u);
+  EXPECT_DOUBLE_EQ(a.fixed_point[1], 95 * kPi / 180);
+  EXPECT_DOUBLE_EQ(a.fixed_point[3], 10 * kPi / 180);
+  EXPECT_FALSE(a.refine);
+  EXPECT_EQ(a.accuracy, 1e-9);
+  EXPECT_TRUE(a.stability);
+  EXPECT_EQ(a.steps, (std::vector<double>{1e-5, 1e-5, 1e-4, 1e-4}));
+  EXPECT_TRUE(a.robustness);
+  EXPECT_EQ(a.robustness_params.at("horizon"), 50);
+  EXPECT_DOUBLE_EQ(a.robustness_params.at("phi_cap"), kPi / 4);
+  // [P1] 2.5 defaults: A_n and the caps.
+  EXPECT_EQ(a.robustness_params.at("neighbourhood_vx"), 0.05);
+  EXPECT_EQ(a.robustness_params.at("neighbourhood_y"), 0.005);
+  EXPECT_DOUBLE_EQ(a.robustness_params.at("neighbourhood_phi"), 2 * kPi / 180);
+  EXPECT_DOUBLE_EQ(a.robustness_params.at("phidot_cap"), 230 * kPi / 180);
+  EXPECT_EQ(a.robustness_params.at("vx_cap"), 6);
+}
+
+TEST(ScenarioAnalysis, Errors) {
+  EXPECT_EQ(errorOf(scenarioWith({"<analysis fixed_point=\"1.1 90deg 0\"/>"})),
+            "t.xml:2: <analysis> fixed_point: needs 4 values [y, phi, vx, phidot], got 3");
+  EXPECT_EQ(errorOf(scenarioWith({"<analysis><stabilty/></analysis>"})),
+            "t.xml:2: <analysis> unknown element <stabilty>; allowed: stability, robustness");
+  EXPECT_EQ(errorOf(scenarioWith({"<analysis>", "<stability steps=\"1e-4\"/>", "</analysis>"})),
+            "t.xml:3: <stability> steps: needs 4 values, one per apex component [y, phi, vx, phidot]");
+  expectContains(errorOf(scenarioWith({"<analysis><robustness horizon=\"0\"/></analysis>"})),
+                 {"t.xml:2: <robustness> horizon: must be in [1, 100000], got 0"});
+}
+
+// xml with the first occurrence of from replaced by to.
+std::string replacedText(std::string xml, const std::string& from, const std::string& to) {
+  xml.replace(xml.find(from), from.size(), to);
+  return xml;
+}
+
+// The error of reading that text.
+std::string errorOfReplaced(const std::string& xml, const std::string& from, const std::string& to) {
+  return errorOf(replacedText(xml, from, to));
+}
+
+const char* const kCompare = R"(<scenario name="c">
+  <control>
+    <leg_placement><vbla mu="0.36"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08"/></hip_torque>
+  </control>
+  <compare>
+    <variant name="base"/>
+    <variant name="lqr">
+      <control><vpp_adaptation><lqr/></vpp_adaptation></control>
+      <set path="control/leg_placement/vbla@mu" value="0.25"/>
+    </variant>
+    <variant name="hzd">
+      <control><hip_torque><hzd kp="100"/></hip_torque></control>
+    </variant>
+  </compare>
+  <expect>
+    <less variant="lqr" metric="lambda_max" than="1"/>
+  </expect>
+</scenario>
+)";
+
+TEST(ScenarioCompare, VariantsReplaceSlotsAndSetValues) {
+  const Scenario s = readScenarioText(kCompare, "c.xml");
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].name, "base");
+  EXPECT_EQ(s.variants[0].scenario.control.at(Slot::VppAdaptation).name, "fixed");
+  EXPECT_EQ(s.variants[0].scenario.control.at(Slot::LegPlacement).params.at("mu"), 0.36);
+  EXPECT_EQ(s.variants[1].scenario.control.at(Slot::VppAdaptation).name, "lqr");
+  EXPECT_EQ(s.variants[1].scenario.control.at(Slot::LegPlacement).params.at("mu"), 0.25);
+  EXPECT_EQ(s.variants[1].scenario.control.at(Slot::HipTorque).name, "vppc");
+  EXPECT_EQ(s.variants[2].scenario.control.at(Slot::HipTorque).name, "hzd");
+  EXPECT_EQ(s.variants[2].scenario.control.at(Slot::HipTorque).params.at("kp"), 100);
+  EXPECT_EQ(s.variants[2].scenario.control.at(Slot::LegPlacement).params.at("mu"), 0.36);
+  ASSERT_EQ(s.expects.size(), 1u);
+  EXPECT_EQ(s.expects[0].variant, "lqr");
+}
+
+TEST(ScenarioCompare, ErrorsNameTheVariantsLines) {
+  const auto replaced = [](const std::string& from, const std::string& to) {
+    return errorOfReplaced(kCompare, from, to);
+  };
+  EXPECT_EQ(replaced("value=\"0.25\"", "value=\"1.5\""),
+            "t.xml:10: <set path=\"control/leg_placement/vbla@mu\" value=\"1.5\">: <vbla> mu: must be "
+            "in [0, 1], got 1.5");
+  EXPECT_EQ(replaced("kp=\"100\"", "kp=\"-1\""),
+            "t.xml:13: <hzd> kp: must be in [0, 1000000], got -1");
+  EXPECT_EQ(replaced("path=\"control/leg_placement/vbla@mu\"", "path=\"control/leg_placement/vbla\""),
+            "t.xml:10: <set> path: got \"control/leg_placement/vbla\"; expected path@attribute, e.g. "
+            "control/leg_placement/vbla@mu");
+  EXPECT_EQ(replaced("name=\"hzd\"", "name=\"lqr\""),
+            "t.xml:12: <variant> name: duplicate variant name \"lqr\"; names must be unique");
+  EXPECT_EQ(replaced("variant=\"lqr\"", "variant=\"LQR\""),
+            "t.xml:17: <less> variant: unknown variant \"LQR\"; variants: base, lqr, hzd");
+  EXPECT_EQ(replaced("variant=\"lqr\" ", ""),
+            "t.xml:17: <less> variant: required in a comparison; variants: base, lqr, hzd");
+  EXPECT_EQ(replaced("<set ", "<sett "),
+            "t.xml:10: <variant> unknown element <sett>; allowed: set, control");
+}
+
+const char* const kSweep = R"(<scenario name="m">
+  <control>
+    <leg_placement><vbla mu="0.36"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08"/></hip_torque>
+  </control>
+  <analysis><stability/></analysis>
+  <sweep metrics="lambda_max final_apex.y" threads="2">
+    <parameter path="control/leg_placement/vbla@mu" from="0.2" to="0.4" steps="3"/>
+    <parameter path="control/hip_torque/vppc@gamma" values="0deg 5deg"/>
+  </sweep>
+  <expect>
+    <less metric="lambda_max" at="control/leg_placement/vbla@mu=0.3 control/hip_torque/vppc@gamma=5deg" than="1"/>
+    <less metric="lambda_max" at="all" than="2"/>
+  </expect>
+</scenario>
+)";
+
+TEST(ScenarioSweep, GridInOrderWithEveryPointRead) {
+  const Scenario s = readScenarioText(kSweep, "m.xml");
+  const SweepOptions& w = s.sweep;
+  ASSERT_EQ(w.parameters.size(), 2u);
+  EXPECT_EQ(w.threads, 2u);
+  EXPECT_EQ(w.metrics, (std::vector<std::string>{"lambda_max", "final_apex.y"}));
+  EXPECT_EQ(w.parameters[0].values.size(), 3u);
+  EXPECT_DOUBLE_EQ(w.parameters[0].values[1], 0.3);
+  EXPECT_FALSE(w.parameters[0].angle);
+  EXPECT_TRUE(w.parameters[1].angle);
+  ASSERT_EQ(w.points.size(), 6u);
+  // First parameter slowest; each point's scenario carries its values.
+  EXPECT_DOUBLE_EQ(w.points[3].values[0], 0.3);
+  EXPECT_DOUBLE_EQ(w.points[3].values[1], 5 * kPi / 180);
+  EXPECT_DOUBLE_EQ(w.points[3].scenario.control.at(Slot::LegPlacement).params.at("mu"), 0.3);
+  EXPECT_DOUBLE_EQ(w.points[3].scenario.control.at(Slot::HipTorque).params.at("gamma"), 5 * kPi / 180);
+  EXPECT_TRUE(w.points[3].scenario.sweep.parameters.empty());
+  ASSERT_EQ(s.expects.size(), 2u);
+  EXPECT_EQ(s.expects[0].at_point, 3);
+  EXPECT_TRUE(s.expects[1].at_all);
+}
+
+TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
+  const auto replaced = [](const std::string& from, const std::string& to) {
+    return errorOfReplaced(kSweep, from, to);
+  };
+  EXPECT_EQ(replaced("from=\"0.2\" to=\"0.4\"", "from=\"0.3\" to=\"1.3\""),
+            "t.xml:8: <parameter path=\"control/leg_placement/vbla@mu\"> value 1.3: "
+            "<vbla> mu: must be in [0, 1], got 1.3");
+  EXPECT_EQ(replaced("values=\"0deg 5deg\"", "values=\"5deg 100deg\""),
+            "t.xml:9: <parameter path=\"control/hip_torque/vppc@gamma\"> value 1.7453292519943295: "
+            "<vppc> gamma: must be in (-90deg, 90deg), got 100deg");
+  EXPECT_EQ(replaced("metrics=\"lambda_max final_apex.y\"", "metrics=\"lambda\""),
+            "t.xml:7: <sweep> metrics: unknown metric \"lambda\"; known: hops, t_end, final_apex.y, "
+            "final_apex.phi, final_apex.vx, final_apex.phidot, max_trunk_deviation, "
+            "settling_time.trunk_angle, settling_time.vx, settling_time.trunk_rate, mean_hop_period, "
+            "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max");
+  // A point the grid does not have is not a reading error (a --set may have
+  // changed the grid); the expectation fails when checked.
+  EXPECT_EQ(readScenarioText(replacedText(kSweep, "gamma=5deg\"", "gamma=7deg\""), "t.xml")
+                .expects[0].at_point,
+            -1);
+  EXPECT_EQ(replaced("gamma=5deg\"", "gama=5deg\""),
+            "t.xml:12: <less> at: \"control/hip_torque/vppc@gama=5deg\" names no swept parameter; "
+            "write path@attr=value with a path of the <sweep>");
+  EXPECT_EQ(replaced("at=\"all\" ", ""),
+            "t.xml:13: <less> at: required in a sweep: \"all\" or path@attr=value for every parameter");
+  EXPECT_EQ(replaced("<expect>", "<expect outcome=\"completed\">"),
+            "t.xml:11: <expect> outcome: not for a sweep: each grid point's outcome is in sweep.csv, "
+            "and a check at a failed point fails");
+  EXPECT_EQ(replaced("values=\"0deg 5deg\"", "values=\"0deg 5deg\" from=\"0\""),
+            "t.xml:9: <parameter> values: give either values or from/to/steps, not both");
+  EXPECT_EQ(replaced("<analysis>", "<compare><variant name=\"a\"/></compare><analysis>"),
+            "t.xml:6: <scenario> has both <compare> and <sweep>; a scenario is a comparison or a map");
 }
 
 }  // namespace

@@ -1,0 +1,163 @@
+// One scenario's LQR design, simulation and analyses; see study.h.
+#include "io/study.h"
+
+#include <cmath>
+
+namespace vppsim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// The apex map's failure as the robustness search's MapStep.
+ReturnMap returnMapOf(const ApexMap& map) {
+  return [&map](const Eigen::VectorXd& s) {
+    const ApexStep step = map(s);
+    MapStep out;
+    out.ok = step.ok;
+    out.next = step.next;
+    if (!step.ok) {
+      out.outcome = outcomeName(step.outcome);
+      out.reason = step.reason;
+    }
+    return out;
+  };
+}
+}  // namespace
+
+StudyOptions studyOptionsOf(const Scenario& sc) {
+  StudyOptions o;
+  o.stability = sc.analysis.stability;
+  o.robustness = sc.analysis.robustness;
+  return o;
+}
+
+std::string StudyRun::outcome() const {
+  if (!setup_failure.empty()) return "lqr_design_failed";
+  if (!simulated) return "analysed";
+  return outcomeName(run.outcome);
+}
+
+std::string StudyRun::reason() const {
+  if (!setup_failure.empty()) return setup_failure;
+  return simulated ? run.reason : "";
+}
+
+bool StudyRun::endedNormally() const {
+  if (!setup_failure.empty()) return false;
+  return !simulated || run.outcome == Outcome::Completed || run.outcome == Outcome::TimeLimit;
+}
+
+Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
+  const std::vector<double>& given = sc.analysis.fixed_point;
+  if (!given.empty())
+    return Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
+  double y0 = sc.initial.y;
+  const LawChoice& height = sc.control.at(Slot::Height);
+  if (height.params.count("apex_height")) y0 = height.params.at("apex_height");
+  return apexVector({y0, kPi / 2, 0.0, 0.0});
+}
+
+RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory) {
+  RunSettings rs;
+  rs.hops = sc.simulate.hops;
+  rs.max_time = sc.simulate.max_time;
+  rs.accuracy = sc.simulate.accuracy;
+  rs.integrator = sc.simulate.integrator;
+  rs.trajectory_interval = with_trajectory ? sc.output.trajectory_interval : 0.0;
+  return rs;
+}
+
+RobustnessSettings robustnessSettingsOf(const Scenario& sc) {
+  RobustnessSettings r;
+  const ParamValues& p = sc.analysis.robustness_params;
+  if (p.empty()) return r;
+  r.horizon = static_cast<int>(p.at("horizon"));
+  r.hold_hops = static_cast<int>(p.at("hold"));
+  r.settled_fraction = p.at("settled_fraction");
+  r.vx = p.at("neighbourhood_vx");
+  r.y = p.at("neighbourhood_y");
+  r.phi = p.at("neighbourhood_phi");
+  r.phidot = p.at("neighbourhood_phidot");
+  r.phi_reduction = p.at("phi_reduction");
+  r.phidot_final = p.at("phidot_final");
+  r.vx_search = {p.at("vx_cap"), p.at("vx_step"), p.at("vx_tolerance")};
+  r.phi_search = {p.at("phi_cap"), p.at("phi_step"), p.at("phi_tolerance")};
+  r.phidot_search = {p.at("phidot_cap"), p.at("phidot_step"), p.at("phidot_tolerance")};
+  return r;
+}
+
+StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::string& name) {
+  StudyRun out;
+  out.name = name.empty() ? sc.name : name;
+  out.scenario = sc;
+  for (const auto& m : allMetricNames()) out.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd start = nominalFixedPoint(sc);
+
+  ControlSelection control(sc.control.begin(), sc.control.end());
+  const LawChoice& adaptation = sc.control.at(Slot::VppAdaptation);
+  if (adaptation.name == "lqr" && adaptation.params.list("gain").empty()) {
+    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(adaptation));
+    if (!out.lqr->ok) {
+      out.setup_failure = out.lqr->failure;
+      return out;
+    }
+    control = withDesignedGain(control, *out.lqr);
+    out.scenario.control = {control.begin(), control.end()};
+  }
+
+  Hopper hopper(sc.model, control);
+  if (options.simulate) {
+    out.run = hopper.run(sc.initial, runSettingsOf(sc, options.trajectory));
+    out.simulated = true;
+    for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
+  }
+  if (options.stability) {
+    ApexMapSettings ms;
+    ms.accuracy = sc.analysis.accuracy;
+    const ApexMap map(hopper, ms);
+    StabilitySettings ss;
+    ss.refine = sc.analysis.refine;
+    if (!sc.analysis.steps.empty())
+      ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
+                                                   static_cast<Eigen::Index>(sc.analysis.steps.size()));
+    out.stability = analyseStability(map, start, ss);
+    if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
+  }
+  if (options.robustness) {
+    ApexMapSettings ms;
+    const ParamValues& p = sc.analysis.robustness_params;
+    ms.accuracy = p.count("accuracy") ? p.at("accuracy") : 1e-8;
+    const ApexMap map(hopper, ms);
+    // Perturb the fixed point the stability analysis found; without one,
+    // search it the same way (Newton from the nominal start, at the
+    // analysis accuracy) unless the scenario gives S* as exact.
+    Eigen::VectorXd fixed_point = start;
+    if (out.stability && out.stability->ok) {
+      fixed_point = out.stability->fixed_point;
+    } else if (sc.analysis.refine) {
+      ApexMapSettings fs;
+      fs.accuracy = sc.analysis.accuracy;
+      const ApexMap fixed_point_map(hopper, fs);
+      const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
+                                                 defaultJacobianSteps(), NewtonSettings{});
+      if (fp.converged) fixed_point = fp.x;
+    }
+    out.robustness = analyseRobustness(returnMapOf(map), fixed_point, {0, 1, 2, 3},
+                                       robustnessSettingsOf(sc));
+    out.metrics["dvx_max"] = out.robustness->dvx.limit;
+    out.metrics["dphi_max"] = out.robustness->dphi.limit;
+    out.metrics["dphidot_max"] = out.robustness->dphidot.limit;
+  }
+  return out;
+}
+
+std::vector<StudyRun> runScenario(const Scenario& sc, const StudyOptions& options) {
+  std::vector<StudyRun> runs;
+  if (sc.variants.empty()) {
+    runs.push_back(runStudy(sc, options));
+    return runs;
+  }
+  for (const Variant& v : sc.variants) runs.push_back(runStudy(v.scenario, options, v.name));
+  return runs;
+}
+
+}  // namespace vppsim

@@ -1,0 +1,72 @@
+// A scenario's study: everything `vppsim run` and `vppsim check` compute for
+// one scenario or for each variant of its <compare>, and what a <sweep>
+// computes at each grid point.
+//
+// Order of work for one configuration:
+//   1. VPPC-LQR: if the VPP adaptation is `lqr` without an explicit gain,
+//      design K from the linearised VPPC-FP apex map (analysis/lqr_design.h)
+//      and put it into the control selection.
+//   2. Build the hopper once and, as asked: run the simulation; analyse
+//      stability (fixed point, Jacobian, eigenvalues of the closed-loop
+//      map); search the robustness limits ([P1] Definition 1).
+//   3. Collect the metrics by name: the run metrics (analysis/metrics.h),
+//      lambda_max, dvx_max, dphi_max, dphidot_max.
+// The fixed point search starts from <analysis fixed_point>, or from
+// in-place hopping [y0, 90deg, 0, 0] with y0 the height law's apex height
+// (the initial apex height when there is no height law).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "analysis/lqr_design.h"
+#include "analysis/metrics.h"
+#include "analysis/robustness.h"
+#include "analysis/stability.h"
+#include "io/scenario.h"
+
+namespace vppsim {
+
+struct StudyOptions {
+  bool simulate = true;
+  bool trajectory = true;
+  bool stability = false;
+  bool robustness = false;
+};
+
+// What the scenario itself asks for: a simulation with trajectory, and the
+// analyses of its <analysis> element.
+StudyOptions studyOptionsOf(const Scenario& sc);
+
+struct StudyRun {
+  std::string name;              // the variant's name; the scenario's name without <compare>
+  Scenario scenario;             // the configuration studied
+  std::string setup_failure;     // the LQR design failed: nothing was simulated or analysed
+  std::optional<LqrDesign> lqr;
+  bool simulated = false;
+  RunResult run;
+  std::optional<StabilityResult> stability;
+  std::optional<RobustnessResult> robustness;
+  Metrics metrics;
+
+  // "lqr_design_failed", or the run's outcome name, or "analysed" when the
+  // study did not simulate.
+  std::string outcome() const;
+  std::string reason() const;
+  // A run that ended at its hop or time limit, and no setup failure.
+  bool endedNormally() const;
+};
+
+Eigen::VectorXd nominalFixedPoint(const Scenario& sc);
+RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory);
+RobustnessSettings robustnessSettingsOf(const Scenario& sc);
+
+StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::string& name = "");
+
+// The scenario's runs: one per <variant>, or the scenario itself.
+std::vector<StudyRun> runScenario(const Scenario& sc, const StudyOptions& options);
+
+}  // namespace vppsim

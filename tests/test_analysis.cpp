@@ -1,0 +1,254 @@
+// Tests of the gait analyses on the real hopper ([P1] 2.2.2, 2.3.3): the
+// apex return map against whole runs, the finite-difference step study that
+// justifies the default steps, the LQR design checked by a second
+// formulation (the eigenvalues of A - B K against the Jacobian of the
+// closed-loop hopper's own map), the decoupling of the apex height, and a
+// sweep that gives the same numbers on 1 and 2 threads.
+//
+// Measured values are printed ("[Analysis...]" lines) so that the tolerances
+// can be re-justified when the integrator or the model changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "analysis/apex_map.h"
+#include "analysis/lqr_design.h"
+#include "analysis/stability.h"
+#include "io/scenario.h"
+#include "io/study.h"
+#include "io/sweep_output.h"
+#include "io/sweep_run.h"
+
+namespace vppsim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kApexHeight = 1.125;
+
+ControlSelection fpControl(double mu = 0.36) {
+  ControlSelection c;
+  c[Slot::LegPlacement] = {"vbla", {{"mu", mu}}};
+  c[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.08}, {"gamma", 0.0}}};
+  c[Slot::Height] = {"rest_length_at_mlc", {{"apex_height", kApexHeight}}};
+  return c;
+}
+
+ModelParams model() { return defaultTslipParams(); }
+
+Eigen::VectorXd inPlace() { return apexVector({kApexHeight, kPi / 2, 0.0, 0.0}); }
+
+TEST(AnalysisApexMap, FixedPointOfInPlaceHoppingMapsToItself) {
+  Hopper hopper(model(), fpControl());
+  const ApexMap map(hopper, {});
+  const ApexStep step = map(inPlace());
+  ASSERT_TRUE(step.ok) << step.reason;
+  const double err = (step.next - inPlace()).cwiseAbs().maxCoeff();
+  std::printf("[AnalysisApexMap] |F(S*) - S*| = %.3g, hop time %.6f s\n", err, step.hop_time);
+  // Symmetric in-place hopping returns to itself; the dead-beat height law
+  // and the integration (1e-10) bound the error.
+  EXPECT_LT(err, 1e-9);
+  EXPECT_EQ(map.hops(), 1);
+}
+
+TEST(AnalysisApexMap, OneHopAtATimeEqualsAContinuousRun) {
+  Hopper hopper(model(), fpControl());
+  RunSettings rs;
+  rs.hops = 5;
+  rs.accuracy = 1e-10;
+  const ApexState perturbed{kApexHeight, 100 * kDeg, 0.5, 20 * kDeg};
+  const RunResult run = hopper.run(perturbed, rs);
+  ASSERT_EQ(run.apexes.size(), 6u);
+  const ApexMap map(hopper, {});
+  double worst = 0;
+  for (int k = 0; k < 5; ++k) {
+    const ApexStep step = map(apexVector(run.apexes[k].state));
+    ASSERT_TRUE(step.ok) << step.reason;
+    worst = std::max(worst, (step.next - apexVector(run.apexes[k + 1].state)).cwiseAbs().maxCoeff());
+  }
+  std::printf("[AnalysisApexMap] map vs continuous run, worst apex difference %.3g\n", worst);
+  // The same dynamics restarted at each apex: only the integrator's step
+  // sequence differs, so the difference is of the order of the accuracy.
+  EXPECT_LT(worst, 1e-8);
+}
+
+TEST(AnalysisApexMap, FailuresAreOutcomesWithReasons) {
+  Hopper hopper(model(), fpControl());
+  const ApexMap map(hopper, {});
+  const ApexStep fallen = map(apexVector({kApexHeight, kPi, 0.0, 0.0}));
+  EXPECT_FALSE(fallen.ok);
+  EXPECT_EQ(fallen.outcome, Outcome::Fell);
+  EXPECT_NE(fallen.reason.find("fallen"), std::string::npos) << fallen.reason;
+  const ApexStep low = map(apexVector({0.5, kPi / 2, 0.0, 0.0}));
+  EXPECT_FALSE(low.ok);
+  EXPECT_EQ(low.outcome, Outcome::NoTouchdown);
+  EXPECT_FALSE(low.reason.empty());
+}
+
+// The step study behind defaultJacobianSteps(): central differences have a
+// truncation error O(h^2), so the change of the Jacobian from one decade of
+// h to the next falls by about 100 per decade while truncation dominates;
+// below h ~ 1e-5 the integration error, divided by h, takes over and the
+// change grows again. The default 1e-4 sits where the change is tiny.
+TEST(AnalysisStability, StepSizeStudyJustifiesTheDefaultSteps) {
+  Hopper hopper(model(), fpControl());
+  const ApexMap map(hopper, {});
+  const VectorMap f = vectorMapOf(map);
+  const double steps[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
+  std::vector<Eigen::MatrixXd> j;
+  for (double h : steps) {
+    const JacobianResult r = centralDifferenceJacobian(f, inPlace(), Eigen::VectorXd::Constant(4, h));
+    ASSERT_TRUE(r.ok) << r.failure;
+    j.push_back(r.jacobian);
+  }
+  std::vector<double> change;
+  for (std::size_t k = 1; k < j.size(); ++k) {
+    change.push_back((j[k] - j[k - 1]).cwiseAbs().maxCoeff());
+    std::printf("[AnalysisStability] h %.0e -> %.0e: max |dJ| = %.3g\n", steps[k - 1], steps[k],
+                change.back());
+  }
+  // O(h^2): the 1e-3 -> 1e-4 change is about 1/100 of the 1e-2 -> 1e-3 one.
+  EXPECT_GT(change[1] / change[0], 0.005);
+  EXPECT_LT(change[1] / change[0], 0.02);
+  // At the default the Jacobian is settled to a few 1e-9 ...
+  EXPECT_LT(change[2], 1e-8);
+  // ... and smaller steps only add integration noise.
+  EXPECT_GT(change[4], change[2]);
+  EXPECT_EQ(defaultJacobianSteps(), Eigen::VectorXd::Constant(4, 1e-4));
+}
+
+TEST(AnalysisStability, FixedPointFoundByNewtonFromAPerturbedStart) {
+  Hopper hopper(model(), fpControl());
+  const ApexMap map(hopper, {});
+  const Eigen::VectorXd start = apexVector({1.10, 92 * kDeg, 0.05, 0.05});
+  const StabilityResult r = analyseStability(map, start, {});
+  ASSERT_TRUE(r.ok) << r.failure;
+  std::printf("[AnalysisStability] Newton %d iterations, residual %.3g, lambda_max %.9f\n",
+              r.newton_iterations, r.residual, r.eigen.lambda_max);
+  // The only fixed point nearby is upright in-place hopping at the height law's 1.125 m.
+  EXPECT_LT((r.fixed_point - inPlace()).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LE(r.residual, 1e-10);
+  EXPECT_GT(r.newton_iterations, 0);
+}
+
+// The decoupling of eq. (7) at in-place hopping holds by symmetry: with the
+// trunk upright and no forward speed a change of the apex height changes only
+// the height, and the dead-beat height law returns the height to y_d whatever
+// the other states.
+TEST(AnalysisLqr, HeightDecouplesAtInPlaceHopping) {
+  LqrDesignSettings s;
+  s.weights = defaultLqrWeights();
+  ControlSelection c = fpControl();
+  c[Slot::VppAdaptation] = {"lqr", {}};
+  const LqrDesign d = designLqr(model(), c, inPlace(), s);
+  ASSERT_TRUE(d.ok) << d.failure;
+  std::printf("[AnalysisLqr] dropped height coupling %.3g, |A_S(y,y)| %.3g\n", d.dropped_coupling,
+              std::abs(d.A_full(0, 0)));
+  EXPECT_LT(d.dropped_coupling, 1e-8);
+  EXPECT_LT(std::abs(d.A_full(0, 0)), 1e-8);
+  EXPECT_EQ(d.states, (std::vector<int>{1, 2, 3}));
+}
+
+// Second formulation: the closed-loop eigenvalues the design predicts,
+// eig(A - B K) on the linearised VPPC-FP map, against the eigenvalues of the
+// finite-difference Jacobian of the hopper that runs the designed lqr law.
+// They differ by the finite-difference and linearisation errors only.
+TEST(AnalysisLqr, DesignedClosedLoopMatchesTheClosedLoopHopper) {
+  for (double mu : {0.25, 0.36}) {
+    ControlSelection c = fpControl(mu);
+    c[Slot::VppAdaptation] = {"lqr", {}};
+    LqrDesignSettings s;
+    s.weights = defaultLqrWeights();
+    const LqrDesign d = designLqr(model(), c, inPlace(), s);
+    ASSERT_TRUE(d.ok) << d.failure;
+    EXPECT_LE(d.lqr.residual, 1e-10);
+    EXPECT_LT(d.lqr.closed_loop.lambda_max, 1.0);
+    EXPECT_LT(d.lqr.closed_loop.lambda_max, d.open_loop.lambda_max);
+
+    Hopper closed(model(), withDesignedGain(c, d));
+    const ApexMap map(closed, {});
+    const StabilityResult r = analyseStability(map, inPlace(), {});
+    ASSERT_TRUE(r.ok) << r.failure;
+    // The full map has the height eigenvalue (~0, dead beat) besides the three of X.
+    std::vector<std::complex<double>> predicted = d.lqr.closed_loop.values;
+    predicted.push_back(d.A_full(0, 0));
+    double worst = 0;
+    for (const auto& z : predicted) {
+      double nearest = 1e9;
+      for (const auto& w : r.eigen.values) nearest = std::min(nearest, std::abs(z - w));
+      worst = std::max(worst, nearest);
+    }
+    std::printf("[AnalysisLqr] mu %.2f: K = [%.6f %.6f %.6f], lambda_max %.9f vs %.9f, worst |dlambda| %.3g\n",
+                mu, d.lqr.K(0, 0), d.lqr.K(0, 1), d.lqr.K(0, 2), d.lqr.closed_loop.lambda_max,
+                r.eigen.lambda_max, worst);
+    EXPECT_LT(worst, 1e-6);
+  }
+}
+
+TEST(AnalysisLqr, WrongNumberOfWeightsIsAFailureWithItsReason) {
+  LqrDesignSettings s;
+  s.weights = Eigen::VectorXd::Ones(2);
+  ControlSelection c = fpControl();
+  c[Slot::VppAdaptation] = {"lqr", {}};
+  const LqrDesign d = designLqr(model(), c, inPlace(), s);
+  EXPECT_FALSE(d.ok);
+  EXPECT_NE(d.failure.find("need 3 values"), std::string::npos) << d.failure;
+}
+
+TEST(AnalysisLqr, LawWithoutGainCannotBeBuiltSilently) {
+  ControlSelection c = fpControl();
+  c[Slot::VppAdaptation] = {"lqr", {}};
+  EXPECT_THROW(Hopper(model(), c), std::invalid_argument);
+}
+
+const char* const kSweepXml = R"(<scenario name="sweep-test">
+  <control>
+    <leg_placement><vbla mu="0.36"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08"/></hip_torque>
+    <height><rest_length_at_mlc apex_height="1.125"/></height>
+  </control>
+  <initial><apex height="1.125" vx="0.3" trunk_angle="95deg"/></initial>
+  <simulate hops="6" max_time="20"/>
+  <analysis><stability/></analysis>
+  <sweep metrics="lambda_max settling_time.vx final_apex.phi">
+    <parameter path="control/leg_placement/vbla@mu" values="0.3 0.36 0.45"/>
+    <parameter path="control/hip_torque/vppc@r_vpp" from="0.05" to="0.1" steps="2"/>
+  </sweep>
+</scenario>)";
+
+TEST(AnalysisSweep, SameNumbersOnOneAndTwoThreads) {
+  const Scenario sc = readScenarioText(kSweepXml, "sweep-test.xml");
+  SweepRunOptions one;
+  one.threads = 1;
+  one.progress = Progress::Mode::Quiet;
+  SweepRunOptions two = one;
+  two.threads = 2;
+  const SweepResult a = runSweep(sc, one);
+  const SweepResult b = runSweep(sc, two);
+  EXPECT_EQ(a.threads, 1u);
+  EXPECT_EQ(b.threads, 2u);
+  ASSERT_EQ(a.points.size(), 6u);
+  EXPECT_EQ(sweepCsv(a), sweepCsv(b));
+  // Grid order, first parameter slowest.
+  EXPECT_DOUBLE_EQ(a.points[1].values[0], 0.3);
+  EXPECT_DOUBLE_EQ(a.points[1].values[1], 0.1);
+  EXPECT_DOUBLE_EQ(a.points[2].values[0], 0.36);
+  // Each point is the scenario with its values: the point (0.36, 0.05)
+  // equals a single study of the scenario with those --set values.
+  std::string plain = kSweepXml;
+  plain.erase(plain.find("<sweep"), plain.find("</sweep>") + 8 - plain.find("<sweep"));
+  const Scenario single =
+      readScenarioText(plain, "plain.xml",
+                       {parseOverride("control/leg_placement/vbla@mu=0.36"),
+                        parseOverride("control/hip_torque/vppc@r_vpp=0.05")});
+  StudyOptions options = studyOptionsOf(single);
+  options.trajectory = false;
+  const StudyRun run = runStudy(single, options);
+  EXPECT_EQ(run.metrics.at("lambda_max"), a.points[2].metrics.at("lambda_max"));
+  EXPECT_EQ(run.metrics.at("final_apex.phi"), a.points[2].metrics.at("final_apex.phi"));
+}
+
+}  // namespace
+}  // namespace vppsim
