@@ -17,3 +17,11 @@ foreach(scenario ${scenario_files})
   get_filename_component(name ${scenario} NAME_WE)
   add_test(NAME scenario.${name} COMMAND vppsim check ${scenario})
 endforeach()
+
+# The long studies (full maps, minutes to hours) are not run in the tests;
+# each is read and validated, grid point by grid point.
+file(GLOB study_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/studies/*.xml)
+foreach(study ${study_files})
+  get_filename_component(name ${study} NAME_WE)
+  add_test(NAME study.${name} COMMAND vppsim validate ${study})
+endforeach()
