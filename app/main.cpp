@@ -36,7 +36,10 @@ using namespace vppsim;
 constexpr int kExitExpectationFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitOutcome = 3;
-const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml";
+// The main job: [P1] Fig. 6, VPPC-FP against VPPC-LQR after the perturbation.
+const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-compare.xml";
+// The benchmark's hop: VPPC-FP with height control from the Fig. 6 apex.
+const char* const kBenchScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml";
 
 std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> out;
@@ -155,7 +158,7 @@ int listCommand() {
       std::printf("      senses: %s\n", sensors.empty() ? "nothing" : sensors.c_str());
       for (const ParamSpec& p : law.params)
         std::printf("      %-12s %-8s default %-10s range %-22s %s\n", p.name.c_str(),
-                    unitSymbol(p.unit), formatValue(p, p.default_value).c_str(),
+                    unitSymbol(p.unit), p.list ? "(a list)" : formatValue(p, p.default_value).c_str(),
                     p.rangeText().c_str(), p.meaning.c_str());
     }
   }
@@ -165,7 +168,7 @@ int listCommand() {
 // Milliseconds per TSLIP hop, with steps and realisations per hop, and the
 // apex error after 10 hops against a 1e-12 reference ([P1] Fig. 6 start).
 int benchCommand(int hops) {
-  const Scenario sc = readScenarioFile(kDefaultScenario);
+  const Scenario sc = readScenarioFile(kBenchScenario);
   Hopper hopper(sc.model, sc.control);
   auto runAt = [&](double accuracy, int n) {
     RunSettings rs = runSettingsOf(sc, false);

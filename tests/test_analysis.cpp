@@ -203,6 +203,40 @@ TEST(AnalysisLqr, LawWithoutGainCannotBeBuiltSilently) {
   EXPECT_THROW(Hopper(model(), c), std::invalid_argument);
 }
 
+// An explicit gain="..." skips the design; the designed gain written back
+// as an explicit one must give the same run to the last bit.
+TEST(AnalysisLqr, ExplicitGainReproducesTheDesignedRun) {
+  const std::string xml = R"(<scenario name="lqr">
+  <control>
+    <leg_placement><vbla mu="0.25"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08"/></hip_torque>
+    <vpp_adaptation><lqr/></vpp_adaptation>
+    <height><rest_length_at_mlc apex_height="1.125"/></height>
+  </control>
+  <initial><apex height="1.125" vx="1" trunk_angle="100deg" trunk_rate="20deg/s"/></initial>
+  <simulate hops="8"/>
+</scenario>)";
+  StudyOptions options;
+  options.trajectory = false;
+  const StudyRun designed = runStudy(readScenarioText(xml, "lqr.xml"), options);
+  ASSERT_TRUE(designed.lqr && designed.lqr->ok);
+  const std::vector<double>& gain =
+      designed.scenario.control.at(Slot::VppAdaptation).params.list("gain");
+  ASSERT_EQ(gain.size(), 3u);
+  char text[200];
+  std::snprintf(text, sizeof text, "control/vpp_adaptation/lqr@gain=%.17g %.17g %.17g", gain[0],
+                gain[1], gain[2]);
+  const StudyRun given = runStudy(readScenarioText(xml, "lqr.xml", {parseOverride(text)}), options);
+  EXPECT_FALSE(given.lqr);
+  ASSERT_EQ(given.run.apexes.size(), designed.run.apexes.size());
+  for (std::size_t k = 0; k < given.run.apexes.size(); ++k) {
+    EXPECT_EQ(given.run.apexes[k].gamma, designed.run.apexes[k].gamma) << k;
+    EXPECT_EQ(given.run.apexes[k].state.phi, designed.run.apexes[k].state.phi) << k;
+  }
+  // The feedback acts: gamma departs from gamma* = 0 at the perturbed apex.
+  EXPECT_GT(std::abs(designed.run.apexes[0].gamma), 1e-3);
+}
+
 const char* const kSweepXml = R"(<scenario name="sweep-test">
   <control>
     <leg_placement><vbla mu="0.36"/></leg_placement>
