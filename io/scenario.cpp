@@ -525,13 +525,7 @@ class Reader {
     std::vector<double> values;
     const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
     if (!raw) return values;
-    const std::string text = raw;
-    std::size_t begin = text.find_first_not_of(" \t\r\n");
-    while (begin != std::string::npos) {
-      const std::size_t end = text.find_first_of(" \t\r\n", begin);
-      values.push_back(convert(e, spec, text.substr(begin, end - begin)));
-      begin = end == std::string::npos ? end : text.find_first_not_of(" \t\r\n", end);
-    }
+    for (const std::string& word : words(raw)) values.push_back(convert(e, spec, word));
     if (values.empty()) failAttr(e, spec.name, "empty list; expected numbers separated by blanks");
     return values;
   }
