@@ -1,5 +1,6 @@
-// Parameter declarations for the TSLIP model ([P1] Table 1, TSLIP column) and
-// the checks that relate several parameters.
+// Parameter declarations for the TSLIP and XTSLIP models ([P1] Table 1), the
+// leg-mass family of [P1] 3.2.1 and the checks that relate several
+// parameters. Formulas and the reading of 3.2.1 are in parameters.h.
 #include "bodies/parameters.h"
 
 #include <cmath>
@@ -22,6 +23,14 @@ std::string number(double v) {
   os << v;
   return os.str();
 }
+
+// [P1] Table 1, XTSLIP column (the TSLIP column is the TrunkParams and
+// LegParams member defaults).
+struct XtslipTable {
+  double trunk_mass, trunk_inertia, trunk_hip_to_com;
+  double leg_mass, leg_inertia, leg_hip_to_com;
+};
+constexpr XtslipTable kXtslip{54.0, 10.6, 0.33, 26.0, 2.76, 0.45};
 }  // namespace
 
 const char* unitSymbol(Unit unit) {
@@ -87,34 +96,96 @@ double stiffnessFromRelative(double relative_stiffness, const ModelParams& p) {
   return relative_stiffness * p.totalMass() * p.gravity / p.leg.rest_length;
 }
 
+const char* modelTypeName(ModelType type) {
+  switch (type) {
+    case ModelType::Tslip: return "tslip";
+    case ModelType::Xtslip: return "xtslip";
+  }
+  return "?";
+}
+
 ModelParams defaultTslipParams() {
   ModelParams p;
   p.leg.stiffness = stiffnessFromRelative(20.0, p);
   return p;
 }
 
-const std::vector<ParamSpec>& trunkParamSpecs() {
-  static const std::vector<ParamSpec> specs = {
-      {"mass", Unit::Kilogram, 80.0, 0.0, 1e4, false, true, "trunk mass m_t ([P1] Table 1)"},
-      {"inertia", Unit::KilogramMeter2, 10.5, 0.0, 1e4, false, true,
-       "trunk moment of inertia J_t about its CoM"},
-      {"hip_to_com", Unit::Meter, 0.075, 0.0, 2.0, true, true,
-       "distance r_CoM from the hip up the trunk axis to the trunk CoM"},
-  };
-  return specs;
+ModelParams defaultXtslipParams() {
+  ModelParams p;
+  p.type = ModelType::Xtslip;
+  p.trunk = {kXtslip.trunk_mass, kXtslip.trunk_inertia, kXtslip.trunk_hip_to_com};
+  p.leg.mass = kXtslip.leg_mass;
+  p.leg.inertia = kXtslip.leg_inertia;
+  p.leg.hip_to_com = kXtslip.leg_hip_to_com;
+  p.leg_mass_ratio = p.leg.mass / p.totalMass();
+  p.leg.stiffness = stiffnessFromRelative(20.0, p);
+  return p;
 }
 
-const std::vector<ParamSpec>& legParamSpecs() {
-  static const std::vector<ParamSpec> specs = {
+ModelParams defaultParams(ModelType type) {
+  return type == ModelType::Xtslip ? defaultXtslipParams() : defaultTslipParams();
+}
+
+ModelParams xtslipFamily(double ratio) {
+  if (!(ratio >= 0 && ratio <= 0.5))
+    throw std::invalid_argument("xtslipFamily: leg mass ratio p = m_l / m must be in [0, 0.5], got " +
+                                number(ratio));
+  const TrunkParams tslip;
+  const double m = tslip.mass;
+  // Table 1's XTSLIP leg is 26 of the 80 kg; the inertias grow in
+  // proportion to p, reaching Table 1 there.
+  const double s = ratio / (kXtslip.leg_mass / m);
+  ModelParams p = defaultXtslipParams();
+  p.leg.mass = ratio * m;
+  p.leg.inertia = s * kXtslip.leg_inertia;
+  p.trunk.mass = (1.0 - ratio) * m;
+  p.trunk.inertia = tslip.inertia + s * (kXtslip.trunk_inertia - tslip.inertia);
+  // Standing whole-body CoM stays tslip.hip_to_com above the hip.
+  p.trunk.hip_to_com = (tslip.hip_to_com + ratio * p.leg.hip_to_com) / (1.0 - ratio);
+  p.leg_mass_ratio = ratio;
+  p.leg.stiffness = stiffnessFromRelative(20.0, p);
+  return p;
+}
+
+const std::vector<ParamSpec>& trunkParamSpecs(ModelType type) {
+  const auto make = [](double mass, double inertia, double hip_to_com) {
+    return std::vector<ParamSpec>{
+        {"mass", Unit::Kilogram, mass, 0.0, 1e4, false, true, "trunk mass m_t ([P1] Table 1)"},
+        {"inertia", Unit::KilogramMeter2, inertia, 0.0, 1e4, false, true,
+         "trunk moment of inertia J_t about its CoM"},
+        {"hip_to_com", Unit::Meter, hip_to_com, 0.0, 2.0, true, true,
+         "distance r_CoM from the hip up the trunk axis to the trunk CoM"},
+    };
+  };
+  const TrunkParams tslip;
+  static const std::vector<ParamSpec> tslip_specs =
+      make(tslip.mass, tslip.inertia, tslip.hip_to_com);
+  static const std::vector<ParamSpec> xtslip_specs =
+      make(kXtslip.trunk_mass, kXtslip.trunk_inertia, kXtslip.trunk_hip_to_com);
+  return type == ModelType::Xtslip ? xtslip_specs : tslip_specs;
+}
+
+const std::vector<ParamSpec>& legParamSpecs(ModelType type) {
+  static const std::vector<ParamSpec> tslip_specs = {
       {"rest_length", Unit::Meter, 1.0, 0.0, 10.0, false, true, "leg rest length l_0"},
       {"relative_stiffness", Unit::None, 20.0, 0.0, 1e4, false, true,
-       "dimensionless stiffness k~ = k l_0 / (m g); not together with stiffness"},
+       "dimensionless stiffness k~ = k l_0 / (m g), m the total mass; not together with stiffness"},
       {"stiffness", Unit::NewtonPerMeter, kNoDefault, 0.0, 1e8, false, true,
        "leg stiffness k; replaces relative_stiffness when given"},
       {"damping_ratio", Unit::None, 0.0, 0.0, 1.0, true, false,
-       "d~ = d / (2 sqrt(m k)); d~ >= 1 (d^2 >= 4 k m) allows no bounce"},
+       "d~ = d / (2 sqrt(m k)), m the total mass; d~ >= 1 (d^2 >= 4 k m) allows no bounce"},
   };
-  return specs;
+  static const std::vector<ParamSpec> xtslip_specs = [] {
+    std::vector<ParamSpec> specs = tslip_specs;
+    specs.push_back({"mass", Unit::Kilogram, kXtslip.leg_mass, 0.0, 1e4, false, true,
+                     "leg mass m_l ([P1] Table 1)"});
+    specs.push_back({"inertia", Unit::KilogramMeter2, kXtslip.leg_inertia, 0.0, 1e4, false, true,
+                     "leg moment of inertia J_l about the leg CoM"});
+    specs.push_back({"hip_to_com", Unit::Meter, kXtslip.leg_hip_to_com, 0.0, 10.0, false, false,
+                     "distance r_leg from the hip down the leg axis to the leg CoM; below rest_length"});
+    return specs;
+  }();
+  return type == ModelType::Xtslip ? xtslip_specs : tslip_specs;
 }
 
 const std::vector<ParamSpec>& gravityParamSpecs() {
@@ -124,16 +195,52 @@ const std::vector<ParamSpec>& gravityParamSpecs() {
   return specs;
 }
 
+const ParamSpec& legMassRatioSpec() {
+  static const ParamSpec spec{
+      "leg_mass_ratio", Unit::None, kNoDefault, 0.0, 0.5, false, true,
+      "p = m_l / m: the XTSLIP model of the leg-mass family ([P1] 3.2.1) replaces masses, "
+      "inertias and trunk hip_to_com; p = 0 is <model type=\"tslip\">"};
+  return spec;
+}
+
 void validate(const ModelParams& p) {
-  if (!(p.trunk.mass > 0) || !(p.trunk.inertia > 0))
-    throw std::invalid_argument("trunk mass and inertia must be positive");
-  if (!(p.leg.rest_length > 0) || !(p.leg.stiffness > 0))
-    throw std::invalid_argument("leg rest length and stiffness must be positive");
-  if (!(p.gravity > 0)) throw std::invalid_argument("gravity must be positive");
-  if (!(p.leg.damping_ratio >= 0 && p.leg.damping_ratio < 1))
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0; };
+  if (!positive(p.trunk.mass) || !positive(p.trunk.inertia))
+    throw std::invalid_argument("trunk mass and inertia must be positive, got m_t = " +
+                                number(p.trunk.mass) + " kg, J_t = " + number(p.trunk.inertia) +
+                                " kg m^2");
+  if (!(std::isfinite(p.trunk.hip_to_com) && p.trunk.hip_to_com >= 0))
+    throw std::invalid_argument("trunk hip_to_com must be >= 0, got " + number(p.trunk.hip_to_com) +
+                                " m");
+  if (!positive(p.leg.rest_length) || !positive(p.leg.stiffness))
+    throw std::invalid_argument("leg rest length and stiffness must be positive, got l0 = " +
+                                number(p.leg.rest_length) + " m, k = " + number(p.leg.stiffness) +
+                                " N/m");
+  if (!positive(p.gravity)) throw std::invalid_argument("gravity must be positive, got " + number(p.gravity));
+  if (p.type == ModelType::Tslip) {
+    if (p.leg.mass != 0 || p.leg.inertia != 0 || p.leg.hip_to_com != 0)
+      throw std::invalid_argument(
+          "the TSLIP leg is massless: leg mass, inertia and hip_to_com must be 0, got m_l = " +
+          number(p.leg.mass) + " kg, J_l = " + number(p.leg.inertia) + " kg m^2, r_leg = " +
+          number(p.leg.hip_to_com) + " m; use the XTSLIP model for a leg with mass");
+  } else {
+    if (!positive(p.leg.mass) || !positive(p.leg.inertia))
+      throw std::invalid_argument("XTSLIP leg mass and inertia must be positive, got m_l = " +
+                                  number(p.leg.mass) + " kg, J_l = " + number(p.leg.inertia) +
+                                  " kg m^2 (a massless leg is the TSLIP model)");
+    if (!(positive(p.leg.hip_to_com) && p.leg.hip_to_com < p.leg.rest_length))
+      throw std::invalid_argument("XTSLIP leg hip_to_com must be in (0, rest_length) = (0, " +
+                                  number(p.leg.rest_length) + ") m, got " +
+                                  number(p.leg.hip_to_com) + " m");
+  }
+  if (!(std::isfinite(p.leg.damping_ratio) && p.leg.damping_ratio >= 0))
+    throw std::invalid_argument("leg damping ratio must be >= 0, got " + number(p.leg.damping_ratio));
+  // The test is on d itself, as the stance dynamics sees it.
+  const double d = p.legDamping();
+  if (d * d >= 4.0 * p.leg.stiffness * p.totalMass())
     throw std::invalid_argument(
-        "leg damping ratio must be in [0, 1): d^2 >= 4 k m means the leg never rebounds "
-        "([P1] eq. 17: omega = sqrt(4 k m - d^2) / (2 m) must be real)");
+        "leg damping ratio must be below 1: with d^2 >= 4 k m the stance is overdamped and never "
+        "reaches takeoff ([P1] 2.4.2), got d~ = " + number(p.leg.damping_ratio));
 }
 
 }  // namespace vppsim

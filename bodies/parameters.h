@@ -1,5 +1,11 @@
-// Model parameters of the TSLIP hopper ([P1] section 2.1.1, Table 1 TSLIP
-// column) with units, defaults, valid ranges and validation.
+// Model parameters of the TSLIP and XTSLIP hoppers ([P1] sections 2.1.1,
+// 2.1.2, Table 1) with units, defaults, valid ranges and validation, and the
+// leg-mass family of [P1] 3.2.1 between them.
+//
+// TSLIP: rigid trunk, massless leg (leg mass, inertia and hip_to_com are 0).
+// XTSLIP: part of the total mass m = m_t + m_l moves into the leg. Everything
+// that [P1] normalises by "the" mass uses the total mass: k~ = k l0 / (m g),
+// d~ = d / (2 sqrt(m k)) ([P1] 2.1.2).
 //
 // Every public parameter is declared once as a ParamSpec; the scenario reader,
 // the `vppsim list` catalogue and the docs all read these declarations, so a
@@ -55,7 +61,7 @@ struct ParamValues : std::map<std::string, double> {
 // Formats a value in the parameter's unit for messages ("1.7", "110deg").
 std::string formatValue(const ParamSpec& spec, double value);
 
-enum class ModelType { Tslip };
+enum class ModelType { Tslip, Xtslip };
 
 struct TrunkParams {
   double mass = 80.0;        // m_t, kg
@@ -66,7 +72,11 @@ struct TrunkParams {
 struct LegParams {
   double rest_length = 1.0;  // l_0, m
   double stiffness = 0.0;    // k, N/m (derived from relative_stiffness if not given)
-  double damping_ratio = 0.0;// d~ = d / (2 sqrt(m k)), [P1] 2.1.2
+  double damping_ratio = 0.0;// d~ = d / (2 sqrt(m k)), m the total mass, [P1] 2.1.2
+  // XTSLIP only; 0 for the massless TSLIP leg.
+  double mass = 0.0;         // m_l, kg
+  double inertia = 0.0;      // J_l about the leg CoM, kg m^2
+  double hip_to_com = 0.0;   // r_leg, from the hip down the leg axis to the leg CoM, m
 };
 
 struct ModelParams {
@@ -74,25 +84,65 @@ struct ModelParams {
   TrunkParams trunk;
   LegParams leg;
   double gravity = 9.81;     // g, m/s^2
+  // p = m_l / m, for reporting only (the model reads trunk and leg); set by
+  // defaultXtslipParams, xtslipFamily and the scenario reader.
+  double leg_mass_ratio = 0;
 
-  double totalMass() const { return trunk.mass; }
+  double totalMass() const { return trunk.mass + leg.mass; }
   // Leg damping coefficient d = 2 d~ sqrt(m k) (N s/m), [P1] 2.1.2.
   double legDamping() const;
   // k~ = k l0 / (m g), [P1] 2.1.2.
   double relativeStiffness() const;
 };
 
+// Scenario names "tslip", "xtslip".
+const char* modelTypeName(ModelType type);
+
 // TSLIP defaults with k~ = 20 ([P1] 3.1.1: "we choose the intermediate value").
 ModelParams defaultTslipParams();
+// XTSLIP defaults, [P1] Table 1 XTSLIP column: trunk 54 kg, 10.6 kg m^2,
+// r_CoM 0.33 m; leg 26 kg, 2.76 kg m^2, r_leg 0.45 m; l0 1 m, g 9.81; k~ = 20
+// with the total mass 80 kg; d~ = 0.
+ModelParams defaultXtslipParams();
+// The defaults of either type.
+ModelParams defaultParams(ModelType type);
+
+// The leg-mass family of [P1] 3.2.1, type XTSLIP, leg mass ratio p in
+// [0, 0.5]: "the leg mass and inertia increasing from zero, as in the TSLIP
+// model, to their values in the XTSLIP model; the mass and the CoM position
+// of the trunk were adapted in order to keep constant the total mass and CoM
+// position when standing". Our reading ([P1] gives no formulas):
+//   m = 80 kg, m_l = p m, m_t = (1 - p) m, r_leg = 0.45 m for every p;
+//   standing (leg vertical at rest length, trunk upright) the whole-body CoM
+//   is r_t above the hip for TSLIP, r_t0 = 0.075 m. The trunk CoM is r_t
+//   above and the leg CoM r_leg below the hip, so
+//   (1 - p) r_t - p r_leg = r_t0  gives  r_t = (r_t0 + p r_leg) / (1 - p)
+//   (p_X = 26/80: 0.3278 m; Table 1 rounds it to 0.33 m);
+//   J_l = (p / p_X) 2.76 kg m^2 and J_t = 10.5 + (p / p_X)(10.6 - 10.5) kg m^2,
+//   linear in p, [P1] does not say how they grow.
+// l0, g, d~ and k (k~ = 20, the total mass is constant) are the XTSLIP
+// defaults. p = 0 gives the TSLIP masses, but validate() rejects a massless
+// XTSLIP leg: simulate p = 0 as type TSLIP. Throws std::invalid_argument
+// for p outside [0, 0.5].
+ModelParams xtslipFamily(double p);
+
+// k = k~ m g / l0 with m the total mass ([P1] 2.1.2).
 double stiffnessFromRelative(double relative_stiffness, const ModelParams& p);
 
-// Declarations of the <trunk>, <leg> and <gravity> attributes.
-const std::vector<ParamSpec>& trunkParamSpecs();
-const std::vector<ParamSpec>& legParamSpecs();
+// Declarations of the <trunk>, <leg> and <gravity> attributes, with the
+// defaults of the model type. The XTSLIP leg adds mass, inertia and
+// hip_to_com to the TSLIP leg's attributes.
+const std::vector<ParamSpec>& trunkParamSpecs(ModelType type = ModelType::Tslip);
+const std::vector<ParamSpec>& legParamSpecs(ModelType type = ModelType::Tslip);
 const std::vector<ParamSpec>& gravityParamSpecs();
+// The <model leg_mass_ratio> attribute (XTSLIP only), p in (0, 0.5].
+const ParamSpec& legMassRatioSpec();
 
 // Cross-parameter checks that single ranges cannot express; throws
-// std::invalid_argument with the reason.
+// std::invalid_argument with the reason. Both types: masses, inertias,
+// rest length, stiffness and gravity positive and finite, trunk hip_to_com
+// >= 0, d~ >= 0 and d^2 < 4 k m. TSLIP: leg mass, inertia and hip_to_com 0.
+// XTSLIP: leg mass and inertia > 0, 0 < hip_to_com < rest_length.
 void validate(const ModelParams& params);
 
 }  // namespace vppsim

@@ -10,6 +10,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -50,8 +51,10 @@ constexpr IntegratorEntry kIntegrators[] = {
     {IntegratorKind::SimbodyCpodes, "simbody_cpodes"},
 };
 
-const std::vector<ParamSpec>& apexSpecs() {
-  static const std::vector<ParamSpec> specs = {
+// The <apex> attributes: TSLIP [y, phi, xdot, phidot], XTSLIP adds the leg
+// angle and rate ([P1] eq. 1).
+const std::vector<ParamSpec>& apexSpecs(ModelType type) {
+  static const std::vector<ParamSpec> tslip = {
       {"height", Unit::Meter, 1.125, 0.0, 100.0, false, true, "CoM height y at apex"},
       {"vx", Unit::MeterPerSecond, 0.0, -50.0, 50.0, true, true, "forward CoM speed at apex"},
       {"trunk_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
@@ -59,7 +62,15 @@ const std::vector<ParamSpec>& apexSpecs() {
       {"trunk_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true,
        "trunk angular rate at apex"},
   };
-  return specs;
+  static const std::vector<ParamSpec> xtslip = [] {
+    std::vector<ParamSpec> specs = tslip;
+    specs.push_back({"leg_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+                     "leg angle phi_l (foot to hip) from +x, 90deg vertical"});
+    specs.push_back({"leg_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true,
+                     "leg angular rate at apex"});
+    return specs;
+  }();
+  return type == ModelType::Xtslip ? xtslip : tslip;
 }
 
 const std::vector<ParamSpec>& simulateSpecs() {
@@ -274,7 +285,7 @@ class Reader {
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
     s.control = control(find(c, "control"));
-    s.initial = initial(find(c, "initial"));
+    s.initial = initial(find(c, "initial"), s.model.type);
     s.simulate = simulate(find(c, "simulate"));
     s.output = output(find(c, "output"));
     s.analysis = analysis(find(c, "analysis"));
@@ -620,16 +631,33 @@ class Reader {
     return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
   }
 
+  // The model type's defaults ([P1] Table 1), or with leg_mass_ratio the
+  // XTSLIP of the leg-mass family ([P1] 3.2.1); explicit <trunk>, <leg> and
+  // <gravity> attributes override either.
   ModelParams model(const XMLElement* e) const {
     ModelParams p = defaultTslipParams();
     if (!e) return p;
-    checkAttributes(e, {"type"});
-    text(e, {"type", false, "tslip", {"tslip"}});
+    checkAttributes(e, {"type", "leg_mass_ratio"});
+    const char* xtslip = modelTypeName(ModelType::Xtslip);
+    const std::string type =
+        text(e, {"type", false, modelTypeName(ModelType::Tslip), {modelTypeName(ModelType::Tslip), xtslip}});
+    p = defaultParams(type == xtslip ? ModelType::Xtslip : ModelType::Tslip);
+    if (e->Attribute("leg_mass_ratio")) {
+      if (p.type != ModelType::Xtslip)
+        failAttr(e, "leg_mass_ratio", "only for <model type=\"xtslip\">; the TSLIP leg is massless");
+      p = xtslipFamily(*number(e, legMassRatioSpec()));
+    }
     const Children c = children(e, {"trunk", "leg", "gravity"});
-    const ParamValues trunk = read(find(c, "trunk"), trunkParamSpecs()).numbers;
+    const ParamValues trunk =
+        read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type),
+                                            {{"mass", p.trunk.mass},
+                                             {"inertia", p.trunk.inertia},
+                                             {"hip_to_com", p.trunk.hip_to_com}}))
+            .numbers;
     p.trunk = {trunk.at("mass"), trunk.at("inertia"), trunk.at("hip_to_com")};
     p.gravity = read(find(c, "gravity"), gravityParamSpecs()).numbers.at("g");
     readLeg(find(c, "leg"), p);
+    p.leg_mass_ratio = p.leg.mass / p.totalMass();
     try {
       validate(p);
     } catch (const std::invalid_argument& x) {
@@ -638,18 +666,40 @@ class Reader {
     return p;
   }
 
-  // Leg stiffness is given either directly or relative to m g / l_0 ([P1]
-  // 2.1.2); the relative form needs trunk mass and gravity, read before.
+  // specs with the defaults replaced by the values of the model being read.
+  static std::vector<ParamSpec> withDefaults(std::vector<ParamSpec> specs,
+                                             const std::map<std::string, double>& defaults) {
+    for (ParamSpec& spec : specs) {
+      const auto it = defaults.find(spec.name);
+      if (it != defaults.end()) spec.default_value = it->second;
+    }
+    return specs;
+  }
+
+  // Leg stiffness is given either directly or relative to m g / l_0 with m
+  // the total mass ([P1] 2.1.2); the relative form needs trunk mass and
+  // gravity, read before, and the leg mass, read here first. Absent
+  // attributes keep the values of p (the model type's defaults).
   void readLeg(const XMLElement* e, ModelParams& p) const {
-    std::vector<std::string> allowed;
-    for (const auto& s : legParamSpecs()) allowed.push_back(s.name);
+    const std::vector<ParamSpec> specs =
+        withDefaults(legParamSpecs(p.type), {{"rest_length", p.leg.rest_length},
+                                             {"damping_ratio", p.leg.damping_ratio},
+                                             {"mass", p.leg.mass},
+                                             {"inertia", p.leg.inertia},
+                                             {"hip_to_com", p.leg.hip_to_com}});
     if (e) {
+      if (p.type == ModelType::Tslip)
+        for (const char* name : {"mass", "inertia", "hip_to_com"})
+          if (e->Attribute(name))
+            failAttr(e, name, "the TSLIP leg is massless; use <model type=\"xtslip\">");
+      std::vector<std::string> allowed;
+      for (const auto& s : specs) allowed.push_back(s.name);
       checkAttributes(e, allowed);
       children(e, {});
     }
     ParamValues v;
     std::set<std::string> given;
-    for (const ParamSpec& spec : legParamSpecs()) {
+    for (const ParamSpec& spec : specs) {
       const std::optional<double> x = number(e, spec);
       if (x) given.insert(spec.name);
       v[spec.name] = x.value_or(spec.default_value);
@@ -662,6 +712,35 @@ class Reader {
     }
     p.leg.rest_length = v.at("rest_length");
     p.leg.damping_ratio = v.at("damping_ratio");
+    if (p.type == ModelType::Xtslip) {
+      p.leg.mass = v.at("mass");
+      p.leg.inertia = v.at("inertia");
+      p.leg.hip_to_com = v.at("hip_to_com");
+      // The leg CoM lies on the leg, between hip and foot of the uncompressed
+      // leg: each of the two bounds the other's range.
+      if (!(p.leg.hip_to_com < p.leg.rest_length)) {
+        const auto spec = [&](const std::string& name) {
+          return *std::find_if(specs.begin(), specs.end(),
+                               [&](const ParamSpec& s) { return s.name == name; });
+        };
+        ParamSpec range = spec("hip_to_com");
+        std::string attr = "hip_to_com", bound = "below rest_length";
+        double value = p.leg.hip_to_com;
+        if (given.count("hip_to_com")) {
+          range.max = p.leg.rest_length;
+          range.max_inclusive = false;
+        } else {
+          range = spec("rest_length");
+          range.min = p.leg.hip_to_com;
+          range.min_inclusive = false;
+          attr = "rest_length";
+          bound = "above the leg's hip_to_com";
+          value = p.leg.rest_length;
+        }
+        failAttr(e, attr, "must be in " + range.rangeText() + " (" + bound + "), got " +
+                              formatValue(range, value));
+      }
+    }
     p.leg.stiffness = given.count("stiffness")
                           ? v.at("stiffness")
                           : stiffnessFromRelative(v.at("relative_stiffness"), p);
@@ -700,14 +779,25 @@ class Reader {
     return {entry->name, read(l, entry->params).numbers};
   }
 
-  ApexState initial(const XMLElement* e) const {
+  // The apex state of the model type: XTSLIP adds the leg angle and rate
+  // ([P1] eq. 1).
+  ApexState initial(const XMLElement* e, ModelType type) const {
     const XMLElement* apex = nullptr;
     if (e) {
       checkAttributes(e, {});
       apex = find(children(e, {"apex"}), "apex");
     }
-    const ParamValues v = read(apex, apexSpecs()).numbers;
-    return {v.at("height"), v.at("trunk_angle"), v.at("vx"), v.at("trunk_rate")};
+    if (apex && type == ModelType::Tslip)
+      for (const char* name : {"leg_angle", "leg_rate"})
+        if (apex->Attribute(name))
+          failAttr(apex, name, "TSLIP has no leg state in flight; use <model type=\"xtslip\">");
+    const ParamValues v = read(apex, apexSpecs(type)).numbers;
+    ApexState a{v.at("height"), v.at("trunk_angle"), v.at("vx"), v.at("trunk_rate")};
+    if (type == ModelType::Xtslip) {
+      a.phi_leg = v.at("leg_angle");
+      a.phi_leg_rate = v.at("leg_rate");
+    }
+    return a;
   }
 
   SimulateOptions simulate(const XMLElement* e) const {

@@ -80,7 +80,7 @@ TEST(ScenarioReader, FullScenarioInSiUnits) {
   EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.1);
   EXPECT_DOUBLE_EQ(s.model.gravity, 9.81);
 
-  ASSERT_EQ(s.control.size(), 4u);
+  ASSERT_EQ(s.control.size(), 5u);
   EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.25);
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
@@ -129,7 +129,7 @@ TEST(ScenarioReader, DefaultsForEverythingAbsent) {
   EXPECT_DOUBLE_EQ(s.model.trunk.mass, 80.0);
   EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
   EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.0);
-  ASSERT_EQ(s.control.size(), 4u);
+  ASSERT_EQ(s.control.size(), 5u);
   EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.36);
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "none");
@@ -205,7 +205,7 @@ TEST(ScenarioReaderErrors, UnknownElement) {
       "  <foo/>",
       "</control>"}));
   EXPECT_EQ(m, "t.xml:5: <control> unknown element <foo>; allowed: leg_placement, hip_torque, "
-               "vpp_adaptation, height");
+               "vpp_adaptation, height, flight_hip");
 }
 
 TEST(ScenarioReaderErrors, UnknownElementAtTopLevel) {
@@ -267,7 +267,7 @@ TEST(ScenarioReaderErrors, AngleOutOfRangeInDegrees) {
 TEST(ScenarioReaderErrors, UnknownLaw) {
   EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque>", "",
                                   "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
-            "t.xml:5: <hip_torque> unknown law <vpc>; registered: hzd, none, vppc");
+            "t.xml:5: <hip_torque> unknown law <vpc>; registered: evppc, hzd, none, vppc");
 }
 
 TEST(ScenarioReaderErrors, SlotWithoutOrWithTwoLaws) {
@@ -326,8 +326,8 @@ TEST(ScenarioReaderErrors, UnknownChoice) {
                   "simbody_cpodes"});
   expectContains(errorOf(scenarioWith({"<output plots=\"yes\"/>"})),
                  {"t.xml:2: <output> plots:", "true, false"});
-  expectContains(errorOf(scenarioWith({"<model type=\"xtslip\"/>"})),
-                 {"t.xml:2: <model> type:", "tslip"});
+  expectContains(errorOf(scenarioWith({"<model type=\"slip\"/>"})),
+                 {"t.xml:2: <model> type:", "tslip, xtslip"});
 }
 
 TEST(ScenarioReaderErrors, SettlingTimeWindow) {
@@ -637,6 +637,168 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "t.xml:9: <parameter> values: give either values or from/to/steps, not both");
   EXPECT_EQ(replaced("<analysis>", "<compare><variant name=\"a\"/></compare><analysis>"),
             "t.xml:6: <scenario> has both <compare> and <sweep>; a scenario is a comparison or a map");
+}
+
+// XTSLIP models ([P1] 2.1.2, Table 1, 3.2.1): the type's defaults, each
+// attribute, the leg-mass family and the errors of the new attributes.
+// Expected values are Table 1 or computed by hand; 1e-12 allows a few
+// roundings on numbers of order 1-100, 1e-9 on stiffnesses of order 1e4.
+
+TEST(ScenarioXtslip, TypeGivesTable1Defaults) {
+  const Scenario s = readScenarioText(scenarioWith({"<model type=\"xtslip\"/>"}), "t.xml");
+  EXPECT_EQ(s.model.type, ModelType::Xtslip);
+  EXPECT_EQ(s.model.trunk.mass, 54.0);
+  EXPECT_EQ(s.model.trunk.inertia, 10.6);
+  EXPECT_EQ(s.model.trunk.hip_to_com, 0.33);
+  EXPECT_EQ(s.model.leg.mass, 26.0);
+  EXPECT_EQ(s.model.leg.inertia, 2.76);
+  EXPECT_EQ(s.model.leg.hip_to_com, 0.45);
+  EXPECT_NEAR(s.model.leg_mass_ratio, 0.325, 1e-15);
+  EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);  // k~ = 20 with 80 kg
+  EXPECT_NEAR(s.initial.phi_leg, kPi / 2, 1e-15);
+  EXPECT_EQ(s.initial.phi_leg_rate, 0.0);
+}
+
+TEST(ScenarioXtslip, EveryAttribute) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model type=\"xtslip\">",
+                    "  <trunk mass=\"50\" inertia=\"9\" hip_to_com=\"0.3\"/>",
+                    "  <leg mass=\"30\" inertia=\"2.5\" hip_to_com=\"0.4\" rest_length=\"0.95\" "
+                    "relative_stiffness=\"10\" damping_ratio=\"0.2\"/>",
+                    "  <gravity g=\"9.8\"/>", "</model>",
+                    "<initial><apex leg_angle=\"100deg\" leg_rate=\"20deg/s\"/></initial>"}),
+      "t.xml");
+  EXPECT_EQ(s.model.trunk.mass, 50.0);
+  EXPECT_EQ(s.model.trunk.inertia, 9.0);
+  EXPECT_EQ(s.model.trunk.hip_to_com, 0.3);
+  EXPECT_EQ(s.model.leg.mass, 30.0);
+  EXPECT_EQ(s.model.leg.inertia, 2.5);
+  EXPECT_EQ(s.model.leg.hip_to_com, 0.4);
+  EXPECT_EQ(s.model.leg.rest_length, 0.95);
+  EXPECT_EQ(s.model.leg.damping_ratio, 0.2);
+  EXPECT_EQ(s.model.gravity, 9.8);
+  // k = k~ (m_t + m_l) g / l0 = 10 * 80 * 9.8 / 0.95 = 8252.631578947368 N/m.
+  EXPECT_NEAR(s.model.leg.stiffness, 8252.631578947368, 1e-9);
+  EXPECT_NEAR(s.model.leg_mass_ratio, 0.375, 1e-15);  // 30 / 80
+  EXPECT_NEAR(s.initial.phi_leg, 100 * kDeg, 1e-15);
+  EXPECT_NEAR(s.initial.phi_leg_rate, 20 * kDeg, 1e-15);
+}
+
+TEST(ScenarioXtslip, AbsentAttributesKeepXtslipDefaults) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model type=\"xtslip\"><trunk inertia=\"11\"/><leg stiffness=\"20000\"/></model>"}),
+      "t.xml");
+  EXPECT_EQ(s.model.trunk.inertia, 11.0);
+  EXPECT_EQ(s.model.trunk.mass, 54.0);
+  EXPECT_EQ(s.model.trunk.hip_to_com, 0.33);
+  EXPECT_EQ(s.model.leg.mass, 26.0);
+  EXPECT_EQ(s.model.leg.stiffness, 20000.0);
+}
+
+TEST(ScenarioXtslip, LegMassRatioSelectsTheFamilyMember) {
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"/>"}), "t.xml");
+  // m_l = 8, m_t = 72, r_t = (0.075 + 0.1 * 0.45) / 0.9 = 0.12 / 0.9,
+  // J_l = (0.1 / 0.325) 2.76, J_t = 10.5 + (0.1 / 0.325) 0.1.
+  EXPECT_NEAR(s.model.leg.mass, 8.0, 1e-12);
+  EXPECT_NEAR(s.model.trunk.mass, 72.0, 1e-12);
+  EXPECT_NEAR(s.model.trunk.hip_to_com, 0.12 / 0.9, 1e-12);
+  EXPECT_NEAR(s.model.leg.inertia, 0.849230769230769, 1e-12);
+  EXPECT_NEAR(s.model.trunk.inertia, 10.5307692307692, 1e-12);
+  EXPECT_EQ(s.model.leg.hip_to_com, 0.45);
+  EXPECT_NEAR(s.model.leg_mass_ratio, 0.1, 1e-15);
+  EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
+
+  // Explicit attributes override the family; the reported ratio follows.
+  const Scenario o = readScenarioText(
+      scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"><leg mass=\"10\"/>"
+                    "<trunk hip_to_com=\"0.2\"/></model>"}),
+      "t.xml");
+  EXPECT_EQ(o.model.leg.mass, 10.0);
+  EXPECT_NEAR(o.model.trunk.mass, 72.0, 1e-12);
+  EXPECT_EQ(o.model.trunk.hip_to_com, 0.2);
+  EXPECT_NEAR(o.model.leg_mass_ratio, 10.0 / 82.0, 1e-15);
+  // k~ = 20 with the total 82 kg: 20 * 82 * 9.81 = 16088.4 N/m.
+  EXPECT_NEAR(o.model.leg.stiffness, 16088.4, 1e-9);
+}
+
+TEST(ScenarioXtslip, TypeAndLegStateBySet) {
+  const Scenario s = readScenarioText(scenarioWith({}), "t.xml",
+                                      {parseOverride("model@type=xtslip"),
+                                       parseOverride("initial/apex@leg_angle=80deg")});
+  EXPECT_EQ(s.model.type, ModelType::Xtslip);
+  EXPECT_NEAR(s.initial.phi_leg, 80 * kDeg, 1e-15);
+}
+
+TEST(ScenarioXtslipErrors, UnknownType) {
+  EXPECT_EQ(errorOf(scenarioWith({"<model type=\"slip\"/>"})),
+            "t.xml:2: <model> type: got \"slip\", allowed: tslip, xtslip");
+}
+
+TEST(ScenarioXtslipErrors, LegMassRatio) {
+  EXPECT_EQ(errorOf(scenarioWith({"<model leg_mass_ratio=\"0.2\"/>"})),
+            "t.xml:2: <model> leg_mass_ratio: only for <model type=\"xtslip\">; the TSLIP leg "
+            "is massless");
+  EXPECT_EQ(errorOf(scenarioWith({"<model type=\"tslip\" leg_mass_ratio=\"0.7\"/>"})),
+            "t.xml:2: <model> leg_mass_ratio: only for <model type=\"xtslip\">; the TSLIP leg "
+            "is massless");
+  EXPECT_EQ(errorOf(scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.6\"/>"})),
+            "t.xml:2: <model> leg_mass_ratio: must be in (0, 0.5], got 0.6");
+  EXPECT_EQ(errorOf(scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0\"/>"})),
+            "t.xml:2: <model> leg_mass_ratio: must be in (0, 0.5], got 0");
+}
+
+TEST(ScenarioXtslipErrors, TslipLegIsMassless) {
+  for (const char* attr : {"mass", "inertia", "hip_to_com"})
+    EXPECT_EQ(errorOf(scenarioWith({"<model>", "", "",
+                                    std::string("  <leg ") + attr + "=\"0.3\"/>", "</model>"})),
+              std::string("t.xml:5: <leg> ") + attr +
+                  ": the TSLIP leg is massless; use <model type=\"xtslip\">");
+  EXPECT_EQ(errorOf(kFull, {"model/leg@mass=26"}),
+            "--set model/leg@mass=26: <leg> mass: the TSLIP leg is massless; use <model "
+            "type=\"xtslip\">");
+}
+
+TEST(ScenarioXtslipErrors, LegAttributes) {
+  const auto leg = [](const std::string& attrs) {
+    return errorOf(scenarioWith({"<model type=\"xtslip\">", "", "", "  <leg " + attrs + "/>",
+                                 "</model>"}));
+  };
+  EXPECT_EQ(leg("mass=\"0\""), "t.xml:5: <leg> mass: must be in (0, 10000] kg, got 0");
+  EXPECT_EQ(leg("inertia=\"-1\""), "t.xml:5: <leg> inertia: must be in (0, 10000] kg m^2, got -1");
+  EXPECT_EQ(leg("hip_to_com=\"0\""), "t.xml:5: <leg> hip_to_com: must be in (0, 10) m, got 0");
+  EXPECT_EQ(leg("hip_to_com=\"1.2\""),
+            "t.xml:5: <leg> hip_to_com: must be in (0, 1) m (below rest_length), got 1.2");
+  EXPECT_EQ(leg("rest_length=\"0.4\""),
+            "t.xml:5: <leg> rest_length: must be in (0.45, 10] m (above the leg's hip_to_com), "
+            "got 0.4");
+  EXPECT_EQ(leg("damping_ratio=\"1\""), "t.xml:5: <leg> damping_ratio: must be in [0, 1), got 1");
+  EXPECT_EQ(leg("masse=\"1\""),
+            "t.xml:5: <leg> masse: unknown attribute; allowed: rest_length, relative_stiffness, "
+            "stiffness, damping_ratio, mass, inertia, hip_to_com");
+}
+
+TEST(ScenarioXtslipErrors, TslipHasNoLegStateInFlight) {
+  for (const char* attr : {"leg_angle", "leg_rate"})
+    EXPECT_EQ(errorOf(scenarioWith({std::string("<initial><apex ") + attr + "=\"0\"/></initial>"})),
+              std::string("t.xml:2: <apex> ") + attr +
+                  ": TSLIP has no leg state in flight; use <model type=\"xtslip\">");
+}
+
+TEST(ScenarioXtslipErrors, ApexLegState) {
+  const auto apex = [](const std::string& attrs) {
+    return errorOf(scenarioWith({"<model type=\"xtslip\"/>",
+                                 "<initial><apex " + attrs + "/></initial>"}));
+  };
+  EXPECT_EQ(apex("leg_angle=\"180deg\""),
+            "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 180deg");
+  EXPECT_EQ(apex("leg_angle=\"0\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 0deg");
+  EXPECT_EQ(apex("leg_rate=\"20deg\""),
+            "t.xml:3: <apex> leg_rate: got \"20deg\"; an angular rate in degrees is written with "
+            "suffix deg/s");
+  EXPECT_EQ(apex("leg_rate=\"60\""),
+            "t.xml:3: <apex> leg_rate: must be in [-2864.78897565deg/s, 2864.78897565deg/s], got "
+            "3437.74677078deg/s");
 }
 
 }  // namespace
