@@ -6,24 +6,6 @@
 
 namespace vppsim {
 
-const std::vector<std::string>& apexComponentNames() {
-  static const std::vector<std::string> names = {"y", "phi", "vx", "phidot"};
-  return names;
-}
-
-Eigen::VectorXd apexVector(const ApexState& s) {
-  Eigen::VectorXd v(4);
-  v << s.y, s.phi, s.vx, s.phidot;
-  return v;
-}
-
-ApexState apexFromVector(const Eigen::VectorXd& v) {
-  if (v.size() != 4)
-    throw std::invalid_argument("a TSLIP apex state has 4 components [y, phi, vx, phidot], got " +
-                                std::to_string(v.size()));
-  return {v[0], v[1], v[2], v[3]};
-}
-
 ApexStep ApexMap::hop(const Eigen::VectorXd& s, double gamma) const {
   RunSettings run;
   run.hops = 1;
@@ -32,12 +14,12 @@ ApexStep ApexMap::hop(const Eigen::VectorXd& s, double gamma) const {
   run.integrator = settings_.integrator;
   run.initial_vpp_angle = gamma;
   ++hops_;
-  const RunResult r = hopper_.run(apexFromVector(s), run);
+  const RunResult r = hopper_.run(apexFromVector(s, layout()), run);
   ApexStep step;
   step.outcome = r.outcome;
   if (r.outcome == Outcome::Completed && r.apexes.size() == 2) {
     step.ok = true;
-    step.next = apexVector(r.apexes[1].state);
+    step.next = apexVector(r.apexes[1].state, layout());
     step.hop_time = r.apexes[1].t;
     if (!step.next.allFinite()) {
       step.ok = false;

@@ -4,8 +4,9 @@
 // integrator failure). The hopper is built once; each call costs one hop and
 // writes nothing.
 //
-// The apex state as a vector, [P1] eq. (1), TSLIP: S = [y, phi, xdot,
-// phidot] in m, rad, m/s, rad/s. The VPP adaptation law of the hopper picks
+// The apex state as a vector, [P1] eq. (1) (bodies/legged_model.h, ApexLayout):
+// TSLIP S = [y, phi, xdot, phidot], XTSLIP [y, phi_l, phi, xdot, phi_l dot,
+// phidot], in m, rad, m/s, rad/s. The VPP adaptation law of the hopper picks
 // the VPP angle at the start apex, so F is the closed-loop map; the variant
 // with an explicit VPP angle gives the open-loop input dependence B_gamma of
 // eq. (6).
@@ -19,14 +20,6 @@
 #include "analysis/hopper.h"
 
 namespace vppsim {
-
-// Names of the apex-state components, in vector order.
-const std::vector<std::string>& apexComponentNames();
-// Index of the apex height y, the component eq. (9) decouples.
-constexpr int kApexHeightIndex = 0;
-
-Eigen::VectorXd apexVector(const ApexState& s);
-ApexState apexFromVector(const Eigen::VectorXd& v);
 
 struct ApexStep {
   bool ok = false;
@@ -51,6 +44,7 @@ class ApexMap {
   ApexStep withVppAngle(const Eigen::VectorXd& s, double gamma) const { return hop(s, gamma); }
 
   const ApexMapSettings& settings() const { return settings_; }
+  const ApexLayout& layout() const { return hopper_.model().apexLayout(); }
   long hops() const { return hops_; }
 
  private:

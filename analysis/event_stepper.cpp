@@ -7,6 +7,9 @@
 
 namespace vppsim {
 namespace {
+// Constraint errors are projected to below this (m, rad), whatever the
+// integration accuracy.
+constexpr double kProjectionAccuracy = 1e-10;
 // Butcher tableau of RK5(4)7M (Dormand & Prince 1980).
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
@@ -223,6 +226,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       k_[0].swap(k_[6]);
       w0_.swap(w1_);
       loadState(s, t, y0_);
+      // An enabled holonomic constraint (XTSLIP's stance) drifts under
+      // integration of its acceleration form: project the state back onto
+      // it after every step, then restart the FSAL stage from there.
+      if (s.getNQErr() > 0) {
+        system_.project(s, std::min(acc, kProjectionAccuracy));
+        restart();
+      }
       const double factor = std::min(5.0, std::max(0.2, 0.9 * std::pow(std::max(err, 1e-10), -0.2)));
       h = std::min(set.max_step, h * factor);
       continue;

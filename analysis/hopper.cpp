@@ -5,7 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bodies/tslip_model.h"
+#include "bodies/xtslip_model.h"
 #include "forces/tslip_forces.h"
+#include "forces/xtslip_forces.h"
 
 namespace vppsim {
 namespace {
@@ -44,8 +47,11 @@ ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& 
 }
 }  // namespace
 
-Hopper::Hopper(const ModelParams& params, const ControlSelection& selection)
-    : model_(std::make_unique<TslipModel>(params)) {
+Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
+  if (params.type == ModelType::Tslip)
+    model_ = std::make_unique<TslipModel>(params);
+  else
+    model_ = std::make_unique<XtslipModel>(params);
   const LawContext context{model_->params()};
   for (Slot slot : allSlots()) {
     const LawEntry& entry = lawFor(slot, selection);
@@ -58,22 +64,31 @@ Hopper::Hopper(const ModelParams& params, const ControlSelection& selection)
         break;
       case Slot::VppAdaptation: control_.vpp_adaptation = entry.make_vpp_adaptation(values, context); break;
       case Slot::Height: control_.height = entry.make_height(values, context); break;
+      case Slot::FlightHip: control_.flight_hip = entry.make_flight_hip(values, context); break;
     }
   }
-  SimTK::Force::Custom(model_->forces(), new LegSpringForce(*model_));
-  SimTK::Force::Custom(model_->forces(), new HipActuatorForce(*model_, *control_.hip_torque));
+  if (auto* tslip = dynamic_cast<TslipModel*>(model_.get())) {
+    SimTK::Force::Custom(model_->forces(), new LegSpringForce(*tslip));
+    SimTK::Force::Custom(model_->forces(), new HipActuatorForce(*tslip, *control_.hip_torque));
+  } else {
+    const auto& xtslip = static_cast<const XtslipModel&>(*model_);
+    SimTK::Force::Custom(model_->forces(), new XtslipLegSpring(xtslip));
+    SimTK::Force::Custom(model_->forces(),
+                         new XtslipHipActuator(xtslip, *control_.hip_torque,
+                                               *control_.leg_placement, *control_.flight_hip));
+  }
   context_.reset(new HopContext{*model_, control_, nominal_gamma_, {}});
   handlers_ = addHopEvents(*model_, *context_);
   default_state_ = model_->system().realizeTopology();
   model_->system().realizeModel(default_state_);
   // TslipModel reads the trunk's q and u as the State's own (one mobilizer).
-  if (default_state_.getNQ() != 3 || default_state_.getNU() != 3)
+  if (params.type == ModelType::Tslip && (default_state_.getNQ() != 3 || default_state_.getNU() != 3))
     throw std::logic_error("TSLIP system must have exactly the trunk's 3 q and 3 u");
   stepper_ = std::make_unique<EventStepper>(model_->system(), handlers_);
 }
 
 TrajectorySample Hopper::sample(const SimTK::State& s) const {
-  const TslipModel& m = *model_;
+  const LeggedModel& m = *model_;
   TrajectorySample out{};
   out.t = s.getTime();
   out.phase = m.phase(s);
@@ -92,15 +107,19 @@ TrajectorySample Hopper::sample(const SimTK::State& s) const {
     out.leg_angle = leg.angle;
     out.leg_force = m.legForce(leg, out.rest_length);
     out.hip_torque = stanceHipTorque(m, *control_.hip_torque, s);
-    const Force2 grf = masslessLegGrf(leg, out.leg_force, out.hip_torque);
+    m.system().realize(s, m.groundReactionStage());
+    const Force2 grf = m.groundReaction(s, out.hip_torque);
     out.grf_x = grf.x;
     out.grf_y = grf.y;
     out.foot_x = m.footX(s);
   } else {
     const Direction2 d = flightFootDirection(*context_, s);
-    out.leg_length = out.rest_length;
-    out.leg_angle = std::atan2(-d.y, -d.x);
-    out.foot_x = m.hipX(s) + out.rest_length * d.x;
+    const Signals flight = m.readSignals(s, d.x, d.y);
+    out.leg_length = flight.leg_length;
+    out.leg_angle = flight.leg_angle;
+    out.foot_x = flight.foot_x;
+    if (const auto* xtslip = dynamic_cast<const XtslipModel*>(&m))
+      out.hip_torque = flightHipTorque(*xtslip, *control_.leg_placement, *control_.flight_hip, s);
   }
   return out;
 }
@@ -113,14 +132,14 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
                             ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
                             : settings.initial_vpp_angle;
   model_->setApex(s, initial, gamma0);
-  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN});
+  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
 
   RunResult result;
   const Direction2 d = flightFootDirection(*context_, s);
   if (fallMargin(*model_, s) <= 0.0) {
     result.outcome = Outcome::Fell;
     result.reason = "the initial apex is already fallen: trunk horizontal or hip on the ground";
-  } else if (model_->hipY(s) + model_->restLength(s) * d.y <= 0.0) {
+  } else if (model_->flightFoot(s, d.x, d.y).y <= 0.0) {
     result.outcome = Outcome::NoTouchdown;
     result.reason = "at the initial apex the leg placement puts the foot below the ground";
   } else if (settings.integrator == Integrator::Dopri5) {
@@ -130,7 +149,10 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     ss.sample_interval = settings.trajectory_interval;
     EventStepper::Sampler sampler;
     if (settings.trajectory_interval > 0)
-      sampler = [&](const SimTK::State& st) { result.trajectory.push_back(sample(st)); };
+      sampler = [&](const SimTK::State& st) {
+        result.trajectory.push_back(sample(st));
+        if (settings.observer) settings.observer(st);
+      };
     const StepperStop stop = stepper_->run(s, ss, sampler);
     result.stats = stepper_->stats();
     result.t_end = s.getTime();

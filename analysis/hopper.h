@@ -6,6 +6,7 @@
 // apex) costs one hop.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -15,7 +16,7 @@
 #include <Simbody.h>
 
 #include "analysis/event_stepper.h"
-#include "bodies/tslip_model.h"
+#include "bodies/legged_model.h"
 #include "controllers/registry.h"
 #include "events/hop_events.h"
 
@@ -32,6 +33,9 @@ struct RunSettings {
   // VPP angle for the first stance (rad); NaN: the VPP adaptation law
   // decides at the initial apex. The apex map's input B_gamma uses it.
   double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();
+  // Called with the state of every trajectory sample (Dopri5 only), for
+  // checks that need more than a TrajectorySample.
+  std::function<void(const SimTK::State&)> observer;
 };
 
 // One trajectory.csv row (SI, radians).
@@ -70,7 +74,7 @@ class Hopper {
 
   RunResult run(const ApexState& initial, const RunSettings& settings);
 
-  const TslipModel& model() const { return *model_; }
+  const LeggedModel& model() const { return *model_; }
   const ControlSet& control() const { return control_; }
   double nominalGamma() const { return nominal_gamma_; }
   // A sample of the current state, for trajectories and tests.
@@ -79,7 +83,7 @@ class Hopper {
  private:
   RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings);
 
-  std::unique_ptr<TslipModel> model_;
+  std::unique_ptr<LeggedModel> model_;
   ControlSet control_;
   double nominal_gamma_ = 0;
   std::unique_ptr<HopContext> context_;

@@ -5,20 +5,24 @@
 #include <cmath>
 
 #include "analysis/stability.h"
+#include "controllers/vpp_adaptation.h"
 
 namespace vppsim {
 
-Eigen::VectorXd defaultLqrWeights() {
-  Eigen::VectorXd w(3);
-  w << 8, 1, 1;
+Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout) {
+  Eigen::VectorXd w(static_cast<Eigen::Index>(layout.size() - 1));
+  if (layout.phi_leg < 0)
+    w << 8, 1, 1;
+  else
+    w << 0, 8, 1, 0, 1;
   return w;
 }
 
 LqrDesignSettings lqrDesignSettings(const LawSelection& lqr) {
   LqrDesignSettings s;
   const std::vector<double>& w = lqr.params.list("weights");
-  s.weights = w.empty() ? defaultLqrWeights()
-                        : Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  if (!w.empty())
+    s.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
   if (lqr.params.count("r")) s.r = lqr.params.at("r");
   if (lqr.params.count("design_accuracy")) s.accuracy = lqr.params.at("design_accuracy");
   return s;
@@ -27,22 +31,27 @@ LqrDesignSettings lqrDesignSettings(const LawSelection& lqr) {
 LqrDesign designLqr(const ModelParams& model, const ControlSelection& control,
                     const Eigen::VectorXd& start, const LqrDesignSettings& settings) {
   LqrDesign d;
-  const Eigen::Index n = start.size();
-  for (int i = 0; i < n; ++i)
-    if (i != kApexHeightIndex) d.states.push_back(i);
-  const Eigen::Index m = static_cast<Eigen::Index>(d.states.size());
-  if (settings.weights.size() != m) {
-    d.failure = "<lqr> weights: need " + std::to_string(m) + " values (one per state " +
-                "[phi, vx, phidot]), got " + std::to_string(settings.weights.size());
-    return d;
-  }
-
   ControlSelection fp = control;
   fp[Slot::VppAdaptation] = {"fixed", {}};
   Hopper hopper(model, fp);
   ApexMapSettings map_settings;
   map_settings.accuracy = settings.accuracy;
   const ApexMap map(hopper, map_settings);
+  const ApexLayout& layout = map.layout();
+  const int y = layout.y;
+
+  for (int i = 0; i < static_cast<int>(layout.size()); ++i)
+    if (i != y) {
+      d.states.push_back(i);
+      d.state_names.push_back(layout.names[static_cast<std::size_t>(i)]);
+    }
+  const Eigen::Index m = static_cast<Eigen::Index>(d.states.size());
+  const Eigen::VectorXd w = settings.weights.size() ? settings.weights : defaultLqrWeights(layout);
+  if (w.size() != m) {
+    d.failure = "<lqr> weights: need " + std::to_string(m) + " values (one per state " +
+                LqrVpp::controlledStates(layout) + "), got " + std::to_string(w.size());
+    return d;
+  }
 
   StabilitySettings stability;
   stability.newton = settings.newton;
@@ -77,13 +86,12 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control,
     d.B(i, 0) = d.B_full[d.states[i]];
     for (Eigen::Index j = 0; j < m; ++j) d.A(i, j) = d.A_full(d.states[i], d.states[j]);
     d.dropped_coupling = std::max({d.dropped_coupling,
-                                   std::abs(d.A_full(kApexHeightIndex, d.states[i])),
-                                   std::abs(d.A_full(d.states[i], kApexHeightIndex))});
+                                   std::abs(d.A_full(y, d.states[i])),
+                                   std::abs(d.A_full(d.states[i], y))});
   }
-  d.dropped_coupling = std::max(d.dropped_coupling, std::abs(d.B_full[kApexHeightIndex]));
+  d.dropped_coupling = std::max(d.dropped_coupling, std::abs(d.B_full[y]));
   d.open_loop = eigenvaluesOf(d.A);
 
-  const Eigen::VectorXd w = settings.weights;
   d.Q = w.asDiagonal();
   d.Q = d.Q.transpose() * d.Q;
   d.R = Eigen::MatrixXd::Constant(1, 1, settings.r);

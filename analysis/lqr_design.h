@@ -33,7 +33,7 @@
 namespace vppsim {
 
 struct LqrDesignSettings {
-  Eigen::VectorXd weights;  // diag(W) over X; empty: 8 1 1
+  Eigen::VectorXd weights;  // diag(W) over X; empty: defaultLqrWeights
   double r = 0;             // R
   double accuracy = 1e-10;  // integration accuracy of the linearisation
   double gamma_step = 1e-4; // rad
@@ -46,6 +46,7 @@ struct LqrDesign {
   Eigen::VectorXd fixed_point;   // S* of the VPPC-FP map
   double residual = 0;           // max |F(S*) - S*|
   std::vector<int> states;       // indices of X in S
+  std::vector<std::string> state_names;
   Eigen::MatrixXd A_full;        // A_S
   Eigen::VectorXd B_full;        // B_gamma
   Eigen::MatrixXd A, B, Q, R;    // eq. 9 and 11
@@ -54,8 +55,10 @@ struct LqrDesign {
   LqrResult lqr;                 // K, P, closed-loop eigenvalues
 };
 
-// The weights [P1] 3.1.2 uses for TSLIP, W = diag(8, 1, 1).
-Eigen::VectorXd defaultLqrWeights();
+// The weights of [P1]: TSLIP W = diag(8, 1, 1) (3.1.2) on [phi, xdot,
+// phidot]; XTSLIP W = diag(0, 8, 1, 0, 1) (3.2.3) on [phi_l, phi, xdot,
+// phi_l dot, phidot].
+Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout);
 
 // Designs K for the hopper described by model and control (its VPP
 // adaptation slot is replaced by `fixed` for the linearisation), starting the

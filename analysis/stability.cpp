@@ -1,12 +1,13 @@
 // Fixed point, Jacobian and eigenvalues of the apex map; see stability.h.
 #include "analysis/stability.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vppsim {
 
-Eigen::VectorXd defaultJacobianSteps() {
-  return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(apexComponentNames().size()), 1e-4);
+Eigen::VectorXd defaultJacobianSteps(std::size_t n) {
+  return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), 1e-4);
 }
 
 VectorMap vectorMapOf(const ApexMap& map) {
@@ -17,15 +18,22 @@ VectorMap vectorMapOf(const ApexMap& map) {
   };
 }
 
+NewtonSettings newtonSettingsFor(const ApexMap& map, NewtonSettings requested) {
+  requested.tolerance = std::max(requested.tolerance, 10 * map.settings().accuracy);
+  return requested;
+}
+
 StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
                                  const StabilitySettings& settings) {
   StabilityResult r;
+  r.components = map.layout().names;
   r.start = start;
-  r.steps = settings.steps.size() ? settings.steps : defaultJacobianSteps();
+  r.steps = settings.steps.size() ? settings.steps : defaultJacobianSteps(r.components.size());
   const VectorMap f = vectorMapOf(map);
   r.fixed_point = start;
   if (settings.refine) {
-    const FixedPointResult fp = findFixedPoint(f, start, r.steps, settings.newton);
+    const FixedPointResult fp =
+        findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
     r.refined = true;
     r.newton_iterations = fp.iterations;
     r.fixed_point = fp.x;

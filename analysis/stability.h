@@ -21,13 +21,19 @@
 
 namespace vppsim {
 
-Eigen::VectorXd defaultJacobianSteps();
+// 1e-4 in each of the n apex components.
+Eigen::VectorXd defaultJacobianSteps(std::size_t n);
 
 // The map as a VectorMap for the finite-difference tools: nullopt on failure.
 VectorMap vectorMapOf(const ApexMap& map);
 
+// Newton on the map converges when max |F(S) - S| is at most the larger of
+// the requested tolerance and 10 x the map's integration accuracy: below
+// that the residual is integration error, and no step can reduce it.
+NewtonSettings newtonSettingsFor(const ApexMap& map, NewtonSettings requested = {});
+
 struct StabilitySettings {
-  Eigen::VectorXd steps;  // empty: defaultJacobianSteps()
+  Eigen::VectorXd steps;  // empty: defaultJacobianSteps(n)
   bool refine = true;     // Newton from the start; false: the start is S* as given
   NewtonSettings newton;
 };
@@ -35,6 +41,7 @@ struct StabilitySettings {
 struct StabilityResult {
   bool ok = false;
   std::string failure;
+  std::vector<std::string> components;  // apex component names, in vector order
   Eigen::VectorXd start;        // where the search started (or the given S*)
   Eigen::VectorXd fixed_point;  // S*
   double residual = 0;          // max |F(S*) - S*|

@@ -58,9 +58,13 @@ struct Signals {
   double rest_length = 0, vpp_angle = 0;
 };
 
-// Apex state S_k of [P1] eq. (1), TSLIP: [y, phi, xdot, phidot].
+// Apex state S_k of [P1] eq. (1): TSLIP [y, phi, xdot, phidot]; XTSLIP
+// adds the leg angle and rate, [y, phi_l, phi, xdot, phi_l dot, phidot]
+// (y and xdot of the whole-body CoM). TSLIP ignores the leg fields: its
+// massless leg has no state in flight.
 struct ApexState {
   double y = 0, phi = 0, vx = 0, phidot = 0;
+  double phi_leg = 1.5707963267948966, phi_leg_rate = 0;  // vertical leg at rest
 };
 
 class SignalView {

@@ -11,30 +11,12 @@ Force2 masslessLegGrf(const StanceLeg& leg, double leg_force, double hip_torque)
   return {leg_force * leg.ex + perpendicular * leg.ey, leg_force * leg.ey - perpendicular * leg.ex};
 }
 
-TslipModel::TslipModel(const ModelParams& params)
-    : params_(params),
-      matter_(system_),
-      forces_(system_),
-      phase_(matter_, SimTK::Stage::Dynamics, static_cast<double>(Phase::FlightDescent)),
-      foot_x_(matter_, SimTK::Stage::Dynamics, 0.0),
-      rest_length_(matter_, SimTK::Stage::Dynamics, params.leg.rest_length),
-      vpp_angle_(matter_, SimTK::Stage::Dynamics, 0.0) {
-  validate(params_);
+TslipModel::TslipModel(const ModelParams& params) : LeggedModel(params) {
   // Body frame origin at the trunk CoM, x axis along the trunk (hip -> CoM).
   const SimTK::Body::Rigid body(SimTK::MassProperties(
       params_.trunk.mass, SimTK::Vec3(0), SimTK::Inertia(params_.trunk.inertia)));
   trunk_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), body,
                                         SimTK::Transform());
-  SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, params_.gravity);
-  system_.setUseUniformBackground(true);
-}
-
-Phase TslipModel::phase(const SimTK::State& s) const {
-  return static_cast<Phase>(static_cast<int>(phase_.getValue(s)));
-}
-
-void TslipModel::setPhase(SimTK::State& s, Phase p) const {
-  phase_.setValue(s, static_cast<double>(p));
 }
 
 double TslipModel::hipX(const SimTK::State& s) const {
@@ -61,10 +43,6 @@ StanceLeg TslipModel::stanceLeg(const SimTK::State& s) const {
   leg.angle = std::atan2(dy, dx);
   leg.angle_rate = (dx * hvy - dy * hvx) / (leg.length * leg.length);
   return leg;
-}
-
-double TslipModel::legForce(const StanceLeg& leg, double rest_length) const {
-  return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
 }
 
 Signals TslipModel::stanceSignals(const SimTK::State& s, const StanceLeg& leg) const {
@@ -124,7 +102,28 @@ void TslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) c
 }
 
 ApexState TslipModel::apexState(const SimTK::State& s) const {
-  return {comY(s), trunkAngle(s), comVx(s), trunkRate(s)};
+  ApexState a;
+  a.y = comY(s);
+  a.phi = trunkAngle(s);
+  a.vx = comVx(s);
+  a.phidot = trunkRate(s);
+  return a;
+}
+
+Point2 TslipModel::flightFoot(const SimTK::State& s, double placement_dir_x,
+                              double placement_dir_y) const {
+  const double l = restLength(s);
+  return {hipX(s) + l * placement_dir_x, hipY(s) + l * placement_dir_y};
+}
+
+double TslipModel::touchDown(SimTK::State& s, double foot_x) const {
+  setFootX(s, foot_x);
+  return 0.0;  // a massless leg lands without impact
+}
+
+Force2 TslipModel::groundReaction(const SimTK::State& s, double stance_hip_torque) const {
+  const StanceLeg leg = stanceLeg(s);
+  return masslessLegGrf(leg, legForce(leg, restLength(s)), stance_hip_torque);
 }
 
 double TslipModel::mechanicalEnergy(const SimTK::State& s) const {

@@ -133,8 +133,13 @@ std::optional<double> RestLengthAtMlc::restLengthAtMaxCompression(const SignalVi
   problem.damping = model_.legDamping();
   problem.gravity = model_.gravity;
   problem.compressed_length = s.legLength();
-  // Upright trunk: CoM = hip + r_CoM, and the hip is the spring's top end.
-  problem.target_height = apex_height_ - model_.trunk.hip_to_com;
+  // Upright trunk and vertical leg: the whole-body CoM is
+  // (m_t r_CoM - m_l r_leg) / m above the hip (r_CoM for TSLIP's massless
+  // leg), and the hip is the spring's top end.
+  const double com_above_hip =
+      (model_.trunk.mass * model_.trunk.hip_to_com - model_.leg.mass * model_.leg.hip_to_com) /
+      model_.totalMass();
+  problem.target_height = apex_height_ - com_above_hip;
   const std::optional<DeadBeatSolution> solution = solveDeadBeatRestLength(problem);
   if (!solution) return std::nullopt;
   return solution->rest_length;

@@ -40,6 +40,13 @@ class HipTorqueLaw : public ControlLaw {
   virtual double stanceTorque(const SignalView& s) const = 0;
 };
 
+class FlightHipLaw : public ControlLaw {
+ public:
+  // Hip torque in flight, counter-clockwise on the trunk (N m), that turns a
+  // leg with mass towards the leg angle phi_l^d of the placement law (rad).
+  virtual double flightTorque(const SignalView& s, double desired_leg_angle) const = 0;
+};
+
 class HeightLaw : public ControlLaw {
  public:
   // New leg rest length at maximum leg compression, or nothing to keep it.
@@ -58,12 +65,13 @@ class VppAdaptationLaw {
 
 namespace vppsim {
 
-// The four laws that control one hopper, one per slot.
+// The laws that control one hopper, one per slot.
 struct ControlSet {
   std::unique_ptr<LegPlacementLaw> leg_placement;
   std::unique_ptr<HipTorqueLaw> hip_torque;
   std::unique_ptr<VppAdaptationLaw> vpp_adaptation;
   std::unique_ptr<HeightLaw> height;
+  std::unique_ptr<FlightHipLaw> flight_hip;
 };
 
 }  // namespace vppsim

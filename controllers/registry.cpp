@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/evppc.h"
+#include "controllers/flight_hip.h"
 #include "controllers/height_control.h"
 #include "controllers/hzd.h"
 #include "controllers/vbla.h"
@@ -73,7 +75,16 @@ std::vector<LawEntry> hipTorqueLaws() {
   hzd.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Hzd>(p.at("kp"), p.at("kd"), p.at("phi_ref"), c.model.trunk);
   };
-  return {none, vppc, hzd};
+  LawEntry evppc = entry("evppc",
+                         "exact VPPC for XTSLIP: the GRF with the constraint force points at "
+                         "the VPP, [P1] App. B",
+                         Evppc::kSensors);
+  // The same VPP as vppc: r_vpp from the trunk CoM, gamma from the trunk axis.
+  evppc.params = vppc.params;
+  evppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
+    return std::make_unique<Evppc>(p.at("r_vpp"), c.model);
+  };
+  return {none, vppc, hzd, evppc};
 }
 
 std::vector<LawEntry> vppAdaptationLaws() {
@@ -88,24 +99,33 @@ std::vector<LawEntry> vppAdaptationLaws() {
                        kTrunkAngle | kTrunkRate | kComVelocity);
   lqr.params = {
       {"weights", Unit::None, kNaN, 0.0, 1e6, true, true,
-       "diagonal of W, Q = W^T W, one per state [phi, vx, phidot] in SI/rad; default 8 1 1",
+       "diagonal of W, Q = W^T W, one per state X in SI/rad; default TSLIP 8 1 1, XTSLIP 0 8 1 0 1",
        true},
       {"r", Unit::None, 0.0, 0.0, 1e9, true, true, "input weight R on gamma (rad); 0 allowed"},
       {"gain", Unit::None, kNaN, -1e9, 1e9, true, true,
-       "K given explicitly (rad per SI unit of each state); default: designed", true},
+       "K given explicitly (rad per SI unit of each state of X); default: designed", true},
       {"reference", Unit::None, kNaN, -1e3, 1e3, true, true,
-       "X* = fixed-point [phi, vx, phidot] (rad, m/s, rad/s); default: designed", true},
+       "X* = the fixed point's X (rad, m/s, rad/s); default: designed, or upright in place", true},
       {"design_accuracy", Unit::None, 1e-10, 1e-14, 1e-4, true, true,
        "integration accuracy of the linearisation"},
   };
-  lqr.make_vpp_adaptation = [](const ParamValues& p, const LawContext&) {
+  lqr.make_vpp_adaptation = [](const ParamValues& p, const LawContext& c) {
+    const ApexLayout& layout = apexLayoutOf(c.model.type);
     if (p.list("gain").empty())
       throw std::invalid_argument(
           "<lqr> gain: not designed; the study designs it from the linearised apex map before "
-          "building the hopper, or give gain=\"k_phi k_vx k_phidot\"");
+          "building the hopper, or give gain=\"...\" with one value per state (" +
+          LqrVpp::controlledStates(layout) + ")");
     std::vector<double> reference = p.list("reference");
-    if (reference.empty()) reference = {kPi / 2, 0.0, 0.0};
-    return std::make_unique<LqrVpp>(p.list("gain"), reference);
+    if (reference.empty()) {
+      // Upright in-place hopping: every angle 90deg, every rate and speed 0.
+      ApexState upright;
+      upright.phi = kPi / 2;
+      const Eigen::VectorXd s = apexVector(upright, layout);
+      for (Eigen::Index i = 0; i < s.size(); ++i)
+        if (i != layout.y) reference.push_back(s[i]);
+    }
+    return std::make_unique<LqrVpp>(p.list("gain"), reference, layout);
   };
   return {fixed, lqr};
 }
@@ -125,6 +145,26 @@ std::vector<LawEntry> heightLaws() {
   };
   return {none, mlc};
 }
+std::vector<LawEntry> flightHipLaws() {
+  LawEntry none = entry("none", "no hip torque in flight", NoFlightHipTorque::kSensors);
+  none.make_flight_hip = [](const ParamValues&, const LawContext&) {
+    return std::make_unique<NoFlightHipTorque>();
+  };
+  LawEntry pd = entry("pd", "PD on the leg angle to the placement law's, saturated, [P1] 2.4.1",
+                      PdFlightHip::kSensors);
+  pd.params = {
+      {"kp", Unit::NewtonMeterPerRadian, 8000.0, 0.0, 1e6, true, true,
+       "stiffness on the leg-angle error; ours, [P1] gives none"},
+      {"kd", Unit::NewtonMeterSecondPerRadian, 500.0, 0.0, 1e5, true, true,
+       "damping on the leg rate; ours, [P1] gives none"},
+      {"max_torque", Unit::NewtonMeter, 400.0, 0.0, 1e5, false, true,
+       "saturation |tau| <= max_torque, [P1] 2.4.1: 400 N m"},
+  };
+  pd.make_flight_hip = [](const ParamValues& p, const LawContext&) {
+    return std::make_unique<PdFlightHip>(p.at("kp"), p.at("kd"), p.at("max_torque"));
+  };
+  return {none, pd};
+}
 }  // namespace
 
 const char* slotName(Slot slot) {
@@ -133,6 +173,7 @@ const char* slotName(Slot slot) {
     case Slot::HipTorque: return "hip_torque";
     case Slot::VppAdaptation: return "vpp_adaptation";
     case Slot::Height: return "height";
+    case Slot::FlightHip: return "flight_hip";
   }
   return "?";
 }
@@ -143,13 +184,14 @@ const char* defaultLawName(Slot slot) {
     case Slot::HipTorque: return "none";
     case Slot::VppAdaptation: return "fixed";
     case Slot::Height: return "none";
+    case Slot::FlightHip: return "pd";
   }
   return "none";
 }
 
 const std::vector<Slot>& allSlots() {
   static const std::vector<Slot> slots = {Slot::LegPlacement, Slot::HipTorque,
-                                          Slot::VppAdaptation, Slot::Height};
+                                          Slot::VppAdaptation, Slot::Height, Slot::FlightHip};
   return slots;
 }
 
@@ -158,11 +200,13 @@ const std::vector<LawEntry>& lawsOf(Slot slot) {
   static const std::vector<LawEntry> hip = sorted(hipTorqueLaws());
   static const std::vector<LawEntry> vpp = sorted(vppAdaptationLaws());
   static const std::vector<LawEntry> height = sorted(heightLaws());
+  static const std::vector<LawEntry> flight = sorted(flightHipLaws());
   switch (slot) {
     case Slot::LegPlacement: return leg;
     case Slot::HipTorque: return hip;
     case Slot::VppAdaptation: return vpp;
     case Slot::Height: return height;
+    case Slot::FlightHip: return flight;
   }
   return leg;
 }

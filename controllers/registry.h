@@ -14,8 +14,8 @@
 
 namespace vppsim {
 
-enum class Slot { LegPlacement, HipTorque, VppAdaptation, Height };
-const char* slotName(Slot slot);  // the XML element name: "leg_placement", ...
+enum class Slot { LegPlacement, HipTorque, VppAdaptation, Height, FlightHip };
+const char* slotName(Slot slot);  // the XML element name: "leg_placement", ..., "flight_hip"
 // The law a scenario gets when it leaves the slot out.
 const char* defaultLawName(Slot slot);
 const std::vector<Slot>& allSlots();
@@ -35,6 +35,7 @@ struct LawEntry {
   std::function<std::unique_ptr<HipTorqueLaw>(const ParamValues&, const LawContext&)> make_hip_torque;
   std::function<std::unique_ptr<VppAdaptationLaw>(const ParamValues&, const LawContext&)> make_vpp_adaptation;
   std::function<std::unique_ptr<HeightLaw>(const ParamValues&, const LawContext&)> make_height;
+  std::function<std::unique_ptr<FlightHipLaw>(const ParamValues&, const LawContext&)> make_flight_hip;
 };
 
 // Entries of a slot, sorted by name.

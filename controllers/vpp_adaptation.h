@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bodies/legged_model.h"
 #include "controllers/laws.h"
 
 namespace vppsim {
@@ -31,28 +32,42 @@ class FixedVpp : public VppAdaptationLaw {
 
 class LqrVpp : public VppAdaptationLaw {
  public:
-  static constexpr std::size_t kStates = 3;  // TSLIP: [phi, xdot, phidot]
-
-  // gain: K (kStates values); reference: X* (kStates values).
-  LqrVpp(std::vector<double> gain, std::vector<double> reference)
-      : gain_(std::move(gain)), reference_(std::move(reference)) {
-    if (gain_.size() != kStates || reference_.size() != kStates)
-      throw std::invalid_argument("<lqr> gain and reference need " + std::to_string(kStates) +
-                                  " values each ([phi, vx, phidot]), got " +
+  // gain: K, reference: X*, one value per apex component but the height
+  // (layout order: TSLIP [phi, xdot, phidot], XTSLIP [phi_l, phi, xdot,
+  // phi_l dot, phidot]).
+  LqrVpp(std::vector<double> gain, std::vector<double> reference, const ApexLayout& layout)
+      : gain_(std::move(gain)), reference_(std::move(reference)), layout_(layout) {
+    const std::size_t n = layout_.size() - 1;
+    if (gain_.size() != n || reference_.size() != n)
+      throw std::invalid_argument("<lqr> gain and reference need " + std::to_string(n) +
+                                  " values each (" + controlledStates(layout_) + "), got " +
                                   std::to_string(gain_.size()) + " and " +
                                   std::to_string(reference_.size()));
   }
   double vppAngleAtApex(const ApexState& apex, double nominal_gamma) const override {
-    const double x[kStates] = {apex.phi - reference_[0], apex.vx - reference_[1],
-                               apex.phidot - reference_[2]};
+    const Eigen::VectorXd s = apexVector(apex, layout_);
     double kx = 0;
-    for (std::size_t i = 0; i < kStates; ++i) kx += gain_[i] * x[i];
+    std::size_t i = 0;
+    for (Eigen::Index c = 0; c < s.size(); ++c) {
+      if (c == layout_.y) continue;
+      kx += gain_[i] * (s[c] - reference_[i]);
+      ++i;
+    }
     return nominal_gamma - kx;
+  }
+
+  // "phi, vx, phidot": the states X of eq. (8), for messages.
+  static std::string controlledStates(const ApexLayout& layout) {
+    std::string names;
+    for (std::size_t c = 0; c < layout.size(); ++c)
+      if (static_cast<int>(c) != layout.y) names += (names.empty() ? "" : ", ") + layout.names[c];
+    return names;
   }
 
  private:
   std::vector<double> gain_;
   std::vector<double> reference_;
+  const ApexLayout& layout_;
 };
 
 }  // namespace vppsim

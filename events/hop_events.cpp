@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "forces/tslip_forces.h"
+#include "forces/hip_torque.h"
 
 namespace vppsim {
 namespace {
@@ -17,9 +17,9 @@ void logEvent(HopContext& ctx, const SimTK::State& s, const char* name) {
   ctx.log.events.push_back({s.getTime(), name, currentHop(ctx)});
 }
 
-double footHeightInFlight(const HopContext& ctx, const SimTK::State& s) {
+Point2 footInFlight(const HopContext& ctx, const SimTK::State& s) {
   const Direction2 d = flightFootDirection(ctx, s);
-  return ctx.model.hipY(s) + ctx.model.restLength(s) * d.y;
+  return ctx.model.flightFoot(s, d.x, d.y);
 }
 
 // Base: a handler with a fixed trigger direction and a reference to the hop.
@@ -35,6 +35,7 @@ class HopEvent : public SimTK::TriggeredEventHandler {
 };
 
 void takeOff(HopContext& ctx, SimTK::State& s, bool& terminate) {
+  ctx.model.liftOff(s);
   ctx.model.setPhase(s, Phase::FlightAscent);
   logEvent(ctx, s, "takeoff");
   // Leaving the ground while already descending: this instant is the apex.
@@ -46,12 +47,12 @@ class TouchdownEvent : public HopEvent {
   explicit TouchdownEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
   SimTK::Real getValue(const SimTK::State& s) const override {
     if (ctx_.model.phase(s) != Phase::FlightDescent) return kInactive;
-    return footHeightInFlight(ctx_, s);
+    return footInFlight(ctx_, s).y;
   }
   void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override {
-    const Direction2 d = flightFootDirection(ctx_, s);
-    ctx_.model.setFootX(s, ctx_.model.hipX(s) + ctx_.model.restLength(s) * d.x);
+    const Point2 foot = footInFlight(ctx_, s);
     ctx_.model.setPhase(s, Phase::StanceCompression);
+    ctx_.log.impact_loss = ctx_.model.touchDown(s, foot.x);
     // A stance that ends before MLC sets no rest length.
     ctx_.log.mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
     logEvent(ctx_, s, "touchdown");
@@ -74,13 +75,15 @@ class MaxCompressionEvent : public HopEvent {
     ctx_.model.setPhase(s, Phase::StanceDecompression);
     logEvent(ctx_, s, "max_compression");
     // A rest length below the current leg length pulls: the foot leaves now.
+    ctx_.model.system().realize(s, ctx_.model.groundReactionStage());
     if (verticalGrf(ctx_, s) <= 0.0) takeOff(ctx_, s, terminate);
   }
 };
 
 class TakeoffEvent : public HopEvent {
  public:
-  explicit TakeoffEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
+  explicit TakeoffEvent(HopContext& ctx)
+      : HopEvent(ctx, ctx.model.groundReactionStage(), false) {}
   SimTK::Real getValue(const SimTK::State& s) const override {
     if (!inStance(ctx_.model.phase(s))) return kInactive;
     return verticalGrf(ctx_, s);
@@ -116,7 +119,7 @@ class FallEvent : public HopEvent {
 };
 }  // namespace
 
-double fallMargin(const TslipModel& model, const SimTK::State& s) {
+double fallMargin(const LeggedModel& model, const SimTK::State& s) {
   const double phi = model.trunkAngle(s);
   return std::min({model.hipY(s), phi, kPi - phi});
 }
@@ -151,6 +154,7 @@ void HopLog::reset(int max_hops_) {
   hops_done = 0;
   max_hops = max_hops_;
   mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
+  impact_loss = std::numeric_limits<double>::quiet_NaN();
   outcome = Outcome::Running;
   reason.clear();
 }
@@ -162,10 +166,8 @@ Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s) {
 }
 
 double verticalGrf(const HopContext& ctx, const SimTK::State& s) {
-  const StanceLeg leg = ctx.model.stanceLeg(s);
-  const Signals signals = ctx.model.stanceSignals(s, leg);
-  const double tau = stanceHipTorque(*ctx.control.hip_torque, signals);
-  return masslessLegGrf(leg, signals.leg_force, tau).y;
+  const double tau = stanceHipTorque(ctx.model, *ctx.control.hip_torque, s);
+  return ctx.model.groundReaction(s, tau).y;
 }
 
 bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
@@ -174,7 +176,8 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
   ++log.hops_done;
   const ApexState apex = ctx.model.apexState(s);
   const double gamma = ctx.control.vpp_adaptation->vppAngleAtApex(apex, ctx.nominal_gamma);
-  log.apexes.push_back({log.hops_done, s.getTime(), apex, gamma, log.mlc_rest_length});
+  log.apexes.push_back(
+      {log.hops_done, s.getTime(), apex, gamma, log.mlc_rest_length, log.impact_loss});
   ctx.model.setRestLength(s, ctx.model.params().leg.rest_length);
   ctx.model.setVppAngle(s, gamma);
   ctx.model.setPhase(s, Phase::FlightDescent);
@@ -182,7 +185,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
     log.outcome = Outcome::Completed;
     return true;
   }
-  if (footHeightInFlight(ctx, s) <= 0.0) {
+  if (footInFlight(ctx, s).y <= 0.0) {
     log.outcome = Outcome::NoTouchdown;
     log.reason = "at the apex of hop " + std::to_string(log.hops_done) +
                  " the leg placement puts the foot below the ground";
@@ -191,7 +194,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
   return false;
 }
 
-std::vector<SimTK::TriggeredEventHandler*> addHopEvents(TslipModel& model, HopContext& ctx) {
+std::vector<SimTK::TriggeredEventHandler*> addHopEvents(LeggedModel& model, HopContext& ctx) {
   std::vector<SimTK::TriggeredEventHandler*> handlers = {
       new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
       new ApexEvent(ctx), new FallEvent(ctx)};

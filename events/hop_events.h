@@ -22,7 +22,7 @@
 
 #include <Simbody.h>
 
-#include "bodies/tslip_model.h"
+#include "bodies/legged_model.h"
 #include "controllers/laws.h"
 
 namespace vppsim {
@@ -39,7 +39,7 @@ enum class Outcome {
 const char* outcomeName(Outcome o);
 
 // The fall witness: min(hip height, phi, pi - phi); fallen at or below 0.
-double fallMargin(const TslipModel& model, const SimTK::State& s);
+double fallMargin(const LeggedModel& model, const SimTK::State& s);
 // The names a finished run can end with (every outcome but "running").
 const std::vector<std::string>& finalOutcomeNames();
 
@@ -55,6 +55,7 @@ struct ApexRecord {
   ApexState state;
   double gamma;       // VPP angle chosen for the next stance (rad)
   double rest_length; // rest length set at the preceding MLC (m); NaN for hop 0
+  double impact_loss; // kinetic energy lost at the preceding touchdown (J); NaN for hop 0
 };
 
 struct HopLog {
@@ -63,6 +64,7 @@ struct HopLog {
   int hops_done = 0;
   int max_hops = 1;
   double mlc_rest_length = 0;
+  double impact_loss = 0;  // kinetic energy the last touchdown removed (J)
   Outcome outcome = Outcome::Running;
   std::string reason;
   void reset(int max_hops_);
@@ -70,7 +72,7 @@ struct HopLog {
 
 // Everything the handlers read and the log they write.
 struct HopContext {
-  const TslipModel& model;
+  const LeggedModel& model;
   const ControlSet& control;
   double nominal_gamma;  // gamma* of the hip-torque law
   HopLog log;
@@ -78,7 +80,8 @@ struct HopContext {
 
 // Leg direction (hip -> foot) in flight, from the leg placement law.
 Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s);
-// Vertical GRF in stance (N).
+// Vertical GRF in stance (N); the state must be realized to the model's
+// groundReactionStage().
 double verticalGrf(const HopContext& ctx, const SimTK::State& s);
 // Records an apex and chooses the next VPP angle; sets the state descending.
 // Returns true when the run should stop.
@@ -86,6 +89,6 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
 
 // Adds the five handlers to the model's system (which owns them) and returns
 // them in a fixed order for the integrator.
-std::vector<SimTK::TriggeredEventHandler*> addHopEvents(TslipModel& model, HopContext& ctx);
+std::vector<SimTK::TriggeredEventHandler*> addHopEvents(LeggedModel& model, HopContext& ctx);
 
 }  // namespace vppsim

@@ -1,15 +1,7 @@
+// The TSLIP leg spring and hip actuator; see tslip_forces.h.
 #include "forces/tslip_forces.h"
 
 namespace vppsim {
-
-double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals) {
-  return law.stanceTorque(SignalView(stance_signals, law.sensors()));
-}
-
-double stanceHipTorque(const TslipModel& model, const HipTorqueLaw& law, const SimTK::State& s) {
-  if (!inStance(model.phase(s))) return 0.0;
-  return stanceHipTorque(law, model.stanceSignals(s, model.stanceLeg(s)));
-}
 
 void LegSpringForce::calcForce(const SimTK::State& s,
                                SimTK::Vector_<SimTK::SpatialVec>& body_forces,

@@ -17,13 +17,9 @@
 
 #include "bodies/tslip_model.h"
 #include "controllers/laws.h"
+#include "forces/hip_torque.h"
 
 namespace vppsim {
-
-// Hip torque of the law at this state; zero outside stance.
-double stanceHipTorque(const TslipModel& model, const HipTorqueLaw& law, const SimTK::State& s);
-// The same from stance signals already read.
-double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals);
 
 class LegSpringForce : public SimTK::Force::Custom::Implementation {
  public:

@@ -20,13 +20,21 @@ std::string num(double v) { return formatNumber(v); }
 // JSON has no NaN: an unavailable number is null.
 nlohmann::json jsonNumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-std::string apexCsv(const RunResult& r) {
+// TSLIP: hop,t,y,phi,vx,phidot,gamma,rest_length; XTSLIP adds the leg's
+// apex angle and rate, and the energy the touchdown impact removed.
+std::string apexCsv(const RunResult& r, ModelType type) {
+  const bool leg = type == ModelType::Xtslip;
   std::ostringstream os;
-  os << "hop,t,y,phi,vx,phidot,gamma,rest_length\n";
-  for (const auto& a : r.apexes)
+  os << "hop,t,y,phi,vx,phidot," << (leg ? "phi_leg,phi_leg_rate," : "") << "gamma,rest_length"
+     << (leg ? ",impact_loss" : "") << "\n";
+  for (const auto& a : r.apexes) {
     os << a.hop << ',' << num(a.t) << ',' << num(a.state.y) << ',' << num(a.state.phi) << ','
-       << num(a.state.vx) << ',' << num(a.state.phidot) << ',' << num(a.gamma) << ','
-       << num(a.rest_length) << '\n';
+       << num(a.state.vx) << ',' << num(a.state.phidot) << ',';
+    if (leg) os << num(a.state.phi_leg) << ',' << num(a.state.phi_leg_rate) << ',';
+    os << num(a.gamma) << ',' << num(a.rest_length);
+    if (leg) os << ',' << num(a.impact_loss);
+    os << '\n';
+  }
   return os.str();
 }
 
@@ -88,7 +96,7 @@ nlohmann::json lqrJson(const LqrDesign& d) {
   j["fixed_point"] = vectorJson(d.fixed_point);
   j["fixed_point_residual"] = jsonNumber(d.residual);
   nlohmann::json states = nlohmann::json::array();
-  for (int i : d.states) states.push_back(apexComponentNames()[i]);
+  for (const auto& name : d.state_names) states.push_back(name);
   j["states"] = states;
   j["A"] = matrixJson(d.A);
   j["B"] = matrixJson(d.B);
@@ -113,7 +121,7 @@ nlohmann::json stabilityJson(const StabilityResult& r) {
   j["ok"] = r.ok;
   if (!r.ok) j["failure"] = r.failure;
   nlohmann::json names = nlohmann::json::array();
-  for (const auto& n : apexComponentNames()) names.push_back(n);
+  for (const auto& n : r.components) names.push_back(n);
   j["components"] = names;
   j["start"] = vectorJson(r.start);
   j["fixed_point"] = vectorJson(r.fixed_point);
@@ -155,18 +163,24 @@ nlohmann::json robustnessJson(const RobustnessResult& r) {
 nlohmann::json configJson(const Scenario& sc) {
   nlohmann::json j;
   const ModelParams& p = sc.model;
-  j["model"] = {{"type", "tslip"},
+  j["model"] = {{"type", modelTypeName(p.type)},
                 {"trunk", {{"mass", p.trunk.mass}, {"inertia", p.trunk.inertia},
                            {"hip_to_com", p.trunk.hip_to_com}}},
                 {"leg", {{"rest_length", p.leg.rest_length}, {"stiffness", p.leg.stiffness},
                          {"relative_stiffness", p.relativeStiffness()},
-                         {"damping_ratio", p.leg.damping_ratio}}},
+                         {"damping_ratio", p.leg.damping_ratio}, {"mass", p.leg.mass},
+                         {"inertia", p.leg.inertia}, {"hip_to_com", p.leg.hip_to_com}}},
+                {"leg_mass_ratio", p.leg_mass_ratio},
                 {"gravity", p.gravity}};
   nlohmann::json control = nlohmann::json::object();
   for (const auto& [slot, law] : sc.control) control[slotName(slot)] = lawJson(law);
   j["control"] = control;
   j["initial_apex"] = {{"y", sc.initial.y}, {"phi", sc.initial.phi}, {"vx", sc.initial.vx},
                        {"phidot", sc.initial.phidot}};
+  if (p.type == ModelType::Xtslip) {
+    j["initial_apex"]["phi_leg"] = sc.initial.phi_leg;
+    j["initial_apex"]["phi_leg_rate"] = sc.initial.phi_leg_rate;
+  }
   j["simulate"] = {{"hops", sc.simulate.hops}, {"max_time", sc.simulate.max_time},
                    {"accuracy", sc.simulate.accuracy},
                    {"integrator", integratorName(sc.simulate.integrator)}};
@@ -282,9 +296,9 @@ std::string compareCsv(const std::vector<StudyRun>& runs) {
   return os.str();
 }
 
-void writeRunFiles(const std::filesystem::path& d, const RunResult& r) {
+void writeRunFiles(const std::filesystem::path& d, const RunResult& r, ModelType type) {
   std::filesystem::create_directories(d);
-  writeFileAtomically((d / "apex.csv").string(), apexCsv(r));
+  writeFileAtomically((d / "apex.csv").string(), apexCsv(r, type));
   writeFileAtomically((d / "events.csv").string(), eventsCsv(r));
   if (!r.trajectory.empty()) writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(r));
 }
@@ -400,14 +414,14 @@ void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::ve
   j["scenario"] = scenarioJson(sc);
   if (sc.variants.empty()) {
     const StudyRun& run = runs.front();
-    if (run.simulated) writeRunFiles(d, run.run);
+    if (run.simulated) writeRunFiles(d, run.run, run.scenario.model.type);
     const nlohmann::json one = runJson(run);
     for (const auto& [key, value] : one.items()) j[key] = value;
   } else {
     nlohmann::json variants = nlohmann::json::array();
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const std::string folder = variantFolder(k, runs[k].name);
-      if (runs[k].simulated) writeRunFiles(d / folder, runs[k].run);
+      if (runs[k].simulated) writeRunFiles(d / folder, runs[k].run, runs[k].scenario.model.type);
       nlohmann::json v = runJson(runs[k]);
       v["name"] = runs[k].name;
       v["folder"] = folder;
@@ -471,11 +485,18 @@ void runText(std::ostringstream& os, const StudyRun& run) {
   os << "outcome   " << run.outcome() << (run.reason().empty() ? "" : " (" + run.reason() + ")") << "\n";
   if (run.lqr && run.lqr->ok) {
     const Eigen::MatrixXd& K = run.lqr->lqr.K;
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "lqr       K = [%.6g, %.6g, %.6g] (rad per rad, m/s, rad/s), closed-loop lambda_max %.4f\n",
-                  K(0, 0), K(0, 1), K(0, 2), run.lqr->lqr.closed_loop.lambda_max);
-    os << line;
+    os << "lqr       K = [";
+    for (Eigen::Index i = 0; i < K.cols(); ++i) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.6g", K(0, i));
+      os << (i ? ", " : "") << value;
+    }
+    std::string states;
+    for (const auto& n : run.lqr->state_names) states += (states.empty() ? "" : ", ") + n;
+    char tail[120];
+    std::snprintf(tail, sizeof tail, "] on [%s], closed-loop lambda_max %.4f\n", states.c_str(),
+                  run.lqr->lqr.closed_loop.lambda_max);
+    os << tail;
   }
   if (run.simulated) {
     const RunResult& r = run.run;

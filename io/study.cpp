@@ -53,7 +53,10 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
   double y0 = sc.initial.y;
   const LawChoice& height = sc.control.at(Slot::Height);
   if (height.params.count("apex_height")) y0 = height.params.at("apex_height");
-  return apexVector({y0, kPi / 2, 0.0, 0.0});
+  ApexState upright;
+  upright.y = y0;
+  upright.phi = kPi / 2;
+  return apexVector(upright, apexLayoutOf(sc.model.type));
 }
 
 RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory) {
@@ -138,10 +141,13 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
       fs.accuracy = sc.analysis.accuracy;
       const ApexMap fixed_point_map(hopper, fs);
       const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
-                                                 defaultJacobianSteps(), NewtonSettings{});
+                                                 defaultJacobianSteps(static_cast<std::size_t>(start.size())),
+                                                 newtonSettingsFor(fixed_point_map));
       if (fp.converged) fixed_point = fp.x;
     }
-    out.robustness = analyseRobustness(returnMapOf(map), fixed_point, {0, 1, 2, 3},
+    const ApexLayout& layout = map.layout();
+    out.robustness = analyseRobustness(returnMapOf(map), fixed_point,
+                                       {layout.y, layout.phi, layout.vx, layout.phidot},
                                        robustnessSettingsOf(sc));
     out.metrics["dvx_max"] = out.robustness->dvx.limit;
     out.metrics["dphi_max"] = out.robustness->dphi.limit;

@@ -38,7 +38,11 @@ ControlSelection fpControl(double mu = 0.36) {
 
 ModelParams model() { return defaultTslipParams(); }
 
-Eigen::VectorXd inPlace() { return apexVector({kApexHeight, kPi / 2, 0.0, 0.0}); }
+const ApexLayout& tslip() { return apexLayoutOf(ModelType::Tslip); }
+Eigen::VectorXd apex(double y, double phi, double vx, double phidot) {
+  return apexVector(ApexState{y, phi, vx, phidot}, tslip());
+}
+Eigen::VectorXd inPlace() { return apex(kApexHeight, kPi / 2, 0.0, 0.0); }
 
 TEST(AnalysisApexMap, FixedPointOfInPlaceHoppingMapsToItself) {
   Hopper hopper(model(), fpControl());
@@ -64,9 +68,9 @@ TEST(AnalysisApexMap, OneHopAtATimeEqualsAContinuousRun) {
   const ApexMap map(hopper, {});
   double worst = 0;
   for (int k = 0; k < 5; ++k) {
-    const ApexStep step = map(apexVector(run.apexes[k].state));
+    const ApexStep step = map(apexVector(run.apexes[k].state, tslip()));
     ASSERT_TRUE(step.ok) << step.reason;
-    worst = std::max(worst, (step.next - apexVector(run.apexes[k + 1].state)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (step.next - apexVector(run.apexes[k + 1].state, tslip())).cwiseAbs().maxCoeff());
   }
   std::printf("[AnalysisApexMap] map vs continuous run, worst apex difference %.3g\n", worst);
   // The same dynamics restarted at each apex: only the integrator's step
@@ -77,11 +81,11 @@ TEST(AnalysisApexMap, OneHopAtATimeEqualsAContinuousRun) {
 TEST(AnalysisApexMap, FailuresAreOutcomesWithReasons) {
   Hopper hopper(model(), fpControl());
   const ApexMap map(hopper, {});
-  const ApexStep fallen = map(apexVector({kApexHeight, kPi, 0.0, 0.0}));
+  const ApexStep fallen = map(apex(kApexHeight, kPi, 0.0, 0.0));
   EXPECT_FALSE(fallen.ok);
   EXPECT_EQ(fallen.outcome, Outcome::Fell);
   EXPECT_NE(fallen.reason.find("fallen"), std::string::npos) << fallen.reason;
-  const ApexStep low = map(apexVector({0.5, kPi / 2, 0.0, 0.0}));
+  const ApexStep low = map(apex(0.5, kPi / 2, 0.0, 0.0));
   EXPECT_FALSE(low.ok);
   EXPECT_EQ(low.outcome, Outcome::NoTouchdown);
   EXPECT_FALSE(low.reason.empty());
@@ -116,13 +120,13 @@ TEST(AnalysisStability, StepSizeStudyJustifiesTheDefaultSteps) {
   EXPECT_LT(change[2], 1e-8);
   // ... and smaller steps only add integration noise.
   EXPECT_GT(change[4], change[2]);
-  EXPECT_EQ(defaultJacobianSteps(), Eigen::VectorXd::Constant(4, 1e-4));
+  EXPECT_EQ(defaultJacobianSteps(4), Eigen::VectorXd::Constant(4, 1e-4));
 }
 
 TEST(AnalysisStability, FixedPointFoundByNewtonFromAPerturbedStart) {
   Hopper hopper(model(), fpControl());
   const ApexMap map(hopper, {});
-  const Eigen::VectorXd start = apexVector({1.10, 92 * kDeg, 0.05, 0.05});
+  const Eigen::VectorXd start = apex(1.10, 92 * kDeg, 0.05, 0.05);
   const StabilityResult r = analyseStability(map, start, {});
   ASSERT_TRUE(r.ok) << r.failure;
   std::printf("[AnalysisStability] Newton %d iterations, residual %.3g, lambda_max %.9f\n",
@@ -139,7 +143,7 @@ TEST(AnalysisStability, FixedPointFoundByNewtonFromAPerturbedStart) {
 // the other states.
 TEST(AnalysisLqr, HeightDecouplesAtInPlaceHopping) {
   LqrDesignSettings s;
-  s.weights = defaultLqrWeights();
+  s.weights = defaultLqrWeights(tslip());
   ControlSelection c = fpControl();
   c[Slot::VppAdaptation] = {"lqr", {}};
   const LqrDesign d = designLqr(model(), c, inPlace(), s);
@@ -160,7 +164,7 @@ TEST(AnalysisLqr, DesignedClosedLoopMatchesTheClosedLoopHopper) {
     ControlSelection c = fpControl(mu);
     c[Slot::VppAdaptation] = {"lqr", {}};
     LqrDesignSettings s;
-    s.weights = defaultLqrWeights();
+    s.weights = defaultLqrWeights(tslip());
     const LqrDesign d = designLqr(model(), c, inPlace(), s);
     ASSERT_TRUE(d.ok) << d.failure;
     EXPECT_LE(d.lqr.residual, 1e-10);

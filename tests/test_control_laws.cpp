@@ -244,10 +244,11 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
   // The laws [P1] needs for TSLIP, by slot (others may be added later).
   const std::vector<std::pair<Slot, std::vector<std::string>>> required = {
       {Slot::LegPlacement, {"vbla"}},
-      {Slot::HipTorque, {"none", "vppc"}},
-      {Slot::VppAdaptation, {"fixed"}},
-      {Slot::Height, {"none", "rest_length_at_mlc"}}};
-  ASSERT_EQ(allSlots().size(), 4u);
+      {Slot::HipTorque, {"evppc", "hzd", "none", "vppc"}},
+      {Slot::VppAdaptation, {"fixed", "lqr"}},
+      {Slot::Height, {"none", "rest_length_at_mlc"}},
+      {Slot::FlightHip, {"none", "pd"}}};
+  ASSERT_EQ(allSlots().size(), 5u);
   for (const auto& [slot, names] : required)
     for (const auto& name : names) {
       const LawEntry* e = findLaw(slot, name);
@@ -282,7 +283,8 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         defaults[spec.name] = spec.default_value;
       }
       const int factories = bool(e.make_leg_placement) + bool(e.make_hip_torque) +
-                            bool(e.make_vpp_adaptation) + bool(e.make_height);
+                            bool(e.make_vpp_adaptation) + bool(e.make_height) +
+                            bool(e.make_flight_hip);
       EXPECT_EQ(factories, 1) << e.name;
       switch (slot) {
         case Slot::LegPlacement:
@@ -300,6 +302,10 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         case Slot::Height:
           ASSERT_TRUE(e.make_height) << e.name;
           EXPECT_EQ(e.make_height(defaults, context)->sensors(), e.sensors) << e.name;
+          break;
+        case Slot::FlightHip:
+          ASSERT_TRUE(e.make_flight_hip) << e.name;
+          EXPECT_EQ(e.make_flight_hip(defaults, context)->sensors(), e.sensors) << e.name;
           break;
       }
     }

@@ -1,0 +1,66 @@
+// The hybrid state and the parts common to every hopper model; see
+// legged_model.h. Leg force [P1] 2.1.1-2.1.2.
+#include "bodies/legged_model.h"
+
+#include <stdexcept>
+
+namespace vppsim {
+
+LeggedModel::LeggedModel(const ModelParams& params)
+    : params_(params),
+      matter_(system_),
+      forces_(system_),
+      phase_(matter_, SimTK::Stage::Dynamics, static_cast<double>(Phase::FlightDescent)),
+      foot_x_(matter_, SimTK::Stage::Dynamics, 0.0),
+      rest_length_(matter_, SimTK::Stage::Dynamics, params.leg.rest_length),
+      vpp_angle_(matter_, SimTK::Stage::Dynamics, 0.0) {
+  validate(params_);
+  SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, params_.gravity);
+  system_.setUseUniformBackground(true);
+}
+
+Phase LeggedModel::phase(const SimTK::State& s) const {
+  return static_cast<Phase>(static_cast<int>(phase_.getValue(s)));
+}
+
+void LeggedModel::setPhase(SimTK::State& s, Phase p) const {
+  phase_.setValue(s, static_cast<double>(p));
+}
+
+double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
+  return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
+}
+
+const ApexLayout& apexLayoutOf(ModelType type) {
+  static const ApexLayout tslip{{"y", "phi", "vx", "phidot"}, 0, 1, 2, 3};
+  static const ApexLayout xtslip{{"y", "phi_leg", "phi", "vx", "phi_leg_rate", "phidot"},
+                                 0, 2, 3, 5, 1, 4};
+  return type == ModelType::Tslip ? tslip : xtslip;
+}
+
+Eigen::VectorXd apexVector(const ApexState& a, const ApexLayout& l) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(l.size()));
+  v[l.y] = a.y;
+  v[l.phi] = a.phi;
+  v[l.vx] = a.vx;
+  v[l.phidot] = a.phidot;
+  if (l.phi_leg >= 0) v[l.phi_leg] = a.phi_leg;
+  if (l.phi_leg_rate >= 0) v[l.phi_leg_rate] = a.phi_leg_rate;
+  return v;
+}
+
+ApexState apexFromVector(const Eigen::VectorXd& v, const ApexLayout& l) {
+  if (static_cast<std::size_t>(v.size()) != l.size())
+    throw std::invalid_argument("the apex state of this model has " + std::to_string(l.size()) +
+                                " components, got " + std::to_string(v.size()));
+  ApexState a;
+  a.y = v[l.y];
+  a.phi = v[l.phi];
+  a.vx = v[l.vx];
+  a.phidot = v[l.phidot];
+  if (l.phi_leg >= 0) a.phi_leg = v[l.phi_leg];
+  if (l.phi_leg_rate >= 0) a.phi_leg_rate = v[l.phi_leg_rate];
+  return a;
+}
+
+}  // namespace vppsim

@@ -1,0 +1,190 @@
+// Physics tests of the XTSLIP hopper ([P1] 2.1.2, 3.2.1, App. A): the
+// touchdown impact against momentum conservation about the foot, the stance
+// constraint along whole runs, energy conservation without damping, hip
+// torque and impacts, the ground reaction force against the leg's own
+// force balance, and the leg-mass family approaching TSLIP as p -> 0.
+//
+// Measured values are printed ("[Xtslip...]" lines) so that the tolerances
+// can be re-justified when the integrator or the model changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/apex_map.h"
+#include "analysis/hopper.h"
+#include "bodies/xtslip_model.h"
+
+namespace vppsim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+ControlSelection control(const std::string& hip = "vppc", const std::string& flight = "pd") {
+  ControlSelection c;
+  c[Slot::LegPlacement] = {"vbla", {{"mu", 0.27}}};
+  if (hip == "vppc")
+    c[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.05}, {"gamma", 0.0}}};
+  else
+    c[Slot::HipTorque] = {hip, {}};
+  c[Slot::Height] = {"rest_length_at_mlc", {{"apex_height", 1.125}}};
+  c[Slot::FlightHip] = {flight, {}};
+  return c;
+}
+
+ApexState perturbed() {
+  ApexState a;
+  a.y = 1.125;
+  a.phi = 100 * kDeg;
+  a.vx = 0.8;
+  a.phidot = 20 * kDeg;
+  a.phi_leg = 80 * kDeg;
+  a.phi_leg_rate = -1.0;
+  return a;
+}
+
+// The impact alone, on the bare model: a state with the foot on the ground,
+// falling and turning, and touchDown() at the foot point.
+TEST(XtslipImpact, ConservesAngularMomentumAboutTheFootAndStopsItsNormalVelocity) {
+  XtslipModel model(defaultXtslipParams());
+  SimTK::State s = model.system().realizeTopology();
+  model.system().realizeModel(s);
+  ApexState a = perturbed();
+  model.setApex(s, a, 0.0);
+  model.system().realize(s, SimTK::Stage::Velocity);
+  // Lower the whole body until the foot touches y = 0, and give it a fall.
+  const Point2 foot = model.flightFoot(s, 0, 0);
+  s.updQ()[2] -= foot.y;
+  s.updU()[2] = -2.0;
+  model.system().realize(s, SimTK::Stage::Velocity);
+  const Point2 at = model.flightFoot(s, 0, 0);
+  ASSERT_NEAR(at.y, 0.0, 1e-12);
+  const double before = model.angularMomentumAbout(s, at.x);
+  const double vx0 = model.comVx(s), vy0 = model.comVy(s);
+  // Normal velocity of the leg's material point at the foot before impact.
+  const double l0 = model.params().leg.rest_length;
+  const SimTK::Vec3 v0 = model.leg().findStationVelocityInGround(s, SimTK::Vec3(-l0, 0, 0));
+  const double ex = std::cos(model.legAngle(s)), ey = std::sin(model.legAngle(s));
+  const double normal_before = v0[0] * ey - v0[1] * ex;
+  model.setPhase(s, Phase::StanceCompression);
+  const double lost = model.touchDown(s, at.x);
+  const double after = model.angularMomentumAbout(s, at.x);
+  // The foot point of the leg moves along the leg axis only.
+  const StanceLeg leg = model.stanceLeg(s);
+  const SimTK::Vec3 v = model.leg().findStationVelocityInGround(s, SimTK::Vec3(-leg.length, 0, 0));
+  const double normal = v[0] * leg.ey - v[1] * leg.ex;
+  std::printf("[XtslipImpact] L %.12g -> %.12g (rel %.2e), normal foot speed %.2e m/s, lost %.6g J\n",
+              before, after, std::abs(after - before) / std::abs(before), normal, lost);
+  // The impulse acts at the foot: no moment about it.
+  EXPECT_LE(std::abs(after - before), 1e-10 * std::abs(before));
+  EXPECT_LT(std::abs(normal), 1e-12);
+  EXPECT_NEAR(model.footOffAxis(s), 0.0, 1e-12);
+  // The ground's impulse is the change of the whole body's momentum; it is
+  // normal to the leg (the massless spring gives way along the axis), and a
+  // perfectly inelastic impulse P that stops a normal speed v removes
+  // P v / 2 of kinetic energy.
+  const double m = model.params().totalMass();
+  const double px = m * (model.comVx(s) - vx0), py = m * (model.comVy(s) - vy0);
+  const double axial = px * ex + py * ey, impulse = px * ey - py * ex;
+  std::printf("[XtslipImpact] impulse normal %.6g N s, axial %.2e; P v / 2 = %.9g J, lost %.9g J\n",
+              impulse, axial, -0.5 * impulse * normal_before, lost);
+  EXPECT_LT(std::abs(axial), 1e-10 * std::abs(impulse));
+  EXPECT_GT(lost, 0.0);
+  EXPECT_NEAR(lost, -0.5 * impulse * normal_before, 1e-9 * lost);
+}
+
+// Whole runs: the foot stays on the leg axis in every stance sample, and
+// without damping, hip torque and impact (vertical legs land with no
+// normal velocity) the mechanical energy is conserved.
+TEST(XtslipStance, ConstraintHoldsAlongARun) {
+  Hopper hopper(defaultXtslipParams(), control());
+  RunSettings rs;
+  rs.hops = 6;
+  rs.accuracy = 1e-8;
+  rs.trajectory_interval = 1e-3;
+  double worst = 0;
+  long samples = 0;
+  const auto& model = static_cast<const XtslipModel&>(hopper.model());
+  rs.observer = [&](const SimTK::State& s) {
+    if (!inStance(model.phase(s))) return;
+    worst = std::max(worst, std::abs(model.footOffAxis(s)));
+    ++samples;
+  };
+  const RunResult r = hopper.run(perturbed(), rs);
+  ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+  std::printf("[XtslipStance] %ld stance samples, worst foot distance from the leg axis %.3g m\n",
+              samples, worst);
+  EXPECT_GT(samples, 500);
+  EXPECT_LE(worst, 1e-8);
+  // Every touchdown after a swinging flight costs energy.
+  for (std::size_t k = 1; k < r.apexes.size(); ++k) EXPECT_GE(r.apexes[k].impact_loss, 0.0) << k;
+}
+
+TEST(XtslipEnergy, ConservedWithoutDampingTorqueAndImpact) {
+  ControlSelection c = control("none", "none");
+  c[Slot::Height] = {"none", {}};
+  Hopper hopper(defaultXtslipParams(), c);
+  ApexState a;
+  a.y = 1.2;
+  a.phi = kPi / 2;
+  a.phi_leg = kPi / 2;
+  RunSettings rs;
+  rs.hops = 4;
+  rs.accuracy = 1e-10;
+  rs.trajectory_interval = 2e-3;
+  const RunResult r = hopper.run(a, rs);
+  ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+  double worst = 0;
+  const double e0 = r.trajectory.front().energy;
+  for (const auto& t : r.trajectory) worst = std::max(worst, std::abs(t.energy - e0));
+  std::printf("[XtslipEnergy] worst |E - E0| / E0 = %.3g over %zu samples\n", worst / e0,
+              r.trajectory.size());
+  EXPECT_LE(worst, 1e-6 * e0);
+}
+
+// The leg-mass family: as p -> 0 the XTSLIP apex map approaches TSLIP's.
+// Two effects vanish: the leg's mass and inertia (linear in p) and the
+// flight PD's tracking lag behind the placement law, which TSLIP's massless
+// leg does not have. With k_p fixed and k_d for critical damping,
+// k_d = 2 sqrt(k_p J_hip), the lag falls like 1/omega ~ sqrt(p); so halving
+// p shrinks the difference by a factor between 1/2 and 1/sqrt(2).
+TEST(XtslipFamily, ApexMapApproachesTslipAsLegMassVanishes) {
+  ApexState start;
+  start.y = 1.125;
+  start.phi = 95 * kDeg;
+  start.vx = 0.3;
+  start.phidot = 10 * kDeg;
+  Hopper tslip(defaultTslipParams(), control());
+  const RunResult reference = tslip.run(start, RunSettings{1, 10, 1e-10});
+  ASSERT_EQ(reference.outcome, Outcome::Completed) << reference.reason;
+  const ApexState t = reference.apexes.back().state;
+  double previous = 0;
+  for (double p : {0.02, 0.01, 0.005}) {
+    const ModelParams params = xtslipFamily(p);
+    const double j_hip = params.leg.inertia + params.leg.mass * params.leg.hip_to_com * params.leg.hip_to_com;
+    const double kp = 8000.0;
+    ControlSelection c = control();
+    c[Slot::FlightHip] = {"pd", {{"kp", kp}, {"kd", 2 * std::sqrt(kp * j_hip)}, {"max_torque", 1e5}}};
+    Hopper x(params, c);
+    // The TSLIP leg is placed instantly; start the XTSLIP leg where VBLA puts it.
+    ApexState xs = start;
+    const double vx = start.vx, vy = 0.0, mu = 0.27, g = 9.81;
+    xs.phi_leg = std::atan2(-((1 - mu) * vy - mu * g), -((1 - mu) * vx));
+    const RunResult r = x.run(xs, RunSettings{1, 10, 1e-10});
+    ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+    const ApexState a = r.apexes.back().state;
+    const double diff = std::max({std::abs(a.y - t.y), std::abs(a.phi - t.phi),
+                                  std::abs(a.vx - t.vx), std::abs(a.phidot - t.phidot)});
+    std::printf("[XtslipFamily] p %.3f: max |S_xtslip - S_tslip| after one hop = %.3g\n", p, diff);
+    if (previous > 0) {
+      EXPECT_LT(diff, 0.75 * previous);
+      EXPECT_GT(diff, 0.45 * previous);
+    }
+    previous = diff;
+  }
+  EXPECT_LT(previous, 1e-2);
+}
+
+}  // namespace
+}  // namespace vppsim
