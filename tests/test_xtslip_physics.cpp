@@ -186,5 +186,55 @@ TEST(XtslipFamily, ApexMapApproachesTslipAsLegMassVanishes) {
   EXPECT_LT(previous, 1e-2);
 }
 
+// eVPPC makes the actual GRF, constraint force included, point at the VPP
+// ([P1] App. B); aVPPC (eq. 2 on XTSLIP) only approximately. The distance of
+// the VPP from the GRF line through the foot, over every stance sample of a
+// perturbed VPPC-LQR run, with the GRF from Simbody's accelerations.
+double worstVppMiss(const std::string& hip_law, double* typical) {
+  ControlSelection c = control();
+  c[Slot::HipTorque] = {hip_law, {{"r_vpp", 0.05}, {"gamma", 0.0}}};
+  Hopper hopper(defaultXtslipParams(), c);
+  const auto& model = static_cast<const XtslipModel&>(hopper.model());
+  const double r_t = model.params().trunk.hip_to_com;
+  double worst = 0, sum = 0;
+  long n = 0;
+  RunSettings rs;
+  rs.hops = 4;
+  rs.accuracy = 1e-10;
+  rs.trajectory_interval = 2e-3;
+  rs.observer = [&](const SimTK::State& s) {
+    if (!inStance(model.phase(s))) return;
+    model.system().realize(s, SimTK::Stage::Acceleration);
+    const Force2 grf = model.groundReaction(s, 0.0);
+    if (grf.y < 50.0) return;  // the line of a vanishing force is undefined
+    const double phi = model.trunkAngle(s), gamma = model.vppAngle(s);
+    const double hx = model.hipX(s), hy = model.hipY(s);
+    const double vx = hx + r_t * std::cos(phi) + 0.05 * std::cos(phi + gamma);
+    const double vy = hy + r_t * std::sin(phi) + 0.05 * std::sin(phi + gamma);
+    const double dx = vx - model.footX(s), dy = vy;
+    const double miss = std::abs(dx * grf.y - dy * grf.x) / std::hypot(grf.x, grf.y);
+    worst = std::max(worst, miss);
+    sum += miss;
+    ++n;
+  };
+  const RunResult r = hopper.run(perturbed(), rs);
+  EXPECT_EQ(r.outcome, Outcome::Completed) << r.reason;
+  EXPECT_GT(n, 200);
+  *typical = sum / n;
+  return worst;
+}
+
+TEST(XtslipVppc, ExactVppcPointsTheWholeGrfAtTheVpp) {
+  double mean_exact = 0, mean_approx = 0;
+  const double exact = worstVppMiss("evppc", &mean_exact);
+  const double approx = worstVppMiss("vppc", &mean_approx);
+  std::printf("[XtslipVppc] GRF line misses the VPP by: eVPPC worst %.3g m (mean %.3g), "
+              "aVPPC worst %.3g m (mean %.3g)\n", exact, mean_exact, approx, mean_approx);
+  EXPECT_LE(exact, 1e-8);
+  // aVPPC ignores the leg's inertia: a clear miss, reported above (the worst
+  // samples are just after touchdown, while the hip accelerates the leg).
+  EXPECT_GT(approx, 1e-4);
+}
+
 }  // namespace
 }  // namespace vppsim
