@@ -284,7 +284,7 @@ class Reader {
                         "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
-    s.control = control(find(c, "control"));
+    s.control = control(find(c, "control"), s.model.type);
     s.initial = initial(find(c, "initial"), s.model.type);
     s.simulate = simulate(find(c, "simulate"));
     s.output = output(find(c, "output"));
@@ -746,7 +746,7 @@ class Reader {
                           : stiffnessFromRelative(v.at("relative_stiffness"), p);
   }
 
-  std::map<Slot, LawChoice> control(const XMLElement* e) const {
+  std::map<Slot, LawChoice> control(const XMLElement* e, ModelType type) const {
     Children c;
     if (e) {
       checkAttributes(e, {});
@@ -754,6 +754,9 @@ class Reader {
       for (Slot slot : allSlots()) names.push_back(slotName(slot));
       c = children(e, names);
     }
+    if (const XMLElement* flight = find(c, slotName(Slot::FlightHip)); flight && type == ModelType::Tslip)
+      failElem(flight, "the TSLIP leg is massless and placed without a hip torque in flight; "
+                       "flight_hip applies to <model type=\"xtslip\">");
     std::map<Slot, LawChoice> laws;
     for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)));
     return laws;

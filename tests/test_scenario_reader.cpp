@@ -801,5 +801,18 @@ TEST(ScenarioXtslipErrors, ApexLegState) {
             "3437.74677078deg/s");
 }
 
+TEST(ScenarioXtslipErrors, FlightHipOnlyForALegWithMass) {
+  EXPECT_EQ(errorOf(scenarioWith({"<control>", "<flight_hip><pd/></flight_hip>", "</control>"})),
+            "t.xml:3: <flight_hip> the TSLIP leg is massless and placed without a hip torque in "
+            "flight; flight_hip applies to <model type=\"xtslip\">");
+  const Scenario s = readScenarioText(
+      scenarioWith({"<model type=\"xtslip\"/>", "<control>",
+                    "<flight_hip><pd kp=\"100\" max_torque=\"200\"/></flight_hip>", "</control>"}),
+      "t.xml");
+  EXPECT_EQ(s.control.at(Slot::FlightHip).name, "pd");
+  EXPECT_EQ(s.control.at(Slot::FlightHip).params.at("kp"), 100);
+  EXPECT_EQ(s.control.at(Slot::FlightHip).params.at("max_torque"), 200);
+}
+
 }  // namespace
 }  // namespace vppsim
