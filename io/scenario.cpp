@@ -7,6 +7,7 @@
 #include "io/scenario.h"
 
 #include "analysis/metrics.h"
+#include "bodies/legged_model.h"
 
 #include <tinyxml2.h>
 
@@ -107,15 +108,22 @@ const std::vector<ParamSpec>& analysisSpecs() {
   return specs;
 }
 
-// The apex-state components of <analysis fixed_point>, in vector order
-// [y, phi, vx, phidot] ([P1] eq. 1).
-const std::vector<ParamSpec>& apexComponentSpecs() {
-  static const std::vector<ParamSpec> specs = {
-      {"fixed_point", Unit::Meter, kNoDefault, 0.0, 100.0, false, true, "y"},
-      {"fixed_point", Unit::Radian, kNoDefault, 0.0, kPi, false, false, "phi"},
-      {"fixed_point", Unit::MeterPerSecond, kNoDefault, -50.0, 50.0, true, true, "vx"},
-      {"fixed_point", Unit::RadianPerSecond, kNoDefault, -50.0, 50.0, true, true, "phidot"},
+// The apex-state components of <analysis fixed_point>, in the model's
+// vector order ([P1] eq. 1; bodies/legged_model.h).
+std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
+  const ApexLayout& layout = apexLayoutOf(type);
+  std::vector<ParamSpec> specs(layout.size());
+  const auto put = [&](int index, Unit unit, double lo, double hi, bool closed) {
+    if (index >= 0)
+      specs[static_cast<std::size_t>(index)] = {"fixed_point", unit, kNoDefault, lo, hi, closed,
+                                                closed, layout.names[static_cast<std::size_t>(index)]};
   };
+  put(layout.y, Unit::Meter, 0.0, 100.0, true);
+  put(layout.phi, Unit::Radian, 0.0, kPi, false);
+  put(layout.vx, Unit::MeterPerSecond, -50.0, 50.0, true);
+  put(layout.phidot, Unit::RadianPerSecond, -50.0, 50.0, true);
+  put(layout.phi_leg, Unit::Radian, 0.0, kPi, false);
+  put(layout.phi_leg_rate, Unit::RadianPerSecond, -50.0, 50.0, true);
   return specs;
 }
 
@@ -169,6 +177,10 @@ std::string join(const std::vector<std::string>& names) {
   std::string text;
   for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
   return text;
+}
+
+std::string componentList(ModelType type) {
+  return "[" + join(apexLayoutOf(type).names) + "]";
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -288,7 +300,7 @@ class Reader {
     s.initial = initial(find(c, "initial"), s.model.type);
     s.simulate = simulate(find(c, "simulate"));
     s.output = output(find(c, "output"));
-    s.analysis = analysis(find(c, "analysis"));
+    s.analysis = analysis(find(c, "analysis"), s.model.type);
     std::vector<std::string> variant_names;
     if (const XMLElement* compare = find(c, "compare")) {
       if (find(c, "sweep"))
@@ -861,27 +873,27 @@ class Reader {
     return list;
   }
 
-  AnalysisOptions analysis(const XMLElement* e) const {
+  AnalysisOptions analysis(const XMLElement* e, ModelType type) const {
     AnalysisOptions o;
     if (!e) return o;
     checkAttributes(e, {"accuracy", "fixed_point", "refine"});
     o.accuracy = number(e, analysisSpecs()[0]).value_or(o.accuracy);
     o.refine = text(e, {"refine", false, "true", {"true", "false"}}) == "true";
+    const std::vector<ParamSpec> specs = apexComponentSpecs(type);
     if (const char* raw = e->Attribute("fixed_point")) {
       const std::vector<std::string> parts = words(raw);
-      const std::vector<ParamSpec>& specs = apexComponentSpecs();
       if (parts.size() != specs.size())
-        failAttr(e, "fixed_point", "needs " + std::to_string(specs.size()) +
-                                       " values [y, phi, vx, phidot], got " + std::to_string(parts.size()));
+        failAttr(e, "fixed_point", "needs " + std::to_string(specs.size()) + " values " +
+                                       componentList(type) + ", got " + std::to_string(parts.size()));
       for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
     }
     const Children c = children(e, {"stability", "robustness"});
     if (const XMLElement* st = find(c, "stability")) {
       o.stability = true;
       o.steps = read(st, stabilitySpecs()).numbers.list("steps");
-      if (!o.steps.empty() && o.steps.size() != apexComponentSpecs().size())
-        failAttr(st, "steps", "needs " + std::to_string(apexComponentSpecs().size()) +
-                                  " values, one per apex component [y, phi, vx, phidot]");
+      if (!o.steps.empty() && o.steps.size() != specs.size())
+        failAttr(st, "steps", "needs " + std::to_string(specs.size()) +
+                                  " values, one per apex component " + componentList(type));
     }
     if (const XMLElement* ro = find(c, "robustness")) {
       o.robustness = true;
