@@ -27,6 +27,21 @@ void LeggedModel::setPhase(SimTK::State& s, Phase p) const {
   phase_.setValue(s, static_cast<double>(p));
 }
 
+Signals LeggedModel::bodySignals(const SimTK::State& s) const {
+  Signals out;
+  out.t = s.getTime();
+  out.phase = phase(s);
+  out.trunk_angle = trunkAngle(s);
+  out.trunk_rate = trunkRate(s);
+  out.com_x = comX(s);
+  out.com_y = comY(s);
+  out.com_vx = comVx(s);
+  out.com_vy = comVy(s);
+  out.rest_length = restLength(s);
+  out.vpp_angle = vppAngle(s);
+  return out;
+}
+
 double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
   return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
 }

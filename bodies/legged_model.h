@@ -120,6 +120,10 @@ class LeggedModel {
   virtual Force2 groundReaction(const SimTK::State& s, double stance_hip_torque) const = 0;
 
  protected:
+  // The signals every model reads the same way: time, phase, trunk, CoM and
+  // the controller state; the leg fields are the model's to fill.
+  Signals bodySignals(const SimTK::State& s) const;
+
   ModelParams params_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;

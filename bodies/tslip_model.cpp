@@ -56,17 +56,7 @@ Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x,
 
 Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y,
                                 const StanceLeg* known_leg) const {
-  Signals out;
-  out.t = s.getTime();
-  out.phase = phase(s);
-  out.trunk_angle = trunkAngle(s);
-  out.trunk_rate = trunkRate(s);
-  out.com_x = comX(s);
-  out.com_y = comY(s);
-  out.com_vx = comVx(s);
-  out.com_vy = comVy(s);
-  out.rest_length = restLength(s);
-  out.vpp_angle = vppAngle(s);
+  Signals out = bodySignals(s);
   if (inStance(out.phase)) {
     const StanceLeg leg = known_leg ? *known_leg : stanceLeg(s);
     out.leg_length = leg.length;

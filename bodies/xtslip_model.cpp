@@ -102,17 +102,7 @@ double XtslipModel::footOffAxis(const SimTK::State& s) const {
 }
 
 Signals XtslipModel::signals(const SimTK::State& s, const StanceLeg* known_leg) const {
-  Signals out;
-  out.t = s.getTime();
-  out.phase = phase(s);
-  out.trunk_angle = trunkAngle(s);
-  out.trunk_rate = trunkRate(s);
-  out.com_x = comX(s);
-  out.com_y = comY(s);
-  out.com_vx = comVx(s);
-  out.com_vy = comVy(s);
-  out.rest_length = restLength(s);
-  out.vpp_angle = vppAngle(s);
+  Signals out = bodySignals(s);
   out.hip_angle = hipAngle(s);
   out.hip_rate = hipRate(s);
   out.leg_angle = legAngle(s);
