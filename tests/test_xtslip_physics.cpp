@@ -14,6 +14,8 @@
 #include "analysis/apex_map.h"
 #include "analysis/hopper.h"
 #include "bodies/xtslip_model.h"
+#include "forces/hip_torque.h"
+#include "forces/xtslip_forces.h"
 
 namespace vppsim {
 namespace {
@@ -141,6 +143,64 @@ TEST(XtslipEnergy, ConservedWithoutDampingTorqueAndImpact) {
   std::printf("[XtslipEnergy] worst |E - E0| / E0 = %.3g over %zu samples\n", worst / e0,
               r.trajectory.size());
   EXPECT_LE(worst, 1e-6 * e0);
+}
+
+// Energy balance ([P1] 2.1.2): within a stance the mechanical energy changes
+// by the hip's work and the leg damper's, within a flight by the hip's
+// work alone, and a touchdown removes its logged impact loss. The powers
+// tau (phi' - phi_l') and -d l'^2 are integrated by the trapezoidal rule on
+// samples 2e-5 s apart, each phase on its own (the powers jump at the
+// events, and the height law's new rest length at MLC shifts the spring's
+// energy), against the change of the energy between the phase's first and
+// last sample.
+TEST(XtslipEnergy, BalanceClosesWithDampingHipWorkAndImpacts) {
+  const ControlSelection c = control();
+  ModelParams params = defaultXtslipParams();
+  params.leg.damping_ratio = 0.1;
+  Hopper hopper(params, c);
+  const auto& model = static_cast<const XtslipModel&>(hopper.model());
+  const double d = params.legDamping();
+  struct Point { double t, e, power; Phase phase; };
+  std::vector<Point> points;
+  RunSettings rs;
+  rs.hops = 3;
+  rs.accuracy = 1e-11;
+  rs.trajectory_interval = 2e-5;
+  rs.observer = [&](const SimTK::State& s) {
+    const bool stance = inStance(model.phase(s));
+    const double tau =
+        stance ? stanceHipTorque(model, *hopper.control().hip_torque, s)
+               : flightHipTorque(model, *hopper.control().leg_placement, *hopper.control().flight_hip, s);
+    double power = tau * (model.trunkRate(s) - model.legRate(s));
+    if (stance) {
+      const double rate = model.stanceLeg(s).rate;
+      power -= d * rate * rate;
+    }
+    points.push_back({s.getTime(), model.mechanicalEnergy(s), power, model.phase(s)});
+  };
+  const RunResult r = hopper.run(perturbed(), rs);
+  ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+  const double e0 = points.front().e;
+  double worst = 0, damping = 0;
+  std::size_t begin = 0;
+  int segments = 0;
+  for (std::size_t k = 1; k <= points.size(); ++k) {
+    if (k < points.size() && points[k].phase == points[begin].phase) continue;
+    double work = 0;
+    for (std::size_t j = begin + 1; j < k; ++j)
+      work += 0.5 * (points[j].power + points[j - 1].power) * (points[j].t - points[j - 1].t);
+    worst = std::max(worst, std::abs(points[k - 1].e - points[begin].e - work));
+    if (inStance(points[begin].phase)) damping += work;
+    ++segments;
+    begin = k;
+  }
+  double impacts = 0;
+  for (std::size_t k = 1; k < r.apexes.size(); ++k) impacts += r.apexes[k].impact_loss;
+  std::printf("[XtslipEnergy] %d phases, worst |dE - W| = %.3g J (%.2e of E), stance work %.4g J, "
+              "impacts %.4g J\n", segments, worst, worst / e0, damping, impacts);
+  EXPECT_GE(segments, 12);
+  EXPECT_LE(worst, 1e-6 * e0);
+  EXPECT_GT(impacts, 0.0);
 }
 
 // The leg-mass family: as p -> 0 the XTSLIP apex map approaches TSLIP's.
