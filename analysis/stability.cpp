@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace vppsim {
 
@@ -31,7 +32,43 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
   r.steps = settings.steps.size() ? settings.steps : defaultJacobianSteps(r.components.size());
   const VectorMap f = vectorMapOf(map);
   r.fixed_point = start;
-  if (settings.refine) {
+  if (settings.refine && settings.hold >= 0) {
+    // Newton on the other components, the held one fixed at its start value.
+    const Eigen::Index n = start.size(), h = settings.hold;
+    if (h >= n) throw std::invalid_argument("stability: held component out of range");
+    const auto embed = [&](const Eigen::VectorXd& z) {
+      Eigen::VectorXd x(n);
+      for (Eigen::Index i = 0, k = 0; i < n; ++i) x[i] = i == h ? start[h] : z[k++];
+      return x;
+    };
+    const auto reduce = [&](const Eigen::VectorXd& x) {
+      Eigen::VectorXd z(n - 1);
+      for (Eigen::Index i = 0, k = 0; i < n; ++i)
+        if (i != h) z[k++] = x[i];
+      return z;
+    };
+    const VectorMap reduced = [&](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> {
+      const std::optional<Eigen::VectorXd> next = f(embed(z));
+      if (!next) return std::nullopt;
+      return reduce(*next);
+    };
+    const FixedPointResult fp = findFixedPoint(reduced, reduce(start), reduce(r.steps),
+                                               newtonSettingsFor(map, settings.newton));
+    r.refined = true;
+    r.newton_iterations = fp.iterations;
+    r.fixed_point = embed(fp.x);
+    if (!fp.converged) {
+      r.failure = "no fixed point with " + r.components[static_cast<std::size_t>(h)] +
+                  " held found by Newton iteration: " + fp.failure;
+      return r;
+    }
+    const std::optional<Eigen::VectorXd> next = f(r.fixed_point);
+    if (!next) {
+      r.failure = "the fixed point found does not complete a hop";
+      return r;
+    }
+    r.residual = (*next - r.fixed_point).cwiseAbs().maxCoeff();
+  } else if (settings.refine) {
     const FixedPointResult fp =
         findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
     r.refined = true;
@@ -58,6 +95,17 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
   }
   r.jacobian = j.jacobian;
   r.eigen = eigenvaluesOf(j.jacobian);
+  if (settings.exclude_neutral && !r.eigen.values.empty()) {
+    std::size_t nearest = 0;
+    for (std::size_t k = 1; k < r.eigen.values.size(); ++k)
+      if (std::abs(r.eigen.values[k] - 1.0) < std::abs(r.eigen.values[nearest] - 1.0)) nearest = k;
+    r.neutral = r.eigen.values[nearest];
+    r.neutral_excluded = true;
+    double lambda_max = 0;
+    for (std::size_t k = 0; k < r.eigen.values.size(); ++k)
+      if (k != nearest) lambda_max = std::max(lambda_max, std::abs(r.eigen.values[k]));
+    r.eigen.lambda_max = lambda_max;
+  }
   r.ok = true;
   return r;
 }

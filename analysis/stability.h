@@ -36,6 +36,15 @@ struct StabilitySettings {
   Eigen::VectorXd steps;  // empty: defaultJacobianSteps(n)
   bool refine = true;     // Newton from the start; false: the start is S* as given
   NewtonSettings newton;
+  // A gait family (running without height control: the energy is neutral)
+  // has a fixed point for every forward speed or apex height. hold >= 0 keeps
+  // that component at its start value and solves the other equations for
+  // the other components; the held component's own equation is then checked
+  // in the residual.
+  int hold = -1;
+  // Identify the eigenvalue nearest 1 as the family's neutral direction and
+  // leave it out of lambda_max.
+  bool exclude_neutral = false;
 };
 
 struct StabilityResult {
@@ -49,7 +58,9 @@ struct StabilityResult {
   bool refined = false;
   Eigen::VectorXd steps;
   Eigen::MatrixXd jacobian;
-  EigenSummary eigen;
+  EigenSummary eigen;            // lambda_max without the neutral one when excluded
+  bool neutral_excluded = false;
+  std::complex<double> neutral;  // the eigenvalue taken as neutral
 };
 
 StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,

@@ -132,6 +132,8 @@ nlohmann::json stabilityJson(const StabilityResult& r) {
   j["jacobian"] = matrixJson(r.jacobian);
   j["eigenvalues"] = eigenJson(r.eigen);
   j["lambda_max"] = jsonNumber(r.eigen.lambda_max);
+  if (r.neutral_excluded)
+    j["neutral_eigenvalue"] = {jsonNumber(r.neutral.real()), jsonNumber(r.neutral.imag())};
   return j;
 }
 

@@ -890,7 +890,14 @@ class Reader {
     const Children c = children(e, {"stability", "robustness"});
     if (const XMLElement* st = find(c, "stability")) {
       o.stability = true;
-      o.steps = read(st, stabilitySpecs()).numbers.list("steps");
+      std::vector<std::string> holdable = {""};
+      for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
+      const Values v = read(st, stabilitySpecs(),
+                            {{"hold", false, "", holdable},
+                             {"exclude_neutral", false, "false", {"true", "false"}}});
+      o.steps = v.numbers.list("steps");
+      o.hold = v.texts.at("hold");
+      o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
       if (!o.steps.empty() && o.steps.size() != specs.size())
         failAttr(st, "steps", "needs " + std::to_string(specs.size()) +
                                   " values, one per apex component " + componentList(type));

@@ -72,6 +72,8 @@ struct AnalysisOptions {
   double accuracy = 1e-10;      // integration accuracy of the map
   bool stability = false;       // <stability/>
   std::vector<double> steps;    // finite-difference steps; empty: defaults
+  std::string hold;             // apex component held in the fixed-point search; "": none
+  bool exclude_neutral = false; // the eigenvalue nearest 1 is the gait family's, not in lambda_max
   bool robustness = false;      // <robustness/>
   ParamValues robustness_params;// <robustness> attributes, SI (see robustnessSpecs)
 };

@@ -119,6 +119,10 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
     const ApexMap map(hopper, ms);
     StabilitySettings ss;
     ss.refine = sc.analysis.refine;
+    ss.exclude_neutral = sc.analysis.exclude_neutral;
+    const std::vector<std::string>& names = map.layout().names;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
     if (!sc.analysis.steps.empty())
       ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
                                                    static_cast<Eigen::Index>(sc.analysis.steps.size()));

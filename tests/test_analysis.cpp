@@ -241,6 +241,40 @@ TEST(AnalysisLqr, ExplicitGainReproducesTheDesignedRun) {
   EXPECT_GT(std::abs(designed.run.apexes[0].gamma), 1e-3);
 }
 
+// Running ([P2] Table I, VBLA mu 0.43, VPPC r_VPP 0.08 m, no height
+// control): every forward speed has its periodic gait, the energy is a
+// neutral direction of the apex map. Holding vx = 3 m/s the finder returns
+// a gait that the map fixes, the neutral eigenvalue is 1 and stays out of
+// lambda_max.
+TEST(AnalysisRunning, GaitFinderHoldsTheSpeedAndSetsTheNeutralEigenvalueAside) {
+  ModelParams params = defaultTslipParams();
+  params.trunk = {80.0, 4.58, 0.1};
+  params.leg.stiffness = 16000.0;
+  ControlSelection c;
+  c[Slot::LegPlacement] = {"vbla", {{"mu", 0.43}}};
+  c[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.08}, {"gamma", 0.0}}};
+  c[Slot::Height] = {"none", {}};
+  Hopper hopper(params, c);
+  const ApexMap map(hopper, {});
+  StabilitySettings s;
+  s.hold = tslip().vx;
+  s.exclude_neutral = true;
+  const StabilityResult r = analyseStability(map, apex(1.1, kPi / 2, 3.0, 0.0), s);
+  ASSERT_TRUE(r.ok) << r.failure;
+  std::printf("[AnalysisRunning] S* = [%.9f, %.9f, %.9f, %.9f], residual %.3g, neutral %.12f, "
+              "lambda_max %.6f\n", r.fixed_point[0], r.fixed_point[1], r.fixed_point[2],
+              r.fixed_point[3], r.residual, r.neutral.real(), r.eigen.lambda_max);
+  EXPECT_EQ(r.fixed_point[tslip().vx], 3.0);
+  EXPECT_LE(r.residual, 1e-9);
+  EXPECT_NEAR(r.neutral.real(), 1.0, 1e-6);
+  EXPECT_NEAR(r.neutral.imag(), 0.0, 1e-12);
+  EXPECT_LT(r.eigen.lambda_max, 1.0);
+  // Without the exclusion lambda_max is the neutral 1.
+  StabilitySettings all = s;
+  all.exclude_neutral = false;
+  EXPECT_NEAR(analyseStability(map, r.fixed_point, all).eigen.lambda_max, 1.0, 1e-6);
+}
+
 const char* const kSweepXml = R"(<scenario name="sweep-test">
   <control>
     <leg_placement><vbla mu="0.36"/></leg_placement>
