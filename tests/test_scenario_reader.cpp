@@ -267,7 +267,7 @@ TEST(ScenarioReaderErrors, AngleOutOfRangeInDegrees) {
 TEST(ScenarioReaderErrors, UnknownLaw) {
   EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque>", "",
                                   "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
-            "t.xml:5: <hip_torque> unknown law <vpc>; registered: evppc, hzd, none, vppc");
+            "t.xml:5: <hip_torque> unknown law <vpc>; registered: " + lawNames(Slot::HipTorque));
 }
 
 TEST(ScenarioReaderErrors, SlotWithoutOrWithTwoLaws) {
