@@ -67,10 +67,16 @@ const std::vector<std::string>& robustnessMetricNames() {
   return names;
 }
 
+const std::vector<std::string>& vppEstimateMetricNames() {
+  static const std::vector<std::string> names = {"vpp.r_vpp", "vpp.rms_miss"};
+  return names;
+}
+
 const std::vector<std::string>& allMetricNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> all = metricNames();
-    for (const auto* group : {&stabilityMetricNames(), &robustnessMetricNames()})
+    for (const auto* group :
+         {&stabilityMetricNames(), &robustnessMetricNames(), &vppEstimateMetricNames()})
       all.insert(all.end(), group->begin(), group->end());
     return all;
   }();

@@ -42,6 +42,8 @@ const std::vector<std::string>& metricNames();
 // dvx_max, dphi_max, dphidot_max from <robustness/>.
 const std::vector<std::string>& stabilityMetricNames();
 const std::vector<std::string>& robustnessMetricNames();
+// vpp.r_vpp and vpp.rms_miss from <vpp_estimate/> ([P2] App. B).
+const std::vector<std::string>& vppEstimateMetricNames();
 // Run metrics followed by the analysis metrics: every name <expect> and
 // <sweep metrics> accept.
 const std::vector<std::string>& allMetricNames();

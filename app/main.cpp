@@ -121,7 +121,7 @@ int checkCommand(const std::vector<std::string>& files, const std::vector<std::s
       what = std::to_string(sweep.points.size()) + " grid points";
     } else {
       StudyOptions options = studyOptionsOf(sc);
-      options.trajectory = false;
+      options.trajectory = options.vpp_estimate;  // the estimate reads the stance samples
       const std::vector<StudyRun> runs = runScenario(sc, options);
       results = evaluateExpectations(sc, runs);
       what = sc.variants.empty() ? std::to_string(static_cast<int>(runs.front().metrics.at("hops"))) + " hops"

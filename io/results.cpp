@@ -203,6 +203,20 @@ nlohmann::json runJson(const StudyRun& run) {
   if (run.lqr) j["lqr"] = lqrJson(*run.lqr);
   if (run.stability) j["stability"] = stabilityJson(*run.stability);
   if (run.robustness) j["robustness"] = robustnessJson(*run.robustness);
+  if (run.vpp_estimate) {
+    const VppEstimate& v = *run.vpp_estimate;
+    j["vpp_estimate"] = {{"ok", v.ok},
+                         {"r_vpp", jsonNumber(v.r_vpp)},
+                         {"along", jsonNumber(v.along)},
+                         {"across", jsonNumber(v.across)},
+                         {"gamma", jsonNumber(v.gamma)},
+                         {"rms_miss", jsonNumber(v.rms_miss)},
+                         {"max_miss", jsonNumber(v.max_miss)},
+                         {"samples", v.samples},
+                         {"frame", "CoM-centred trunk frame: along the trunk axis (hip -> CoM), "
+                                   "across it counter-clockwise; m, rad"}};
+    if (!v.ok) j["vpp_estimate"]["failure"] = v.failure;
+  }
   return j;
 }
 
@@ -527,6 +541,18 @@ void runText(std::ostringstream& os, const StudyRun& run) {
          << "), fixed point residual " << num(run.stability->residual) << "\n";
     else
       os << "stability failed: " << run.stability->failure << "\n";
+  }
+  if (run.vpp_estimate) {
+    const VppEstimate& v = *run.vpp_estimate;
+    char line[220];
+    if (v.ok)
+      std::snprintf(line, sizeof line,
+                    "vpp       r_VPP %.4f m (along the trunk %.4f m, across %.4f m), GRF lines miss it "
+                    "by %.2g m RMS, %.2g m at most, %zu samples\n",
+                    v.r_vpp, v.along, v.across, v.rms_miss, v.max_miss, v.samples);
+    else
+      std::snprintf(line, sizeof line, "vpp       no estimate: %s\n", v.failure.c_str());
+    os << line;
   }
   if (run.robustness) {
     const RobustnessResult& r = *run.robustness;

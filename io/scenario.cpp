@@ -887,7 +887,7 @@ class Reader {
                                        componentList(type) + ", got " + std::to_string(parts.size()));
       for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
     }
-    const Children c = children(e, {"stability", "robustness"});
+    const Children c = children(e, {"stability", "robustness", "vpp_estimate"});
     if (const XMLElement* st = find(c, "stability")) {
       o.stability = true;
       std::vector<std::string> holdable = {""};
@@ -901,6 +901,18 @@ class Reader {
       if (!o.steps.empty() && o.steps.size() != specs.size())
         failAttr(st, "steps", "needs " + std::to_string(specs.size()) +
                                   " values, one per apex component " + componentList(type));
+    }
+    if (const XMLElement* ve = find(c, "vpp_estimate")) {
+      static const std::vector<ParamSpec> specs = {
+          {"min_force", Unit::Newton, 50.0, 0.0, 1e6, true, true,
+           "GRFs weaker than this are left out"},
+          {"skip_hops", Unit::Count, 1, 0, 1e6, true, true,
+           "stances of the first hops left out"},
+      };
+      const ParamValues v = read(ve, specs).numbers;
+      o.vpp_estimate = true;
+      o.vpp_min_force = v.at("min_force");
+      o.vpp_skip_hops = static_cast<int>(v.at("skip_hops"));
     }
     if (const XMLElement* ro = find(c, "robustness")) {
       o.robustness = true;

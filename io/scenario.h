@@ -74,6 +74,9 @@ struct AnalysisOptions {
   std::vector<double> steps;    // finite-difference steps; empty: defaults
   std::string hold;             // apex component held in the fixed-point search; "": none
   bool exclude_neutral = false; // the eigenvalue nearest 1 is the gait family's, not in lambda_max
+  bool vpp_estimate = false;    // <vpp_estimate/>
+  double vpp_min_force = 50.0;  // N: weaker GRFs have no reliable line
+  int vpp_skip_hops = 1;        // stances of the first hops left out (transients)
   bool robustness = false;      // <robustness/>
   ParamValues robustness_params;// <robustness> attributes, SI (see robustnessSpecs)
 };

@@ -27,6 +27,7 @@ StudyOptions studyOptionsOf(const Scenario& sc) {
   StudyOptions o;
   o.stability = sc.analysis.stability;
   o.robustness = sc.analysis.robustness;
+  o.vpp_estimate = sc.analysis.vpp_estimate;
   return o;
 }
 
@@ -112,6 +113,20 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
     out.run = hopper.run(sc.initial, runSettingsOf(sc, options.trajectory));
     out.simulated = true;
     for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
+  }
+  if (options.vpp_estimate && out.simulated) {
+    const double t_start = sc.analysis.vpp_skip_hops < static_cast<int>(out.run.apexes.size())
+                               ? out.run.apexes[static_cast<std::size_t>(sc.analysis.vpp_skip_hops)].t
+                               : out.run.t_end;
+    std::vector<GrfSample> samples;
+    for (const TrajectorySample& t : out.run.trajectory)
+      if (inStance(t.phase) && t.t >= t_start)
+        samples.push_back({t.t, t.foot_x, 0.0, t.grf_x, t.grf_y, t.x, t.y, t.phi});
+    out.vpp_estimate = estimateVpp(samples, sc.analysis.vpp_min_force);
+    if (out.vpp_estimate->ok) {
+      out.metrics["vpp.r_vpp"] = out.vpp_estimate->r_vpp;
+      out.metrics["vpp.rms_miss"] = out.vpp_estimate->rms_miss;
+    }
   }
   if (options.stability) {
     ApexMapSettings ms;

@@ -10,7 +10,9 @@
 //      stability (fixed point, Jacobian, eigenvalues of the closed-loop
 //      map); search the robustness limits ([P1] Definition 1).
 //   3. Collect the metrics by name: the run metrics (analysis/metrics.h),
-//      lambda_max, dvx_max, dphi_max, dphidot_max.
+//      lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss.
+// The VPP estimate ([P2] App. B) uses the stance samples of the trajectory
+// after the first skip_hops hops.
 // The fixed point search starts from <analysis fixed_point>, or from
 // in-place hopping [y0, 90deg, 0, 0] with y0 the height law's apex height
 // (the initial apex height when there is no height law).
@@ -26,6 +28,7 @@
 #include "analysis/metrics.h"
 #include "analysis/robustness.h"
 #include "analysis/stability.h"
+#include "analysis/vpp_estimate.h"
 #include "io/scenario.h"
 
 namespace vppsim {
@@ -35,6 +38,7 @@ struct StudyOptions {
   bool trajectory = true;
   bool stability = false;
   bool robustness = false;
+  bool vpp_estimate = false;  // needs the trajectory
 };
 
 // What the scenario itself asks for: a simulation with trajectory, and the
@@ -50,6 +54,7 @@ struct StudyRun {
   RunResult run;
   std::optional<StabilityResult> stability;
   std::optional<RobustnessResult> robustness;
+  std::optional<VppEstimate> vpp_estimate;
   Metrics metrics;
 
   // "lqr_design_failed", or the run's outcome name, or "analysed" when the

@@ -17,8 +17,9 @@ bool anyOf(const std::vector<std::string>& chosen, const std::vector<std::string
 
 SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>& metrics) {
   StudyOptions options;
-  options.trajectory = false;
-  options.simulate = anyOf(metrics, metricNames());
+  options.vpp_estimate = anyOf(metrics, vppEstimateMetricNames());
+  options.trajectory = options.vpp_estimate;
+  options.simulate = options.vpp_estimate || anyOf(metrics, metricNames());
   options.stability = anyOf(metrics, stabilityMetricNames());
   options.robustness = anyOf(metrics, robustnessMetricNames());
   SweepPoint point;

@@ -489,7 +489,7 @@ TEST(ScenarioAnalysis, Errors) {
   EXPECT_EQ(errorOf(scenarioWith({"<analysis fixed_point=\"1.1 90deg 0\"/>"})),
             "t.xml:2: <analysis> fixed_point: needs 4 values [y, phi, vx, phidot], got 3");
   EXPECT_EQ(errorOf(scenarioWith({"<analysis><stabilty/></analysis>"})),
-            "t.xml:2: <analysis> unknown element <stabilty>; allowed: stability, robustness");
+            "t.xml:2: <analysis> unknown element <stabilty>; allowed: stability, robustness, vpp_estimate");
   EXPECT_EQ(errorOf(scenarioWith({"<analysis>", "<stability steps=\"1e-4\"/>", "</analysis>"})),
             "t.xml:3: <stability> steps: needs 4 values, one per apex component [y, phi, vx, phidot]");
   expectContains(errorOf(scenarioWith({"<analysis><robustness horizon=\"0\"/></analysis>"})),
@@ -619,7 +619,7 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "t.xml:7: <sweep> metrics: unknown metric \"lambda\"; known: hops, t_end, final_apex.y, "
             "final_apex.phi, final_apex.vx, final_apex.phidot, max_trunk_deviation, "
             "settling_time.trunk_angle, settling_time.vx, settling_time.trunk_rate, mean_hop_period, "
-            "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max");
+            "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss");
   // A point the grid does not have is not a reading error (a --set may have
   // changed the grid); the expectation fails when checked.
   EXPECT_EQ(readScenarioText(replacedText(kSweep, "gamma=5deg\"", "gamma=7deg\""), "t.xml")
