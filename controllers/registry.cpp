@@ -7,8 +7,10 @@
 #include <limits>
 
 #include "controllers/evppc.h"
+#include "controllers/fixed_angle.h"
 #include "controllers/flight_hip.h"
 #include "controllers/height_control.h"
+#include "controllers/hip_springs.h"
 #include "controllers/hzd.h"
 #include "controllers/vbla.h"
 #include "controllers/vpp_adaptation.h"
@@ -42,7 +44,16 @@ std::vector<LawEntry> legPlacementLaws() {
   vbla.make_leg_placement = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vbla>(p.at("mu"), c.model.gravity);
   };
-  return {vbla};
+  LawEntry fixed_angle = entry("fixed_angle",
+                               "fixed angle of attack, classic SLIP running, [P2] II.B.1",
+                               FixedAngle::kSensors);
+  fixed_angle.params = {{"angle_of_attack", Unit::Radian, 68.0 * kPi / 180, 0.0, kPi, false, false,
+                         "leg angle to the ground at touchdown, foot ahead in the direction of "
+                         "travel; 90deg is vertical"}};
+  fixed_angle.make_leg_placement = [](const ParamValues& p, const LawContext&) {
+    return std::make_unique<FixedAngle>(p.at("angle_of_attack"));
+  };
+  return {vbla, fixed_angle};
 }
 
 std::vector<LawEntry> hipTorqueLaws() {
@@ -84,7 +95,40 @@ std::vector<LawEntry> hipTorqueLaws() {
   evppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Evppc>(p.at("r_vpp"), c.model);
   };
-  return {none, vppc, hzd, evppc};
+  // [P2] eqs. 8-9; signs, eq. 9's reading and the defaults in hip_springs.h.
+  const auto springParams = [](double k, double psi1, double psi2, double d) {
+    return std::vector<ParamSpec>{
+        {"k1", Unit::NewtonMeterPerRadian, k, 0.0, 1e5, true, true,
+         "stiffness of the spring acting for psi > psi1"},
+        {"k2", Unit::NewtonMeterPerRadian, k, 0.0, 1e5, true, true,
+         "stiffness of the spring acting for psi < psi2"},
+        {"psi1", Unit::Radian, psi1, -kPi / 2, kPi / 2, true, true,
+         "rest angle of spring 1; psi1 < psi2 overlaps the springs, psi1 > psi2 is a dead zone"},
+        {"psi2", Unit::Radian, psi2, -kPi / 2, kPi / 2, true, true, "rest angle of spring 2"},
+        {"damping", Unit::NewtonMeterSecondPerRadian, d, 0.0, 1e4, true, true,
+         "hip damping d, torque +d psi' (dissipative)"}};
+  };
+  const auto springSet = [](const ParamValues& p) {
+    return HipSpringSet{p.at("k1"), p.at("k2"), p.at("psi1"), p.at("psi2"), p.at("damping")};
+  };
+  LawEntry compliant = entry("compliant_hip", "passive hip springs and damper, [P2] eq. 8",
+                             CompliantHip::kSensors);
+  compliant.params = springParams(300.0, -5.0 * kPi / 180, 5.0 * kPi / 180, 0.5);
+  compliant.make_hip_torque = [springSet](const ParamValues& p, const LawContext&) {
+    return std::make_unique<CompliantHip>(springSet(p));
+  };
+  LawEntry modulated = entry("force_modulated_hip",
+                             "hip springs with stiffness k0 F_leg / F_n, [P2] eq. 9, App. A",
+                             ForceModulatedHip::kSensors);
+  modulated.params = springParams(250.0, 0.0, 0.0, 0.0);
+  modulated.params[0].meaning = "stiffness k1^0 at leg force force_norm, spring for psi > psi1";
+  modulated.params[1].meaning = "stiffness k2^0 at leg force force_norm, spring for psi < psi2";
+  modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, 0.0, 1e6, false,
+                              true, "leg force F_s^n at which the stiffnesses are k1, k2"});
+  modulated.make_hip_torque = [springSet](const ParamValues& p, const LawContext&) {
+    return std::make_unique<ForceModulatedHip>(springSet(p), p.at("force_norm"));
+  };
+  return {none, vppc, hzd, evppc, compliant, modulated};
 }
 
 std::vector<LawEntry> vppAdaptationLaws() {

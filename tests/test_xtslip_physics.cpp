@@ -35,6 +35,14 @@ ControlSelection control(const std::string& hip = "vppc", const std::string& fli
   return c;
 }
 
+RunSettings oneHop() {
+  RunSettings rs;
+  rs.hops = 1;
+  rs.max_time = 10;
+  rs.accuracy = 1e-10;
+  return rs;
+}
+
 ApexState perturbed() {
   ApexState a;
   a.y = 1.125;
@@ -216,7 +224,7 @@ TEST(XtslipFamily, ApexMapApproachesTslipAsLegMassVanishes) {
   start.vx = 0.3;
   start.phidot = 10 * kDeg;
   Hopper tslip(defaultTslipParams(), control());
-  const RunResult reference = tslip.run(start, RunSettings{1, 10, 1e-10});
+  const RunResult reference = tslip.run(start, oneHop());
   ASSERT_EQ(reference.outcome, Outcome::Completed) << reference.reason;
   const ApexState t = reference.apexes.back().state;
   double previous = 0;
@@ -231,7 +239,7 @@ TEST(XtslipFamily, ApexMapApproachesTslipAsLegMassVanishes) {
     ApexState xs = start;
     const double vx = start.vx, vy = 0.0, mu = 0.27, g = 9.81;
     xs.phi_leg = std::atan2(-((1 - mu) * vy - mu * g), -((1 - mu) * vx));
-    const RunResult r = x.run(xs, RunSettings{1, 10, 1e-10});
+    const RunResult r = x.run(xs, oneHop());
     ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
     const ApexState a = r.apexes.back().state;
     const double diff = std::max({std::abs(a.y - t.y), std::abs(a.phi - t.phi),
