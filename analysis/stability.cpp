@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace vppsim {
@@ -57,7 +58,11 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
     r.refined = true;
     r.newton_iterations = fp.iterations;
     r.fixed_point = embed(fp.x);
-    if (!fp.converged) {
+    // A search that stalls just above the tolerance (a non-smooth map, e.g.
+    // the kinks of passive hip springs) still shows whether the held
+    // component drifts.
+    constexpr double kStalledResidual = 1e-6;
+    if (!fp.converged && !(fp.residual < kStalledResidual)) {
       r.failure = "no fixed point with " + r.components[static_cast<std::size_t>(h)] +
                   " held found by Newton iteration: " + fp.failure;
       return r;
@@ -68,6 +73,18 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
       return r;
     }
     r.residual = (*next - r.fixed_point).cwiseAbs().maxCoeff();
+    // The other equations hold; if the held one does not, there is no
+    // periodic gait at this value: the held component drifts every hop.
+    const double tolerance = newtonSettingsFor(map, settings.newton).tolerance;
+    if (r.residual > tolerance || !fp.converged) {
+      char drift[200];
+      std::snprintf(drift, sizeof drift,
+                    "no periodic gait with %s = %.6g: it drifts by %.3g per hop (residual %.3g)",
+                    r.components[static_cast<std::size_t>(h)].c_str(), start[h],
+                    (*next)[h] - r.fixed_point[h], r.residual);
+      r.failure = drift;
+      return r;
+    }
   } else if (settings.refine) {
     const FixedPointResult fp =
         findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
