@@ -296,6 +296,39 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   panel("apex.csv", "1:5", "linespoints pt 7 ps 0.4", "forward speed v_x (m/s)");
   panel("apex.csv", "1:($6*d)", "linespoints pt 7 ps 0.4", "trunk rate (deg/s)");
   g << "unset multiplot\n";
+  if (have_trajectory) {
+    // [P2] Fig. 4: hip torque against the hip angle psi = phi_l - phi, stance only.
+    g << "stance(c) = strcol(2)[1:6] eq 'stance' ? c : NaN\n"
+         "set output 'hip_torque_angle.png'\nunset multiplot\nset key top left\n"
+         "set title '" << title << " — hip torque against hip angle, stance'\n"
+         "set xlabel 'hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)'\n";
+    g << "set ylabel 'hip torque (N m)'\nplot ";
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      g << (k ? ", " : "") << "'" << sources[k].first << "trajectory.csv' using "
+        << "(stance(($10-$5)*d)):(stance($12)) with lines title '" << sources[k].second << "'";
+    g << "\n";
+    // [P2] Fig. 5: GRF vectors from the centre of pressure in the CoM-centred
+    // trunk frame (forward = -across, up = along), 1 kN drawn as 0.4 m, and
+    // the estimated VPP.
+    g << "set output 'grf_vpp.png'\nset size ratio -1\nset key top right\n"
+         "set title '" << title << " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)'\n"
+         "set xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nsc = 0.4 / 1000\n"
+         // centre of pressure relative to the CoM, and the trunk angle's sine and cosine
+         "cx(u) = column(15) - column(3)\ncy(u) = -column(4)\n"
+         "sn(u) = sin(column(5))\ncs(u) = cos(column(5))\n";
+    g << "plot ";
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      g << (k ? ", " : "") << "'" << sources[k].first << "trajectory.csv' every 10 using "
+        << "(stance(cx(0)*sn(0) - cy(0)*cs(0))):(stance(cx(0)*cs(0) + cy(0)*sn(0))):"
+        << "(stance(sc*($13*sn(0) - $14*cs(0)))):(stance(sc*($13*cs(0) + $14*sn(0)))) "
+        << "with vectors nohead lw 0.5 title '" << sources[k].second << "'";
+      const auto& v = runs[k].vpp_estimate;
+      if (v && v->ok)
+        g << ", '+' using (" << -v->across << "):(" << v->along
+          << ") every ::0::0 with points pt 7 ps 1.5 title 'VPP " << sources[k].second << "'";
+    }
+    g << "\nset size noratio\n";
+  }
   return g.str();
 }
 
