@@ -307,6 +307,29 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
       g << (k ? ", " : "") << "'" << sources[k].first << "trajectory.csv' using "
         << "(stance(($10-$5)*d)):(stance($12)) with lines title '" << sources[k].second << "'";
     g << "\n";
+    // [P2] Fig. 3: trunk angle and hip torque over the last whole gait cycle
+    // (apex to apex), its time normalised to 1.
+    g << "set output 'gait_cycle.png'\nunset title\nset multiplot layout 2,1 title '" << title
+      << " — last gait cycle, apex to apex'\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
+    const auto cycle = [&](const char* column, const char* ylabel) {
+      g << "set ylabel '" << ylabel << "'\nplot ";
+      bool first = true;
+      for (std::size_t k = 0; k < sources.size(); ++k) {
+        const std::vector<ApexRecord>& apexes = runs[k].run.apexes;
+        if (apexes.size() < 2) continue;
+        const double t0 = apexes[apexes.size() - 2].t, t1 = apexes.back().t;
+        g << (first ? "" : ", ") << "'" << sources[k].first << "trajectory.csv' using "
+          << "(($1 >= " << num(t0) << " && $1 <= " << num(t1) << ") ? ($1 - " << num(t0)
+          << ") / " << num(t1 - t0) << " : NaN):" << column << " with lines title '"
+          << sources[k].second << "'";
+        first = false;
+      }
+      if (first) g << "NaN notitle";
+      g << "\n";
+    };
+    cycle("($5*d)", "trunk angle {/Symbol f} (deg)");
+    cycle("12", "hip torque (N m)");
+    g << "unset multiplot\n";
     // [P2] Fig. 5: GRF vectors from the centre of pressure in the CoM-centred
     // trunk frame (forward = -across, up = along), 1 kN drawn as 0.4 m, and
     // the estimated VPP.
