@@ -269,6 +269,17 @@ TEST(AnalysisRunning, GaitFinderHoldsTheSpeedAndSetsTheNeutralEigenvalueAside) {
   EXPECT_NEAR(r.neutral.real(), 1.0, 1e-6);
   EXPECT_NEAR(r.neutral.imag(), 0.0, 1e-12);
   EXPECT_LT(r.eigen.lambda_max, 1.0);
+  // The same family pinned by its apex height instead: the gait found at
+  // y* is the one at 3 m/s.
+  StabilitySettings by_height = s;
+  by_height.hold = tslip().y;
+  const StabilityResult h =
+      analyseStability(map, apex(r.fixed_point[0], kPi / 2, 2.9, 0.0), by_height);
+  ASSERT_TRUE(h.ok) << h.failure;
+  std::printf("[AnalysisRunning] holding y* = %.9f gives vx = %.9f\n", h.fixed_point[0],
+              h.fixed_point[2]);
+  EXPECT_NEAR(h.fixed_point[tslip().vx], 3.0, 1e-6);
+  EXPECT_LE(h.residual, 1e-9);
   // Without the exclusion lambda_max is the neutral 1.
   StabilitySettings all = s;
   all.exclude_neutral = false;
