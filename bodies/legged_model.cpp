@@ -42,6 +42,13 @@ Signals LeggedModel::bodySignals(const SimTK::State& s) const {
   return out;
 }
 
+void LeggedModel::startDescendingFlight(SimTK::State& s, double gamma) const {
+  setPhase(s, Phase::FlightDescent);
+  setFootX(s, 0.0);
+  setRestLength(s, params_.leg.rest_length);
+  setVppAngle(s, gamma);
+}
+
 double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
   return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
 }

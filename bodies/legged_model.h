@@ -123,6 +123,9 @@ class LeggedModel {
   // The signals every model reads the same way: time, phase, trunk, CoM and
   // the controller state; the leg fields are the model's to fill.
   Signals bodySignals(const SimTK::State& s) const;
+  // The hybrid state of an apex: descending flight, rest length l_0, VPP
+  // angle gamma (setApex's common part).
+  void startDescendingFlight(SimTK::State& s, double gamma) const;
 
   ModelParams params_;
   SimTK::MultibodySystem system_;

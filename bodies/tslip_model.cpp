@@ -85,10 +85,7 @@ void TslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) c
   trunk_.setOneU(s, 0, apex.phidot);
   trunk_.setOneU(s, 1, apex.vx);
   trunk_.setOneU(s, 2, 0.0);
-  setPhase(s, Phase::FlightDescent);
-  setFootX(s, 0.0);
-  setRestLength(s, params_.leg.rest_length);
-  setVppAngle(s, gamma);
+  startDescendingFlight(s, gamma);
 }
 
 ApexState TslipModel::apexState(const SimTK::State& s) const {

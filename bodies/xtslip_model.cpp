@@ -146,10 +146,7 @@ void XtslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) 
   u[2] = w * (rt * apex.phidot * ct + rl * apex.phi_leg_rate * cl);
   u[3] = apex.phi_leg_rate - apex.phidot;
   contact_.disable(s);
-  setPhase(s, Phase::FlightDescent);
-  setFootX(s, 0.0);
-  setRestLength(s, params_.leg.rest_length);
-  setVppAngle(s, gamma);
+  startDescendingFlight(s, gamma);
 }
 
 ApexState XtslipModel::apexState(const SimTK::State& s) const {
