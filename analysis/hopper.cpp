@@ -39,7 +39,8 @@ ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& 
       throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " +
                                   spec.rangeText() + ", got " + formatValue(spec, v));
     };
-    if (!spec.list && !spec.inRange(values[spec.name])) bad(values[spec.name]);
+    const bool absent = spec.optional && std::isnan(values[spec.name]);
+    if (!spec.list && !absent && !spec.inRange(values[spec.name])) bad(values[spec.name]);
     for (double v : values.list(spec.name))
       if (!spec.inRange(v)) bad(v);
   }

@@ -158,7 +158,7 @@ int listCommand() {
       std::printf("      senses: %s\n", sensors.empty() ? "nothing" : sensors.c_str());
       for (const ParamSpec& p : law.params)
         std::printf("      %-12s %-8s default %-10s range %-22s %s\n", p.name.c_str(),
-                    unitSymbol(p.unit), p.list ? "(a list)" : formatValue(p, p.default_value).c_str(),
+                    unitSymbol(p.unit), p.list ? "(a list)" : p.optional ? "(none)" : formatValue(p, p.default_value).c_str(),
                     p.rangeText().c_str(), p.meaning.c_str());
     }
   }

@@ -54,7 +54,7 @@ const char* unitSymbol(Unit unit) {
   return "?";
 }
 
-bool ParamSpec::required() const { return !list && std::isnan(default_value); }
+bool ParamSpec::required() const { return !list && !optional && std::isnan(default_value); }
 
 const std::vector<double>& ParamValues::list(const std::string& name) const {
   static const std::vector<double> empty;

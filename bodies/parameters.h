@@ -42,6 +42,9 @@ struct ParamSpec {
   // A list parameter has no scalar default; absent, it is an empty list
   // (the law then derives the value, e.g. an LQR gain from its design).
   bool list = false;
+  // An optional scalar has no default: absent, its value is NaN and the law
+  // does without it (e.g. a stiffness derived from a VPP distance).
+  bool optional = false;
 
   bool required() const;
   bool inRange(double value) const;

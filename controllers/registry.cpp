@@ -125,8 +125,18 @@ std::vector<LawEntry> hipTorqueLaws() {
   modulated.params[1].meaning = "stiffness k2^0 at leg force force_norm, spring for psi < psi2";
   modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, 0.0, 1e6, false,
                               true, "leg force F_s^n at which the stiffnesses are k1, k2"});
-  modulated.make_hip_torque = [springSet](const ParamValues& p, const LawContext&) {
-    return std::make_unique<ForceModulatedHip>(springSet(p), p.at("force_norm"));
+  ParamSpec vpp_distance{"vpp_distance", Unit::Meter, kNaN, 0.0, 2.0, true, true,
+                         "r_VPP to mimic: k1 = k2 from [P2] eq. 14 at the rest length "
+                         "(replaces k1, k2); default: k1, k2 as given"};
+  vpp_distance.optional = true;
+  modulated.params.push_back(vpp_distance);
+  modulated.make_hip_torque = [springSet](const ParamValues& p, const LawContext& c) {
+    HipSpringSet springs = springSet(p);
+    if (!std::isnan(p.at("vpp_distance")))
+      springs.k1 = springs.k2 =
+          forceModulatedStiffnessForVpp(p.at("vpp_distance"), c.model.trunk.hip_to_com,
+                                        c.model.leg.rest_length, p.at("force_norm"));
+    return std::make_unique<ForceModulatedHip>(springs, p.at("force_norm"));
   };
   return {none, vppc, hzd, evppc, compliant, modulated};
 }

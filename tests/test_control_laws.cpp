@@ -279,7 +279,9 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
           defaults.lists[spec.name] = {spec.min, spec.max, 0.5 * (spec.min + spec.max)};
           continue;
         }
-        EXPECT_TRUE(spec.inRange(spec.default_value)) << e.name << "@" << spec.name;
+        if (!spec.optional) {
+          EXPECT_TRUE(spec.inRange(spec.default_value)) << e.name << "@" << spec.name;
+        }
         defaults[spec.name] = spec.default_value;
       }
       const int factories = bool(e.make_leg_placement) + bool(e.make_hip_torque) +

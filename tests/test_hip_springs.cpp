@@ -258,7 +258,7 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
     throw std::out_of_range(e.name + " has no parameter " + name);
   };
   ASSERT_EQ(compliant->params.size(), 5u);
-  ASSERT_EQ(modulated->params.size(), 6u);
+  ASSERT_EQ(modulated->params.size(), 7u);
   // compliant_hip: [P2] type 1 by default.
   EXPECT_EQ(spec(*compliant, "k1").unit, Unit::NewtonMeterPerRadian);
   EXPECT_EQ(spec(*compliant, "k1").default_value, 300.0);
@@ -295,6 +295,18 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
   EXPECT_EQ(m->sensors(), modulated->sensors);
   EXPECT_NEAR(stance(*c, 0.0, 10.0 * kDeg, 2.0), 25.0 * kPi + 1.0, kRel * 80.0);
   EXPECT_NEAR(stance(*m, kDefaultHipForceNorm, 0.2, 0.0), 50.0, kRel * 50.0);
+  // vpp_distance derives k1 = k2 from eq. 14 at the rest length: with [P2]'s
+  // r_CoM 0.1 m and r_VPP 0.08 m, k0 = l r F_n / (l + r) = 0.18 F_n / 1.18,
+  // which is 250 at the default F_n: the torque of the law above.
+  ModelParams p2 = defaultTslipParams();
+  p2.trunk.hip_to_com = 0.1;
+  const LawContext p2_context{p2};
+  EXPECT_TRUE(spec(*modulated, "vpp_distance").optional);
+  ParamValues pv = pm;
+  pv["k1"] = pv["k2"] = 1.0;  // replaced by the derived stiffness
+  pv["vpp_distance"] = 0.08;
+  const auto derived = modulated->make_hip_torque(pv, p2_context);
+  EXPECT_NEAR(stance(*derived, kDefaultHipForceNorm, 0.2, 0.0), 50.0, kRel * 50.0);
   // The declared sensors are the ones read: without the leg force the
   // modulated law throws, without the hip rate both do.
   Signals s;
