@@ -10,6 +10,15 @@ namespace {
 // Constraint errors are projected to below this (m, rad), whatever the
 // integration accuracy.
 constexpr double kProjectionAccuracy = 1e-10;
+
+// The largest position and velocity constraint error of a state.
+double constraintError(const SimTK::System& system, const SimTK::State& s) {
+  system.realize(s, SimTK::Stage::Velocity);
+  double worst = 0;
+  for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::fabs(s.getQErr()[i]));
+  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::fabs(s.getUErr()[i]));
+  return worst;
+}
 // Butcher tableau of RK5(4)7M (Dormand & Prince 1980).
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
@@ -227,10 +236,12 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       w0_.swap(w1_);
       loadState(s, t, y0_);
       // An enabled holonomic constraint (XTSLIP's stance) drifts under
-      // integration of its acceleration form: project the state back onto
-      // it after every step, then restart the FSAL stage from there.
-      if (s.getNQErr() > 0) {
-        system_.project(s, std::min(acc, kProjectionAccuracy));
+      // integration of its acceleration form: once its position or velocity
+      // error exceeds the projection accuracy, project the state back onto
+      // it and restart the FSAL stage from there. Most steps drift less and
+      // keep their FSAL stage.
+      if (s.getNQErr() > 0 && constraintError(system_, s) > kProjectionAccuracy) {
+        system_.project(s, kProjectionAccuracy);
         restart();
       }
       const double factor = std::min(5.0, std::max(0.2, 0.9 * std::pow(std::max(err, 1e-10), -0.2)));

@@ -61,22 +61,14 @@ XtslipModel::XtslipModel(const ModelParams& params) : LeggedModel(params) {
   contact_.setDisabledByDefault(true);
 }
 
-double XtslipModel::comX(const SimTK::State& s) const {
+// The whole-body CoM, the mass-weighted mean of the two bodies' CoMs.
+XtslipModel::Com XtslipModel::com(const SimTK::State& s) const {
   const Kinematics k = kinematics(s);
-  return (params_.trunk.mass * k.tx + params_.leg.mass * k.lx) / params_.totalMass();
+  const double wt = params_.trunk.mass / params_.totalMass(), wl = params_.leg.mass / params_.totalMass();
+  return {wt * k.tx + wl * k.lx, wt * k.ty + wl * k.ly, wt * k.tvx + wl * k.lvx,
+          wt * k.tvy + wl * k.lvy};
 }
-double XtslipModel::comY(const SimTK::State& s) const {
-  const Kinematics k = kinematics(s);
-  return (params_.trunk.mass * k.ty + params_.leg.mass * k.ly) / params_.totalMass();
-}
-double XtslipModel::comVx(const SimTK::State& s) const {
-  const Kinematics k = kinematics(s);
-  return (params_.trunk.mass * k.tvx + params_.leg.mass * k.lvx) / params_.totalMass();
-}
-double XtslipModel::comVy(const SimTK::State& s) const {
-  const Kinematics k = kinematics(s);
-  return (params_.trunk.mass * k.tvy + params_.leg.mass * k.lvy) / params_.totalMass();
-}
+
 double XtslipModel::hipX(const SimTK::State& s) const { return kinematics(s).hx; }
 double XtslipModel::hipY(const SimTK::State& s) const { return kinematics(s).hy; }
 

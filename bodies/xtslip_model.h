@@ -43,10 +43,10 @@ class XtslipModel : public LeggedModel {
   double hipRate(const SimTK::State& s) const { return s.getU()[3]; }
   double legAngle(const SimTK::State& s) const { return trunkAngle(s) + hipAngle(s); }
   double legRate(const SimTK::State& s) const { return trunkRate(s) + hipRate(s); }
-  double comX(const SimTK::State& s) const override;
-  double comY(const SimTK::State& s) const override;
-  double comVx(const SimTK::State& s) const override;
-  double comVy(const SimTK::State& s) const override;
+  double comX(const SimTK::State& s) const override { return com(s).x; }
+  double comY(const SimTK::State& s) const override { return com(s).y; }
+  double comVx(const SimTK::State& s) const override { return com(s).vx; }
+  double comVy(const SimTK::State& s) const override { return com(s).vy; }
   double hipX(const SimTK::State& s) const override;
   double hipY(const SimTK::State& s) const override;
   StanceLeg stanceLeg(const SimTK::State& s) const override;
@@ -73,6 +73,10 @@ class XtslipModel : public LeggedModel {
 
  private:
   struct Kinematics;
+  struct Com {
+    double x, y, vx, vy;
+  };
+  Com com(const SimTK::State& s) const;
   Kinematics kinematics(const SimTK::State& s) const;
   Signals signals(const SimTK::State& s, const StanceLeg* leg) const;
 
