@@ -211,6 +211,28 @@ TEST(XtslipEnergy, BalanceClosesWithDampingHipWorkAndImpacts) {
   EXPECT_GT(impacts, 0.0);
 }
 
+// Dead-beat height control on XTSLIP ([P1] eqs. 15-17): in vertical hopping
+// the leg's mass rides on the spring with the trunk, so the whole body is the
+// 1-D spring-mass of eq. 15 and the law, aiming the hip at y_d minus the
+// whole-body CoM's height above the hip, reaches y_d in one hop.
+TEST(XtslipHeight, DeadBeatReachesTheApexHeightInOneHop) {
+  Hopper hopper(defaultXtslipParams(), control());
+  ApexState a;
+  a.y = 1.10;
+  a.phi = kPi / 2;
+  a.phi_leg = kPi / 2;
+  RunSettings rs;
+  rs.hops = 3;
+  rs.accuracy = 1e-10;
+  const RunResult r = hopper.run(a, rs);
+  ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+  for (std::size_t k = 1; k < r.apexes.size(); ++k) {
+    std::printf("[XtslipHeight] apex %zu: y - y_d = %.3g m\n", k, r.apexes[k].state.y - 1.125);
+    // Within ten times the integration accuracy.
+    EXPECT_NEAR(r.apexes[k].state.y, 1.125, 1e-9) << k;
+  }
+}
+
 // The leg-mass family: as p -> 0 the XTSLIP apex map approaches TSLIP's.
 // Two effects vanish: the leg's mass and inertia (linear in p) and the
 // flight PD's tracking lag behind the placement law, which TSLIP's massless
