@@ -17,11 +17,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/hopper.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 #include "controllers/hip_springs.h"
 #include "controllers/registry.h"
 #include "controllers/vppc.h"
+#include "io/scenario.h"
+#include "io/study.h"
 
 namespace vppsim {
 namespace {
@@ -218,6 +221,59 @@ TEST(HipSpringForceModulated, ApproximatesVppcWithinAppendixABound) {
   const ForceModulatedHip law(HipSpringSet{250.0, 250.0, 0.0, 0.0, 0.0}, F_n);
   EXPECT_EQ(law.stanceTorque(SignalView(s, law.sensors())), 0.0);
   EXPECT_EQ(vppcTorque(F, 1.0, 0.0, 0.1, 0.08, 0.0), 0.0);
+}
+
+TEST(HipSpringForceModulated, WholeRunStaysWithinTheAppendixABound) {
+  // The torque bound of App. A, checked on the signals of a simulated run
+  // rather than on a grid: [P2] running at 3 m/s with the force-modulated
+  // hip tuned by eq. 14 to r_VPP = 0.08 m at the rest length l0. In stance
+  // the leg is shorter than l0, so the ratio to VPPC (eq. 7, gamma = 0) at
+  // the same F_s, l, psi is
+  //   R = (psi / sin psi) (1 + r cos psi / l) / (1 + r / l0),  r = r_VPP + r_CoM,
+  // which App. A's bound generalises to, for |psi| <= 30deg and l <= l0:
+  //   (1 + r cos 30deg / l0) / (1 + r / l0) <= R <= (pi/3)(1 + r / l_min) / (1 + r / l0).
+  // The run's applied torque must equal R tau_VPP sample by sample (the
+  // law really is what acts on the trunk) and stay inside the bound.
+  const std::string xml = R"(<scenario name="appendix-a">
+    <model type="tslip"><trunk mass="80" inertia="4.58" hip_to_com="0.1"/>
+      <leg rest_length="1" stiffness="16000"/></model>
+    <control><leg_placement><vbla mu="0.43"/></leg_placement>
+      <hip_torque><force_modulated_hip vpp_distance="0.08" psi1="0" psi2="0" damping="0"/></hip_torque>
+      <height><none/></height></control>
+    <initial><apex height="1.115106068" vx="3" trunk_angle="90deg" trunk_rate="-0.093538685"/></initial>
+    <simulate hops="6" max_time="10" accuracy="1e-10"/>
+    <output trajectory_interval="0.0005"/></scenario>)";
+  const Scenario sc = readScenarioText(xml, "appendix-a.xml");
+  Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
+  const RunResult run = hopper.run(sc.initial, runSettingsOf(sc, true));
+  ASSERT_EQ(run.outcome, Outcome::Completed) << run.reason;
+
+  const double l0 = 1.0, r = 0.08 + 0.1;
+  double l_min = l0, worst_identity = 0.0, worst_ratio = 0.0, psi_max = 0.0;
+  int checked = 0;
+  for (const TrajectorySample& t : run.trajectory)
+    if (inStance(t.phase)) l_min = std::min(l_min, t.leg_length);
+  const double lower = (1.0 + r * std::cos(30.0 * kDeg) / l0) / (1.0 + r / l0);
+  const double upper = (kPi / 3.0) * (1.0 + r / l_min) / (1.0 + r / l0);
+  for (const TrajectorySample& t : run.trajectory) {
+    const double psi = t.leg_angle - t.phi;
+    if (!inStance(t.phase) || std::abs(psi) < 1e-3 || t.leg_force < 50.0) continue;
+    ASSERT_LT(std::abs(psi), 30.0 * kDeg);
+    const double tau_vpp = vppcTorque(t.leg_force, t.leg_length, psi, 0.1, 0.08, 0.0);
+    const double R = (psi / std::sin(psi)) * (1.0 + r * std::cos(psi) / t.leg_length) / (1.0 + r / l0);
+    worst_identity = std::max(worst_identity, std::abs(t.hip_torque - R * tau_vpp) / std::abs(tau_vpp));
+    const double ratio = t.hip_torque / tau_vpp;
+    EXPECT_GE(ratio, lower - 1e-12) << "t = " << t.t;
+    EXPECT_LE(ratio, upper + 1e-12) << "t = " << t.t;
+    worst_ratio = std::max(worst_ratio, std::abs(ratio - 1.0));
+    psi_max = std::max(psi_max, std::abs(psi));
+    ++checked;
+  }
+  std::printf("[ HipSpring ] run: %d stance samples, |psi| <= %.2f deg, l >= %.4f m: "
+              "worst |tau_h/tau_VPP - 1| = %.5f (bound [%.5f, %.5f]), identity %.1e\n",
+              checked, psi_max / kDeg, l_min, worst_ratio, lower - 1.0, upper - 1.0, worst_identity);
+  EXPECT_GT(checked, 500);
+  EXPECT_LT(worst_identity, 1e-12);
 }
 
 TEST(HipSpringForceModulated, ZeroAtTouchdownAndTakeoffUnlikePassiveSprings) {
