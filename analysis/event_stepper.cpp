@@ -44,7 +44,7 @@ bool allFinite(const std::vector<double>& v) {
 }  // namespace
 
 EventStepper::EventStepper(const SimTK::MultibodySystem& system,
-                           std::vector<SimTK::TriggeredEventHandler*> handlers)
+                           std::vector<WitnessedEvent*> handlers)
     : system_(system), handlers_(std::move(handlers)) {
   for (auto* h : handlers_) {
     rising_.push_back(h->getTriggerInfo().shouldTriggerOnRisingSignTransition());
@@ -133,7 +133,7 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
 double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
   loadState(s, t, y);
   system_.realize(s, handlers_[handler]->getRequiredStage());
-  return handlers_[handler]->getValue(s);
+  return handlers_[handler]->witness(s);
 }
 
 StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
@@ -147,6 +147,17 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   w0_.assign(nh, 0.0);
   w1_.assign(nh, 0.0);
   stats_ = StepperStats{};
+  // Simbody's own evaluation of the witnesses on every realize is unused
+  // here; it is switched back on for a TimeStepper however this run ends.
+  struct WitnessesReadHere {
+    std::vector<WitnessedEvent*>& handlers;
+    explicit WitnessesReadHere(std::vector<WitnessedEvent*>& h) : handlers(h) {
+      for (auto* e : handlers) e->readBySimbody(false);
+    }
+    ~WitnessesReadHere() {
+      for (auto* e : handlers) e->readBySimbody(true);
+    }
+  } witnesses_read_here(handlers_);
   const double acc = set.accuracy;
   const double time_tol = std::min(1e-10, acc * 1e-3);
 
@@ -155,7 +166,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   auto restart = [&]() {
     readState(s, y0_);
     derivative(s, t, y0_, k_[0]);
-    for (int j = 0; j < nh; ++j) w0_[j] = handlers_[j]->getValue(s);
+    for (int j = 0; j < nh; ++j) w0_[j] = handlers_[j]->witness(s);
   };
   restart();
   // Sampler bookkeeping: samples at t_start + k * interval.
@@ -199,7 +210,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     int fired = -1;
     double t_event = t + h;
     // The FSAL evaluation left (t + h, y1) realized in the state.
-    for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->getValue(s);
+    for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
     for (int j = 0; j < nh; ++j) {
       const bool crossed = (rising_[j] && w0_[j] < 0 && w1_[j] >= 0) ||
                            (falling_[j] && w0_[j] > 0 && w1_[j] <= 0);

@@ -1,7 +1,8 @@
 // vppsim's integration seam: an adaptive Dormand-Prince 5(4) integrator with
 // dense output that drives a Simbody system (derivatives from
 // realize(Acceleration)) and locates the zero crossings of Simbody
-// TriggeredEventHandler witnesses on the interpolant.
+// TriggeredEventHandler witnesses on the interpolant. While it runs, the
+// witnesses are read only by it (WitnessedEvent::readBySimbody(false)).
 //
 // Why not Simbody's TimeStepper: on this machine class its integrators spend
 // most of a hop copying States and localising events (DESIGN.md, "Simbody
@@ -24,6 +25,8 @@
 #include <vector>
 
 #include <Simbody.h>
+
+#include "events/witnessed_event.h"
 
 namespace vppsim {
 
@@ -48,7 +51,7 @@ class EventStepper {
   using Sampler = std::function<void(const SimTK::State&)>;
 
   EventStepper(const SimTK::MultibodySystem& system,
-               std::vector<SimTK::TriggeredEventHandler*> handlers);
+               std::vector<WitnessedEvent*> handlers);
 
   // Advances `state` in place until a handler asks to terminate or t_end.
   // The sampler, if any, sees the state at t0 and every sample_interval
@@ -70,7 +73,7 @@ class EventStepper {
   double witness(SimTK::State& s, int handler, double t, std::vector<double>& y);
 
   const SimTK::MultibodySystem& system_;
-  std::vector<SimTK::TriggeredEventHandler*> handlers_;
+  std::vector<WitnessedEvent*> handlers_;
   std::vector<bool> rising_, falling_;
   int nq_ = 0, nu_ = 0, n_ = 0;
   std::vector<double> y0_, y1_, ytmp_, err_;

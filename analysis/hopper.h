@@ -87,7 +87,7 @@ class Hopper {
   ControlSet control_;
   double nominal_gamma_ = 0;
   std::unique_ptr<HopContext> context_;
-  std::vector<SimTK::TriggeredEventHandler*> handlers_;
+  std::vector<WitnessedEvent*> handlers_;
   std::unique_ptr<EventStepper> stepper_;
   SimTK::State default_state_;
 };

@@ -23,9 +23,9 @@ Point2 footInFlight(const HopContext& ctx, const SimTK::State& s) {
 }
 
 // Base: a handler with a fixed trigger direction and a reference to the hop.
-class HopEvent : public SimTK::TriggeredEventHandler {
+class HopEvent : public WitnessedEvent {
  public:
-  HopEvent(HopContext& ctx, SimTK::Stage stage, bool rising) : TriggeredEventHandler(stage), ctx_(ctx) {
+  HopEvent(HopContext& ctx, SimTK::Stage stage, bool rising) : WitnessedEvent(stage), ctx_(ctx) {
     getTriggerInfo().setTriggerOnRisingSignTransition(rising);
     getTriggerInfo().setTriggerOnFallingSignTransition(!rising);
   }
@@ -45,7 +45,7 @@ void takeOff(HopContext& ctx, SimTK::State& s, bool& terminate) {
 class TouchdownEvent : public HopEvent {
  public:
   explicit TouchdownEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
-  SimTK::Real getValue(const SimTK::State& s) const override {
+  SimTK::Real witness(const SimTK::State& s) const override {
     if (ctx_.model.phase(s) != Phase::FlightDescent) return kInactive;
     return footInFlight(ctx_, s).y;
   }
@@ -62,7 +62,7 @@ class TouchdownEvent : public HopEvent {
 class MaxCompressionEvent : public HopEvent {
  public:
   explicit MaxCompressionEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, true) {}
-  SimTK::Real getValue(const SimTK::State& s) const override {
+  SimTK::Real witness(const SimTK::State& s) const override {
     if (ctx_.model.phase(s) != Phase::StanceCompression) return -kInactive;
     return ctx_.model.stanceLeg(s).rate;
   }
@@ -84,7 +84,7 @@ class TakeoffEvent : public HopEvent {
  public:
   explicit TakeoffEvent(HopContext& ctx)
       : HopEvent(ctx, ctx.model.groundReactionStage(), false) {}
-  SimTK::Real getValue(const SimTK::State& s) const override {
+  SimTK::Real witness(const SimTK::State& s) const override {
     if (!inStance(ctx_.model.phase(s))) return kInactive;
     return verticalGrf(ctx_, s);
   }
@@ -96,7 +96,7 @@ class TakeoffEvent : public HopEvent {
 class ApexEvent : public HopEvent {
  public:
   explicit ApexEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Velocity, false) {}
-  SimTK::Real getValue(const SimTK::State& s) const override {
+  SimTK::Real witness(const SimTK::State& s) const override {
     if (ctx_.model.phase(s) != Phase::FlightAscent) return kInactive;
     return ctx_.model.comVy(s);
   }
@@ -108,7 +108,7 @@ class ApexEvent : public HopEvent {
 class FallEvent : public HopEvent {
  public:
   explicit FallEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Position, false) {}
-  SimTK::Real getValue(const SimTK::State& s) const override { return fallMargin(ctx_.model, s); }
+  SimTK::Real witness(const SimTK::State& s) const override { return fallMargin(ctx_.model, s); }
   void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
     logEvent(ctx_, s, "fall");
     ctx_.log.outcome = Outcome::Fell;
@@ -194,8 +194,8 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
   return false;
 }
 
-std::vector<SimTK::TriggeredEventHandler*> addHopEvents(LeggedModel& model, HopContext& ctx) {
-  std::vector<SimTK::TriggeredEventHandler*> handlers = {
+std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx) {
+  std::vector<WitnessedEvent*> handlers = {
       new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
       new ApexEvent(ctx), new FallEvent(ctx)};
   for (auto* h : handlers) model.system().addEventHandler(h);

@@ -14,7 +14,8 @@
 // Each witness is active only in its phase (a constant 1 elsewhere), so an
 // event can only follow the one before it. The handlers are driven either by
 // Simbody's TimeStepper or by vppsim's own event-locating integrator
-// (analysis/event_stepper.h); both call getValue() and handleEvent().
+// (analysis/event_stepper.h); the first reads getValue(), the second
+// witness() (events/witnessed_event.h), and both call handleEvent().
 #pragma once
 
 #include <string>
@@ -24,6 +25,7 @@
 
 #include "bodies/legged_model.h"
 #include "controllers/laws.h"
+#include "events/witnessed_event.h"
 
 namespace vppsim {
 
@@ -89,6 +91,6 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
 
 // Adds the five handlers to the model's system (which owns them) and returns
 // them in a fixed order for the integrator.
-std::vector<SimTK::TriggeredEventHandler*> addHopEvents(LeggedModel& model, HopContext& ctx);
+std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx);
 
 }  // namespace vppsim

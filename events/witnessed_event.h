@@ -1,0 +1,36 @@
+// A Simbody TriggeredEventHandler whose witness function can be read
+// directly, without Simbody evaluating it on every realize.
+//
+// Simbody's System::realize evaluates the witness of every triggered event
+// handler at the handler's stage, on every call, and caches the values for
+// its TimeStepper. vppsim's own integrator (analysis/event_stepper.h) reads
+// the witnesses itself, at step ends and while locating an event, and never
+// the cached values; evaluated by Simbody they were 10 % of a TSLIP hop
+// (callgrind, the takeoff witness computing the GRF at all seven stages of
+// every Runge-Kutta step). With readBySimbody(false) the cached value is a
+// constant 0 and witness() is the only evaluation; the TimeStepper paths
+// leave it on.
+#pragma once
+
+#include <Simbody.h>
+
+namespace vppsim {
+
+class WitnessedEvent : public SimTK::TriggeredEventHandler {
+ public:
+  using SimTK::TriggeredEventHandler::TriggeredEventHandler;
+
+  // The witness: the event fires where it crosses zero in the direction of
+  // the trigger info. The state is realized to getRequiredStage().
+  virtual SimTK::Real witness(const SimTK::State& s) const = 0;
+
+  SimTK::Real getValue(const SimTK::State& s) const final {
+    return read_by_simbody_ ? witness(s) : 0.0;
+  }
+  void readBySimbody(bool on) { read_by_simbody_ = on; }
+
+ private:
+  bool read_by_simbody_ = true;
+};
+
+}  // namespace vppsim
