@@ -25,6 +25,26 @@ bool insideBox(const Eigen::VectorXd& s, const ProbeSpec& spec, double fraction)
   return true;
 }
 
+// (b) of the settled rule in robustness.h: S_k and its linearised
+// continuation up to hop last_hop stay inside linear_margin of the region.
+bool settledByLinearisedMap(const Eigen::VectorXd& s, const ProbeSpec& spec, int hops_left) {
+  if (spec.jacobian.size() == 0 || spec.linear_margin <= 0) return false;
+  Eigen::VectorXd d = s - spec.fixed_point;
+  const auto inside = [&](const Eigen::VectorXd& dev) {
+    for (Eigen::Index i = 0; i < dev.size(); ++i) {
+      const double w = spec.half_widths[i];
+      if (constrained(w) && !(std::fabs(dev[i]) < spec.linear_margin * w)) return false;
+    }
+    return true;
+  };
+  if (!inside(d)) return false;
+  for (int j = 0; j < hops_left; ++j) {
+    d = spec.jacobian * d;
+    if (!inside(d)) return false;
+  }
+  return true;
+}
+
 std::string componentText(const ProbeSpec& spec, Eigen::Index i) {
   if (spec.labels.empty()) return "S[" + std::to_string(i) + "]";
   return spec.labels[static_cast<std::size_t>(i)].name;
@@ -89,6 +109,14 @@ void validate(const ProbeSpec& spec) {
   if (!(spec.settled_fraction >= 0 && spec.settled_fraction < 1))
     throw std::invalid_argument("runProbe: settled_fraction " + std::to_string(spec.settled_fraction) +
                                 " not in [0, 1)");
+  if (spec.jacobian.size() != 0 && (spec.jacobian.rows() != n || spec.jacobian.cols() != n ||
+                                    !spec.jacobian.allFinite()))
+    throw std::invalid_argument("runProbe: the Jacobian must be a finite " + std::to_string(n) + " x " +
+                                std::to_string(n) + " matrix, got " + std::to_string(spec.jacobian.rows()) +
+                                " x " + std::to_string(spec.jacobian.cols()));
+  if (!(spec.linear_margin >= 0 && spec.linear_margin <= 1))
+    throw std::invalid_argument("runProbe: linear_margin " + std::to_string(spec.linear_margin) +
+                                " not in [0, 1]");
   if (!spec.labels.empty() && static_cast<Eigen::Index>(spec.labels.size()) != n)
     throw std::invalid_argument("runProbe: " + std::to_string(spec.labels.size()) +
                                 " labels for a " + std::to_string(n) + "-D state");
@@ -138,7 +166,8 @@ ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
     // Inside at hop k >= horizon means inside at every hop since one <=
     // horizon (an earlier exit after the horizon would have stopped the
     // loop), so both endings below satisfy Definition 1.
-    if (in && (insideBox(s, spec, spec.settled_fraction) || k == last_hop)) {
+    if (in && (insideBox(s, spec, spec.settled_fraction) || k == last_hop ||
+               settledByLinearisedMap(s, spec, last_hop - k))) {
       r.verdict = ProbeVerdict::Converged;
       r.outcome = probeVerdictName(r.verdict);
       return r;
@@ -250,6 +279,8 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
   base.horizon = settings.horizon;
   base.hold_hops = settings.hold_hops;
   base.settled_fraction = settings.settled_fraction;
+  base.jacobian = settings.jacobian;
+  base.linear_margin = settings.linear_margin;
   base.labels.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) base.labels[static_cast<std::size_t>(i)] = {"S[" + std::to_string(i) + "]", "", 1};
   base.labels[static_cast<std::size_t>(idx.y)] = {"y", "m", 1};

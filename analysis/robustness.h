@@ -17,13 +17,25 @@
 // degrees. Choices where [P1] leaves room:
 // - "Keep them there afterward" cannot be checked forever. A probe that is
 //   inside the region at hop `horizon` is followed for `hold_hops` more hops
-//   and must stay inside at every one of them, unless it comes within
-//   settled_fraction of every constrained half-width first: then it is
-//   taken as settled and stops early as converged. That early stop is exact
-//   for a contraction (a map whose deviation never grows, e.g. a linear map
-//   with lambda_max < 1 and a ball small enough for the linearisation to
-//   hold, DESIGN.md "Studies at scale"); for any other map it is an
-//   assumption, and settled_fraction = 0 disables it.
+//   and must stay inside at every one of them, unless it is settled first:
+//   then it stops early as converged. Settled means either
+//   (a) within settled_fraction of every constrained half-width, which is
+//       exact for a contraction (a map whose deviation never grows) and an
+//       assumption for any other map (settled_fraction = 0 disables it); or
+//   (b) when the map's Jacobian J at S* is given (the stability analysis
+//       computes it): the deviation d = S_k - S* and its linearised
+//       continuation J d, J^2 d, ... for every hop left up to
+//       horizon + hold_hops all lie inside linear_margin (default 0.5) of
+//       the region. The linearised map then satisfies the rest of the
+//       definition by itself, and half the region is left for what the
+//       linearisation misses: the terms of second order in d, which in the
+//       regions of [P1] (0.05 m/s, 2 deg, 10 deg/s) are a few per cent of
+//       d. It is the check the remaining hops would make, made on J instead
+//       of on simulated hops (DESIGN.md "Studies at scale": stop a probe once
+//       provably settled). linear_margin = 0 disables it.
+//   Probes at lambda_max 0.93 spend most of their hops shrinking from the
+//   region's edge to 1 % of it (63 hops); (b) stops them within a few hops
+//   of entering.
 // - A probe outside the region at any hop k >= horizon can no longer satisfy
 //   Definition 1 (it would enter after the horizon), so it stops there as
 //   too slow instead of running on to horizon + hold_hops.
@@ -77,6 +89,12 @@ struct ProbeSpec {
   int horizon = 100;              // Definition 1: inside within this many hops...
   int hold_hops = 20;             // ...and still inside for this many more hops, unless settled
   double settled_fraction = 0.01; // inside settled_fraction * half_widths: settled, stop as converged
+  // The map's Jacobian at fixed_point (empty: not known). With it, a state
+  // inside linear_margin * the region whose linearised continuation
+  // S* + J^j (S_k - S*) stays inside linear_margin * the region for every
+  // remaining hop up to horizon + hold_hops is settled as well (see above).
+  Eigen::MatrixXd jacobian;
+  double linear_margin = 0.5;     // in (0, 1]; 0 disables the linearised stop
   std::vector<ComponentLabel> labels;  // optional, one per component; empty: "S[i]", SI
 };
 
@@ -90,8 +108,9 @@ struct ProbeResult {
 };
 
 // S_0 = fixed point + perturbation; S_k after k hops. Converged at the first
-// hop k at which S_k is inside the settled box (every constrained component
-// within settled_fraction * half_width), or at hop horizon + hold_hops if
+// hop k at which S_k is settled (inside the settled box, every constrained
+// component within settled_fraction * half_width, or settled by the
+// linearised map as described above), or at hop horizon + hold_hops if
 // S_k was inside at every hop from some hop <= horizon on. Too slow at the
 // first hop k >= horizon with S_k outside; the reason names the component
 // furthest outside relative to its half-width and, if the state had been
@@ -141,6 +160,10 @@ struct RobustnessSettings {
   int horizon = 100;
   int hold_hops = 20;
   double settled_fraction = 0.01;
+  // The apex map's Jacobian at the fixed point, for the linearised settled
+  // test of ProbeSpec (empty: that test is off); linear_margin as there.
+  Eigen::MatrixXd jacobian;
+  double linear_margin = 0.5;
   double phi_reduction = 0.1;     // Delta phi_max: reduce to below Delta phi_0 / 10
   double phidot_final = 5 * kDeg; // Delta phidot_max: reduce to below 5 deg/s (rad/s)
   SearchSettings vx_search{6.0, 0.25, 0.01};                          // m/s

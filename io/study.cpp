@@ -165,9 +165,12 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
       if (fp.converged) fixed_point = fp.x;
     }
     const ApexLayout& layout = map.layout();
+    RobustnessSettings settings = robustnessSettingsOf(sc);
+    // The Jacobian at the same fixed point lets probes stop once the
+    // linearised map settles them (analysis/robustness.h, rule (b)).
+    if (out.stability && out.stability->ok) settings.jacobian = out.stability->jacobian;
     out.robustness = analyseRobustness(returnMapOf(map), fixed_point,
-                                       {layout.y, layout.phi, layout.vx, layout.phidot},
-                                       robustnessSettingsOf(sc));
+                                       {layout.y, layout.phi, layout.vx, layout.phidot}, settings);
     out.metrics["dvx_max"] = out.robustness->dvx.limit;
     out.metrics["dphi_max"] = out.robustness->dphi.limit;
     out.metrics["dphidot_max"] = out.robustness->dphidot.limit;

@@ -159,6 +159,93 @@ TEST(RobustnessProbe, LeavingInsideTheHoldWindowIsNotConverged) {
   EXPECT_EQ(r.hops, 101);
 }
 
+// --- rule (b): settled by the linearised map -----------------------------------
+
+// S_{k+1} = A S_k for a 2 x 2 matrix A (fixed point 0).
+ReturnMap matrixMap(const Eigen::Matrix2d& a) {
+  return [a](const Eigen::VectorXd& s) {
+    MapStep step;
+    step.ok = true;
+    step.next = a * s;
+    return step;
+  };
+}
+
+TEST(RobustnessProbe, LinearisedMapSettlesAContractionAtTheClosedFormHop) {
+  // x_{k+1} = 0.9 x_k, w = 1, horizon 20, hold 100, margin 0.5, J = 0.9
+  // exact. From p = 3 the continuation of x_k only shrinks, so rule (b)
+  // holds at the first k with 3 0.9^k < 0.5: ceil(ln(1/6) / ln 0.9) =
+  // ceil(17.006) = 18 hops, where rule (a) alone needs 55 (|x| < 0.01).
+  const ReturnMap map = linearMap(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, kLambda));
+  ProbeSpec spec = scalarSpec(1.0, 20, 100);
+  spec.perturbation = 3;
+  const ProbeResult plain = runProbe(map, spec);
+  EXPECT_EQ(plain.hops, static_cast<int>(std::ceil(std::log(0.01 / 3) / std::log(kLambda))));
+  spec.jacobian = Eigen::MatrixXd::Constant(1, 1, kLambda);
+  const ProbeResult fast = runProbe(map, spec);
+  EXPECT_EQ(fast.verdict, ProbeVerdict::Converged);
+  EXPECT_EQ(fast.hops, static_cast<int>(std::ceil(std::log(0.5 / 3) / std::log(kLambda))));
+  EXPECT_EQ(fast.hops, 18);
+  EXPECT_EQ(fast.entered_at, plain.entered_at);
+  // A too-slow probe is too slow either way, decided at the horizon.
+  spec.perturbation = kL20 * (1 + 1e-6);
+  EXPECT_EQ(runProbe(map, spec).verdict, ProbeVerdict::TooSlow);
+  EXPECT_EQ(runProbe(map, spec).hops, 20);
+  // linear_margin = 0 switches rule (b) off.
+  spec.perturbation = 3;
+  spec.linear_margin = 0;
+  EXPECT_EQ(runProbe(map, spec).hops, plain.hops);
+}
+
+TEST(RobustnessProbe, LinearisedMapSeesATransientExcursionAhead) {
+  // A non-normal contraction, eigenvalues 0.5 and 0.5:
+  //   A = [0.5 4; 0 0.5],  A^j = [0.5^j  8 j 0.5^j; 0  0.5^j].
+  // From S_0 = [0, 0.2] (inside the unit box, and inside half of it) the
+  // first component grows before it decays: x_1 = 0.8, x_2 = 0.8,
+  // x_3 = 0.6, x_4 = 0.4, x_5 = 0.25 (x_j = 8 j 0.5^j 0.2 = 1.6 j 0.5^j).
+  // Every iterate stays inside the unit box, so the probe converges. Rule
+  // (b) must not settle it before hop 4: at hop 0 its continuation reaches
+  // 0.8 >= 0.5, and S_1 to S_3 are not inside half the box. S_4 = [0.4,
+  // 0.0125] is, and so is its continuation (0.25, 0.15, ...): settled at 4.
+  Eigen::Matrix2d a;
+  a << 0.5, 4.0, 0.0, 0.5;
+  ProbeSpec spec;
+  spec.fixed_point = Eigen::Vector2d::Zero();
+  spec.half_widths = Eigen::Vector2d(1.0, 1.0);
+  spec.component = 1;
+  spec.perturbation = 0.2;
+  spec.horizon = 10;
+  spec.hold_hops = 10;
+  spec.jacobian = a;
+  const ProbeResult r = runProbe(matrixMap(a), spec);
+  EXPECT_EQ(r.verdict, ProbeVerdict::Converged);
+  EXPECT_EQ(r.entered_at, 0);
+  EXPECT_EQ(r.hops, 4);
+
+  // The start scaled by 1.5 (x_j = 2.4 j 0.5^j) leaves the box at hop 1
+  // (x_1 = x_2 = 1.2), re-enters at hop 3 (x_3 = 0.9) and settles by rule
+  // (b) at hop 5 (x_5 = 0.375, then 0.225, ...), inside the horizon of 10.
+  spec.perturbation = 0.3;
+  const ProbeResult out = runProbe(matrixMap(a), spec);
+  EXPECT_EQ(out.verdict, ProbeVerdict::Converged);
+  EXPECT_EQ(out.entered_at, 3);
+  EXPECT_EQ(out.hops, 5);
+}
+
+TEST(RobustnessProbe, RejectsABadJacobianOrMargin) {
+  const ReturnMap map = linearMap(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 0.5));
+  ProbeSpec spec = scalarSpec(1.0, 20, 20);
+  spec.jacobian = Eigen::MatrixXd::Identity(2, 2);
+  EXPECT_THROW(runProbe(map, spec), std::invalid_argument);
+  spec.jacobian = Eigen::MatrixXd::Constant(1, 1, std::nan(""));
+  EXPECT_THROW(runProbe(map, spec), std::invalid_argument);
+  spec.jacobian = Eigen::MatrixXd::Constant(1, 1, 0.5);
+  spec.linear_margin = 1.5;
+  EXPECT_THROW(runProbe(map, spec), std::invalid_argument);
+  spec.linear_margin = -0.1;
+  EXPECT_THROW(runProbe(map, spec), std::invalid_argument);
+}
+
 TEST(RobustnessProbe, MapFailureAndNonFiniteStateAreFailed) {
   ProbeSpec spec = scalarSpec(1.0, 100, 20);
   spec.perturbation = 2;
