@@ -1,44 +1,45 @@
-// Google Benchmark: time per TSLIP hop at three integration accuracies, from
-// the [P1] Fig. 6 perturbed apex with VPPC-FP and dead-beat height control.
-// Counters report integration steps and realize(Acceleration) calls per hop.
+// Google Benchmark: time per hop for TSLIP and XTSLIP at three integration
+// accuracies, from the same scenarios as `vppsim bench` (the [P1] Fig. 6
+// apex with VPPC-FP and dead-beat height control; the Fig. 11 apex on
+// XTSLIP). Counters report integration steps and realize() calls per hop;
 // `vppsim bench` prints the same figures with the apex-state error.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "analysis/hopper.h"
+#include "io/scenario.h"
 
 namespace {
 using namespace vppsim;
 
-void BM_TslipHop(benchmark::State& state) {
+void hops(benchmark::State& state, const char* file) {
   const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
-  ControlSelection control;
-  control[Slot::LegPlacement] = {"vbla", {{"mu", 0.36}}};
-  control[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.08}, {"gamma", 0.0}}};
-  control[Slot::Height] = {"rest_length_at_mlc", {{"apex_height", 1.125}}};
-  Hopper hopper(defaultTslipParams(), control);
-  const double deg = M_PI / 180.0;
-  const ApexState perturbed{1.125, 110 * deg, 2.0, 50 * deg};
+  const Scenario sc = readScenarioFile(file);
+  Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
   RunSettings settings;
   settings.hops = 20;
   settings.max_time = 1e3;
   settings.accuracy = accuracy;
-  long hops = 0, steps = 0, realizations = 0;
+  long done = 0, steps = 0, realizations = 0;
   for (auto _ : state) {
-    const RunResult r = hopper.run(perturbed, settings);
-    hops += static_cast<long>(r.apexes.size()) - 1;
+    const RunResult r = hopper.run(sc.initial, settings);
+    done += static_cast<long>(r.apexes.size()) - 1;
     steps += r.stats.steps;
     realizations += r.stats.realizations;
   }
-  state.SetItemsProcessed(hops);
+  state.SetItemsProcessed(done);
   // Seconds per hop, printed with an SI prefix ("2.3m" is 2.3 ms).
   state.counters["s_per_hop"] = benchmark::Counter(
-      static_cast<double>(hops), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["steps_per_hop"] = static_cast<double>(steps) / hops;
-  state.counters["realize_per_hop"] = static_cast<double>(realizations) / hops;
+      static_cast<double>(done), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps_per_hop"] = static_cast<double>(steps) / done;
+  state.counters["realize_per_hop"] = static_cast<double>(realizations) / done;
 }
+
+void BM_TslipHop(benchmark::State& state) { hops(state, VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml"); }
+void BM_XtslipHop(benchmark::State& state) { hops(state, VPPSIM_SCENARIO_DIR "/xtslip-fig11-compare.xml"); }
 BENCHMARK(BM_TslipHop)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_XtslipHop)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
