@@ -1,9 +1,11 @@
-// Dormand-Prince 5(4) with dense output and event location; see
-// event_stepper.h for the method and its references.
+// Dormand-Prince 8(5,3) and 5(4) with dense output and event location; see
+// event_stepper.h for the methods and their references.
 #include "analysis/event_stepper.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "analysis/dop853_tableau.h"
 
 namespace vppsim {
 namespace {
@@ -78,7 +80,7 @@ void EventStepper::derivative(SimTK::State& s, double t, const std::vector<doubl
   for (int i = 0; i < nu_; ++i) dy[nq_ + i] = udot[i];
 }
 
-double EventStepper::rkStep(SimTK::State& s, double t, double h, double acc) {
+double EventStepper::dopri5Step(SimTK::State& s, double t, double h, double acc) {
   auto& k = k_;
   auto stage = [&](auto&& combine) {
     for (int i = 0; i < n_; ++i) ytmp_[i] = y0_[i] + h * combine(i);
@@ -109,25 +111,127 @@ double EventStepper::rkStep(SimTK::State& s, double t, double h, double acc) {
   return std::sqrt(sum / n_);
 }
 
-void EventStepper::prepareDenseOutput(double h) {
+double EventStepper::dop853Step(SimTK::State& s, double t, double h, double acc) {
+  using namespace dop853;
+  // Stage i (1-based) from the stages before it: y0 + h sum_j a_ij k_j.
+  auto stage = [&](int i) {
+    for (int m = 0; m < n_; ++m) {
+      double sum = 0;
+      for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
+      ytmp_[m] = y0_[m] + h * sum;
+    }
+    derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
+  };
+  for (int i = 2; i <= 12; ++i) stage(i);
+  double e3 = 0, e5 = 0;
+  for (int m = 0; m < n_; ++m) {
+    double slope = 0, err3 = 0;
+    for (int j = 1; j <= 12; ++j) {
+      slope += kB[j] * k_[j - 1][m];
+      err3 += kEr[j] * k_[j - 1][m];
+    }
+    y1_[m] = y0_[m] + h * slope;
+    const double err5 = slope - kBhh1 * k_[0][m] - kBhh9 * k_[8][m] - kBhh12 * k_[11][m];
+    const double scale = acc + acc * std::max(std::fabs(y0_[m]), std::fabs(y1_[m]));
+    e3 += (err3 / scale) * (err3 / scale);
+    e5 += (err5 / scale) * (err5 / scale);
+  }
+  derivative(s, t + h, y1_, k_[12]);  // FSAL: stage 13 = f(t + h, y1), next step's stage 1
+  double deno = e3 + 0.01 * e5;
+  if (deno <= 0) deno = 1;
+  return std::fabs(h) * e3 / std::sqrt(n_ * deno);
+}
+
+double EventStepper::initialStep(SimTK::State& s, double t, double max_step, double acc) {
+  // Hairer, Norsett, Wanner II.4: h0 from |y0| and |f0|, one explicit Euler
+  // step to estimate the second derivative, then h with h^order |y''| about
+  // 0.01 in the scaled norm.
+  const int order = method_ == RkMethod::Dop853 ? 8 : 5;
+  double dnf = 0, dny = 0;
+  for (int i = 0; i < n_; ++i) {
+    const double scale = acc + acc * std::fabs(y0_[i]);
+    dnf += (k_[0][i] / scale) * (k_[0][i] / scale);
+    dny += (y0_[i] / scale) * (y0_[i] / scale);
+  }
+  double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * std::sqrt(dny / dnf);
+  h = std::min(h, max_step);
+  for (int i = 0; i < n_; ++i) ytmp_[i] = y0_[i] + h * k_[0][i];
+  derivative(s, t + h, ytmp_, err_);
+  double der2 = 0;
+  for (int i = 0; i < n_; ++i) {
+    const double scale = acc + acc * std::fabs(y0_[i]);
+    der2 += ((err_[i] - k_[0][i]) / scale) * ((err_[i] - k_[0][i]) / scale);
+  }
+  der2 = std::sqrt(der2) / h;
+  const double der12 = std::max(der2, std::sqrt(dnf));
+  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / order);
+  return std::min({100 * h, h1, max_step});
+}
+
+double EventStepper::rkStep(SimTK::State& s, double t, double h, double acc) {
+  dense_ready_ = false;
+  return method_ == RkMethod::Dop853 ? dop853Step(s, t, h, acc) : dopri5Step(s, t, h, acc);
+}
+
+double EventStepper::stepFactor(double err) const {
+  const bool eighth = method_ == RkMethod::Dop853;
+  const double factor = 0.9 * std::pow(std::max(err, 1e-10), eighth ? -1.0 / 8 : -0.2);
+  return err > 1.0 ? std::max(eighth ? 1.0 / 3 : 0.2, factor)
+                   : std::min(eighth ? 6.0 : 5.0, std::max(eighth ? 1.0 / 3 : 0.2, factor));
+}
+
+void EventStepper::prepareDenseOutput(SimTK::State& s, double t, double h) {
+  if (dense_ready_) return;
+  dense_ready_ = true;
+  const std::vector<double>& k_end = k_[fsal_];  // f(t + h, y1)
   for (int i = 0; i < n_; ++i) {
     const double dy = y1_[i] - y0_[i];
     const double bspl = h * k_[0][i] - dy;
     dense_[0][i] = y0_[i];
     dense_[1][i] = dy;
     dense_[2][i] = bspl;
-    dense_[3][i] = dy - h * k_[6][i] - bspl;
-    dense_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
-                        d6 * k_[5][i] + d7 * k_[6][i]);
+    dense_[3][i] = dy - h * k_end[i] - bspl;
   }
+  if (method_ == RkMethod::Dopri5) {
+    for (int i = 0; i < n_; ++i)
+      dense_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
+                          d6 * k_[5][i] + d7 * k_[6][i]);
+    return;
+  }
+  using namespace dop853;
+  for (int i = 14; i <= 16; ++i) {
+    for (int m = 0; m < n_; ++m) {
+      double sum = 0;
+      for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
+      ytmp_[m] = y0_[m] + h * sum;
+    }
+    derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int m = 0; m < n_; ++m) {
+      double sum = 0;
+      for (int j = 1; j <= kStages; ++j) sum += kD[r][j] * k_[j - 1][m];
+      dense_[4 + r][m] = h * sum;
+    }
 }
 
 void EventStepper::interpolate(double theta, std::vector<double>& y) const {
   const double theta1 = 1.0 - theta;
+  if (method_ == RkMethod::Dopri5) {
+    for (int i = 0; i < n_; ++i)
+      y[i] = dense_[0][i] +
+             theta * (dense_[1][i] +
+                      theta1 * (dense_[2][i] + theta * (dense_[3][i] + theta1 * dense_[4][i])));
+    return;
+  }
   for (int i = 0; i < n_; ++i)
     y[i] = dense_[0][i] +
            theta * (dense_[1][i] +
-                    theta1 * (dense_[2][i] + theta * (dense_[3][i] + theta1 * dense_[4][i])));
+                    theta1 * (dense_[2][i] +
+                              theta * (dense_[3][i] +
+                                       theta1 * (dense_[4][i] +
+                                                 theta * (dense_[5][i] +
+                                                          theta1 * (dense_[6][i] + theta * dense_[7][i]))))));
 }
 
 double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
@@ -141,8 +245,11 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   nu_ = s.getNU();
   n_ = nq_ + nu_;
   for (auto* v : {&y0_, &y1_, &ytmp_, &err_}) v->assign(n_, 0.0);
-  k_.assign(7, std::vector<double>(n_, 0.0));
-  dense_.assign(5, std::vector<double>(n_, 0.0));
+  method_ = set.method;
+  const bool eighth = method_ == RkMethod::Dop853;
+  k_.assign(eighth ? dop853::kStages : 7, std::vector<double>(n_, 0.0));
+  fsal_ = eighth ? 12 : 6;
+  dense_.assign(eighth ? 8 : 5, std::vector<double>(n_, 0.0));
   const int nh = static_cast<int>(handlers_.size());
   w0_.assign(nh, 0.0);
   w1_.assign(nh, 0.0);
@@ -178,6 +285,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     for (;;) {
       const double ts = t_start + sample_index * set.sample_interval;
       if (ts > t_stop + 1e-15) break;
+      prepareDenseOutput(s, t0, h);
       interpolate(std::clamp((ts - t0) / h, 0.0, 1.0), ytmp_);
       loadState(s, ts, ytmp_);
       system_.realize(s, SimTK::Stage::Velocity);
@@ -191,7 +299,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     sample_index = 1;
   }
 
-  double h = std::min(set.max_step, 1e-3);
+  double h = initialStep(s, t, set.max_step, acc);
   while (t < set.t_end) {
     const bool last = t + h >= set.t_end;
     if (last) h = set.t_end - t;
@@ -199,12 +307,11 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     if (!allFinite(y1_)) return StepperStop::NonFinite;
     if (err > 1.0) {
       ++stats_.rejected;
-      h *= std::max(0.2, 0.9 * std::pow(err, -0.2));
+      h *= stepFactor(err);
       if (h < 1e-14 * std::max(1.0, std::fabs(t))) return StepperStop::StepSizeTooSmall;
       continue;
     }
     ++stats_.steps;
-    prepareDenseOutput(h);
 
     // Earliest triggered witness in this step, located on the interpolant.
     int fired = -1;
@@ -221,6 +328,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       while (hi - lo > time_tol) {
         double tm = (lo * whi - hi * wlo) / (whi - wlo);
         if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+        prepareDenseOutput(s, t, h);
         interpolate((tm - t) / h, ytmp_);
         const double wm = witness(s, j, tm, ytmp_);
         if ((wm < 0) == (wlo < 0) && wm != 0) {
@@ -243,7 +351,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       sampleThrough(t, h, t + h);
       t += h;
       y0_.swap(y1_);
-      k_[0].swap(k_[6]);
+      k_[0].swap(k_[fsal_]);
       w0_.swap(w1_);
       loadState(s, t, y0_);
       // An enabled holonomic constraint (XTSLIP's stance) drifts under
@@ -255,13 +363,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
         system_.project(s, kProjectionAccuracy);
         restart();
       }
-      const double factor = std::min(5.0, std::max(0.2, 0.9 * std::pow(std::max(err, 1e-10), -0.2)));
-      h = std::min(set.max_step, h * factor);
+      h = std::min(set.max_step, h * stepFactor(err));
       continue;
     }
 
     // The state at the event from the accepted step's interpolant.
     sampleThrough(t, h, t_event);
+    prepareDenseOutput(s, t, h);
     interpolate((t_event - t) / h, y1_);
     t = t_event;
     loadState(s, t, y1_);

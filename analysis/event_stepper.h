@@ -1,5 +1,5 @@
-// vppsim's integration seam: an adaptive Dormand-Prince 5(4) integrator with
-// dense output that drives a Simbody system (derivatives from
+// vppsim's integration seam: an adaptive explicit Runge-Kutta integrator
+// with dense output that drives a Simbody system (derivatives from
 // realize(Acceleration)) and locates the zero crossings of Simbody
 // TriggeredEventHandler witnesses on the interpolant. While it runs, the
 // witnesses are read only by it (WitnessedEvent::readBySimbody(false)).
@@ -11,14 +11,27 @@
 // (IntegratorKind::SimbodyMerson / SimbodyCpodes), which the tests use as an
 // independent second integration of the same model.
 //
-// Method: Dormand & Prince (1980) RK5(4)7M, FSAL, with Hairer's 4th-order
-// continuous extension (Hairer, Norsett, Wanner, Solving ODEs I, II.6);
-// error norm RMS of e_i / (acc + acc max(|y0_i|, |y1_i|)); step factor
-// 0.9 err^(-1/5) clamped to [0.2, 5]. An event is located by the Illinois
-// method on the interpolant to a time tolerance of min(1e-10, acc/1000) s,
-// and the state handed to the handler is the interpolant's there (a fresh RK
-// step to the event time cost 6 realisations per event and changed the
-// apex states after 10 hops by less than the integration error).
+// Methods (Hairer, Norsett, Wanner, Solving ODEs I, 2nd ed., II.4-II.6 and
+// II.10):
+// - Dop853 (the default): Dormand & Prince 8(5,3), 12 stages, FSAL, its
+//   error estimate combining the 5th- and 3rd-order embedded solutions,
+//   err = |h| E3 / sqrt(n (E3 + 0.01 E5)) with the E's RMS-summed scaled
+//   errors; step factor 0.9 err^(-1/8) clamped to [1/3, 6]. The 7th-order
+//   continuous extension needs 3 more stages, computed only in a step that
+//   is interpolated (an event or a trajectory sample falls in it).
+// - Dopri5: Dormand & Prince RK5(4)7M, FSAL, with Hairer's 4th-order
+//   continuous extension; error norm RMS of e_i / (acc + acc max(|y0_i|,
+//   |y1_i|)); step factor 0.9 err^(-1/5) clamped to [0.2, 5].
+// Both scale the error of component i by acc + acc max(|y0_i|, |y1_i|),
+// and start with Hairer's initial step (II.4: from |y0|, |f0| and a
+// difference estimate of |y''|); after an event the step size goes on
+// from the step before it (starting afresh there measured no fewer
+// rejected steps and one more realisation per event).
+// An event is located by the Illinois method on the interpolant to a time
+// tolerance of min(1e-10, acc/1000) s, and the state handed to the handler
+// is the interpolant's there (a fresh RK step to the event time cost 6
+// realisations per event and changed the apex states after 10 hops by less
+// than the integration error).
 #pragma once
 
 #include <functional>
@@ -30,7 +43,10 @@
 
 namespace vppsim {
 
+enum class RkMethod { Dop853, Dopri5 };
+
 struct StepperSettings {
+  RkMethod method = RkMethod::Dop853;
   double accuracy = 1e-8;
   double max_step = 0.1;    // s; bounds steps so no witness crosses twice in one
   double t_end = 60.0;      // s
@@ -65,11 +81,21 @@ class EventStepper {
   void derivative(SimTK::State& s, double t, const std::vector<double>& y, std::vector<double>& dy);
   void loadState(SimTK::State& s, double t, const std::vector<double>& y) const;
   void readState(const SimTK::State& s, std::vector<double>& y) const;
-  // One RK step of size h from (t, y0) with k[0] = f(t, y0): fills y1, k[1..6]
-  // and the error estimate; returns the scaled error norm.
+  // One RK step of size h from (t, y0) with k[0] = f(t, y0): fills y1, the
+  // stages and the FSAL stage f(t + h, y1), and returns the scaled error
+  // norm (accept at <= 1).
   double rkStep(SimTK::State& s, double t, double h, double accuracy);
+  double dopri5Step(SimTK::State& s, double t, double h, double accuracy);
+  double dop853Step(SimTK::State& s, double t, double h, double accuracy);
+  // Initial step size from (t, y0, k[0]) at the start of a run
+  // (Hairer's starting-step heuristic; one derivative evaluation).
+  double initialStep(SimTK::State& s, double t, double max_step, double accuracy);
+  // The step factor after an accepted (err <= 1) or rejected step.
+  double stepFactor(double err) const;
+  // Dense output of the accepted step [t, t + h]; DOP853's extra stages
+  // are evaluated on the first call within a step.
+  void prepareDenseOutput(SimTK::State& s, double t, double h);
   void interpolate(double theta, std::vector<double>& y) const;
-  void prepareDenseOutput(double h);
   double witness(SimTK::State& s, int handler, double t, std::vector<double>& y);
 
   const SimTK::MultibodySystem& system_;
@@ -77,8 +103,11 @@ class EventStepper {
   std::vector<bool> rising_, falling_;
   int nq_ = 0, nu_ = 0, n_ = 0;
   std::vector<double> y0_, y1_, ytmp_, err_;
-  std::vector<std::vector<double>> k_;      // 7 stages
-  std::vector<std::vector<double>> dense_;  // 5 coefficient vectors
+  RkMethod method_ = RkMethod::Dop853;
+  std::vector<std::vector<double>> k_;      // stage i in k_[i - 1]; FSAL stage at k_[fsal_]
+  int fsal_ = 0;
+  std::vector<std::vector<double>> dense_;  // continuous extension coefficients
+  bool dense_ready_ = false;
   std::vector<double> w0_, w1_;             // witness values at step ends
   StepperStats stats_;
 };

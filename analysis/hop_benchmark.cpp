@@ -46,6 +46,7 @@ std::vector<HopBenchmarkRow> benchmarkHops(const HopBenchmarkCase& c, const HopB
       row.hops = static_cast<int>(n);
       row.ms_per_hop = std::min(row.ms_per_hop, ms / n);
       row.steps_per_hop = static_cast<double>(r.stats.steps) / n;
+      row.rejected_per_hop = static_cast<double>(r.stats.rejected) / n;
       row.realizations_per_hop = static_cast<double>(r.stats.realizations) / n;
     }
     rows.push_back(row);

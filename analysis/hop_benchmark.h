@@ -2,7 +2,7 @@
 // built once, run from a given apex at several integration accuracies.
 // For each accuracy it reports the wall time per hop (the best of a few
 // repetitions, so that a busy machine inflates it less), the accepted
-// integration steps and realize() calls per hop, and the largest apex-state
+// integration steps (and rejected ones) and realize() calls per hop, and the largest apex-state
 // error after `error_hops` hops against a run at `reference_accuracy`
 // (1e-12), over every apex component (4 for TSLIP, 6 for XTSLIP; m, rad,
 // m/s, rad/s mixed, as the apex map is).
@@ -34,6 +34,7 @@ struct HopBenchmarkRow {
   double accuracy = 0;
   double ms_per_hop = 0;
   double steps_per_hop = 0;
+  double rejected_per_hop = 0;  // rejected integration steps
   double realizations_per_hop = 0;
   double apex_error = 0;  // max |S_10 - S_10(reference)|
   int hops = 0;           // hops actually timed (fewer if the run ended early)

@@ -108,27 +108,39 @@ TEST(XtslipImpact, ConservesAngularMomentumAboutTheFootAndStopsItsNormalVelocity
 // without damping, hip torque and impact (vertical legs land with no
 // normal velocity) the mechanical energy is conserved.
 TEST(XtslipStance, ConstraintHoldsAlongARun) {
-  Hopper hopper(defaultXtslipParams(), control());
-  RunSettings rs;
-  rs.hops = 6;
-  rs.accuracy = 1e-8;
-  rs.trajectory_interval = 1e-3;
-  double worst = 0;
-  long samples = 0;
-  const auto& model = static_cast<const XtslipModel&>(hopper.model());
-  rs.observer = [&](const SimTK::State& s) {
-    if (!inStance(model.phase(s))) return;
-    worst = std::max(worst, std::abs(model.footOffAxis(s)));
-    ++samples;
-  };
-  const RunResult r = hopper.run(perturbed(), rs);
-  ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
-  std::printf("[XtslipStance] %ld stance samples, worst foot distance from the leg axis %.3g m\n",
-              samples, worst);
-  EXPECT_GT(samples, 500);
-  EXPECT_LE(worst, 1e-8);
-  // Every touchdown after a swinging flight costs energy.
-  for (std::size_t k = 1; k < r.apexes.size(); ++k) EXPECT_GE(r.apexes[k].impact_loss, 0.0) << k;
+  // The samples are states of the integrator's dense output between its
+  // steps (the steps themselves are projected onto the constraint to 1e-10).
+  // The interpolant's error per coordinate is bounded by the step's
+  // tolerance acc (1 + |q_i|), about 2.5 acc for the trunk angle, height
+  // and hip angle (|q| <= 1.6); the foot's distance from the leg axis moves
+  // with each of those with a lever arm of at most the leg length (1 m), and
+  // not with x. So |d| <= 3 * 2.5 acc < 10 acc, at every accuracy: a foot
+  // held by a wrong constraint would stay off the axis as acc shrinks.
+  for (double acc : {1e-8, 1e-10}) {
+    Hopper hopper(defaultXtslipParams(), control());
+    RunSettings rs;
+    rs.hops = 6;
+    rs.accuracy = acc;
+    rs.trajectory_interval = 1e-3;
+    double worst = 0;
+    long samples = 0;
+    const auto& model = static_cast<const XtslipModel&>(hopper.model());
+    rs.observer = [&](const SimTK::State& s) {
+      if (!inStance(model.phase(s))) return;
+      worst = std::max(worst, std::abs(model.footOffAxis(s)));
+      ++samples;
+    };
+    const RunResult r = hopper.run(perturbed(), rs);
+    ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
+    std::printf("[XtslipStance] accuracy %.0e: %ld stance samples, worst foot distance from the leg "
+                "axis %.3g m\n", acc, samples, worst);
+    EXPECT_GT(samples, 500);
+    EXPECT_LE(worst, 10 * acc);
+    if (acc == 1e-8) {
+      // Every touchdown after a swinging flight costs energy.
+      for (std::size_t k = 1; k < r.apexes.size(); ++k) EXPECT_GE(r.apexes[k].impact_loss, 0.0) << k;
+    }
+  }
 }
 
 TEST(XtslipEnergy, ConservedWithoutDampingTorqueAndImpact) {

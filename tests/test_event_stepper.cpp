@@ -1,0 +1,174 @@
+// Tests of the integration seam (analysis/event_stepper.h) on a system with
+// a closed-form solution, and of the DOP853 tableau it uses.
+//
+// The system: a 2 kg body on a Slider joint with a 50 N/m linear spring,
+// x(t) = A cos(w t), w = 5 rad/s. A witness x(t) falling through zero fires
+// at t* = pi / (2 w) and ends the run; a second run goes to a fixed end
+// time. Expectations are the closed forms, and the tableau's order
+// conditions computed from its own numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "analysis/dop853_tableau.h"
+#include "analysis/event_stepper.h"
+
+namespace vppsim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMass = 2.0, kStiffness = 50.0, kAmplitude = 0.3;
+const double kOmega = std::sqrt(kStiffness / kMass);  // 5 rad/s
+
+class ZeroCrossing : public WitnessedEvent {
+ public:
+  ZeroCrossing() : WitnessedEvent(SimTK::Stage::Position) {
+    getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    getTriggerInfo().setTriggerOnFallingSignTransition(true);
+  }
+  SimTK::Real witness(const SimTK::State& s) const override { return s.getQ()[0]; }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    fired_at = s.getTime();
+    terminate = stop;
+  }
+  mutable double fired_at = -1;
+  bool stop = true;
+};
+
+struct Oscillator {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  ZeroCrossing* event = new ZeroCrossing;  // owned by the system
+  SimTK::State state;
+  Oscillator() {
+    const SimTK::Body::Rigid body(SimTK::MassProperties(kMass, SimTK::Vec3(0), SimTK::Inertia(1)));
+    const SimTK::MobilizedBody::Slider slider(matter.Ground(), body);
+    SimTK::Force::MobilityLinearSpring(forces, slider, SimTK::MobilizerQIndex(0), kStiffness, 0.0);
+    system.addEventHandler(event);
+    state = system.realizeTopology();
+    state.updQ()[0] = kAmplitude;
+    state.updU()[0] = 0.0;
+  }
+};
+
+struct Outcome {
+  double t, x, v, error;
+  StepperStats stats;
+};
+
+Outcome integrate(RkMethod method, double accuracy, double t_end, bool stop_at_event) {
+  Oscillator o;
+  o.event->stop = stop_at_event;
+  EventStepper stepper(o.system, {o.event});
+  StepperSettings settings;
+  settings.method = method;
+  settings.accuracy = accuracy;
+  settings.t_end = t_end;
+  stepper.run(o.state, settings);
+  const double t = o.state.getTime(), x = o.state.getQ()[0], v = o.state.getU()[0];
+  const double error = std::max(std::fabs(x - kAmplitude * std::cos(kOmega * t)),
+                                std::fabs(v + kAmplitude * kOmega * std::sin(kOmega * t)));
+  return {t, x, v, error, stepper.stats()};
+}
+
+TEST(EventStepper, BothMethodsFollowTheClosedFormAndConverge) {
+  // Over 4 s (3.2 periods) the global error must fall with the tolerance:
+  // below 100 acc (the local tolerance accumulated over tens of steps) at
+  // each accuracy, for both methods.
+  for (RkMethod method : {RkMethod::Dop853, RkMethod::Dopri5}) {
+    for (double acc : {1e-6, 1e-8, 1e-10}) {
+      const Outcome r = integrate(method, acc, 4.0, false);
+      std::printf("[EventStepper] %s acc %.0e: %ld steps, %ld rejected, %ld realizations, error %.2e\n",
+                  method == RkMethod::Dop853 ? "DOP853" : "DOPRI5", acc, r.stats.steps,
+                  r.stats.rejected, r.stats.realizations, r.error);
+      EXPECT_NEAR(r.t, 4.0, 1e-12);
+      EXPECT_LT(r.error, 100 * acc);
+    }
+  }
+}
+
+TEST(EventStepper, EighthOrderTakesFewerStepsThanFifth) {
+  // Over the same interval and accuracy the 8th-order pair needs far fewer
+  // steps; with 12 against 6 realisations a step, fewer realisations too
+  // once the accuracy is tight.
+  const Outcome eighth = integrate(RkMethod::Dop853, 1e-10, 4.0, false);
+  const Outcome fifth = integrate(RkMethod::Dopri5, 1e-10, 4.0, false);
+  EXPECT_LT(2 * eighth.stats.steps, fifth.stats.steps);
+  EXPECT_LT(eighth.stats.realizations, fifth.stats.realizations);
+}
+
+TEST(EventStepper, EventIsLocatedAtTheClosedFormTime) {
+  // x falls through zero at t* = pi / (2 w) = pi / 10 s. The location works
+  // on the dense output (7th order for DOP853, 4th for DOPRI5) to
+  // min(1e-10, acc / 1000) s; its error adds the interpolant's error over the
+  // speed at the crossing (A w = 1.5 m/s), a few acc.
+  const double t_star = kPi / (2 * kOmega);
+  for (RkMethod method : {RkMethod::Dop853, RkMethod::Dopri5})
+    for (double acc : {1e-8, 1e-10}) {
+      const Outcome r = integrate(method, acc, 10.0, true);
+      std::printf("[EventStepper] %s acc %.0e: event at %.15f s, t* %.15f s, |dt| %.2e s\n",
+                  method == RkMethod::Dop853 ? "DOP853" : "DOPRI5", acc, r.t, t_star,
+                  std::fabs(r.t - t_star));
+      EXPECT_EQ(r.stats.events, 1);
+      EXPECT_LT(std::fabs(r.t - t_star), 10 * acc);
+      EXPECT_LT(std::fabs(r.x), 10 * acc);
+    }
+}
+
+TEST(EventStepper, SamplesFromTheDenseOutputFollowTheClosedForm) {
+  // Trajectory samples every 0.01 s come from the interpolant between steps
+  // (no extra steps): each must match the closed form to the tolerance scale.
+  for (RkMethod method : {RkMethod::Dop853, RkMethod::Dopri5}) {
+    Oscillator o;
+    o.event->stop = false;
+    EventStepper stepper(o.system, {o.event});
+    StepperSettings settings;
+    settings.method = method;
+    settings.accuracy = 1e-10;
+    settings.t_end = 2.0;
+    settings.sample_interval = 0.01;
+    double worst = 0;
+    int samples = 0;
+    stepper.run(o.state, settings, [&](const SimTK::State& s) {
+      worst = std::max(worst, std::fabs(s.getQ()[0] - kAmplitude * std::cos(kOmega * s.getTime())));
+      ++samples;
+    });
+    std::printf("[EventStepper] %s: %d samples, worst |x - x(t)| %.2e\n",
+                method == RkMethod::Dop853 ? "DOP853" : "DOPRI5", samples, worst);
+    EXPECT_EQ(samples, 201);
+    EXPECT_LT(worst, 1e-8);
+  }
+}
+
+TEST(EventStepper, Dop853TableauSatisfiesItsOrderConditions) {
+  using namespace dop853;
+  // Every row of a sums to its node: sum_j a_ij = c_i (the stages are
+  // consistent), for the 12 step stages and the 3 dense-output stages.
+  for (int i = 2; i <= kStages; ++i) {
+    if (i == 13) continue;  // the FSAL stage f(t + h, y1) has no row
+    double row = 0;
+    for (int j = 1; j < i; ++j) row += kA[i][j];
+    EXPECT_NEAR(row, kC[i], 1e-14) << "row " << i;
+  }
+  // The 8th-order weights integrate t^q exactly on [0, 1] for q = 0..7:
+  // sum_j b_j c_j^q = 1 / (q + 1).
+  for (int q = 0; q <= 7; ++q) {
+    double sum = 0;
+    for (int j = 1; j <= 12; ++j) sum += kB[j] * std::pow(kC[j], q);
+    EXPECT_NEAR(sum, 1.0 / (q + 1), 1e-14) << "q = " << q;
+  }
+  // The embedded error estimates vanish on constants: the 5th-order
+  // comparison weights sum to 1 and the 3rd-order error weights to 0.
+  EXPECT_NEAR(kBhh1 + kBhh9 + kBhh12, 1.0, 1e-15);
+  double er = 0;
+  for (int j = 1; j <= 12; ++j) er += kEr[j];
+  EXPECT_NEAR(er, 0.0, 1e-14);
+}
+
+}  // namespace
+}  // namespace vppsim
