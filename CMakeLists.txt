@@ -23,6 +23,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Distributed sweeps over MPI (io/sweep_mpi.h) when an MPI C library is
+# found; FindMPI's C component needs the C language. Without it vppsim
+# builds and sweeps on one machine.
+include(CheckLanguage)
+check_language(C)
+if(CMAKE_C_COMPILER)
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -45,6 +54,12 @@ option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(VPPSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# A libFuzzer target of the scenario reader, clang only: tools/fuzz.sh.
+option(VPPSIM_FUZZ "Build the libFuzzer target of the scenario reader (clang)" OFF)
+if(VPPSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 find_package(benchmark QUIET)

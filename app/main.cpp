@@ -2,10 +2,13 @@
 //
 //   vppsim                      run the bundled default scenario, print its summary
 //   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots] [--threads N] [--quiet]
-//   vppsim sweep FILE ...       the same, for a scenario with a <sweep>
+//   vppsim sweep FILE ...       the same, for a scenario with a <sweep>; resumes from
+//                               DIR/sweep.journal, and spreads over processes under mpirun
 //   vppsim check FILE...        run scenarios and evaluate their <expect> elements
 //   vppsim validate FILE...     read and validate only
-//   vppsim list                 every registered control law with its parameters
+//   vppsim list [--markdown]    every registered control law with its parameters, the model
+//                               attributes; --markdown: docs/scenario-reference.md
+//   vppsim animate DIR [--speed S] [--fps F] [--from T] [--to T]   DIR/animation.gif of a run
 //   vppsim bench                milliseconds per hop at several accuracies
 //
 // Exit status: 0 success (outcome "completed" or "time_limit": the run
@@ -22,12 +25,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "analysis/hop_benchmark.h"
 #include "analysis/hopper.h"
 #include "analysis/metrics.h"
+#include "io/animation.h"
+#include "io/catalogue.h"
 #include "io/results.h"
 #include "io/scenario.h"
 #include "io/study.h"
 #include "io/sweep_output.h"
+#include "io/sweep_mpi.h"
 #include "io/sweep_run.h"
 
 namespace {
@@ -38,8 +45,10 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitOutcome = 3;
 // The main job: [P1] Fig. 6, VPPC-FP against VPPC-LQR after the perturbation.
 const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-compare.xml";
-// The benchmark's hop: VPPC-FP with height control from the Fig. 6 apex.
+// The benchmark's hops: VPPC-FP with height control from the [P1] Fig. 6
+// apex (TSLIP) and from the Fig. 11 apex (XTSLIP, the compare's base).
 const char* const kBenchScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml";
+const char* const kBenchXtslipScenario = VPPSIM_SCENARIO_DIR "/xtslip-fig11-compare.xml";
 
 std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> out;
@@ -57,21 +66,27 @@ bool reportExpectations(const std::vector<ExpectationResult>& results) {
   return ok;
 }
 
+// A map, checkpointed in out_dir/sweep.journal and resumed from it
+// (docs/distributed-sweeps.md); under mpirun only rank 0 writes the outputs.
 int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const SweepRunOptions& opt) {
-  const SweepResult sweep = runSweep(sc, opt);
+  SweepRunOptions journaled = opt;
+  journaled.journal_dir = out_dir;
+  const std::optional<SweepResult> job = runSweepJob(sc, journaled);
+  if (!job) return 0;
+  const SweepResult& sweep = *job;
   const auto expectations = evaluateSweepExpectations(sc, sweep);
   writeSweepCsv(out_dir, sweep);
   writeSweepSummary(out_dir, sc, sweep, expectations);
   std::size_t failed = 0;
   for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
   std::printf("scenario  %s%s\n", sc.name.c_str(), sc.description.empty() ? "" : (" — " + sc.description).c_str());
-  std::printf("sweep     %zu grid points (%zu failed) on %u threads in %.1f s\n", sweep.points.size(),
-              failed, sweep.threads, sweep.seconds);
+  std::printf("sweep     %zu grid points (%zu failed) on %u %s in %.1f s\n", sweep.points.size(),
+              failed, sweep.threads, mpiLaunch().size > 1 ? "MPI processes" : "threads", sweep.seconds);
   if (plots && sc.output.plots) {
     const std::string problem = writeSweepPlots(out_dir, sweep);
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
-  std::printf("results   %s/ (summary.json, sweep.csv%s)\n", out_dir.c_str(),
+  std::printf("results   %s/ (summary.json, sweep.csv, sweep.journal%s)\n", out_dir.c_str(),
               plots && sc.output.plots ? ", plots" : "");
   return 0;
 }
@@ -80,7 +95,7 @@ int runCommand(const std::string& file, const std::string& out_dir,
                const std::vector<std::string>& sets, bool plots, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, opt);
-  const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc));
+  const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc, opt.progress));
   const auto expectations = evaluateExpectations(sc, runs);
   writeStudyOutputs(out_dir, sc, runs, expectations);
   std::cout << summaryText(sc, runs);
@@ -120,7 +135,7 @@ int checkCommand(const std::vector<std::string>& files, const std::vector<std::s
       results = evaluateSweepExpectations(sc, sweep);
       what = std::to_string(sweep.points.size()) + " grid points";
     } else {
-      StudyOptions options = studyOptionsOf(sc);
+      StudyOptions options = studyOptionsOf(sc, opt.progress);
       options.trajectory = options.vpp_estimate;  // the estimate reads the stance samples
       const std::vector<StudyRun> runs = runScenario(sc, options);
       results = evaluateExpectations(sc, runs);
@@ -148,50 +163,43 @@ int validateCommand(const std::vector<std::string>& files, const std::vector<std
   return 0;
 }
 
-int listCommand() {
-  for (Slot slot : allSlots()) {
-    std::printf("<%s>\n", slotName(slot));
-    for (const LawEntry& law : lawsOf(slot)) {
-      std::printf("  <%s>  %s\n", law.name.c_str(), law.summary.c_str());
-      std::string sensors;
-      for (const auto& s : sensorNames(law.sensors)) sensors += (sensors.empty() ? "" : ", ") + s;
-      std::printf("      senses: %s\n", sensors.empty() ? "nothing" : sensors.c_str());
-      for (const ParamSpec& p : law.params)
-        std::printf("      %-12s %-8s default %-10s range %-22s %s\n", p.name.c_str(),
-                    unitSymbol(p.unit), p.list ? "(a list)" : p.optional ? "(none)" : formatValue(p, p.default_value).c_str(),
-                    p.rangeText().c_str(), p.meaning.c_str());
-    }
-  }
+int listCommand(bool markdown) {
+  std::cout << (markdown ? catalogueMarkdown() : catalogueText());
+  return 0;
+}
+
+// Bad input (no such folder, file or column; options out of range) throws
+// std::invalid_argument, exit status 2; a missing or failing gnuplot throws
+// std::runtime_error, exit status 4. Either way no animation.gif is written.
+int animateCommand(const std::string& dir, const AnimationOptions& options) {
+  const AnimationReport report = writeAnimation(dir, options);
+  if (!report.note.empty()) std::cerr << "vppsim: " << report.note << "\n";
+  std::printf("animation %s (%zu frames, t = %.3f to %.3f s)\n", report.gif_path.c_str(), report.frames,
+              report.from, report.to);
   return 0;
 }
 
 // Milliseconds per TSLIP hop, with steps and realisations per hop, and the
 // apex error after 10 hops against a 1e-12 reference ([P1] Fig. 6 start).
 int benchCommand(int hops) {
-  const Scenario sc = readScenarioFile(kBenchScenario);
-  Hopper hopper(sc.model, sc.control);
-  auto runAt = [&](double accuracy, int n) {
-    RunSettings rs = runSettingsOf(sc, false);
-    rs.hops = n;
-    rs.accuracy = accuracy;
-    rs.max_time = 1e4;
-    return hopper.run(sc.initial, rs);
-  };
-  const ApexState ref = runAt(1e-12, 10).apexes.back().state;
-  std::printf("TSLIP VPPC-FP hop from the [P1] Fig. 6 perturbation, %d hops per accuracy\n", hops);
-  std::printf("%-10s %-10s %-12s %-16s %s\n", "accuracy", "ms/hop", "steps/hop", "realize/hop",
-              "apex error after 10 hops");
-  for (double acc : {1e-6, 1e-8, 1e-10}) {
-    const ApexState a = runAt(acc, 10).apexes.back().state;
-    const double err = std::max({std::fabs(a.y - ref.y), std::fabs(a.phi - ref.phi),
-                                 std::fabs(a.vx - ref.vx), std::fabs(a.phidot - ref.phidot)});
-    const auto start = std::chrono::steady_clock::now();
-    const RunResult r = runAt(acc, hops);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const double n = static_cast<double>(r.apexes.size() - 1);
-    std::printf("%-10.0e %-10.3f %-12.1f %-16.1f %.2e\n", acc, ms / n, r.stats.steps / n,
-                r.stats.realizations / n, err);
+  HopBenchmarkSettings settings;
+  settings.hops = hops;
+  std::printf("ms per hop (fastest of %d repetitions of %d hops), integration steps and realize()\n"
+              "calls per hop, and the largest apex-state error after %d hops against accuracy %.0e\n",
+              settings.repetitions, hops, settings.error_hops, settings.reference_accuracy);
+  std::printf("%-8s %-10s %-9s %-10s %-13s %-12s %s\n", "model", "accuracy", "ms/hop", "steps/hop",
+              "rejected/hop", "realize/hop", "apex error after 10 hops");
+  for (const char* file : {kBenchScenario, kBenchXtslipScenario}) {
+    const Scenario sc = readScenarioFile(file);
+    const HopBenchmarkCase c{sc.name, sc.model, ControlSelection(sc.control.begin(), sc.control.end()),
+                             sc.initial};
+    for (const HopBenchmarkRow& row : benchmarkHops(c, settings))
+      std::printf("%-8s %-10.0e %-9.3f %-10.1f %-13.2f %-12.1f %.2e\n",
+                  sc.model.type == ModelType::Xtslip ? "XTSLIP" : "TSLIP", row.accuracy, row.ms_per_hop,
+                  row.steps_per_hop, row.rejected_per_hop, row.realizations_per_hop, row.apex_error);
   }
+  std::printf("TSLIP: %s; XTSLIP: %s (the base scenarios, VPPC-FP with height control)\n",
+              kBenchScenario, kBenchXtslipScenario);
   return 0;
 }
 }  // namespace
@@ -213,10 +221,12 @@ int main(int argc, char** argv) {
   run->add_flag("--no-plots", no_plots, "do not render PNG plots");
   run->add_option("--threads", threads, "worker threads of a sweep; 0: every core");
   run->add_flag("--quiet", quiet, "no progress output");
+  bool animate_run = false;
+  run->add_flag("--animate", animate_run, "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
 
   auto* sweep = app.add_subcommand("sweep", "run the parameter map of a scenario with a <sweep>");
   sweep->add_option("FILE", run_file, "scenario XML file")->required();
-  sweep->add_option("--out", out_dir, "output folder")->capture_default_str();
+  sweep->add_option("--out", out_dir, "output folder, with the sweep.journal checkpoint")->capture_default_str();
   sweep->add_option("--set", sets, "override a value: path@attr=value");
   sweep->add_flag("--no-plots", no_plots, "do not render PNG plots");
   sweep->add_option("--threads", threads, "worker threads; 0: every core");
@@ -233,7 +243,24 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", files, "scenario XML files")->required();
   validate->add_option("--set", sets, "override a value: path@attr=value");
 
-  auto* list = app.add_subcommand("list", "print every registered control law");
+  bool markdown = false;
+  auto* list = app.add_subcommand("list", "print every registered control law and the model attributes");
+  list->add_flag("--markdown", markdown, "as Markdown, the text of docs/scenario-reference.md");
+
+  std::string animate_dir;
+  AnimationOptions animation;
+  auto* animate = app.add_subcommand("animate", "draw a run's output folder as an animated GIF");
+  animate->add_option("DIR", animate_dir,
+                      "output folder of `vppsim run` (of a comparison: its first variant), or a "
+                      "variant's folder; animation.gif goes next to the trajectory.csv drawn")
+      ->required();
+  animate->add_option("--speed", animation.speed, "playback speed: 1 real time, 0.25 four times slower")
+      ->capture_default_str();
+  animate->add_option("--fps", animation.fps, "frames per second, 1 to 50")->capture_default_str();
+  animate->add_option("--from", animation.from, "start time (s); default: the start of the run");
+  animate->add_option("--to", animation.to, "end time (s); default: the end of the run");
+  animate->add_option("--grf-scale", animation.grf_scale, "GRF arrow length per body weight (m)")
+      ->capture_default_str();
   int bench_hops = 200;
   auto* bench = app.add_subcommand("bench", "milliseconds per hop at several accuracies");
   bench->add_option("--hops", bench_hops, "hops per measurement")->capture_default_str();
@@ -249,11 +276,20 @@ int main(int argc, char** argv) {
     SweepRunOptions sweep_options;
     sweep_options.threads = threads;
     sweep_options.progress = quiet ? Progress::Mode::Quiet : Progress::Mode::Auto;
-    if (*run) return runCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+    sweep_options.overrides = sets;
+    // Several copies of any other command would write the same files.
+    if (mpiLaunch().size > 1 && !*sweep)
+      throw ScenarioError("only `vppsim sweep` runs on several MPI processes (this is one of " +
+                          std::to_string(mpiLaunch().size) + ")");
+    if (*run) {
+      const int status = runCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+      return animate_run ? std::max(status, animateCommand(out_dir, animation)) : status;
+    }
     if (*sweep) return sweepCommand(run_file, out_dir, sets, !no_plots, sweep_options);
     if (*check) return checkCommand(files, sets, sweep_options);
     if (*validate) return validateCommand(files, sets);
-    if (*list) return listCommand();
+    if (*list) return listCommand(markdown);
+    if (*animate) return animateCommand(animate_dir, animation);
     if (*bench) return benchCommand(bench_hops);
     return runCommand(kDefaultScenario, out_dir, {}, true, sweep_options);
   } catch (const ScenarioError& e) {

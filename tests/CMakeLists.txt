@@ -25,3 +25,19 @@ foreach(study ${study_files})
   get_filename_component(name ${study} NAME_WE)
   add_test(NAME study.${name} COMMAND vppsim validate ${study})
 endforeach()
+
+# Every shell block of docs/tutorial.md runs, in order, as a new user would.
+add_test(NAME tutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh
+  ${PROJECT_SOURCE_DIR}/docs/tutorial.md $<TARGET_FILE:vppsim>)
+
+# A distributed sweep on 2 local MPI processes writes the single process's
+# sweep.csv, and resumes under MPI (docs/distributed-sweeps.md). The CI runs
+# as root, which Open MPI refuses unless told.
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME sweep.mpi_two_processes
+    COMMAND ${CMAKE_COMMAND} -DVPPSIM=$<TARGET_FILE:vppsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+      -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/tslip-fig4-fp-map.xml -DSET=sweep/parameter@steps=4 -DPOINTS=20
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi-sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.cmake)
+  set_tests_properties(sweep.mpi_two_processes PROPERTIES TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
