@@ -13,6 +13,9 @@
 namespace vppsim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Simulated seconds between looks at the hop log for RunSettings::on_apex
+// when no trajectory is sampled (hopper.h): a hop lasts about 0.5 s.
+constexpr double kApexReportInterval = 0.05;
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
   const auto it = control.find(slot);
@@ -136,6 +139,14 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
 
   RunResult result;
+  // on_apex learns of hops by looking at the log at the integrator's samples
+  // (interpolated, between steps), so the event handlers and the steps are
+  // the same with it or without.
+  std::size_t apexes_reported = 1;  // log.apexes[0] is the initial apex
+  const std::function<void()> report_apexes = [&] {
+    if (!settings.on_apex) return;
+    while (apexes_reported < log.apexes.size()) settings.on_apex(log.apexes[apexes_reported++]);
+  };
   const Direction2 d = flightFootDirection(*context_, s);
   if (fallMargin(*model_, s) <= 0.0) {
     result.outcome = Outcome::Fell;
@@ -147,12 +158,16 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     StepperSettings ss;
     ss.accuracy = settings.accuracy;
     ss.t_end = settings.max_time;
-    ss.sample_interval = settings.trajectory_interval;
+    const bool trajectory = settings.trajectory_interval > 0;
+    ss.sample_interval = trajectory ? settings.trajectory_interval : settings.on_apex ? kApexReportInterval : 0.0;
     EventStepper::Sampler sampler;
-    if (settings.trajectory_interval > 0)
+    if (trajectory || settings.on_apex)
       sampler = [&](const SimTK::State& st) {
-        result.trajectory.push_back(sample(st));
-        if (settings.observer) settings.observer(st);
+        if (trajectory) {
+          result.trajectory.push_back(sample(st));
+          if (settings.observer) settings.observer(st);
+        }
+        report_apexes();
       };
     const StepperStop stop = stepper_->run(s, ss, sampler);
     result.stats = stepper_->stats();
@@ -170,7 +185,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
         break;
     }
   } else {
-    const RunResult stepped = runWithTimeStepper(s, settings);
+    const RunResult stepped = runWithTimeStepper(s, settings, report_apexes);
     result.outcome = stepped.outcome;
     result.reason = stepped.reason;
     result.trajectory = stepped.trajectory;
@@ -182,12 +197,14 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
                     std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) +
                     " hops, in " + phaseName(model_->phase(s));
   if (result.reason.empty()) result.reason = log.reason;
+  report_apexes();
   result.apexes = log.apexes;
   result.events = log.events;
   return result;
 }
 
-RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& settings) {
+RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
+                                     const std::function<void()>& report_apexes) {
   std::unique_ptr<SimTK::Integrator> integ;
   if (settings.integrator == Integrator::SimbodyMerson)
     integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(model_->system());
@@ -204,6 +221,7 @@ RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& setting
     const double target = interval > 0 ? std::min(settings.max_time, k * interval) : settings.max_time;
     const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(target);
     if (interval > 0) result.trajectory.push_back(sample(stepper.getState()));
+    report_apexes();
     if (status == SimTK::Integrator::EndOfSimulation) {
       result.outcome = context_->log.outcome;
       break;

@@ -36,6 +36,14 @@ struct RunSettings {
   // Called with the state of every trajectory sample (Dopri5 only), for
   // checks that need more than a TrajectorySample.
   std::function<void(const SimTK::State&)> observer;
+  // Called once for every hop, in order, with the apex record that closed it
+  // (hop 1, 2, ...; not the initial apex), for progress displays; the
+  // results do not depend on it. With dopri5 a hop is reported at the next
+  // trajectory sample, or without a trajectory within 0.05 s of simulated
+  // time; with a Simbody integrator at the next trajectory sample, or at the
+  // end of the run without a trajectory. Every hop is reported before run()
+  // returns.
+  std::function<void(const ApexRecord&)> on_apex;
 };
 
 // One trajectory.csv row (SI, radians).
@@ -81,7 +89,9 @@ class Hopper {
   TrajectorySample sample(const SimTK::State& s) const;
 
  private:
-  RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings);
+  // report_apexes passes the hops logged so far to RunSettings::on_apex.
+  RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
+                               const std::function<void()>& report_apexes);
 
   std::unique_ptr<LeggedModel> model_;
   ControlSet control_;

@@ -1,6 +1,7 @@
 // Robustness evaluation of [P1] section 2.5 (Definition 1 and the tolerable
 // perturbations): probe loop, limit search, and the three TSLIP/XTSLIP
-// perturbation kinds. See robustness.h for the semantics and the choices.
+// perturbation kinds, and the probe counts reported to progress displays.
+// See robustness.h for the semantics and the choices.
 #include "analysis/robustness.h"
 
 #include <algorithm>
@@ -132,6 +133,29 @@ void validate(const SearchSettings& s, const char* what) {
   }
 }
 
+// The scan grid's last point: p = i scan_step is the cap from within 1e-9
+// relative below it on (the same test as searchLimit's scan).
+bool reachesCap(long long i, const SearchSettings& s) {
+  return static_cast<double>(i) * s.scan_step >= s.cap * (1 - 1e-9);
+}
+
+long long scanPoints(const SearchSettings& s) {
+  const double estimate = std::ceil(s.cap * (1 - 1e-9) / s.scan_step);
+  if (estimate > 1e15) return static_cast<long long>(1e15);  // a scan nobody waits for
+  long long n = std::max(1LL, static_cast<long long>(estimate));
+  while (n > 1 && reachesCap(n - 1, s)) --n;
+  while (!reachesCap(n, s)) ++n;
+  return n;
+}
+
+// Bisection probes that shrink an interval of this width to <= tolerance,
+// halving exactly.
+long long bisectionProbes(double width, double tolerance) {
+  long long n = 0;
+  for (; width > tolerance; width *= 0.5) ++n;
+  return n;
+}
+
 }  // namespace
 
 const char* probeVerdictName(ProbeVerdict v) {
@@ -204,9 +228,20 @@ ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
   }
 }
 
-SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings) {
+long long maxSearchProbes(const SearchSettings& settings) {
+  validate(settings, "maxSearchProbes");
+  return scanPoints(settings) + bisectionProbes(settings.scan_step, settings.tolerance);
+}
+
+SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings,
+                         const SearchProbeReport& after_probe) {
   validate(settings, "searchLimit");
   SearchResult out;
+  const long long scan_points = scanPoints(settings);
+  const long long step_bisection = bisectionProbes(settings.scan_step, settings.tolerance);
+  const auto report = [&](long long probes_left) {
+    if (after_probe) after_probe(out.probes.back(), std::max(0LL, probes_left));
+  };
   const auto run = [&](double p) {
     ProbeResult r = probe(p);
     r.perturbation = p;
@@ -221,18 +256,20 @@ SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const 
   double p_s = 0;
   double p_f = kInf;
   for (long i = 1; !std::isfinite(p_f); ++i) {
-    double p = static_cast<double>(i) * settings.scan_step;
-    const bool last = p >= settings.cap * (1 - 1e-9);
-    if (last) p = settings.cap;
+    const bool last = reachesCap(i, settings);
+    const double p = last ? settings.cap : static_cast<double>(i) * settings.scan_step;
     if (run(p)) {
       p_s = p;
       if (last) {
         out.limit = p_s;
         out.capped = true;
+        report(0);
         return out;
       }
+      report(scan_points - i + step_bisection);
     } else {
       p_f = p;
+      report(bisectionProbes(p_f - p_s, settings.tolerance));
     }
   }
 
@@ -241,6 +278,7 @@ SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const 
     const double mid = 0.5 * (p_s + p_f);
     if (run(mid)) p_s = mid;
     else p_f = mid;
+    report(bisectionProbes(p_f - p_s, settings.tolerance));
   }
   out.limit = p_s;
   return out;
@@ -290,6 +328,22 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
 
   RobustnessResult result;
 
+  // Progress: the searches still to come can need at most their maxima.
+  RobustnessProgress progress;
+  const auto reporter = [&](int search) -> SearchProbeReport {
+    if (!settings.on_probe) return nullptr;
+    long long later_maxima = 0;
+    if (search < 1) later_maxima += maxSearchProbes(settings.phi_search);
+    if (search < 2) later_maxima += maxSearchProbes(settings.phidot_search);
+    return [&, search, later_maxima](const ProbeResult& probe, long long probes_left) {
+      progress.search = search;
+      ++progress.probes;
+      progress.hops += probe.hops;
+      progress.probes_left = probes_left + later_maxima;
+      settings.on_probe(progress);
+    };
+  };
+
   // Delta xdot_max: IC = [xdot_0, 90deg, 0], region A_n.
   ProbeSpec vx = base;
   vx.component = idx.vx;
@@ -298,7 +352,7 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
         vx.perturbation = p;
         return runProbe(map, vx);
       },
-      settings.vx_search);
+      settings.vx_search, reporter(0));
 
   // Delta phi_max: IC = [0, 90deg + dphi_0, 0], and |phi - phi*| must fall
   // below dphi_0 / 10, so the region depends on the perturbation tried.
@@ -310,7 +364,7 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
         phi.half_widths[idx.phi] = std::min(settings.phi, p * settings.phi_reduction);
         return runProbe(map, phi);
       },
-      settings.phi_search);
+      settings.phi_search, reporter(1));
 
   // Delta phidot_max: IC = [0, 90deg, phidot_0], |phidot| below 5 deg/s.
   ProbeSpec phidot = base;
@@ -321,9 +375,14 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
         phidot.perturbation = p;
         return runProbe(map, phidot);
       },
-      settings.phidot_search);
+      settings.phidot_search, reporter(2));
 
   return result;
+}
+
+long long maxRobustnessProbes(const RobustnessSettings& settings) {
+  return maxSearchProbes(settings.vx_search) + maxSearchProbes(settings.phi_search) +
+         maxSearchProbes(settings.phidot_search);
 }
 
 }  // namespace vppsim

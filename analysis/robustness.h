@@ -133,6 +133,13 @@ struct SearchResult {
   long long hops = 0;    // sum of the probes' hops: the cost of the search
 };
 
+// Called after every probe of a search, for progress displays, with the
+// probe and the most probes still to come in this search: while scanning,
+// the rest of the scan grid and the bisection of one scan step; once
+// bisecting, the rest of the bisection; 0 after the last probe. The
+// bisection counts assume exact halving, so rounding can make them one off.
+using SearchProbeReport = std::function<void(const ProbeResult& probe, long long probes_left)>;
+
 // Scan p = scan_step, 2 scan_step, ..., cap (the last probe is exactly cap;
 // a multiple of scan_step within 1e-9 relative of cap is cap). At the first
 // non-converged p_f with last converged p_s (0 if none), bisect between p_s
@@ -141,11 +148,28 @@ struct SearchResult {
 // (DESIGN.md "Studies at scale": coarse scan, then bisection between last
 // success and first failure.) Throws std::invalid_argument unless cap,
 // scan_step and tolerance are finite and > 0.
-SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings);
+SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings,
+                         const SearchProbeReport& after_probe = nullptr);
+
+// The most probes searchLimit runs with these settings: the whole scan grid,
+// then the bisection of one scan step. Throws like searchLimit.
+long long maxSearchProbes(const SearchSettings& settings);
 
 // [P1] Definition 1 and the three tolerable amounts, for an apex state with named component indices.
 struct ApexComponents {
   int y, phi, vx, phidot;  // indices in the apex vector
+};
+
+// Where the robustness analysis stands after a probe, for progress displays.
+// The number of probes is not known in advance (a scan, then a bisection),
+// so probes_left is an upper bound that shrinks as the searches narrow:
+// probes + probes_left <= maxRobustnessProbes(settings), up to the rounding
+// noted at SearchProbeReport.
+struct RobustnessProgress {
+  int search = 0;              // the search running: 0 Delta xdot_max, 1 Delta phi_max, 2 Delta phidot_max
+  int probes = 0;              // probes run so far, all searches
+  long long hops = 0;          // map evaluations of those probes
+  long long probes_left = 0;   // the most probes still to come, all searches
 };
 
 struct RobustnessSettings {
@@ -169,7 +193,12 @@ struct RobustnessSettings {
   SearchSettings vx_search{6.0, 0.25, 0.01};                          // m/s
   SearchSettings phi_search{90 * kDeg, 5 * kDeg, 0.5 * kDeg};         // rad
   SearchSettings phidot_search{230 * kDeg, 10 * kDeg, 1 * kDeg};      // rad/s
+  // Called after every probe; results do not depend on it (empty: none).
+  std::function<void(const RobustnessProgress&)> on_probe;
 };
+
+// The most probes analyseRobustness runs: maxSearchProbes of the three searches.
+long long maxRobustnessProbes(const RobustnessSettings& settings);
 
 struct RobustnessResult {
   SearchResult dvx, dphi, dphidot;  // dvx.limit = Delta xdot_max (m/s), dphi.limit (rad), dphidot.limit (rad/s)

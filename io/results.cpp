@@ -278,24 +278,46 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   std::string title = sc.name;
   for (char& c : title)
     if (c == '\'') c = '"';
+  // The apex height settles at the top of its panel: its key goes below.
+  const auto height_panel = [&](const std::string& using_, const char* style) {
+    g << "set key bottom right\n";
+    panel("apex.csv", using_, style, "apex height y (m)");
+    g << "set key top right\n";
+  };
   bool have_trajectory = true;
   for (const StudyRun& r : runs) have_trajectory = have_trajectory && !r.run.trajectory.empty();
+  // XTSLIP's leg is a body with its own angle: its panels are added (apex.csv
+  // has phi_leg and phi_leg_rate in columns 7 and 8 only for XTSLIP).
+  bool xtslip = true;
+  for (const StudyRun& r : runs) xtslip = xtslip && r.scenario.model.type == ModelType::Xtslip;
+  const char* const layout = xtslip ? "3,2" : "2,2";
+  // Three rows of panels get the height of two rows at 800 px.
+  if (xtslip) g << "set terminal pngcairo size 1200,1150 font ',10'\n";
   if (have_trajectory) {
-    g << "set output 'time_response.png'\nset multiplot layout 2,2 title '" << title
+    g << "set output 'time_response.png'\nset multiplot layout " << layout << " title '" << title
       << " — time response'\nset xlabel 't (s)'\n";
     panel("trajectory.csv", "1:($5*d)", "lines", "trunk angle {/Symbol f} (deg)");
-    panel("trajectory.csv", "1:($8*d)", "lines", "trunk rate (deg/s)");
+    panel("trajectory.csv", "1:($8*d)", "lines", "trunk rate d{/Symbol f}/dt (deg/s)");
     panel("trajectory.csv", "1:6", "lines", "forward speed v_x (m/s)");
-    panel("apex.csv", "2:3", "linespoints pt 7 ps 0.3", "apex height y (m)");
+    height_panel("2:3", "linespoints pt 7 ps 0.3");
+    if (xtslip) {
+      panel("trajectory.csv", "1:($10*d)", "lines", "leg angle {/Symbol f}_l (deg)");
+      panel("trajectory.csv", "1:(($10-$5)*d)", "lines", "hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)");
+    }
     g << "unset multiplot\n";
   }
-  g << "set output 'apex_sequence.png'\nset multiplot layout 2,2 title '" << title
+  g << "set output 'apex_sequence.png'\nset multiplot layout " << layout << " title '" << title
     << " — apex states per hop'\nset xlabel 'hop'\n";
-  panel("apex.csv", "1:3", "linespoints pt 7 ps 0.4", "apex height y (m)");
+  height_panel("1:3", "linespoints pt 7 ps 0.4");
   panel("apex.csv", "1:($4*d)", "linespoints pt 7 ps 0.4", "trunk angle {/Symbol f} (deg)");
   panel("apex.csv", "1:5", "linespoints pt 7 ps 0.4", "forward speed v_x (m/s)");
-  panel("apex.csv", "1:($6*d)", "linespoints pt 7 ps 0.4", "trunk rate (deg/s)");
+  panel("apex.csv", "1:($6*d)", "linespoints pt 7 ps 0.4", "trunk rate d{/Symbol f}/dt (deg/s)");
+  if (xtslip) {
+    panel("apex.csv", "1:($7*d)", "linespoints pt 7 ps 0.4", "leg angle {/Symbol f}_l (deg)");
+    panel("apex.csv", "1:($8*d)", "linespoints pt 7 ps 0.4", "leg rate d{/Symbol f}_l/dt (deg/s)");
+  }
   g << "unset multiplot\n";
+  if (xtslip) g << "set terminal pngcairo size 1200,800 font ',10'\n";
   if (have_trajectory) {
     // [P2] Fig. 4: hip torque against the hip angle psi = phi_l - phi, stance only.
     g << "stance(c) = strcol(2)[1:6] eq 'stance' ? c : NaN\n"

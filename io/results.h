@@ -41,9 +41,12 @@ void writeSweepSummary(const std::string& dir, const Scenario& scenario, const S
 // The folder of variant k (0-based) below a comparison's output folder.
 std::string variantFolder(std::size_t k, const std::string& name);
 
-// Renders the PNG plots with gnuplot from the CSV files in dir: time
-// response and apex sequence, overlaid over the variants of a comparison.
-// Returns an explanation when plotting was not possible.
+// Renders the PNG plots with gnuplot from the CSV files in dir, overlaid
+// over the variants of a comparison (the key names them): time response and
+// apex sequence (XTSLIP adds the leg angle, and the hip angle or leg rate),
+// hip torque against hip angle, the last gait cycle, GRF vectors with the
+// VPP. Angles in degrees. Returns an explanation when plotting was not
+// possible.
 std::string writePlots(const std::string& dir, const Scenario& scenario,
                        const std::vector<StudyRun>& runs);
 

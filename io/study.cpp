@@ -1,11 +1,64 @@
 // One scenario's LQR design, simulation and analyses; see study.h.
 #include "io/study.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace vppsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// Work predicted to take less than this (wall clock) shows no progress: a
+// bar or line for every short run would clutter `vppsim check` and the test
+// logs, and Progress's own rate limit still prints its final line.
+constexpr double kShowProgressFrom = 1.0;  // s
+// The prediction waits this long, so that the first hops, which cost up to
+// three times the later ones (measured on XTSLIP after a perturbation), do
+// not make short work look long. Work shorter than this is never shown.
+constexpr double kJudgeAfter = 0.2;  // s
+
+// A Progress that exists only for long work. Whether the work is long is
+// judged once, kJudgeAfter into it, by extrapolating the fraction done so
+// far; the Progress starts then, so its elapsed time and ETA leave out those
+// first 0.2 s, a fifth at most of work shown and less the longer it runs.
+class LongWorkProgress {
+ public:
+  explicit LongWorkProgress(Progress::Mode mode) : mode_(mode), start_(std::chrono::steady_clock::now()) {}
+
+  // Time to call judge(): not judged yet, and kJudgeAfter has passed.
+  bool judging() const { return !judged_ && mode_ != Progress::Mode::Quiet && elapsed() >= kJudgeAfter; }
+  // Once: shows `label` with `total` units from now on when the work, with
+  // fraction_done of it done, is predicted to take kShowProgressFrom or more.
+  void judge(const std::string& label, std::size_t total, double fraction_done) {
+    if (judged_) return;
+    judged_ = true;
+    total_ = total;
+    if (mode_ != Progress::Mode::Quiet && elapsed() >= kShowProgressFrom * fraction_done)
+      progress_ = std::make_unique<Progress>(label, total, mode_);
+  }
+  void update(std::size_t done) {
+    if (progress_) progress_->update(std::min(done, total_));
+  }
+  // complete: the work ended normally and counts as all done (a run that
+  // reached the limit not predicted to end it).
+  void finish(bool complete) {
+    if (!progress_) return;
+    if (complete) progress_->update(total_);
+    progress_->finish();
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  Progress::Mode mode_;
+  std::chrono::steady_clock::time_point start_;
+  bool judged_ = false;
+  std::size_t total_ = 0;
+  std::unique_ptr<Progress> progress_;
+};
 
 // The apex map's failure as the robustness search's MapStep.
 ReturnMap returnMapOf(const ApexMap& map) {
@@ -23,8 +76,9 @@ ReturnMap returnMapOf(const ApexMap& map) {
 }
 }  // namespace
 
-StudyOptions studyOptionsOf(const Scenario& sc) {
+StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress) {
   StudyOptions o;
+  o.progress = progress;
   o.stability = sc.analysis.stability;
   o.robustness = sc.analysis.robustness;
   o.vpp_estimate = sc.analysis.vpp_estimate;
@@ -110,7 +164,27 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
 
   Hopper hopper(sc.model, control);
   if (options.simulate) {
-    out.run = hopper.run(sc.initial, runSettingsOf(sc, options.trajectory));
+    RunSettings run_settings = runSettingsOf(sc, options.trajectory);
+    // The unit is the limit that ends the run first, judged from the hops so
+    // far: hops against the hop limit, or whole simulated seconds against
+    // max_time. A run that ends at the other limit jumps to done.
+    LongWorkProgress progress(options.progress);
+    bool in_hops = true;
+    if (options.progress != Progress::Mode::Quiet)
+      run_settings.on_apex = [&](const ApexRecord& apex) {
+        if (progress.judging()) {
+          const double hop_fraction = static_cast<double>(apex.hop) / sc.simulate.hops;
+          const double time_fraction = apex.t / sc.simulate.max_time;
+          in_hops = hop_fraction >= time_fraction;
+          progress.judge("run " + out.name + (in_hops ? " (hops)" : " (simulated s)"),
+                         in_hops ? static_cast<std::size_t>(sc.simulate.hops)
+                                 : static_cast<std::size_t>(std::ceil(sc.simulate.max_time)),
+                         std::max(hop_fraction, time_fraction));
+        }
+        progress.update(in_hops ? static_cast<std::size_t>(apex.hop) : static_cast<std::size_t>(apex.t));
+      };
+    out.run = hopper.run(sc.initial, run_settings);
+    progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
     out.simulated = true;
     for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
   }
@@ -169,8 +243,24 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
     // The Jacobian at the same fixed point lets probes stop once the
     // linearised map settles them (analysis/robustness.h, rule (b)).
     if (out.stability && out.stability->ok) settings.jacobian = out.stability->jacobian;
+    // The unit is a probe run or ruled out: the total is the most probes the
+    // three searches can need, and a search that narrows or ends early
+    // rules out the rest (analysis/robustness.h, RobustnessProgress).
+    LongWorkProgress progress(options.progress);
+    std::size_t most_probes = 0;
+    if (options.progress != Progress::Mode::Quiet) {
+      most_probes = static_cast<std::size_t>(maxRobustnessProbes(settings));
+      settings.on_probe = [&](const RobustnessProgress& p) {
+        const std::size_t done = most_probes - std::min(most_probes, static_cast<std::size_t>(p.probes_left));
+        if (progress.judging())
+          progress.judge("robustness " + out.name + " (probes run or ruled out)", most_probes,
+                         static_cast<double>(done) / static_cast<double>(most_probes));
+        progress.update(done);
+      };
+    }
     out.robustness = analyseRobustness(returnMapOf(map), fixed_point,
                                        {layout.y, layout.phi, layout.vx, layout.phidot}, settings);
+    progress.finish(true);
     out.metrics["dvx_max"] = out.robustness->dvx.limit;
     out.metrics["dphi_max"] = out.robustness->dphi.limit;
     out.metrics["dphidot_max"] = out.robustness->dphidot.limit;

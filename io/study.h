@@ -16,6 +16,15 @@
 // The fixed point search starts from <analysis fixed_point>, or from
 // in-place hopping [y0, 90deg, 0, 0] with y0 the height law's apex height
 // (the initial apex height when there is no height law).
+//
+// Progress (io/progress.h, on stderr) of the two long pieces of work, when
+// StudyOptions::progress is not Quiet: the simulation, in hops against the
+// hop limit or in simulated seconds against max_time, whichever the hops so
+// far predict to end the run; the robustness analysis, in probes run or
+// ruled out against the most the three searches can need (the number of
+// probes is not known in advance: a scan, then a bisection). Either is shown
+// only when, 0.2 s into it, it is predicted to take a second or more; see
+// study.cpp.
 #pragma once
 
 #include <optional>
@@ -29,6 +38,7 @@
 #include "analysis/robustness.h"
 #include "analysis/stability.h"
 #include "analysis/vpp_estimate.h"
+#include "io/progress.h"
 #include "io/scenario.h"
 
 namespace vppsim {
@@ -39,11 +49,14 @@ struct StudyOptions {
   bool stability = false;
   bool robustness = false;
   bool vpp_estimate = false;  // needs the trajectory
+  // Quiet by default: a sweep's grid points show nothing of their own (the
+  // sweep counts the points); `vppsim run` and `check` pass --quiet or Auto.
+  Progress::Mode progress = Progress::Mode::Quiet;
 };
 
 // What the scenario itself asks for: a simulation with trajectory, and the
-// analyses of its <analysis> element.
-StudyOptions studyOptionsOf(const Scenario& sc);
+// analyses of its <analysis> element, with the given progress display.
+StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress = Progress::Mode::Quiet);
 
 struct StudyRun {
   std::string name;              // the variant's name; the scenario's name without <compare>
