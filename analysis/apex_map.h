@@ -32,7 +32,7 @@ struct ApexStep {
 struct ApexMapSettings {
   double accuracy = 1e-10;
   double max_hop_time = 10.0;  // s; a hop that takes longer has no apex
-  Integrator integrator = Integrator::Dopri5;
+  Integrator integrator = Integrator::Dop853;
 };
 
 class ApexMap {

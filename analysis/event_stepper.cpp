@@ -364,6 +364,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
         restart();
       }
       h = std::min(set.max_step, h * stepFactor(err));
+      if (set.after_step) set.after_step();
       continue;
     }
 
@@ -377,6 +378,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     bool terminate = false;
     handlers_[fired]->handleEvent(s, acc, terminate);
     ++stats_.events;
+    if (set.after_step) set.after_step();
     if (terminate) return StepperStop::Terminated;
     restart();
   }

@@ -51,6 +51,10 @@ struct StepperSettings {
   double max_step = 0.1;    // s; bounds steps so no witness crosses twice in one
   double t_end = 60.0;      // s
   double sample_interval = 0;  // s between sampler calls; 0: none
+  // Called after every accepted step and every handled event, with no
+  // state: for progress reports that must not cost interpolation (DOP853
+  // evaluates 3 more stages in every step that is sampled).
+  std::function<void()> after_step;
 };
 
 struct StepperStats {

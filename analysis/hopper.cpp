@@ -13,9 +13,6 @@
 namespace vppsim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Simulated seconds between looks at the hop log for RunSettings::on_apex
-// when no trajectory is sampled (hopper.h): a hop lasts about 0.5 s.
-constexpr double kApexReportInterval = 0.05;
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
   const auto it = control.find(slot);
@@ -139,9 +136,9 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
 
   RunResult result;
-  // on_apex learns of hops by looking at the log at the integrator's samples
-  // (interpolated, between steps), so the event handlers and the steps are
-  // the same with it or without.
+  // on_apex learns of hops by looking at the log after every step of vppsim's
+  // integrator (or at the trajectory samples of Simbody's), so the event
+  // handlers and the steps are the same with it or without.
   std::size_t apexes_reported = 1;  // log.apexes[0] is the initial apex
   const std::function<void()> report_apexes = [&] {
     if (!settings.on_apex) return;
@@ -154,20 +151,19 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   } else if (model_->flightFoot(s, d.x, d.y).y <= 0.0) {
     result.outcome = Outcome::NoTouchdown;
     result.reason = "at the initial apex the leg placement puts the foot below the ground";
-  } else if (settings.integrator == Integrator::Dopri5) {
+  } else if (settings.integrator == Integrator::Dop853 || settings.integrator == Integrator::Dopri5) {
     StepperSettings ss;
+    ss.method = settings.integrator == Integrator::Dop853 ? RkMethod::Dop853 : RkMethod::Dopri5;
     ss.accuracy = settings.accuracy;
     ss.t_end = settings.max_time;
     const bool trajectory = settings.trajectory_interval > 0;
-    ss.sample_interval = trajectory ? settings.trajectory_interval : settings.on_apex ? kApexReportInterval : 0.0;
+    ss.sample_interval = trajectory ? settings.trajectory_interval : 0.0;
+    if (settings.on_apex) ss.after_step = report_apexes;
     EventStepper::Sampler sampler;
-    if (trajectory || settings.on_apex)
+    if (trajectory)
       sampler = [&](const SimTK::State& st) {
-        if (trajectory) {
-          result.trajectory.push_back(sample(st));
-          if (settings.observer) settings.observer(st);
-        }
-        report_apexes();
+        result.trajectory.push_back(sample(st));
+        if (settings.observer) settings.observer(st);
       };
     const StepperStop stop = stepper_->run(s, ss, sampler);
     result.stats = stepper_->stats();

@@ -22,27 +22,28 @@
 
 namespace vppsim {
 
-enum class Integrator { Dopri5, SimbodyMerson, SimbodyCpodes };
+// Dop853 and Dopri5 are vppsim's own event stepper (analysis/event_stepper.h)
+// with the 8th- or 5th-order pair; the other two are Simbody's TimeStepper.
+enum class Integrator { Dop853, Dopri5, SimbodyMerson, SimbodyCpodes };
 
 struct RunSettings {
   int hops = 20;
   double max_time = 60.0;        // s
   double accuracy = 1e-8;
-  Integrator integrator = Integrator::Dopri5;
+  Integrator integrator = Integrator::Dop853;
   double trajectory_interval = 0;  // s; 0: no trajectory
   // VPP angle for the first stance (rad); NaN: the VPP adaptation law
   // decides at the initial apex. The apex map's input B_gamma uses it.
   double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();
-  // Called with the state of every trajectory sample (Dopri5 only), for
+  // Called with the state of every trajectory sample (vppsim's integrator only), for
   // checks that need more than a TrajectorySample.
   std::function<void(const SimTK::State&)> observer;
   // Called once for every hop, in order, with the apex record that closed it
   // (hop 1, 2, ...; not the initial apex), for progress displays; the
-  // results do not depend on it. With dopri5 a hop is reported at the next
-  // trajectory sample, or without a trajectory within 0.05 s of simulated
-  // time; with a Simbody integrator at the next trajectory sample, or at the
-  // end of the run without a trajectory. Every hop is reported before run()
-  // returns.
+  // results do not depend on it. With vppsim's integrator a hop is reported
+  // after the step or event that closed it; with a Simbody integrator at the
+  // next trajectory sample, or at the end of the run without a trajectory.
+  // Every hop is reported before run() returns.
   std::function<void(const ApexRecord&)> on_apex;
 };
 

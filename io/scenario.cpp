@@ -47,6 +47,7 @@ struct IntegratorEntry {
   const char* name;
 };
 constexpr IntegratorEntry kIntegrators[] = {
+    {IntegratorKind::Dop853, "dop853"},
     {IntegratorKind::Dopri5, "dopri5"},
     {IntegratorKind::SimbodyMerson, "simbody_merson"},
     {IntegratorKind::SimbodyCpodes, "simbody_cpodes"},
@@ -85,7 +86,7 @@ const std::vector<ParamSpec>& simulateSpecs() {
 
 const TextSpec& integratorSpec() {
   static const TextSpec spec = [] {
-    TextSpec s{"integrator", false, integratorName(IntegratorKind::Dopri5), {}};
+    TextSpec s{"integrator", false, integratorName(IntegratorKind::Dop853), {}};
     for (const IntegratorEntry& i : kIntegrators) s.choices.push_back(i.name);
     return s;
   }();

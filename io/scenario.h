@@ -33,7 +33,7 @@ struct SimulateOptions {
   int hops = 20;            // stop after this many apex-to-apex hops
   double max_time = 60.0;   // s, stop at this time at the latest
   double accuracy = 1e-8;   // relative accuracy of the integration
-  IntegratorKind integrator = IntegratorKind::Dopri5;
+  IntegratorKind integrator = IntegratorKind::Dop853;
 };
 
 struct OutputOptions {

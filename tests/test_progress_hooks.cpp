@@ -180,12 +180,14 @@ void expectSameApexes(const RunResult& a, const RunResult& b) {
 TEST(ProgressHooks, HopperReportsEveryHopOnceAndRunsTheSame) {
   const ApexState perturbed{1.125, 100 * kDeg, 0.5, 0.3};
   struct Case { double trajectory_interval; Integrator integrator; const char* name; };
-  for (const Case& c : {Case{0.0, Integrator::Dopri5, "dopri5, no trajectory"},
-                        Case{0.005, Integrator::Dopri5, "dopri5, trajectory"},
+  for (const Case& c : {Case{0.0, Integrator::Dop853, "dop853, no trajectory"},
+                        Case{0.005, Integrator::Dop853, "dop853, trajectory"},
+                        Case{0.0, Integrator::Dopri5, "dopri5, no trajectory"},
                         Case{0.0, Integrator::SimbodyMerson, "merson, no trajectory"},
                         Case{0.05, Integrator::SimbodyMerson, "merson, trajectory"}}) {
     SCOPED_TRACE(c.name);
-    const int hops = c.integrator == Integrator::Dopri5 ? 12 : 4;
+    const bool own = c.integrator == Integrator::Dop853 || c.integrator == Integrator::Dopri5;
+    const int hops = own ? 12 : 4;
     Hopper hopper(defaultTslipParams(), vppcWithHeightControl());
     RunSettings rs = runSettings(hops, c.trajectory_interval, c.integrator);
     const RunResult plain = hopper.run(perturbed, rs);
@@ -214,7 +216,7 @@ TEST(ProgressHooks, HopperReportsTheHopsOfARunThatFalls) {
   c[Slot::LegPlacement] = {"vbla", {{"mu", 0.36}}};
   c[Slot::HipTorque] = {"none", {}};
   Hopper hopper(defaultTslipParams(), c);
-  RunSettings rs = runSettings(50, 0.0, Integrator::Dopri5);
+  RunSettings rs = runSettings(50, 0.0, Integrator::Dop853);
   int calls = 0;
   rs.on_apex = [&](const ApexRecord& apex) { EXPECT_EQ(apex.hop, ++calls); };
   const RunResult r = hopper.run(ApexState{1.125, 100 * kDeg, 0.5, 0.3}, rs);

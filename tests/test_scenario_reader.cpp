@@ -142,7 +142,7 @@ TEST(ScenarioReader, DefaultsForEverythingAbsent) {
   EXPECT_EQ(s.simulate.hops, 20);
   EXPECT_DOUBLE_EQ(s.simulate.max_time, 60.0);
   EXPECT_DOUBLE_EQ(s.simulate.accuracy, 1e-8);
-  EXPECT_EQ(s.simulate.integrator, IntegratorKind::Dopri5);
+  EXPECT_EQ(s.simulate.integrator, IntegratorKind::Dop853);
   EXPECT_DOUBLE_EQ(s.output.trajectory_interval, 0.005);
   EXPECT_TRUE(s.output.plots);
   EXPECT_TRUE(s.expects.empty());
@@ -171,6 +171,7 @@ TEST(ScenarioReader, RelativeStiffnessUsesMassGravityAndRestLength) {
 }
 
 TEST(ScenarioReader, IntegratorNames) {
+  EXPECT_STREQ(integratorName(IntegratorKind::Dop853), "dop853");
   EXPECT_STREQ(integratorName(IntegratorKind::Dopri5), "dopri5");
   EXPECT_STREQ(integratorName(IntegratorKind::SimbodyMerson), "simbody_merson");
   EXPECT_STREQ(integratorName(IntegratorKind::SimbodyCpodes), "simbody_cpodes");
@@ -322,7 +323,7 @@ TEST(ScenarioReaderErrors, NonIntegerHops) {
 
 TEST(ScenarioReaderErrors, UnknownChoice) {
   expectContains(errorOf(scenarioWith({"<simulate integrator=\"rk4\"/>"})),
-                 {"t.xml:2: <simulate> integrator: got \"rk4\", allowed: dopri5, simbody_merson, "
+                 {"t.xml:2: <simulate> integrator: got \"rk4\", allowed: dop853, dopri5, simbody_merson, "
                   "simbody_cpodes"});
   expectContains(errorOf(scenarioWith({"<output plots=\"yes\"/>"})),
                  {"t.xml:2: <output> plots:", "true, false"});

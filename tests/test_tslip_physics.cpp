@@ -46,7 +46,7 @@ ControlSelection passiveControl() {
 }
 
 RunSettings settings(int hops, double trajectory_interval,
-                     Integrator integrator = Integrator::Dopri5) {
+                     Integrator integrator = Integrator::Dop853) {
   RunSettings rs;
   rs.hops = hops;
   rs.max_time = 100;
@@ -297,34 +297,37 @@ TEST(TslipFixedPoint, UprightApexMapsToItself) {
 
 // --- 10. Second integrator ------------------------------------------------
 
-TEST(TslipIntegrators, Dopri5AgreesWithSimbodyMerson) {
+TEST(TslipIntegrators, BothVppsimMethodsAgreeWithSimbodyMerson) {
   Hopper h(defaultTslipParams(), vppcControl(true));
-  const RunResult a = h.run(kPerturbed, settings(5, 0, Integrator::Dopri5));
   const RunResult b = h.run(kPerturbed, settings(5, 0, Integrator::SimbodyMerson));
-  ASSERT_EQ(a.outcome, Outcome::Completed) << describe(a);
   ASSERT_EQ(b.outcome, Outcome::Completed) << describe(b);
-  ASSERT_EQ(a.apexes.size(), b.apexes.size());
-  double worst = 0, worst_t = 0;
-  for (std::size_t k = 0; k < a.apexes.size(); ++k) {
-    const ApexState &x = a.apexes[k].state, &y = b.apexes[k].state;
-    worst = std::max({worst, std::fabs(x.y - y.y), std::fabs(x.phi - y.phi),
-                      std::fabs(x.vx - y.vx), std::fabs(x.phidot - y.phidot)});
-    worst_t = std::max(worst_t, std::fabs(a.apexes[k].t - b.apexes[k].t));
+  for (Integrator own : {Integrator::Dop853, Integrator::Dopri5}) {
+    const RunResult a = h.run(kPerturbed, settings(5, 0, own));
+    ASSERT_EQ(a.outcome, Outcome::Completed) << describe(a);
+    ASSERT_EQ(a.apexes.size(), b.apexes.size());
+    double worst = 0, worst_t = 0;
+    for (std::size_t k = 0; k < a.apexes.size(); ++k) {
+      const ApexState &x = a.apexes[k].state, &y = b.apexes[k].state;
+      worst = std::max({worst, std::fabs(x.y - y.y), std::fabs(x.phi - y.phi),
+                        std::fabs(x.vx - y.vx), std::fabs(x.phidot - y.phidot)});
+      worst_t = std::max(worst_t, std::fabs(a.apexes[k].t - b.apexes[k].t));
+    }
+    std::printf("[TslipIntegrators] %s vs Merson at 1e-10, 5 hops: max apex-state difference "
+                "%.3e, apex time %.3e s (%ld steps, Merson %ld steps)\n",
+                own == Integrator::Dop853 ? "DOP853" : "DOPRI5", worst, worst_t, a.stats.steps,
+                b.stats.steps);
+    // Two integrators, two event locators (Illinois on the interpolant vs.
+    // Simbody's localisation window): measured 2.0e-9 in the state and
+    // 1.1e-9 s in the apex times for DOPRI5 (printed line); 2e-8 is ~10x
+    // that, 50x below the 1e-6 asked for. A model difference between the two
+    // paths (e.g. a handler that reads a stale stage) would show as O(1e-3).
+    EXPECT_LT(worst, 2e-8);
+    EXPECT_LT(worst_t, 2e-8);
+    // Same hybrid sequence.
+    ASSERT_EQ(a.events.size(), b.events.size());
+    for (std::size_t i = 0; i < a.events.size(); ++i)
+      EXPECT_STREQ(a.events[i].event, b.events[i].event) << i;
   }
-  std::printf("[TslipIntegrators] Dopri5 vs Merson at 1e-10, 5 hops: max apex-state difference "
-              "%.3e, apex time %.3e s (Dopri %ld steps, Merson %ld steps)\n",
-              worst, worst_t, a.stats.steps, b.stats.steps);
-  // Two integrators, two event locators (Illinois on the DOPRI interpolant
-  // vs. Simbody's localisation window): measured 2.0e-9 in the state and
-  // 1.1e-9 s in the apex times (printed line); 2e-8 is ~10x that, 50x below
-  // the 1e-6 asked for. A model difference between the two paths (e.g. a
-  // handler that reads a stale stage) would show as O(1e-3).
-  EXPECT_LT(worst, 2e-8);
-  EXPECT_LT(worst_t, 2e-8);
-  // Same hybrid sequence.
-  ASSERT_EQ(a.events.size(), b.events.size());
-  for (std::size_t i = 0; i < a.events.size(); ++i)
-    EXPECT_STREQ(a.events[i].event, b.events[i].event) << i;
 }
 
 // --- 11. Apex and event sequence -------------------------------------------
