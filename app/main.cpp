@@ -66,6 +66,32 @@ bool reportExpectations(const std::vector<ExpectationResult>& results) {
   return ok;
 }
 
+// What a run or sweep writes into its output folder (io/results.cpp,
+// io/sweep_output.cpp, io/animation.cpp), removed by --force before a new run
+// so that no file of an earlier, different run is left beside the new ones.
+const char* const kResultEntries[] = {
+    "summary.json",     "apex.csv",          "events.csv",           "trajectory.csv",
+    "compare.csv",      "sweep.csv",         "variants",             "plots.gp",
+    "animation.gif",    "animation.gp",      "time_response.png",    "apex_sequence.png",
+    "hip_torque_angle.png", "gait_cycle.png", "grf_vpp.png"};
+
+// An output folder that already holds results is not overwritten without
+// --force: a typo in --out must not destroy an earlier study. A sweep may go
+// on in a folder with its journal (the journal itself refuses another
+// scenario's), which is how a killed sweep resumes.
+void claimOutputFolder(const std::string& dir, bool force, bool sweep) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir))) return;
+  if (!fs::is_directory(dir)) throw ScenarioError(dir + ": --out names a file, not a folder");
+  if (sweep && fs::exists(fs::path(dir) / "sweep.journal")) return;
+  if (!force)
+    throw ScenarioError(dir + ": the output folder already holds files; pass --force to replace "
+                        "its results, or choose another --out");
+  for (const char* entry : kResultEntries) fs::remove_all(fs::path(dir) / entry);
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind("sweep_", 0) == 0) fs::remove_all(e.path());  // the map's plots and data
+}
+
 // A map, checkpointed in out_dir/sweep.journal and resumed from it
 // (docs/distributed-sweeps.md); under mpirun only rank 0 writes the outputs.
 int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const SweepRunOptions& opt) {
@@ -92,8 +118,9 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const S
 }
 
 int runCommand(const std::string& file, const std::string& out_dir,
-               const std::vector<std::string>& sets, bool plots, const SweepRunOptions& opt) {
+               const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
+  claimOutputFolder(out_dir, force, !sc.sweep.parameters.empty());
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, opt);
   const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc, opt.progress));
   const auto expectations = evaluateExpectations(sc, runs);
@@ -112,10 +139,11 @@ int runCommand(const std::string& file, const std::string& out_dir,
 }
 
 int sweepCommand(const std::string& file, const std::string& out_dir,
-                 const std::vector<std::string>& sets, bool plots, const SweepRunOptions& opt) {
+                 const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (sc.sweep.parameters.empty())
     throw ScenarioError(file + ": has no <sweep>; `vppsim run` runs it");
+  claimOutputFolder(out_dir, force, true);
   return sweepRun(sc, out_dir, plots, opt);
 }
 
@@ -210,6 +238,8 @@ int main(int argc, char** argv) {
   std::string out_dir = "vppsim-out";
   std::vector<std::string> sets;
   bool no_plots = false;
+  bool force = false;
+  app.add_flag("--force", force, "the default job: replace the results in vppsim-out/");
 
   std::string run_file;
   unsigned threads = 0;
@@ -219,6 +249,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a value: path@attr=value");
   run->add_flag("--no-plots", no_plots, "do not render PNG plots");
+  run->add_flag("--force", force, "replace the results already in the output folder");
   run->add_option("--threads", threads, "worker threads of a sweep; 0: every core");
   run->add_flag("--quiet", quiet, "no progress output");
   bool animate_run = false;
@@ -229,6 +260,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", out_dir, "output folder, with the sweep.journal checkpoint")->capture_default_str();
   sweep->add_option("--set", sets, "override a value: path@attr=value");
   sweep->add_flag("--no-plots", no_plots, "do not render PNG plots");
+  sweep->add_flag("--force", force, "write into an output folder that holds other files (a journal is kept)");
   sweep->add_option("--threads", threads, "worker threads; 0: every core");
   sweep->add_flag("--quiet", quiet, "no progress output");
 
@@ -282,16 +314,16 @@ int main(int argc, char** argv) {
       throw ScenarioError("only `vppsim sweep` runs on several MPI processes (this is one of " +
                           std::to_string(mpiLaunch().size) + ")");
     if (*run) {
-      const int status = runCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+      const int status = runCommand(run_file, out_dir, sets, !no_plots, force, sweep_options);
       return animate_run ? std::max(status, animateCommand(out_dir, animation)) : status;
     }
-    if (*sweep) return sweepCommand(run_file, out_dir, sets, !no_plots, sweep_options);
+    if (*sweep) return sweepCommand(run_file, out_dir, sets, !no_plots, force, sweep_options);
     if (*check) return checkCommand(files, sets, sweep_options);
     if (*validate) return validateCommand(files, sets);
     if (*list) return listCommand(markdown);
     if (*animate) return animateCommand(animate_dir, animation);
     if (*bench) return benchCommand(bench_hops);
-    return runCommand(kDefaultScenario, out_dir, {}, true, sweep_options);
+    return runCommand(kDefaultScenario, out_dir, {}, true, force, sweep_options);
   } catch (const ScenarioError& e) {
     std::cerr << "vppsim: " << e.what() << "\n";
     return kExitBadInput;

@@ -168,3 +168,35 @@ TEST(Cli, BadGridValueExitsTwoBeforeAnythingRuns) {
   EXPECT_FALSE(fs::exists(out));
 }
 }  // namespace
+
+TEST(Cli, ExistingResultsAreNotOverwrittenWithoutForce) {
+  // A second run into a folder that holds results is bad input (exit 2, the
+  // folder named, nothing changed); --force replaces the results and removes
+  // the files an earlier, different run left (here a comparison's variants/).
+  const fs::path dir = scratchDir("force");
+  const fs::path out = dir / "out";
+  const std::string hop = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-hop-in-place.xml";
+  const std::string compare = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig6-compare.xml";
+  const std::string quick = " --no-plots --quiet --set simulate@hops=2";
+  ASSERT_EQ(runVppsim("run " + compare + " --out " + out.string() + quick).status, 0);
+  ASSERT_TRUE(fs::exists(out / "variants"));
+  const std::string summary = readFile(out / "summary.json");
+
+  const CommandResult refused = runVppsim("run " + hop + " --out " + out.string() + quick);
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find(out.string() + ": the output folder already holds files; pass --force"),
+            std::string::npos) << refused.output;
+  EXPECT_EQ(readFile(out / "summary.json"), summary);
+
+  const CommandResult forced = runVppsim("run " + hop + " --out " + out.string() + quick + " --force");
+  EXPECT_EQ(forced.status, 0) << forced.output;
+  EXPECT_FALSE(fs::exists(out / "variants"));
+  EXPECT_TRUE(fs::exists(out / "apex.csv"));
+  EXPECT_NE(readFile(out / "summary.json"), summary);
+
+  // A folder with other files is not a results folder to replace either:
+  // --force keeps files vppsim does not write.
+  std::ofstream(out / "notes.txt") << "mine\n";
+  ASSERT_EQ(runVppsim("run " + hop + " --out " + out.string() + quick + " --force").status, 0);
+  EXPECT_EQ(readFile(out / "notes.txt"), "mine\n");
+}
