@@ -243,4 +243,17 @@ void validate(const ModelParams& p) {
         "reaches takeoff ([P1] 2.4.2), got d~ = " + number(p.leg.damping_ratio));
 }
 
+double apexFootHeight(const ModelParams& p, const ApexState& apex, double placement_dir_y) {
+  const double l0 = p.leg.rest_length;
+  if (p.type == ModelType::Tslip)
+    return apex.y - p.trunk.hip_to_com * std::sin(apex.phi) + l0 * placement_dir_y;
+  // Whole-body CoM = trunk CoM - (m_l / m)(r_CoM e_t + r_leg e_l), hip =
+  // trunk CoM - r_CoM e_t, foot = hip - l_0 e_l (bodies/xtslip_model.cpp).
+  const double w = p.leg.mass / p.totalMass();
+  const double st = std::sin(apex.phi), sl = std::sin(apex.phi_leg);
+  const double hip_y = apex.y + w * (p.trunk.hip_to_com * st + p.leg.hip_to_com * sl) -
+                       p.trunk.hip_to_com * st;
+  return hip_y - l0 * sl;
+}
+
 }  // namespace vppsim

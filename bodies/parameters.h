@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "bodies/signals.h"
+
 namespace vppsim {
 
 // Physical unit of a parameter. Angles and angular rates are radians inside
@@ -147,5 +149,17 @@ const ParamSpec& legMassRatioSpec();
 // >= 0, d~ >= 0 and d^2 < 4 k m. TSLIP: leg mass, inertia and hip_to_com 0.
 // XTSLIP: leg mass and inertia > 0, 0 < hip_to_com < rest_length.
 void validate(const ModelParams& params);
+
+// Height of the foot above the ground at an apex state (CoM at apex.y, the
+// leg at its rest length l_0), for validating an initial apex before a
+// hopper is built. TSLIP: hip = CoM - r_CoM (cos phi, sin phi), and the
+// massless leg points along the placement law's unit vector hip -> foot,
+// of which placement_dir_y is the y component. XTSLIP: the leg has its own
+// angle phi_l (foot -> hip) in the apex state and placement_dir_y is not
+// used; the whole-body CoM is y, so the hip is at
+// y - ((m_t r_CoM sin phi - m_l r_leg sin phi_l) / m). Zero or negative:
+// the foot is on or below the ground, where analysis/hopper.cpp ends the
+// run at once as no_touchdown.
+double apexFootHeight(const ModelParams& params, const ApexState& apex, double placement_dir_y);
 
 }  // namespace vppsim

@@ -8,6 +8,7 @@
 
 #include "analysis/metrics.h"
 #include "bodies/legged_model.h"
+#include "controllers/vpp_adaptation.h"
 
 #include <tinyxml2.h>
 
@@ -299,6 +300,7 @@ class Reader {
     s.model = model(find(c, "model"));
     s.control = control(find(c, "control"), s.model.type);
     s.initial = initial(find(c, "initial"), s.model.type);
+    checkInitialFoot(root, find(c, "initial"), s);
     s.simulate = simulate(find(c, "simulate"));
     s.output = output(find(c, "output"));
     s.analysis = analysis(find(c, "analysis"), s.model.type);
@@ -771,11 +773,11 @@ class Reader {
       failElem(flight, "the TSLIP leg is massless and placed without a hip torque in flight; "
                        "flight_hip applies to <model type=\"xtslip\">");
     std::map<Slot, LawChoice> laws;
-    for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)));
+    for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)), type);
     return laws;
   }
 
-  LawChoice law(Slot slot, const XMLElement* e) const {
+  LawChoice law(Slot slot, const XMLElement* e, ModelType type) const {
     if (!e) {
       const LawEntry* entry = findLaw(slot, defaultLawName(slot));
       if (!entry) throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
@@ -792,7 +794,75 @@ class Reader {
     if (!entry)
       failElem(e, std::string("unknown law <") + l->Name() + ">; registered: " + lawNames(slot),
                l);
-    return {entry->name, read(l, entry->params).numbers};
+    const LawChoice choice{entry->name, read(l, entry->params).numbers};
+    checkListLengths(l, choice, type);
+    return choice;
+  }
+
+  // The lists of the lqr law (weights of W, an explicit gain K, the
+  // reference X*) have one value per state X of [P1] eq. 8: every apex
+  // component but the height (controllers/vpp_adaptation.h). A wrong length
+  // would otherwise surface only when the design or the hopper is built.
+  void checkListLengths(const XMLElement* e, const LawChoice& law, ModelType type) const {
+    if (law.name != "lqr") return;
+    const ApexLayout& layout = apexLayoutOf(type);
+    const std::size_t n = layout.size() - 1;
+    for (const char* name : {"weights", "gain", "reference"}) {
+      const std::vector<double>& list = law.params.list(name);
+      if (!list.empty() && list.size() != n)
+        failAttr(e, name, "needs " + std::to_string(n) + " values, one per state [" +
+                              LqrVpp::controlledStates(layout) + "] of the " +
+                              modelTypeName(type) + " model, got " + std::to_string(list.size()));
+    }
+  }
+
+  // The hopper cannot start from an apex at which the leg, at its rest
+  // length and placed as in flight, already reaches the ground: the run
+  // would end at once as no_touchdown (analysis/hopper.cpp). That is bad
+  // input, rejected here with the lowest height that works. The TSLIP leg
+  // points where the scenario's leg placement law puts it at this apex (it
+  // reads only the CoM velocity); the XTSLIP leg has its own angle in the
+  // apex state. Geometry: apexFootHeight, bodies/parameters.h.
+  void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element,
+                        const Scenario& s) const {
+    const ParamSpec angle{"", Unit::Radian, 0, 0, 0, true, true, ""};
+    double dir_y = -1;
+    std::string leg;
+    if (s.model.type == ModelType::Tslip) {
+      const LawChoice& choice = s.control.at(Slot::LegPlacement);
+      const LawEntry* entry = findLaw(Slot::LegPlacement, choice.name);
+      Signals apex;
+      apex.phase = Phase::FlightDescent;
+      apex.trunk_angle = s.initial.phi;
+      apex.trunk_rate = s.initial.phidot;
+      apex.com_y = s.initial.y;
+      apex.com_vx = s.initial.vx;
+      apex.rest_length = apex.leg_length = s.model.leg.rest_length;
+      const auto law = entry->make_leg_placement(choice.params, LawContext{s.model});
+      const Direction2 d = law->footDirection(SignalView(apex, law->sensors()));
+      dir_y = d.y;
+      leg = "placed by <" + choice.name + "> at leg angle " +
+            formatValue(angle, std::atan2(-d.y, -d.x));
+    } else {
+      leg = "at leg_angle " + formatValue(angle, s.initial.phi_leg);
+    }
+    const double clearance = apexFootHeight(s.model, s.initial, dir_y);
+    if (clearance > 0) return;
+    ParamSpec height = apexSpecs(s.model.type)[0];
+    height.min = s.initial.y - clearance;
+    height.min_inclusive = false;
+    const std::string range =
+        "must be in " + height.rangeText() + ", got " + formatValue(height, s.initial.y);
+    const std::string reason = "the foot of the leg (rest length " +
+                               formatValue(height, s.model.leg.rest_length) + " m, " + leg +
+                               ") would be " + formatValue(height, -clearance) +
+                               " m below the ground at this apex, and the hopper could not start";
+    const XMLElement* apex = initial_element ? initial_element->FirstChildElement("apex") : nullptr;
+    if (apex) failAttr(apex, "height", range + ": " + reason);
+    const XMLElement* at = initial_element ? initial_element : root;
+    throw ScenarioError(where(at) + ": <" + at->Name() +
+                        "> initial apex height (the default, no <apex height> given): " + range +
+                        ": " + reason);
   }
 
   // The apex state of the model type: XTSLIP adds the leg angle and rate
@@ -1154,14 +1224,21 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   }
   SweepOptions& sweep = scenario.sweep;
   if (!sweep.parameters.empty()) {
+    // Each grid point is a whole scenario, read and kept before anything
+    // runs; the count is checked before each multiplication, so that it
+    // cannot overflow.
     std::size_t total = 1;
-    for (const SweepParameter& p : sweep.parameters) total *= p.values.size();
-    constexpr std::size_t kMaxPoints = 1000000;
-    if (total > kMaxPoints)
+    std::string shape;
+    for (const SweepParameter& p : sweep.parameters) {
+      shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
+      if (total > kMaxSweepPoints / p.values.size()) total = kMaxSweepPoints + 1;
+      else total *= p.values.size();
+    }
+    if (total > kMaxSweepPoints)
       throw ScenarioError(name_for_messages + ":" +
                           std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
-                          ": <sweep> " + std::to_string(total) + " grid points; at most " +
-                          std::to_string(kMaxPoints));
+                          ": <sweep> grid of " + shape + " points: more than " +
+                          std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
     std::vector<std::size_t> index(sweep.parameters.size(), 0);
     for (std::size_t k = 0; k < total; ++k) {
       std::size_t rest = k;

@@ -5,6 +5,7 @@
 // allowed. Nothing is simulated before the whole file has been validated.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -91,6 +92,12 @@ struct SweepParameter {
   bool angle = false;           // written in degrees
   int line = 0;
 };
+
+// The largest <sweep> grid the reader accepts, a 316 x 316 map. Every point
+// is read, validated and kept as a whole scenario before anything runs
+// (measured: about 2.5 kB and 35 us per point, so 250 MB and 3.5 s at the
+// limit); a larger grid is bad input.
+constexpr std::size_t kMaxSweepPoints = 100000;
 
 struct SweepOptions {
   std::vector<SweepParameter> parameters;  // empty: no sweep
