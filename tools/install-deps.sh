@@ -14,6 +14,8 @@ packages=(
   libgtest-dev                      # GoogleTest, run through ctest
   libbenchmark-dev                  # Google Benchmark for bench/
   gnuplot-nox                       # PNG plots of every run
+  libopenmpi-dev openmpi-bin        # MPI for distributed sweeps (mpirun); vppsim builds without it
+  clang libclang-rt-14-dev          # libFuzzer and its sanitizer runtimes (tools/fuzz.sh)
 )
 
 missing=()
