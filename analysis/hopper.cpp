@@ -165,7 +165,19 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
         result.trajectory.push_back(sample(st));
         if (settings.observer) settings.observer(st);
       };
-    const StepperStop stop = stepper_->run(s, ss, sampler);
+    StepperStop stop;
+    std::string simbody_error;
+    try {
+      stop = stepper_->run(s, ss, sampler);
+    } catch (const SimTK::Exception::Base& e) {
+      // Simbody refuses states it cannot evaluate (a NaN in an inertia, a
+      // singular configuration): that ends this run, never the program or
+      // the sweep around it. Our own logic errors are not caught here.
+      simbody_error = e.getMessageText();
+      bool finite = true;
+      for (int i = 0; i < s.getNY(); ++i) finite = finite && std::isfinite(s.getY()[i]);
+      stop = finite ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
+    }
     result.stats = stepper_->stats();
     result.t_end = s.getTime();
     switch (stop) {
@@ -180,6 +192,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
         result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
         break;
     }
+    if (!simbody_error.empty()) result.reason += "; Simbody: " + simbody_error;
   } else {
     const RunResult stepped = runWithTimeStepper(s, settings, report_apexes);
     result.outcome = stepped.outcome;

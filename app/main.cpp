@@ -12,9 +12,12 @@
 //   vppsim bench                milliseconds per hop at several accuracies
 //
 // Exit status: 0 success (outcome "completed" or "time_limit": the run
-// ended at its hop or time limit); 1 an expectation failed; 2 bad input
-// (nothing is written); 3 the simulation failed (fell, no touchdown,
-// integrator failure, non-finite state), reported with its reason.
+// ended at its hop or time limit, both set by the user); 1 an expectation
+// failed; 2 bad input (nothing is written); 4 an internal error or a
+// missing tool; a failed simulation, reported with its reason, has one
+// status per outcome: 3 fell, 5 no_touchdown, 6 no_takeoff,
+// 7 integrator_failure, 8 non_finite, and 9 when the study could not be set
+// up (the LQR design failed), of a comparison: its first failed variant's.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,7 +45,21 @@ using namespace vppsim;
 
 constexpr int kExitExpectationFailed = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitOutcome = 3;
+constexpr int kExitSetupFailed = 9;
+// The exit status of a run that ended with a failure outcome.
+int exitStatusOf(Outcome o) {
+  switch (o) {
+    case Outcome::Fell: return 3;
+    case Outcome::NoTouchdown: return 5;
+    case Outcome::NoTakeoff: return 6;
+    case Outcome::IntegratorFailure: return 7;
+    case Outcome::NonFinite: return 8;
+    case Outcome::Running:
+    case Outcome::Completed:
+    case Outcome::TimeLimit: return 0;
+  }
+  return 4;
+}
 // The main job: [P1] Fig. 6, VPPC-FP against VPPC-LQR after the perturbation.
 const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-compare.xml";
 // The benchmark's hops: VPPC-FP with height control from the [P1] Fig. 6
@@ -133,9 +150,9 @@ int runCommand(const std::string& file, const std::string& out_dir,
   std::cout << "results   " << out_dir << "/ (summary.json"
             << (sc.variants.empty() ? ", apex.csv, events.csv, trajectory.csv" : ", compare.csv, variants/")
             << (plots && sc.output.plots ? ", plots" : "") << ")\n";
-  bool ended_normally = true;
-  for (const StudyRun& r : runs) ended_normally = ended_normally && r.endedNormally();
-  return ended_normally ? 0 : kExitOutcome;
+  for (const StudyRun& r : runs)
+    if (!r.endedNormally()) return r.simulated ? exitStatusOf(r.run.outcome) : kExitSetupFailed;
+  return 0;
 }
 
 int sweepCommand(const std::string& file, const std::string& out_dir,

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "forces/hip_torque.h"
 
@@ -16,6 +17,10 @@ int currentHop(const HopContext& ctx) { return ctx.log.hops_done + 1; }
 void logEvent(HopContext& ctx, const SimTK::State& s, const char* name) {
   ctx.log.events.push_back({s.getTime(), name, currentHop(ctx)});
 }
+
+// Touchdown, takeoff and apex begin a phase (maximum compression does not:
+// the stance goes on).
+void beginPhase(HopContext& ctx, const SimTK::State& s) { ctx.log.phase_start = s.getTime(); }
 
 Point2 footInFlight(const HopContext& ctx, const SimTK::State& s) {
   const Direction2 d = flightFootDirection(ctx, s);
@@ -38,6 +43,7 @@ void takeOff(HopContext& ctx, SimTK::State& s, bool& terminate) {
   ctx.model.liftOff(s);
   ctx.model.setPhase(s, Phase::FlightAscent);
   logEvent(ctx, s, "takeoff");
+  beginPhase(ctx, s);
   // Leaving the ground while already descending: this instant is the apex.
   if (ctx.model.comVy(s) <= 0.0) terminate = closeHopAtApex(ctx, s);
 }
@@ -56,6 +62,7 @@ class TouchdownEvent : public HopEvent {
     // A stance that ends before MLC sets no rest length.
     ctx_.log.mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
     logEvent(ctx_, s, "touchdown");
+    beginPhase(ctx_, s);
   }
 };
 
@@ -105,6 +112,26 @@ class ApexEvent : public HopEvent {
   }
 };
 
+class PhaseTimeoutEvent : public HopEvent {
+ public:
+  explicit PhaseTimeoutEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Time, false) {}
+  SimTK::Real witness(const SimTK::State& s) const override {
+    return ctx_.log.phase_start + kMaxPhaseDuration - s.getTime();
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+    logEvent(ctx_, s, "phase_timeout");
+    const bool stance = inStance(ctx_.model.phase(s));
+    ctx_.log.outcome = stance ? Outcome::NoTakeoff : Outcome::NoTouchdown;
+    std::ostringstream why;
+    why << (stance ? "no takeoff: the stance" : "no touchdown: the flight") << " of hop "
+        << currentHop(ctx_) << " has lasted " << kMaxPhaseDuration << " s (from t = "
+        << ctx_.log.phase_start << " s)"
+        << (stance ? "; the leg has come to rest under load" : "; the leg never reaches the ground");
+    ctx_.log.reason = why.str();
+    terminate = true;
+  }
+};
+
 class FallEvent : public HopEvent {
  public:
   explicit FallEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Position, false) {}
@@ -131,6 +158,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::TimeLimit: return "time_limit";
     case Outcome::Fell: return "fell";
     case Outcome::NoTouchdown: return "no_touchdown";
+    case Outcome::NoTakeoff: return "no_takeoff";
     case Outcome::IntegratorFailure: return "integrator_failure";
     case Outcome::NonFinite: return "non_finite";
   }
@@ -140,7 +168,7 @@ const char* outcomeName(Outcome o) {
 const std::vector<std::string>& finalOutcomeNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown,
+    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown, Outcome::NoTakeoff,
                       Outcome::IntegratorFailure, Outcome::NonFinite})
       out.emplace_back(outcomeName(o));
     return out;
@@ -155,6 +183,7 @@ void HopLog::reset(int max_hops_) {
   max_hops = max_hops_;
   mlc_rest_length = std::numeric_limits<double>::quiet_NaN();
   impact_loss = std::numeric_limits<double>::quiet_NaN();
+  phase_start = 0;
   outcome = Outcome::Running;
   reason.clear();
 }
@@ -181,6 +210,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
   ctx.model.setRestLength(s, ctx.model.params().leg.rest_length);
   ctx.model.setVppAngle(s, gamma);
   ctx.model.setPhase(s, Phase::FlightDescent);
+  beginPhase(ctx, s);
   if (log.hops_done >= log.max_hops) {
     log.outcome = Outcome::Completed;
     return true;
@@ -197,7 +227,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
 std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx) {
   std::vector<WitnessedEvent*> handlers = {
       new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
-      new ApexEvent(ctx), new FallEvent(ctx)};
+      new ApexEvent(ctx), new FallEvent(ctx), new PhaseTimeoutEvent(ctx)};
   for (auto* h : handlers) model.system().addEventHandler(h);
   return handlers;
 }

@@ -10,6 +10,10 @@
 //                    for the next VPP angle
 //   fall             the hip reaches the ground or the trunk turns
 //                    horizontal: ends the run as "fell"
+//   phase_timeout    a flight or a stance lasts kMaxPhaseDuration: the leg
+//                    never reaches the ground ("no_touchdown") or takeoff
+//                    never comes ("no_takeoff", e.g. a damped leg that has
+//                    come to rest); a hop phase lasts well under a second
 //
 // Each witness is active only in its phase (a constant 1 elsewhere), so an
 // event can only follow the one before it. The handlers are driven either by
@@ -34,7 +38,8 @@ enum class Outcome {
   Completed,         // the requested number of hops
   TimeLimit,         // max_time reached first
   Fell,              // hip on the ground or trunk horizontal
-  NoTouchdown,       // the leg cannot be placed above the ground at apex
+  NoTouchdown,       // the leg cannot be placed above the ground at apex, or never reaches it
+  NoTakeoff,         // a stance that never ends (the leg came to rest loaded)
   IntegratorFailure, // the integrator could not continue
   NonFinite          // NaN or infinite state
 };
@@ -47,7 +52,7 @@ const std::vector<std::string>& finalOutcomeNames();
 
 struct EventRecord {
   double t;
-  const char* event;  // "touchdown", "max_compression", "takeoff", "apex", "fall"
+  const char* event;  // "touchdown", "max_compression", "takeoff", "apex", "fall", "phase_timeout"
   int hop;            // the hop the event belongs to, 1-based
 };
 
@@ -60,6 +65,10 @@ struct ApexRecord {
   double impact_loss; // kinetic energy lost at the preceding touchdown (J); NaN for hop 0
 };
 
+// The longest flight or stance before the run ends as no_touchdown or
+// no_takeoff (s). Human-sized hoppers spend 0.2-0.5 s in a phase.
+constexpr double kMaxPhaseDuration = 5.0;
+
 struct HopLog {
   std::vector<EventRecord> events;
   std::vector<ApexRecord> apexes;
@@ -67,6 +76,7 @@ struct HopLog {
   int max_hops = 1;
   double mlc_rest_length = 0;
   double impact_loss = 0;  // kinetic energy the last touchdown removed (J)
+  double phase_start = 0;  // time the current flight or stance began (s)
   Outcome outcome = Outcome::Running;
   std::string reason;
   void reset(int max_hops_);
@@ -89,7 +99,7 @@ double verticalGrf(const HopContext& ctx, const SimTK::State& s);
 // Returns true when the run should stop.
 bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
 
-// Adds the five handlers to the model's system (which owns them) and returns
+// Adds the six handlers to the model's system (which owns them) and returns
 // them in a fixed order for the integrator.
 std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx);
 
