@@ -36,16 +36,6 @@ std::string text(double v) {
   return buf;
 }
 
-// A gnuplot single-quoted string: '' stands for one quote.
-std::string gpString(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += '\'';
-    q += c;
-  }
-  return q + "'";
-}
-
 std::string readWholeFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;

@@ -550,6 +550,15 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
   writeFileAtomically((std::filesystem::path(dir) / "summary.json").string(), j.dump(2) + "\n");
 }
 
+std::string gpString(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q += '\'';
+    q += c;
+  }
+  return q + "'";
+}
+
 std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script) {
   const std::filesystem::path d(dir);
   writeFileAtomically((d / name).string(), script);

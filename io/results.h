@@ -64,5 +64,7 @@ void writeFileAtomically(const std::string& path, const std::string& text);
 // Runs gnuplot on script (written to dir/name) inside dir; "" on success,
 // else why not.
 std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script);
+// A gnuplot single-quoted string literal of s (a quote is written twice).
+std::string gpString(const std::string& s);
 
 }  // namespace vppsim

@@ -31,16 +31,6 @@ std::string csvField(const std::string& s) {
   return q + '"';
 }
 
-// A gnuplot single-quoted string: '' stands for one quote.
-std::string gpString(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += '\'';
-    q += c;
-  }
-  return q + "'";
-}
-
 // A POSIX shell single-quoted word.
 std::string shellWord(const std::string& s) {
   std::string q = "'";

@@ -4,6 +4,8 @@
 // exit status 2 naming the missing file, 4 without gnuplot).
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,31 +18,10 @@
 
 namespace vppsim {
 namespace {
+using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTight = 1e-12;
-
-struct CommandResult {
-  int status;
-  std::string output;
-};
-
-CommandResult runVppsim(const std::string& args, const std::string& environment = "") {
-  const std::string cmd = environment + " " + std::string(VPPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int raw = pclose(pipe);
-  return {WEXITSTATUS(raw), out};
-}
-
-fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vppsim-animation-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string invalidArgumentMessage(const std::function<void()>& f) {
   try {
@@ -244,7 +225,7 @@ TEST(AnimationFrames, OptionsOutOfRangeAreRejected) {
 }
 
 TEST(AnimationInput, TrajectoryErrorsNameFileLineAndColumn) {
-  const fs::path dir = scratchDir("csv");
+  const fs::path dir = scratchDir("animation-csv");
   const fs::path missing_column = dir / "missing_column.csv";
   std::ofstream(missing_column) << "t,phase,x,y,phi,leg_length,leg_angle,grf_x,grf_y,foot_x\n";
   EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(missing_column.string()); })
@@ -272,7 +253,7 @@ std::string runJson(double trunk_mass, const std::string& hip_law_params) {
 }
 
 TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
-  const fs::path dir = scratchDir("compare");
+  const fs::path dir = scratchDir("animation-compare");
   std::ofstream(dir / "summary.json")
       << "{\"scenario\": {\"name\": \"cmp\"}, \"variants\": ["
       << "{\"name\": \"A\", \"folder\": \"variants/1-a\", " << runJson(70, "{\"r_vpp\": 0.1}").substr(1)
@@ -292,7 +273,7 @@ TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
 }
 
 TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
-  const fs::path dir = scratchDir("sweep");
+  const fs::path dir = scratchDir("animation-sweep");
   std::ofstream(dir / "summary.json") << "{\"scenario\": {\"name\": \"s\"}, \"sweep\": {}}";
   EXPECT_NE(invalidArgumentMessage([&] { findAnimationSource(dir.string()); }).find("a sweep has no trajectory"),
             std::string::npos);
@@ -302,7 +283,7 @@ TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
 }
 
 TEST(AnimationCli, RunAndAnimateWriteGifs) {
-  const fs::path out = scratchDir("cli") / "out";
+  const fs::path out = scratchDir("animation-cli") / "out";
   const CommandResult run = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
                                       "/tslip-hop-in-place.xml --no-plots --animate --set simulate@hops=1 --out " +
                                       out.string());
@@ -323,7 +304,7 @@ TEST(AnimationCli, RunAndAnimateWriteGifs) {
 }
 
 TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
-  const fs::path dir = scratchDir("bad-dir");
+  const fs::path dir = scratchDir("animation-bad-dir");
   CommandResult r = runVppsim("animate " + dir.string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find((dir / "summary.json").string() + ": not found"), std::string::npos) << r.output;
@@ -336,7 +317,7 @@ TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
 }
 
 TEST(AnimationCli, WithoutGnuplotExitsFourAndWritesNothing) {
-  const fs::path dir = scratchDir("no-gnuplot");
+  const fs::path dir = scratchDir("animation-no-gnuplot");
   std::ofstream(dir / "summary.json") << runJson(80, "{\"r_vpp\": 0.08}");
   std::ofstream(dir / "trajectory.csv") << kTrajectoryHeader
                                         << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"

@@ -2,6 +2,8 @@
 // with file:line and nothing written, results written for a good run.
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,39 +13,11 @@
 #include <string>
 
 namespace {
+using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int status;
-  std::string output;
-};
-
-CommandResult runVppsim(const std::string& args) {
-  const std::string cmd = std::string(VPPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int raw = pclose(pipe);
-  return {WEXITSTATUS(raw), out};
-}
-
-fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vppsim-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(Cli, BadScenarioExitsTwoWithLineAndWritesNothing) {
-  const fs::path dir = scratchDir("bad");
+  const fs::path dir = scratchDir("cli-bad");
   const fs::path file = dir / "bad.xml";
   std::ofstream(file) << "<scenario name=\"bad\">\n"
                          "  <control>\n"
@@ -67,7 +41,7 @@ TEST(Cli, BadOverrideExitsTwoNamingTheOverride) {
 }
 
 TEST(Cli, RunWritesResultFilesWithDocumentedColumns) {
-  const fs::path out = scratchDir("run") / "out";
+  const fs::path out = scratchDir("cli-run") / "out";
   const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
                                     "/tslip-hop-in-place.xml --no-plots --out " + out.string() +
                                     " --set simulate@hops=3");
@@ -89,7 +63,7 @@ TEST(Cli, RunWritesResultFilesWithDocumentedColumns) {
 }
 
 TEST(Cli, SameScenarioGivesIdenticalFiles) {
-  const fs::path base = scratchDir("determinism");
+  const fs::path base = scratchDir("cli-determinism");
   for (const char* name : {"a", "b"}) {
     const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
                                       "/tslip-fig6-vppc-fp.xml --no-plots --set simulate@max_time=5 --out " +
@@ -109,7 +83,7 @@ TEST(Cli, CheckFailsWithExpectedAndMeasured) {
 }
 
 TEST(Cli, ComparisonWritesOneTableAndEachVariantsFiles) {
-  const fs::path out = scratchDir("compare") / "out";
+  const fs::path out = scratchDir("cli-compare") / "out";
   const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
                                     "/tslip-fig8-lqr-vs-hzd.xml --no-plots --out " + out.string() +
                                     " --set simulate@max_time=3");
@@ -130,7 +104,7 @@ TEST(Cli, ComparisonWritesOneTableAndEachVariantsFiles) {
 
 // A small map: the same sweep.csv bytes on one and on two threads.
 TEST(Cli, SweepGivesIdenticalFilesOnOneAndTwoThreads) {
-  const fs::path base = scratchDir("sweep");
+  const fs::path base = scratchDir("cli-sweep");
   const std::string map = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
   for (const char* threads : {"1", "2"}) {
     const CommandResult r = runVppsim("sweep " + map + " --threads " + threads + " --out " +
@@ -150,13 +124,13 @@ TEST(Cli, SweepGivesIdenticalFilesOnOneAndTwoThreads) {
 TEST(Cli, SweepOfAScenarioWithoutSweepIsBadInput) {
   const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
                                     "/tslip-hop-in-place.xml --out " +
-                                    (scratchDir("nosweep") / "out").string());
+                                    (scratchDir("cli-nosweep") / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("has no <sweep>"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadGridValueExitsTwoBeforeAnythingRuns) {
-  const fs::path dir = scratchDir("badgrid");
+  const fs::path dir = scratchDir("cli-badgrid");
   const fs::path out = dir / "out";
   const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
                                     "/tslip-fig4-fp-map.xml --out " + out.string() +
@@ -173,7 +147,7 @@ TEST(Cli, ExistingResultsAreNotOverwrittenWithoutForce) {
   // A second run into a folder that holds results is bad input (exit 2, the
   // folder named, nothing changed); --force replaces the results and removes
   // the files an earlier, different run left (here a comparison's variants/).
-  const fs::path dir = scratchDir("force");
+  const fs::path dir = scratchDir("cli-force");
   const fs::path out = dir / "out";
   const std::string hop = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-hop-in-place.xml";
   const std::string compare = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig6-compare.xml";

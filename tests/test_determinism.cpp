@@ -8,6 +8,8 @@
 // summary.json is left out: it holds wall-clock times.
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -18,37 +20,8 @@
 #include <string>
 
 namespace {
+using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status;
-  std::string output;
-};
-
-CommandResult runVppsim(const std::string& args) {
-  const std::string cmd = std::string(VPPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int raw = pclose(pipe);
-  return {WEXITSTATUS(raw), out};
-}
-
-// A fresh folder for one test; the result folders inside it do not exist yet.
-fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vppsim-determinism-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Every CSV file below dir, by path relative to dir, with its bytes.
 std::map<std::string, std::string> csvFiles(const fs::path& dir) {
@@ -111,7 +84,7 @@ std::string sweepOnThreads(const fs::path& base, const std::string& file, const 
 }
 
 TEST(Determinism, StabilityMapWithAFailedPointIsThreadIndependent) {
-  const fs::path base = scratchDir("sweep-stability");
+  const fs::path base = scratchDir("determinism-sweep-stability");
   const std::string map = std::string(VPPSIM_SCENARIO_DIR) + "/xtslip-fig12-damping-fp.xml";
   const std::string one = sweepOnThreads(base, map, "1");
   EXPECT_EQ(one, sweepOnThreads(base, map, "2"));
@@ -124,7 +97,7 @@ TEST(Determinism, StabilityMapWithAFailedPointIsThreadIndependent) {
 // ground between points that complete, so that the threads finish out of
 // grid order.
 TEST(Determinism, RunMetricMapWithFailuresIsThreadIndependent) {
-  const fs::path base = scratchDir("sweep-run");
+  const fs::path base = scratchDir("determinism-sweep-run");
   const fs::path file = base / "map.xml";
   std::ofstream(file) << R"(<scenario name="run-metric-map">
   <control>

@@ -3,6 +3,8 @@
 // crash; in a sweep each is recorded at its grid point and the sweep goes on.
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,28 +19,8 @@
 
 namespace vppsim {
 namespace {
+using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status;
-  std::string output;
-};
-
-CommandResult runVppsim(const std::string& args) {
-  const std::string cmd = std::string(VPPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  return {WEXITSTATUS(pclose(pipe)), out};
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A TSLIP scenario ([P1] Table 1) with the given pieces substituted.
 std::string scenario(const std::string& leg, const std::string& gravity, const std::string& hip,
@@ -75,9 +57,7 @@ TEST(FailureOutcomes, EachEndingHasItsOutcomeReasonAndExitStatus) {
       {"no_takeoff", scenario("damping_ratio=\"0.95\"", "", vppc, "<none/>", "vx=\"0\"", "hops=\"3\""), 6,
        "no_takeoff", "the stance of hop 1 has lasted 5 s"},
   };
-  const fs::path dir = fs::temp_directory_path() / "vppsim-outcomes";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = scratchDir("outcomes");
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const fs::path file = dir / (std::string(c.name) + ".xml"), out = dir / c.name;
@@ -99,9 +79,7 @@ TEST(FailureOutcomes, ASweepRecordsEachPointsOutcomeAndGoesOn) {
       "</hip_torque><height><none/></height></control><initial><apex height=\"1.125\"/></initial>"
       "<simulate hops=\"3\"/><sweep metrics=\"hops\"><parameter path=\"model/leg@damping_ratio\" "
       "values=\"0 0.95\"/></sweep></scenario>";
-  const fs::path dir = fs::temp_directory_path() / "vppsim-outcome-sweep";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = scratchDir("outcome-sweep");
   std::ofstream(dir / "s.xml") << xml;
   const CommandResult r = runVppsim("sweep " + (dir / "s.xml").string() + " --out " + (dir / "out").string() +
                                     " --no-plots --quiet --threads 1");

@@ -11,6 +11,8 @@
 // The map is tslip-fig4-fp-map.xml cut to 4 x 5 points (about 80 ms each).
 #include <gtest/gtest.h>
 
+#include "cli_support.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,6 +40,7 @@
 
 namespace vppsim {
 namespace {
+using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
 const std::string kMap = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
@@ -59,13 +62,6 @@ class ScratchDir {
  private:
   fs::path path_;
 };
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Starts `vppsim sweep <map> --out out ...` with its output in out.log.
 pid_t startSweep(const fs::path& out, const std::vector<std::string>& extra) {
