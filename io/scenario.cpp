@@ -1079,6 +1079,9 @@ const std::vector<ParamSpec>& robustnessSpecs() {
        "further hops it must stay there, unless settled earlier"},
       {"settled_fraction", Unit::None, 0.01, 0.0, 1.0, false, true,
        "inside this fraction of the neighbourhood a probe counts as settled"},
+      {"linear_margin", Unit::None, 0.5, 0.0, 1.0, true, true,
+       "settled also when it and its continuation by the Jacobian stay inside this fraction "
+       "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
       {"accuracy", Unit::None, 1e-8, 1e-14, 1e-4, true, true, "integration accuracy of the probes"},
       {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, 0.0, 10.0, false, true, "A_n: |vx| below"},
       {"neighbourhood_y", Unit::Meter, 0.005, 0.0, 10.0, false, true, "A_n: |y - y*| below"},

@@ -131,6 +131,7 @@ RobustnessSettings robustnessSettingsOf(const Scenario& sc) {
   r.horizon = static_cast<int>(p.at("horizon"));
   r.hold_hops = static_cast<int>(p.at("hold"));
   r.settled_fraction = p.at("settled_fraction");
+  r.linear_margin = p.at("linear_margin");
   r.vx = p.at("neighbourhood_vx");
   r.y = p.at("neighbourhood_y");
   r.phi = p.at("neighbourhood_phi");

@@ -335,3 +335,36 @@ TEST(AnalysisSweep, SameNumbersOnOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace vppsim
+
+namespace vppsim {
+namespace {
+TEST(AnalysisRobustness, LinearisedSettlingGivesTheSameLimitsWithFewerHops) {
+  // VPPC-LQR at the centre of the [P1] Fig. 7 map, searched coarsely: the
+  // limits with the linearised settled rule (analysis/robustness.h, rule (b))
+  // equal those of simulating every hop (linear_margin = 0), in fewer hops
+  // (measured 883 against 1959).
+  const std::string xml = R"(<scenario name="lm">
+    <model type="tslip"><trunk mass="80" inertia="10.5" hip_to_com="0.075"/>
+      <leg rest_length="1" relative_stiffness="20"/></model>
+    <control><leg_placement><vbla mu="0.36"/></leg_placement><hip_torque><vppc r_vpp="0.08"/></hip_torque>
+      <vpp_adaptation><lqr weights="8 1 1" r="0"/></vpp_adaptation>
+      <height><rest_length_at_mlc apex_height="1.125"/></height></control>
+    <initial><apex height="1.125"/></initial><simulate hops="1"/>
+    <analysis><stability/><robustness vx_step="1" vx_tolerance="0.2" phi_step="15deg" phi_tolerance="3deg"
+      phidot_step="40deg/s" phidot_tolerance="10deg/s"/></analysis></scenario>)";
+  StudyOptions options;
+  options.stability = options.robustness = true;
+  const StudyRun fast = runStudy(readScenarioText(xml, "lm.xml"), options);
+  const StudyRun full = runStudy(
+      readScenarioText(xml, "lm.xml", {parseOverride("analysis/robustness@linear_margin=0")}), options);
+  ASSERT_TRUE(fast.robustness && full.robustness);
+  const auto hops = [](const RobustnessResult& r) { return r.dvx.hops + r.dphi.hops + r.dphidot.hops; };
+  std::printf("[AnalysisRobustness] hops %lld with the linearised rule, %lld without\n",
+              hops(*fast.robustness), hops(*full.robustness));
+  EXPECT_EQ(fast.robustness->dvx.limit, full.robustness->dvx.limit);
+  EXPECT_EQ(fast.robustness->dphi.limit, full.robustness->dphi.limit);
+  EXPECT_EQ(fast.robustness->dphidot.limit, full.robustness->dphidot.limit);
+  EXPECT_LT(2 * hops(*fast.robustness), hops(*full.robustness));
+}
+}  // namespace
+}  // namespace vppsim
