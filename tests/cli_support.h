@@ -9,7 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
-namespace vppsim::testing {
+namespace vppsim::test_support {
 
 struct CommandResult {
   int status;          // exit status
@@ -45,4 +45,4 @@ inline std::string readFile(const std::filesystem::path& p) {
   return ss.str();
 }
 
-}  // namespace vppsim::testing
+}  // namespace vppsim::test_support

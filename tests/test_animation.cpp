@@ -18,7 +18,7 @@
 
 namespace vppsim {
 namespace {
-using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
+using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTight = 1e-12;

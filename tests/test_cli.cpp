@@ -13,7 +13,7 @@
 #include <string>
 
 namespace {
-using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
+using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
 TEST(Cli, BadScenarioExitsTwoWithLineAndWritesNothing) {

@@ -20,7 +20,7 @@
 #include <string>
 
 namespace {
-using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
+using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
 // Every CSV file below dir, by path relative to dir, with its bytes.

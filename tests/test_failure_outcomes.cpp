@@ -19,7 +19,7 @@
 
 namespace vppsim {
 namespace {
-using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
+using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
 // A TSLIP scenario ([P1] Table 1) with the given pieces substituted.

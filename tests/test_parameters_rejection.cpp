@@ -8,6 +8,8 @@
 // start of a run (analysis/hopper.cpp), on both sides of the bound.
 #include <gtest/gtest.h>
 
+#include "reader_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -21,24 +23,8 @@ namespace vppsim {
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// "<scenario name="s">" + lines + "</scenario>": lines[i] is on line i + 2.
-std::string scenarioWith(const std::vector<std::string>& lines) {
-  std::string xml = "<scenario name=\"s\">\n";
-  for (const auto& l : lines) xml += l + "\n";
-  return xml + "</scenario>\n";
-}
-
-// The message of the ScenarioError that reading xml throws, "" if none.
-std::string errorOf(const std::string& xml, const std::vector<std::string>& sets = {}) {
-  try {
-    std::vector<Override> overrides;
-    for (const auto& s : sets) overrides.push_back(parseOverride(s));
-    readScenarioText(xml, "t.xml", overrides);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::errorOf;
+using test_support::scenarioWith;
 
 #define EXPECT_REJECTED(xml, expected)                                          \
   do {                                                                          \

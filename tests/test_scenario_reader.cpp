@@ -3,6 +3,8 @@
 // file, line, element and attribute; --set overrides on the document.
 #include <gtest/gtest.h>
 
+#include "reader_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -41,25 +43,8 @@ const char* kFull = R"(<scenario name="full">
 </scenario>
 )";
 
-// Builds "<scenario name="s">" + lines + "</scenario>", one entry a line, so
-// that lines[i] is on line i + 2.
-std::string scenarioWith(const std::vector<std::string>& lines) {
-  std::string xml = "<scenario name=\"s\">\n";
-  for (const auto& l : lines) xml += l + "\n";
-  return xml + "</scenario>\n";
-}
-
-// The message of the ScenarioError that reading xml throws, "" if none.
-std::string errorOf(const std::string& xml, const std::vector<std::string>& sets = {}) {
-  try {
-    std::vector<Override> overrides;
-    for (const auto& s : sets) overrides.push_back(parseOverride(s));
-    readScenarioText(xml, "t.xml", overrides);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::errorOf;
+using test_support::scenarioWith;
 
 void expectContains(const std::string& message, std::initializer_list<const char*> parts) {
   EXPECT_FALSE(message.empty()) << "no error";

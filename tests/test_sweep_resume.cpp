@@ -40,7 +40,7 @@
 
 namespace vppsim {
 namespace {
-using namespace vppsim::testing;  // runVppsim, scratchDir, readFile
+using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
 
 const std::string kMap = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
