@@ -42,6 +42,15 @@ Signals LeggedModel::bodySignals(const SimTK::State& s) const {
   return out;
 }
 
+ApexState LeggedModel::bodyApexState(const SimTK::State& s) const {
+  ApexState a;
+  a.y = comY(s);
+  a.phi = trunkAngle(s);
+  a.vx = comVx(s);
+  a.phidot = trunkRate(s);
+  return a;
+}
+
 void LeggedModel::startDescendingFlight(SimTK::State& s, double gamma) const {
   setPhase(s, Phase::FlightDescent);
   setFootX(s, 0.0);

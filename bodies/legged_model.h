@@ -123,6 +123,9 @@ class LeggedModel {
   // The signals every model reads the same way: time, phase, trunk, CoM and
   // the controller state; the leg fields are the model's to fill.
   Signals bodySignals(const SimTK::State& s) const;
+  // The apex components every model has: CoM height and speed, trunk angle
+  // and rate (apexState's common part; the leg fields keep their defaults).
+  ApexState bodyApexState(const SimTK::State& s) const;
   // The hybrid state of an apex: descending flight, rest length l_0, VPP
   // angle gamma (setApex's common part).
   void startDescendingFlight(SimTK::State& s, double gamma) const;

@@ -88,14 +88,7 @@ void TslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) c
   startDescendingFlight(s, gamma);
 }
 
-ApexState TslipModel::apexState(const SimTK::State& s) const {
-  ApexState a;
-  a.y = comY(s);
-  a.phi = trunkAngle(s);
-  a.vx = comVx(s);
-  a.phidot = trunkRate(s);
-  return a;
-}
+ApexState TslipModel::apexState(const SimTK::State& s) const { return bodyApexState(s); }
 
 Point2 TslipModel::flightFoot(const SimTK::State& s, double placement_dir_x,
                               double placement_dir_y) const {

@@ -142,11 +142,7 @@ void XtslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) 
 }
 
 ApexState XtslipModel::apexState(const SimTK::State& s) const {
-  ApexState a;
-  a.y = comY(s);
-  a.phi = trunkAngle(s);
-  a.vx = comVx(s);
-  a.phidot = trunkRate(s);
+  ApexState a = bodyApexState(s);
   a.phi_leg = legAngle(s);
   a.phi_leg_rate = legRate(s);
   return a;
