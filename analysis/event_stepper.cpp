@@ -111,18 +111,19 @@ double EventStepper::dopri5Step(SimTK::State& s, double t, double h, double acc)
   return std::sqrt(sum / n_);
 }
 
+void EventStepper::dop853Stage(SimTK::State& s, double t, double h, int i) {
+  using namespace dop853;
+  for (int m = 0; m < n_; ++m) {
+    double sum = 0;
+    for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
+    ytmp_[m] = y0_[m] + h * sum;
+  }
+  derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
+}
+
 double EventStepper::dop853Step(SimTK::State& s, double t, double h, double acc) {
   using namespace dop853;
-  // Stage i (1-based) from the stages before it: y0 + h sum_j a_ij k_j.
-  auto stage = [&](int i) {
-    for (int m = 0; m < n_; ++m) {
-      double sum = 0;
-      for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
-      ytmp_[m] = y0_[m] + h * sum;
-    }
-    derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
-  };
-  for (int i = 2; i <= 12; ++i) stage(i);
+  for (int i = 2; i <= 12; ++i) dop853Stage(s, t, h, i);
   double e3 = 0, e5 = 0;
   for (int m = 0; m < n_; ++m) {
     double slope = 0, err3 = 0;
@@ -199,14 +200,7 @@ void EventStepper::prepareDenseOutput(SimTK::State& s, double t, double h) {
     return;
   }
   using namespace dop853;
-  for (int i = 14; i <= 16; ++i) {
-    for (int m = 0; m < n_; ++m) {
-      double sum = 0;
-      for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
-      ytmp_[m] = y0_[m] + h * sum;
-    }
-    derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
-  }
+  for (int i = 14; i <= 16; ++i) dop853Stage(s, t, h, i);
   for (int r = 0; r < 4; ++r)
     for (int m = 0; m < n_; ++m) {
       double sum = 0;

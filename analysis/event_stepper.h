@@ -91,6 +91,8 @@ class EventStepper {
   double rkStep(SimTK::State& s, double t, double h, double accuracy);
   double dopri5Step(SimTK::State& s, double t, double h, double accuracy);
   double dop853Step(SimTK::State& s, double t, double h, double accuracy);
+  // DOP853 stage i (1-based) into k_[i - 1], from y0 + h sum_j a_ij k_j.
+  void dop853Stage(SimTK::State& s, double t, double h, int i);
   // Initial step size from (t, y0, k[0]) at the start of a run
   // (Hairer's starting-step heuristic; one derivative evaluation).
   double initialStep(SimTK::State& s, double t, double max_step, double accuracy);
