@@ -12,6 +12,9 @@ namespace {
 // Constraint errors are projected to below this (m, rad), whatever the
 // integration accuracy.
 constexpr double kProjectionAccuracy = 1e-10;
+// Consecutive rejected steps aimed at a kink before the step size is left
+// to the error estimate alone (measured: 2 or 3 suffice).
+constexpr int kMaxKinkAims = 4;
 
 // The largest position and velocity constraint error of a state.
 double constraintError(const SimTK::System& system, const SimTK::State& s) {
@@ -228,6 +231,49 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
                                                           theta1 * (dense_[6][i] + theta * dense_[7][i]))))));
 }
 
+double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double wlo,
+                                    double whi, double time_tol) {
+  // Illinois: keep [lo, hi] bracketing the sign change.
+  double lo = t, hi = t + h;
+  int side = 0;
+  while (hi - lo > time_tol) {
+    double tm = (lo * whi - hi * wlo) / (whi - wlo);
+    if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+    prepareDenseOutput(s, t, h);
+    interpolate((tm - t) / h, ytmp_);
+    const double wm = witness(s, j, tm, ytmp_);
+    if ((wm < 0) == (wlo < 0) && wm != 0) {
+      lo = tm, wlo = wm;
+      if (side == -1) whi *= 0.5;
+      side = -1;
+    } else {
+      hi = tm, whi = wm;
+      if (side == 1) wlo *= 0.5;
+      side = 1;
+    }
+  }
+  return hi;
+}
+
+bool EventStepper::crossed(int j, double w0, double w1) const {
+  return (rising_[j] && w0 < 0 && w1 >= 0) || (falling_[j] && w0 > 0 && w1 <= 0);
+}
+
+double EventStepper::kinkCrossing(SimTK::State& s, double t, double h, double time_tol) {
+  // The state is the rejected step's end, realized by its FSAL evaluation.
+  int first = -1;
+  double w_first = 0, earliest = 2.0;
+  for (int j = 0; j < static_cast<int>(handlers_.size()); ++j) {
+    if (!handlers_[j]->marksKink()) continue;
+    const double w1 = handlers_[j]->witness(s);
+    if (!crossed(j, w0_[j], w1)) continue;
+    const double linear = w0_[j] / (w0_[j] - w1);
+    if (linear < earliest) earliest = linear, first = j, w_first = w1;
+  }
+  if (first < 0) return t + h;
+  return locateCrossing(s, first, t, h, w0_[first], w_first, time_tol);
+}
+
 double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
   loadState(s, t, y);
   system_.realize(s, handlers_[handler]->getRequiredStage());
@@ -294,6 +340,14 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   }
 
   double h = initialStep(s, t, set.max_step, acc);
+  // The step size each event's phase started with last time (0: not yet),
+  // and the event whose phase's first step is still to be accepted (-1:
+  // none). Hops repeat nearly, so the step after the same event the hop
+  // before is a far better start than the last step of the phase that
+  // just ended (a flight's step in a stance gets rejected).
+  std::vector<double> h_after_event(nh, 0.0);
+  int first_step_after = -1;
+  int kink_aims = 0;  // consecutive retries aimed at a kink
   while (t < set.t_end) {
     const bool last = t + h >= set.t_end;
     if (last) h = set.t_end - t;
@@ -301,11 +355,27 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     if (!allFinite(y1_)) return StepperStop::NonFinite;
     if (err > 1.0) {
       ++stats_.rejected;
-      h *= stepFactor(err);
+      // A step that fails across a kink is retried to just past it, where
+      // the kink is located on its interpolant: a step that straddles a
+      // kink by dt errs by about the jump in the derivative times dt^2, so
+      // halving onto it takes many rejections (up to 20 measured after an
+      // XTSLIP takeoff), and a step that ends short of it is followed by
+      // another that straddles it. The rejected step's interpolant places
+      // the kink to within tens of microseconds; a retry that still fails
+      // places it again on its own, far better, interpolant.
+      const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
+      const bool aim = to_kink < (1 - 1e-9) * h && kink_aims < kMaxKinkAims;
+      h = aim ? to_kink : h * stepFactor(err);
+      kink_aims = aim ? kink_aims + 1 : 0;
       if (h < 1e-14 * std::max(1.0, std::fabs(t))) return StepperStop::StepSizeTooSmall;
       continue;
     }
     ++stats_.steps;
+    kink_aims = 0;
+    if (first_step_after >= 0) {
+      h_after_event[first_step_after] = std::min(set.max_step, h * stepFactor(err));
+      first_step_after = -1;
+    }
 
     // Earliest triggered witness in this step, located on the interpolant.
     int fired = -1;
@@ -313,28 +383,8 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     // The FSAL evaluation left (t + h, y1) realized in the state.
     for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
     for (int j = 0; j < nh; ++j) {
-      const bool crossed = (rising_[j] && w0_[j] < 0 && w1_[j] >= 0) ||
-                           (falling_[j] && w0_[j] > 0 && w1_[j] <= 0);
-      if (!crossed) continue;
-      // Illinois: keep [lo, hi] bracketing the sign change.
-      double lo = t, hi = t + h, wlo = w0_[j], whi = w1_[j];
-      int side = 0;
-      while (hi - lo > time_tol) {
-        double tm = (lo * whi - hi * wlo) / (whi - wlo);
-        if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
-        prepareDenseOutput(s, t, h);
-        interpolate((tm - t) / h, ytmp_);
-        const double wm = witness(s, j, tm, ytmp_);
-        if ((wm < 0) == (wlo < 0) && wm != 0) {
-          lo = tm, wlo = wm;
-          if (side == -1) whi *= 0.5;
-          side = -1;
-        } else {
-          hi = tm, whi = wm;
-          if (side == 1) wlo *= 0.5;
-          side = 1;
-        }
-      }
+      if (!crossed(j, w0_[j], w1_[j])) continue;
+      const double hi = locateCrossing(s, j, t, h, w0_[j], w1_[j], time_tol);
       if (hi < t_event || fired < 0) {
         t_event = hi;
         fired = j;
@@ -375,6 +425,8 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     if (set.after_step) set.after_step();
     if (terminate) return StepperStop::Terminated;
     restart();
+    if (h_after_event[fired] > 0) h = h_after_event[fired];
+    first_step_after = fired;
   }
   return StepperStop::TimeLimit;
 }

@@ -24,9 +24,18 @@
 //   |y1_i|)); step factor 0.9 err^(-1/5) clamped to [0.2, 5].
 // Both scale the error of component i by acc + acc max(|y0_i|, |y1_i|),
 // and start with Hairer's initial step (II.4: from |y0|, |f0| and a
-// difference estimate of |y''|); after an event the step size goes on
-// from the step before it (starting afresh there measured no fewer
-// rejected steps and one more realisation per event).
+// difference estimate of |y''|). After an event the first step is the
+// one the same event's phase started with last time, corrected by its error
+// (h_0 * 0.9 err^(-1/8)): hops repeat nearly, and the step the phase before
+// ended with (a flight's 0.1 s in a stance) was rejected about once a hop.
+// Going on from the step before, TSLIP rejected 2.0 steps a hop, 1.1 now;
+// Hairer's starting step after every event rejected no fewer and cost a
+// realisation more.
+// A kink of the dynamics (a torque that saturates: WitnessedEvent::
+// marksKink) is an event that changes nothing: the stepper stops there and
+// restarts on each side with smooth dynamics. A step that fails across a
+// kink is retried to just past it, located on the failed step's
+// interpolant (up to 20 rejected steps after an XTSLIP takeoff before).
 // An event is located by the Illinois method on the interpolant to a time
 // tolerance of min(1e-10, acc/1000) s, and the state handed to the handler
 // is the interpolant's there (a fresh RK step to the event time cost 6
@@ -48,7 +57,10 @@ enum class RkMethod { Dop853, Dopri5 };
 struct StepperSettings {
   RkMethod method = RkMethod::Dop853;
   double accuracy = 1e-8;
-  double max_step = 0.1;    // s; bounds steps so no witness crosses twice in one
+  // s; bounds steps so that no witness crosses twice in one. A ballistic
+  // TSLIP flight (0.2 s) is exact for the integrator: 0.5 s lets it take
+  // it in two steps (0.1 s took four).
+  double max_step = 0.5;
   double t_end = 60.0;      // s
   double sample_interval = 0;  // s between sampler calls; 0: none
   // Called after every accepted step and every handled event, with no
@@ -103,6 +115,16 @@ class EventStepper {
   void prepareDenseOutput(SimTK::State& s, double t, double h);
   void interpolate(double theta, std::vector<double>& y) const;
   double witness(SimTK::State& s, int handler, double t, std::vector<double>& y);
+  // Whether handler j's witness crossed zero from w0 to w1 in its trigger
+  // direction.
+  bool crossed(int j, double w0, double w1) const;
+  // The time just past the zero of handler j's witness in the step [t, t + h]
+  // (wlo, whi its values at the ends), located on the step's interpolant.
+  double locateCrossing(SimTK::State& s, int j, double t, double h, double wlo, double whi,
+                        double time_tol);
+  // The time just past the first kink (WitnessedEvent::marksKink) in the
+  // rejected step [t, t + h], or t + h for none.
+  double kinkCrossing(SimTK::State& s, double t, double h, double time_tol);
 
   const SimTK::MultibodySystem& system_;
   std::vector<WitnessedEvent*> handlers_;

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "controllers/laws.h"
 
@@ -30,12 +31,19 @@ class PdFlightHip : public FlightHipLaw {
   static constexpr SensorSet kSensors = kLegAngle | kTrunkRate | kHipRate;
   SensorSet sensors() const override { return kSensors; }
   double flightTorque(const SignalView& s, double desired_leg_angle) const override {
-    const double leg_rate = s.trunkRate() + s.hipRate();
-    const double tau = kp_ * (s.legAngle() - desired_leg_angle) + kd_ * leg_rate;
-    return std::clamp(tau, -max_, max_);
+    return std::clamp(unsaturated(s, desired_leg_angle), -max_, max_);
+  }
+  // tau_max - |k_p (phi_l - phi_l^d) + k_d phi_l dot|: negative while saturated.
+  double kinkMargin(const SignalView& s, double desired_leg_angle) const override {
+    return max_ - std::fabs(unsaturated(s, desired_leg_angle));
   }
 
  private:
+  double unsaturated(const SignalView& s, double desired_leg_angle) const {
+    const double leg_rate = s.trunkRate() + s.hipRate();
+    return kp_ * (s.legAngle() - desired_leg_angle) + kd_ * leg_rate;
+  }
+
   double kp_, kd_, max_;
 };
 

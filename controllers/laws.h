@@ -45,6 +45,11 @@ class FlightHipLaw : public ControlLaw {
   // Hip torque in flight, counter-clockwise on the trunk (N m), that turns a
   // leg with mass towards the leg angle phi_l^d of the placement law (rad).
   virtual double flightTorque(const SignalView& s, double desired_leg_angle) const = 0;
+  // Where the torque has a kink (a saturation begins or ends): a margin that
+  // is zero there and changes sign across it. The integrator stops at the
+  // kink as at an event (events/hop_events.h) instead of shrinking its steps
+  // onto it. A smooth law has no kink: a constant.
+  virtual double kinkMargin(const SignalView& s, double desired_leg_angle) const { return 1.0; }
 };
 
 class HeightLaw : public ControlLaw {

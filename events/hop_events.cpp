@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "forces/hip_torque.h"
+#include "forces/xtslip_forces.h"
 
 namespace vppsim {
 namespace {
@@ -132,6 +133,29 @@ class PhaseTimeoutEvent : public HopEvent {
   }
 };
 
+// Not a hybrid event: where the XTSLIP flight hip torque enters or leaves
+// its saturation the right-hand side has a kink, and an adaptive step that
+// straddles it fails its error test until it is tiny (measured: up to 20
+// rejected steps after a takeoff). Stopped there, the integration restarts
+// on each side with smooth dynamics. Nothing changes at the event.
+class FlightHipKinkEvent : public WitnessedEvent {
+ public:
+  FlightHipKinkEvent(const XtslipModel& model, const ControlSet& control)
+      : WitnessedEvent(SimTK::Stage::Velocity), model_(model), control_(control) {
+    getTriggerInfo().setTriggerOnRisingSignTransition(true);
+    getTriggerInfo().setTriggerOnFallingSignTransition(true);
+  }
+  SimTK::Real witness(const SimTK::State& s) const override {
+    return flightHipKinkMargin(model_, *control_.leg_placement, *control_.flight_hip, s);
+  }
+  void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
+  bool marksKink() const override { return true; }
+
+ private:
+  const XtslipModel& model_;
+  const ControlSet& control_;
+};
+
 class FallEvent : public HopEvent {
  public:
   explicit FallEvent(HopContext& ctx) : HopEvent(ctx, SimTK::Stage::Position, false) {}
@@ -228,6 +252,8 @@ std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx) {
   std::vector<WitnessedEvent*> handlers = {
       new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
       new ApexEvent(ctx), new FallEvent(ctx), new PhaseTimeoutEvent(ctx)};
+  if (const auto* xtslip = dynamic_cast<const XtslipModel*>(&ctx.model))
+    handlers.push_back(new FlightHipKinkEvent(*xtslip, ctx.control));
   for (auto* h : handlers) model.system().addEventHandler(h);
   return handlers;
 }

@@ -28,6 +28,10 @@ class WitnessedEvent : public SimTK::TriggeredEventHandler {
     return read_by_simbody_ ? witness(s) : 0.0;
   }
   void readBySimbody(bool on) { read_by_simbody_ = on; }
+  // True for a handler that marks a kink of the dynamics (a torque that
+  // saturates) rather than a change of phase: the integrator aims a step
+  // that failed across it at the kink (analysis/event_stepper.h).
+  virtual bool marksKink() const { return false; }
 
  private:
   bool read_by_simbody_ = true;

@@ -7,17 +7,36 @@
 
 namespace vppsim {
 
-double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement,
-                       const FlightHipLaw& law, const SimTK::State& s) {
-  if (inStance(model.phase(s))) return 0.0;
+namespace {
+// The flight law's input: the signals, and the placement law's leg angle
+// on the shorter way round from the current one.
+struct FlightHipInput {
+  Signals signals;
+  double desired_leg_angle;
+};
+
+FlightHipInput flightHipInput(const XtslipModel& model, const LegPlacementLaw& placement,
+                              const SimTK::State& s) {
   const Signals signals = model.readSignals(s, 0.0, -1.0);
   const Direction2 d = placement.footDirection(SignalView(signals, placement.sensors()));
   // The placement law gives hip -> foot; the leg angle is foot -> hip.
   const double desired = std::atan2(-d.y, -d.x);
-  // The angle error on the shorter way round.
-  const double wrapped =
-      signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * SimTK::Pi);
-  return law.flightTorque(SignalView(signals, law.sensors()), wrapped);
+  return {signals, signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * SimTK::Pi)};
+}
+}  // namespace
+
+double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement,
+                       const FlightHipLaw& law, const SimTK::State& s) {
+  if (inStance(model.phase(s))) return 0.0;
+  const FlightHipInput in = flightHipInput(model, placement, s);
+  return law.flightTorque(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
+}
+
+double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& placement,
+                           const FlightHipLaw& law, const SimTK::State& s) {
+  if (inStance(model.phase(s))) return 1.0;
+  const FlightHipInput in = flightHipInput(model, placement, s);
+  return law.kinkMargin(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
 }
 
 void XtslipLegSpring::calcForce(const SimTK::State& s,

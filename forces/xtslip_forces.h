@@ -21,6 +21,10 @@ namespace vppsim {
 // The flight hip torque at this state (zero in stance).
 double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement,
                        const FlightHipLaw& law, const SimTK::State& s);
+// The flight law's kink margin at this state (FlightHipLaw::kinkMargin; a
+// constant 1 in stance).
+double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& placement,
+                           const FlightHipLaw& law, const SimTK::State& s);
 
 class XtslipLegSpring : public SimTK::Force::Custom::Implementation {
  public:

@@ -20,6 +20,7 @@
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 #include "bodies/tslip_model.h"
+#include "controllers/flight_hip.h"
 #include "controllers/height_control.h"
 #include "controllers/registry.h"
 #include "controllers/vbla.h"
@@ -193,6 +194,34 @@ TEST(ControlLawVbla, DirectionLimitsAndMixedCase) {
 }
 
 // --- 4. Sensor declarations are enforced --------------------------------------
+
+TEST(ControlLawFlightPd, TorqueSaturatesWhereTheKinkMarginChangesSign) {
+  // k_p 8000 N m/rad, k_d 500 N m s/rad, 400 N m. Leg angle 1.00 rad,
+  // desired 0.97 rad, leg rate = trunk rate 0.1 + hip rate -0.3 = -0.2
+  // rad/s: unsaturated 8000 * 0.03 + 500 * -0.2 = 140 N m, margin 260 N m.
+  // With desired 0.90 rad: 800 - 100 = 700 N m, saturated at 400, margin
+  // -300 N m. Across the margin's zero the torque passes +-400 N m
+  // continuously: at desired 1 - 500 / 8000 = 0.9375 rad the unsaturated
+  // torque is exactly 400 N m.
+  const PdFlightHip law(8000, 500, 400);
+  Signals s;
+  s.leg_angle = 1.0;
+  s.trunk_rate = 0.1;
+  s.hip_rate = -0.3;
+  const SignalView view(s, law.sensors());
+  EXPECT_NEAR(law.flightTorque(view, 0.97), 140.0, 1e-9);
+  EXPECT_NEAR(law.kinkMargin(view, 0.97), 260.0, 1e-9);
+  EXPECT_DOUBLE_EQ(law.flightTorque(view, 0.90), 400.0);
+  EXPECT_NEAR(law.kinkMargin(view, 0.90), -300.0, 1e-9);
+  EXPECT_NEAR(law.kinkMargin(view, 0.9375), 0.0, 1e-9);
+  EXPECT_NEAR(law.flightTorque(view, 0.9375), 400.0, 1e-9);
+  // The negative side saturates at -400 N m with the same margin rule.
+  EXPECT_DOUBLE_EQ(law.flightTorque(view, 1.2), -400.0);
+  EXPECT_NEAR(law.kinkMargin(view, 1.2), 400.0 - 1700.0, 1e-9);
+  // A smooth law has no kink: a constant margin.
+  const NoFlightHipTorque none;
+  EXPECT_EQ(none.kinkMargin(SignalView(s, none.sensors()), 0.9), none.kinkMargin(SignalView(s, none.sensors()), 1.2));
+}
 
 TEST(ControlLawSignals, UndeclaredReadThrowsLogicError) {
   Signals s;

@@ -8,6 +8,7 @@
 // conditions computed from its own numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -143,6 +144,97 @@ TEST(EventStepper, SamplesFromTheDenseOutputFollowTheClosedForm) {
     EXPECT_EQ(samples, 201);
     EXPECT_LT(worst, 1e-8);
   }
+}
+
+// The same body on a spring whose force saturates, F = -clamp(k x, -F_max,
+// F_max) with F_max = 5 N: from x0 = 0.3 m at rest the force is a constant
+// -5 N until k x = F_max at x_s = 0.1 m, t_s = sqrt(2 m (x0 - x_s) / F_max)
+// = 0.4 s, v_s = -F_max t_s / m = -1 m/s; then x = x_s cos(w tau) +
+// (v_s / w) sin(w tau), tau = t - t_s, which stays above -x_s until
+// tau = 0.185 s. The force has a kink at t_s.
+constexpr double kMaxForce = 5.0, kStart = 0.3, kKinkX = kMaxForce / kStiffness;
+const double kKinkTime = std::sqrt(2 * kMass * (kStart - kKinkX) / kMaxForce);  // 0.4 s
+const double kKinkSpeed = -kMaxForce * kKinkTime / kMass;                       // -1 m/s
+
+class SaturatedSpring : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit SaturatedSpring(const SimTK::MobilizedBody::Slider& slider) : slider_(slider) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    const double f = -std::clamp(kStiffness * s.getQ()[0], -kMaxForce, kMaxForce);
+    slider_.applyOneMobilityForce(s, 0, f, mobility_forces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimTK::MobilizedBody::Slider& slider_;
+};
+
+class SaturationKink : public WitnessedEvent {
+ public:
+  SaturationKink() : WitnessedEvent(SimTK::Stage::Position) {
+    getTriggerInfo().setTriggerOnRisingSignTransition(true);
+    getTriggerInfo().setTriggerOnFallingSignTransition(true);
+  }
+  SimTK::Real witness(const SimTK::State& s) const override {
+    return kMaxForce - std::fabs(kStiffness * s.getQ()[0]);
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { fired_at = s.getTime(); }
+  bool marksKink() const override { return true; }
+  mutable double fired_at = -1;
+};
+
+struct SaturatedOscillator {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Slider slider;
+  SaturationKink* kink = new SaturationKink;  // owned by the system
+  SimTK::State state;
+  SaturatedOscillator()
+      : slider(matter.Ground(),
+               SimTK::Body::Rigid(SimTK::MassProperties(kMass, SimTK::Vec3(0), SimTK::Inertia(1)))) {
+    SimTK::Force::Custom(forces, new SaturatedSpring(slider));
+    system.addEventHandler(kink);
+    state = system.realizeTopology();
+    state.updQ()[0] = kStart;
+    state.updU()[0] = 0.0;
+  }
+};
+
+TEST(EventStepper, KinkIsLocatedAndCostsFewRejectedSteps) {
+  // With the kink marked, the stepper stops at it (to the event time
+  // tolerance) and aims a step that failed across it at the kink, so the
+  // result matches the closed form and the rejected steps stay few; the
+  // same run without the kink handler halves its steps onto the kink.
+  constexpr double kEnd = 0.55, kAccuracy = 1e-8;
+  const auto closedFormError = [](const SimTK::State& s) {
+    const double tau = s.getTime() - kKinkTime;
+    const double x = kKinkX * std::cos(kOmega * tau) + kKinkSpeed / kOmega * std::sin(kOmega * tau);
+    const double v = -kKinkX * kOmega * std::sin(kOmega * tau) + kKinkSpeed * std::cos(kOmega * tau);
+    return std::max(std::fabs(s.getQ()[0] - x), std::fabs(s.getU()[0] - v));
+  };
+  StepperSettings settings;
+  settings.accuracy = kAccuracy;
+  settings.t_end = kEnd;
+
+  SaturatedOscillator marked;
+  EventStepper with_kink(marked.system, {marked.kink});
+  with_kink.run(marked.state, settings);
+  SaturatedOscillator unmarked;
+  EventStepper without_kink(unmarked.system, {});
+  without_kink.run(unmarked.state, settings);
+
+  std::printf("[EventStepper] kink at %.15f s (t_s %.15f s); rejected steps %ld with the kink "
+              "marked, %ld without; errors %.2e and %.2e\n",
+              marked.kink->fired_at, kKinkTime, with_kink.stats().rejected,
+              without_kink.stats().rejected, closedFormError(marked.state),
+              closedFormError(unmarked.state));
+  EXPECT_NEAR(marked.kink->fired_at, kKinkTime, 1e-9);
+  EXPECT_EQ(with_kink.stats().events, 1);
+  EXPECT_LT(closedFormError(marked.state), 100 * kAccuracy);
+  EXPECT_LE(with_kink.stats().rejected, 4);
+  EXPECT_GT(without_kink.stats().rejected, 2 * with_kink.stats().rejected);
 }
 
 TEST(EventStepper, Dop853TableauSatisfiesItsOrderConditions) {
