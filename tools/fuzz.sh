@@ -6,29 +6,23 @@
 #
 #   tools/fuzz.sh [SECONDS] [BUILD_DIR]
 #
-# SECONDS defaults to 60, BUILD_DIR to $TMPDIR/vppsim-fuzz-build (kept, so a
-# second run rebuilds only what changed). The seed corpus is copied to a
-# temporary folder: scenarios/ is never written. Any crash, leak, timeout,
-# out-of-memory, uncaught exception or message without file:line fails the
-# script (exit 1); the input that did it is saved in BUILD_DIR/fuzz-artifacts/
-# and reproduced by `BUILD_DIR/fuzz/fuzz_scenario FILE`.
+# SECONDS defaults to 60, BUILD_DIR to build-san in the source tree, the
+# build tools/sanitize.sh runs the tests in (tools/sanitized-build.sh: the
+# whole project instrumented for coverage, AddressSanitizer with leak
+# detection and UndefinedBehaviorSanitizer; kept, so a second run rebuilds
+# only what changed). The seed corpus is copied to a temporary folder:
+# scenarios/ is never written. Any crash, leak, timeout, out-of-memory,
+# uncaught exception or message without file:line fails the script (exit
+# 1); the input that did it is saved in BUILD_DIR/fuzz-artifacts/ and
+# reproduced by `BUILD_DIR/fuzz/fuzz_scenario FILE`.
 set -euo pipefail
 
 seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${2:-${TMPDIR:-/tmp}/vppsim-fuzz-build}
-cxx=${CXX_FUZZ:-clang++}
-
-command -v "$cxx" >/dev/null || { echo "fuzz: $cxx not found (tools/install-deps.sh installs clang)" >&2; exit 1; }
-
-# The flags apply to every library, so that libFuzzer sees the coverage of
-# the reader and the sanitizers check all our code; the target itself adds
-# -fsanitize=fuzzer (fuzz/CMakeLists.txt).
-sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DVPPSIM_FUZZ=ON -DVPPSIM_BUILD_TESTS=OFF \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link $sanitize" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitize" >/dev/null
+build=${2:-$root/build-san}
+. "$root/tools/sanitized-build.sh"
+configure_sanitized_build "$root" "$build"
+# The target itself adds -fsanitize=fuzzer (fuzz/CMakeLists.txt).
 cmake --build "$build" --target fuzz_scenario -j"${JOBS:-2}"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/vppsim-fuzz.XXXXXX")

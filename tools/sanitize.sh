@@ -4,22 +4,19 @@
 #
 #   tools/sanitize.sh [BUILD_DIR]
 #
-# BUILD_DIR defaults to build-asan in the source tree (kept, so a second run
-# rebuilds only what changed). The compiler is the default c++ (gcc), or
-# $CXX. Only our code is instrumented: Debian's libSimTK is not, so memory
-# errors inside it go unseen unless they touch our memory, and its leaks are
-# reported only through the suppressions in tools/lsan.supp. Any sanitizer
-# report makes the test that triggered it fail, and then the script (exit 1).
+# BUILD_DIR defaults to build-san in the source tree (kept, so a second run
+# rebuilds only what changed); tools/fuzz.sh uses the same build
+# (tools/sanitized-build.sh: clang, -O1, ASan + UBSan). Only our code is
+# instrumented: Debian's libSimTK is not, so memory errors inside it go
+# unseen unless they touch our memory, and its leaks are reported only
+# through the suppressions in tools/lsan.supp. Any sanitizer report makes the
+# test that triggered it fail, and then the script (exit 1).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build-asan}
-
-# RelWithDebInfo: -O2 -g, readable stacks at a speed the scenario checks can
-# afford (CMakeLists.txt strips -DNDEBUG, as libSimTK needs).
-flags="-fsanitize=address,undefined -fno-omit-frame-pointer"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
+build=${1:-$root/build-san}
+. "$root/tools/sanitized-build.sh"
+configure_sanitized_build "$root" "$build"
 
 # Set before the build: gtest_discover_tests runs the test binary.
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1

@@ -1,0 +1,26 @@
+# Sourced by tools/sanitize.sh and tools/fuzz.sh: configures the one clang
+# build they share, so that CI compiles the project once for both.
+#
+#   configure_sanitized_build SOURCE_DIR BUILD_DIR
+#
+# Every file is instrumented for AddressSanitizer (leak detection included),
+# UndefinedBehaviorSanitizer (any report is fatal) and libFuzzer's coverage
+# (-fsanitize=fuzzer-no-link: the fuzzer sees the reader's branches; the
+# tests run with it too, it only counts). -O1 with line tables only: the
+# build takes about 4 minutes on 2 cores against 33 for gcc's -O2 -g, and
+# the stacks still name file and line. CMakeLists.txt strips -DNDEBUG, as
+# libSimTK needs. Google Benchmark is left out.
+configure_sanitized_build() {
+  local root=$1 build=$2
+  local cxx=${CXX_SANITIZE:-clang++} cc=${CC_SANITIZE:-clang}
+  command -v "$cxx" >/dev/null || {
+    echo "$cxx not found (tools/install-deps.sh installs clang)" >&2
+    return 1
+  }
+  local sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+    -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link $sanitize" \
+    -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+    -DVPPSIM_FUZZ=ON -DVPPSIM_BUILD_TESTS=ON -DVPPSIM_BUILD_BENCH=OFF >/dev/null
+}
