@@ -366,14 +366,10 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
                              " (tools/install-deps.sh installs it)");
   const fs::path gif(source.gif_path);
   const fs::path folder = gif.parent_path().empty() ? fs::path(".") : gif.parent_path();
-  const std::string temporary = gif.filename().string() + ".tmp";
-  const std::string problem =
-      runGnuplot(folder.string(), "animation.gp", animationScript(frames, source, options, plan, temporary));
-  if (!problem.empty() || !fs::exists(folder / temporary) || fs::file_size(folder / temporary) == 0) {
-    fs::remove(folder / temporary);
-    throw std::runtime_error(problem.empty() ? "gnuplot wrote no " + (folder / temporary).string() : problem);
-  }
-  fs::rename(folder / temporary, gif);
+  const std::string name = gif.filename().string();
+  const std::string problem = runGnuplot(folder.string(), "animation.gp",
+                                         animationScript(frames, source, options, plan, plotTemporary(name)), {name});
+  if (!problem.empty()) throw std::runtime_error(problem);
 
   AnimationReport report;
   report.gif_path = source.gif_path;

@@ -252,8 +252,13 @@ bool compare(const Expectation& e, double v, std::ostringstream& d) {
   return v > e.value;
 }
 
-std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs, bool compare_runs) {
+std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs, bool compare_runs,
+                           std::vector<std::string>& outputs) {
   std::ostringstream g;
+  const auto output = [&](const std::string& file) {
+    outputs.push_back(file);
+    return "set output " + gpString(plotTemporary(file)) + "\n";
+  };
   g << "set datafile separator ','\n"
        "set terminal pngcairo size 1200,800 font ',10'\n"
        "set grid\nset key top right\n"
@@ -294,7 +299,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   // Three rows of panels get the height of two rows at 800 px.
   if (xtslip) g << "set terminal pngcairo size 1200,1150 font ',10'\n";
   if (have_trajectory) {
-    g << "set output 'time_response.png'\nset multiplot layout " << layout << " title '" << title
+    g << output("time_response.png") << "set multiplot layout " << layout << " title '" << title
       << " — time response'\nset xlabel 't (s)'\n";
     panel("trajectory.csv", "1:($5*d)", "lines", "trunk angle {/Symbol f} (deg)");
     panel("trajectory.csv", "1:($8*d)", "lines", "trunk rate d{/Symbol f}/dt (deg/s)");
@@ -306,7 +311,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     }
     g << "unset multiplot\n";
   }
-  g << "set output 'apex_sequence.png'\nset multiplot layout " << layout << " title '" << title
+  g << output("apex_sequence.png") << "set multiplot layout " << layout << " title '" << title
     << " — apex states per hop'\nset xlabel 'hop'\n";
   height_panel("1:3", "linespoints pt 7 ps 0.4");
   panel("apex.csv", "1:($4*d)", "linespoints pt 7 ps 0.4", "trunk angle {/Symbol f} (deg)");
@@ -321,7 +326,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   if (have_trajectory) {
     // [P2] Fig. 4: hip torque against the hip angle psi = phi_l - phi, stance only.
     g << "stance(c) = strcol(2)[1:6] eq 'stance' ? c : NaN\n"
-         "set output 'hip_torque_angle.png'\nunset multiplot\nset key top left\n"
+      << output("hip_torque_angle.png") << "unset multiplot\nset key top left\n"
          "set title '" << title << " — hip torque against hip angle, stance'\n"
          "set xlabel 'hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)'\n";
     g << "set ylabel 'hip torque (N m)'\nplot ";
@@ -331,7 +336,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     g << "\n";
     // [P2] Fig. 3: trunk angle and hip torque over the last whole gait cycle
     // (apex to apex), its time normalised to 1.
-    g << "set output 'gait_cycle.png'\nunset title\nset multiplot layout 2,1 title '" << title
+    g << output("gait_cycle.png") << "unset title\nset multiplot layout 2,1 title '" << title
       << " — last gait cycle, apex to apex'\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
     const auto cycle = [&](const char* column, const char* ylabel) {
       g << "set ylabel '" << ylabel << "'\nplot ";
@@ -355,7 +360,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     // [P2] Fig. 5: GRF vectors from the centre of pressure in the CoM-centred
     // trunk frame (forward = -across, up = along), 1 kN drawn as 0.4 m, and
     // the estimated VPP.
-    g << "set output 'grf_vpp.png'\nset size ratio -1\nset key top right\n"
+    g << output("grf_vpp.png") << "set size ratio -1\nset key top right\n"
          "set title '" << title << " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)'\n"
          "set xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nsc = 0.4 / 1000\n"
          // centre of pressure relative to the CoM, and the trunk angle's sine and cosine
@@ -559,14 +564,46 @@ std::string gpString(const std::string& s) {
   return q + "'";
 }
 
-std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script) {
-  const std::filesystem::path d(dir);
+std::string plotTemporary(const std::string& file) { return file + ".tmp"; }
+
+namespace {
+// A POSIX shell single-quoted word.
+std::string shellWord(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  return q + "'";
+}
+}  // namespace
+
+std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                       const std::vector<std::string>& outputs) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
   writeFileAtomically((d / name).string(), script);
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
-  const std::string cmd = "cd '" + dir + "' && gnuplot '" + name + "' 2>gnuplot.log";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed; see " + (d / "gnuplot.log").string();
-  std::filesystem::remove(d / "gnuplot.log");
+  const auto removeTemporaries = [&] {
+    for (const std::string& f : outputs) fs::remove(d / plotTemporary(f));
+  };
+  const std::string cmd = "cd " + shellWord(dir) + " && gnuplot " + shellWord(name) + " 2>gnuplot.log";
+  if (std::system(cmd.c_str()) != 0) {
+    removeTemporaries();
+    return "gnuplot failed; see " + (d / "gnuplot.log").string();
+  }
+  for (const std::string& f : outputs) {
+    const fs::path drawn = d / plotTemporary(f);
+    if (!fs::exists(drawn) || fs::file_size(drawn) == 0) {
+      removeTemporaries();
+      return "gnuplot drew no " + (d / f).string();
+    }
+  }
+  for (const std::string& f : outputs) fs::rename(d / plotTemporary(f), d / f);
+  fs::remove(d / "gnuplot.log");
   return "";
 }
 
@@ -574,7 +611,9 @@ std::string writePlots(const std::string& dir, const Scenario& sc, const std::ve
   bool simulated = true;
   for (const StudyRun& r : runs) simulated = simulated && r.simulated;
   if (!simulated) return "";
-  return runGnuplot(dir, "plots.gp", apexPlotScript(sc, runs, !sc.variants.empty()));
+  std::vector<std::string> outputs;
+  const std::string script = apexPlotScript(sc, runs, !sc.variants.empty(), outputs);
+  return runGnuplot(dir, "plots.gp", script, outputs);
 }
 
 namespace {

@@ -61,9 +61,15 @@ std::string formatNumber(double v);
 // Writes text to path atomically (temporary file + rename).
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-// Runs gnuplot on script (written to dir/name) inside dir; "" on success,
-// else why not.
-std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script);
+// The name a plot file is drawn to until gnuplot has succeeded (FILE.tmp).
+std::string plotTemporary(const std::string& file);
+// Runs gnuplot on script (written to dir/name) inside dir. The script draws
+// each of `outputs` (file names in dir) to its plotTemporary name; only when
+// gnuplot succeeds and has drawn every one are they renamed into place, so
+// a failed or interrupted run leaves no half-drawn file under a final name.
+// "" on success, else why not.
+std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                       const std::vector<std::string>& outputs);
 // A gnuplot single-quoted string literal of s (a quote is written twice).
 std::string gpString(const std::string& s);
 

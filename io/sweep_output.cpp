@@ -31,17 +31,6 @@ std::string csvField(const std::string& s) {
   return q + '"';
 }
 
-// A POSIX shell single-quoted word.
-std::string shellWord(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
 
 void validate(const SweepResult& r) {
   if (r.axes.empty()) throw std::invalid_argument("sweep result: no axis");
@@ -214,6 +203,7 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
   std::string script;
+  std::vector<std::string> outputs;
   std::string skipped;
   for (std::size_t k = 0; k < r.metrics.size(); ++k) {
     const std::string& m = r.metrics[k];
@@ -227,17 +217,13 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r) {
     const std::string data = (heat ? "sweep_grid_" : "sweep_line_") + stems[k] + ".dat";
     const std::string png = "sweep_" + stems[k] + ".png";
     writeFileAtomically((d / data).string(), heat ? gridData(r, m) : lineData(r, m));
-    script += heat ? heatMapScript(r, m, data, png) : lineScript(r, m, data, png);
+    outputs.push_back(png);
+    script += heat ? heatMapScript(r, m, data, plotTemporary(png)) : lineScript(r, m, data, plotTemporary(png));
   }
   const std::string note = skipped.empty() ? "" : "no plot for " + skipped + ": no point has a value";
   if (script.empty()) return note;
-  writeFileAtomically((d / "sweep_plots.gp").string(), script);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
-  const std::string cmd = "cd " + shellWord(dir) + " && gnuplot sweep_plots.gp 2>gnuplot.log";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed; see " + (d / "gnuplot.log").string();
-  std::filesystem::remove(d / "gnuplot.log");
-  return note;
+  const std::string problem = runGnuplot(dir, "sweep_plots.gp", script, outputs);
+  return problem.empty() ? note : problem;
 }
 
 }  // namespace vppsim

@@ -26,6 +26,7 @@
 
 #include "analysis/parallel.h"
 #include "io/progress.h"
+#include "io/results.h"
 #include "io/sweep_output.h"
 
 namespace vppsim {
@@ -364,6 +365,42 @@ SweepResult mapSweep() {
       r.points.push_back(p);
     }
   return r;
+}
+
+TEST(PlotOutput, ImagesAppearOnlyWhenGnuplotSucceeds) {
+  // runGnuplot: the script draws to FILE.tmp; a run that succeeds renames
+  // every file into place, a run that fails halfway (the second plot reads
+  // a missing file) or draws nothing leaves the old image as it was and no
+  // temporary.
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path dir = fs::temp_directory_path() / "vppsim-plot-output-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto draw = [](const std::string& file, const std::string& data) {
+    return "set terminal pngcairo size 200,150\nset output " + gpString(plotTemporary(file)) +
+           "\nplot " + data + "\n";
+  };
+  EXPECT_EQ(runGnuplot(dir.string(), "ok.gp", draw("a.png", "sin(x)") + draw("b.png", "cos(x)"),
+                       {"a.png", "b.png"}),
+            "");
+  EXPECT_TRUE(havePng(dir / "a.png"));
+  EXPECT_TRUE(havePng(dir / "b.png"));
+  EXPECT_FALSE(fs::exists(dir / "a.png.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "b.png.tmp"));
+
+  const auto old_size = fs::file_size(dir / "a.png");
+  std::ofstream(dir / "a.png", std::ios::app) << "old";  // marks the old image
+  const std::string failed = runGnuplot(
+      dir.string(), "bad.gp", draw("a.png", "cos(x)") + draw("b.png", "'no-such-file.dat'"), {"a.png", "b.png"});
+  EXPECT_NE(failed.find("gnuplot failed"), std::string::npos) << failed;
+  EXPECT_EQ(fs::file_size(dir / "a.png"), old_size + 3);
+  EXPECT_FALSE(fs::exists(dir / "a.png.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "b.png.tmp"));
+
+  const std::string nothing = runGnuplot(dir.string(), "none.gp", "print 1\n", {"c.png"});
+  EXPECT_NE(nothing.find("gnuplot drew no"), std::string::npos) << nothing;
+  EXPECT_FALSE(fs::exists(dir / "c.png"));
+  fs::remove_all(dir);
 }
 
 TEST(SweepOutput, HeatMapsWithGridDataAndContour) {
