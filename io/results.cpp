@@ -617,6 +617,21 @@ std::string writePlots(const std::string& dir, const Scenario& sc, const std::ve
 }
 
 namespace {
+// An apex vector with its component names and units, angles in degrees.
+std::string apexText(const std::vector<std::string>& names, const Eigen::VectorXd& x) {
+  std::ostringstream os;
+  for (std::size_t i = 0; i < names.size() && static_cast<Eigen::Index>(i) < x.size(); ++i) {
+    const std::string& n = names[i];
+    const bool angle = n == "phi" || n == "phi_leg", rate = n == "phidot" || n == "phi_leg_rate";
+    const double v = x[static_cast<Eigen::Index>(i)] * (angle || rate ? 180 / kPi : 1.0);
+    char part[80];
+    std::snprintf(part, sizeof part, "%s%s %.6g %s", i ? ", " : "", n.c_str(), v,
+                  angle ? "deg" : rate ? "deg/s" : n == "y" ? "m" : "m/s");
+    os << part;
+  }
+  return os.str();
+}
+
 std::string settleText(const Metrics& m, const char* name) {
   const double t = m.at(std::string("settling_time.") + name);
   return std::isfinite(t) ? num(std::round(t * 1000) / 1000) + " s" : std::string("not settled");
@@ -664,7 +679,8 @@ void runText(std::ostringstream& os, const StudyRun& run) {
     if (run.stability->ok)
       os << "stability lambda_max " << num(run.stability->eigen.lambda_max) << " ("
          << (run.stability->eigen.lambda_max < 1 ? "asymptotically stable" : "not asymptotically stable")
-         << "), fixed point residual " << num(run.stability->residual) << "\n";
+         << "), fixed point residual " << num(run.stability->residual) << "\n"
+         << "          at S* = " << apexText(run.stability->components, run.stability->fixed_point) << "\n";
     else
       os << "stability failed: " << run.stability->failure << "\n";
   }

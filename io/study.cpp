@@ -111,7 +111,17 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
   ApexState upright;
   upright.y = y0;
   upright.phi = kPi / 2;
-  return apexVector(upright, apexLayoutOf(sc.model.type));
+  const ApexLayout& layout = apexLayoutOf(sc.model.type);
+  Eigen::VectorXd nominal = apexVector(upright, layout);
+  // A search that holds a component (a running gait family, chosen by its
+  // speed) starts from the initial apex's value of it: upright at rest
+  // would find the gait with vx = 0, hopping in place, for every variant.
+  if (!sc.analysis.hold.empty()) {
+    const Eigen::VectorXd initial = apexVector(sc.initial, layout);
+    for (std::size_t i = 0; i < layout.names.size(); ++i)
+      if (layout.names[i] == sc.analysis.hold) nominal[static_cast<Eigen::Index>(i)] = initial[static_cast<Eigen::Index>(i)];
+  }
+  return nominal;
 }
 
 RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory) {

@@ -368,3 +368,47 @@ TEST(AnalysisRobustness, LinearisedSettlingGivesTheSameLimitsWithFewerHops) {
 }
 }  // namespace
 }  // namespace vppsim
+
+namespace vppsim {
+namespace {
+TEST(StudyStability, HeldComponentWithoutAGuessStartsFromTheInitialApex) {
+  // Running at 3 m/s with VPPC and no height control is a gait family; the
+  // stability analysis holds vx. Without a fixed_point guess the search
+  // must find the gait at the initial 3 m/s, not at 0 (hopping in place,
+  // upright at rest, which every hip law shares): the fixed point has vx 3,
+  // maps onto itself, and differs between hip laws.
+  const std::string xml = R"(<scenario name="running">
+  <model type="tslip">
+    <trunk mass="80" inertia="4.58" hip_to_com="0.1"/>
+    <leg rest_length="1" stiffness="16000"/>
+  </model>
+  <control>
+    <leg_placement><vbla mu="0.43"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08"/></hip_torque>
+    <height><none/></height>
+  </control>
+  <initial><apex height="1.115" vx="3"/></initial>
+  <simulate hops="1"/>
+  <analysis><stability hold="vx" exclude_neutral="true"/></analysis>
+</scenario>)";
+  const Scenario sc = readScenarioText(xml, "running.xml");
+  StudyOptions options = studyOptionsOf(sc);
+  options.simulate = false;
+  EXPECT_DOUBLE_EQ(nominalFixedPoint(sc)[2], 3.0);
+  const StudyRun vppc = runStudy(sc, options);
+  ASSERT_TRUE(vppc.stability && vppc.stability->ok) << (vppc.stability ? vppc.stability->failure : "");
+  EXPECT_DOUBLE_EQ(vppc.stability->fixed_point[2], 3.0);
+  EXPECT_LT(vppc.stability->residual, 1e-8);
+  // [P2]'s VPPC running gait: stable once the neutral eigenvalue is set aside.
+  EXPECT_LT(vppc.stability->eigen.lambda_max, 1.0);
+  std::string modulated_xml = xml;
+  const std::string vppc_law = R"(<vppc r_vpp="0.08"/>)";
+  modulated_xml.replace(modulated_xml.find(vppc_law), vppc_law.size(),
+                        R"(<force_modulated_hip k1="250" k2="250" psi1="0" psi2="0" damping="0"/>)");
+  const StudyRun modulated = runStudy(readScenarioText(modulated_xml, "running.xml"), options);
+  ASSERT_TRUE(modulated.stability && modulated.stability->ok)
+      << (modulated.stability ? modulated.stability->failure : "");
+  EXPECT_GT(std::fabs(modulated.stability->fixed_point[3] - vppc.stability->fixed_point[3]), 1e-4);
+}
+}  // namespace
+}  // namespace vppsim
