@@ -15,6 +15,9 @@ constexpr double kProjectionAccuracy = 1e-10;
 // Consecutive rejected steps aimed at a kink before the step size is left
 // to the error estimate alone (measured: 2 or 3 suffice).
 constexpr int kMaxKinkAims = 4;
+// A kink closer to the step start than this many event time tolerances is
+// treated as behind it.
+constexpr double kMinKinkAim = 100;
 
 // The largest position and velocity constraint error of a state.
 double constraintError(const SimTK::System& system, const SimTK::State& s) {
@@ -348,6 +351,10 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   std::vector<double> h_after_event(nh, 0.0);
   int first_step_after = -1;
   int kink_aims = 0;  // consecutive retries aimed at a kink
+  // The step size tried before the first aim at a kink: the dynamics are
+  // as smooth past the kink as before it, so the step after it goes on
+  // from there rather than from the short aimed step.
+  double h_past_kink = 0;
   while (t < set.t_end) {
     const bool last = t + h >= set.t_end;
     if (last) h = set.t_end - t;
@@ -364,18 +371,22 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       // the kink to within tens of microseconds; a retry that still fails
       // places it again on its own, far better, interpolant.
       const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
-      const bool aim = to_kink < (1 - 1e-9) * h && kink_aims < kMaxKinkAims;
+      // A kink at the very start (the step before ended within rounding
+      // short of it) is no reason to shorten the step.
+      const bool aim = to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h &&
+                       kink_aims < kMaxKinkAims;
+      if (aim && h_past_kink == 0) h_past_kink = h;
       h = aim ? to_kink : h * stepFactor(err);
       kink_aims = aim ? kink_aims + 1 : 0;
       if (h < 1e-14 * std::max(1.0, std::fabs(t))) return StepperStop::StepSizeTooSmall;
       continue;
     }
     ++stats_.steps;
-    kink_aims = 0;
-    if (first_step_after >= 0) {
+    // A step aimed at a kink says nothing of the size the phase starts with.
+    if (first_step_after >= 0 && kink_aims == 0)
       h_after_event[first_step_after] = std::min(set.max_step, h * stepFactor(err));
-      first_step_after = -1;
-    }
+    first_step_after = -1;
+    kink_aims = 0;
 
     // Earliest triggered witness in this step, located on the interpolant.
     int fired = -1;
@@ -425,8 +436,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     if (set.after_step) set.after_step();
     if (terminate) return StepperStop::Terminated;
     restart();
-    if (h_after_event[fired] > 0) h = h_after_event[fired];
-    first_step_after = fired;
+    if (handlers_[fired]->marksKink()) {
+      if (h_past_kink > 0) h = h_past_kink;
+    } else {
+      if (h_after_event[fired] > 0) h = h_after_event[fired];
+      first_step_after = fired;
+    }
+    h_past_kink = 0;
   }
   return StepperStop::TimeLimit;
 }

@@ -40,6 +40,17 @@ double hipSpringTorque(const HipSpringSet& springs, double stiffness_scale, doub
   return stiffness_scale * spring + springs.damping * hip_rate;
 }
 
+double hipSpringKinkMargin(const HipSpringSet& springs, double hip_angle) {
+  // The slope in psi changes by k1 at psi1 and by -k2 at psi2; where the
+  // two rest angles coincide, by k1 - k2 there.
+  if (springs.psi1 == springs.psi2)
+    return springs.k1 != springs.k2 ? hip_angle - springs.psi1 : 1.0;
+  double margin = 1.0;
+  if (springs.k1 > 0) margin *= hip_angle - springs.psi1;
+  if (springs.k2 > 0) margin *= hip_angle - springs.psi2;
+  return margin;
+}
+
 double forceModulatedStiffnessForVpp(double r_vpp, double r_com, double leg_length,
                                      double force_norm) {
   checkLegAndNorm(leg_length, force_norm, "forceModulatedStiffnessForVpp");
@@ -77,6 +88,14 @@ ForceModulatedHip::ForceModulatedHip(const HipSpringSet& springs, double force_n
   if (!(std::isfinite(force_norm) && force_norm > 0))
     throw std::invalid_argument("force_modulated_hip: force_norm must be finite and > 0, got " +
                                 std::to_string(force_norm) + " N");
+}
+
+double CompliantHip::kinkMargin(const SignalView& s) const {
+  return hipSpringKinkMargin(springs_, s.hipAngle());
+}
+
+double ForceModulatedHip::kinkMargin(const SignalView& s) const {
+  return hipSpringKinkMargin(springs_, s.hipAngle());
 }
 
 double ForceModulatedHip::stanceTorque(const SignalView& s) const {

@@ -85,6 +85,11 @@ constexpr double kDefaultHipForceNorm = 250.0 * (1.0 + 0.18) / 0.18;
 
 // tau = scale [k1 max(0, psi - psi1) + k2 min(0, psi - psi2)] + d psi' (N m):
 // eq. 8 with scale 1, eqs. 8-9 with scale F_s / F_s^n.
+// The kinks of that torque in psi: at psi1 where k1 engages and at psi2
+// where k2 does (at psi1 = psi2 one kink, none if also k1 = k2: the slope
+// does not change). The margin is the product of psi - psi_i over the
+// kinks, so that it changes sign at each; 1 for none.
+double hipSpringKinkMargin(const HipSpringSet& springs, double hip_angle);
 double hipSpringTorque(const HipSpringSet& springs, double stiffness_scale, double hip_angle,
                        double hip_rate);
 
@@ -108,6 +113,7 @@ class CompliantHip : public HipTorqueLaw {
   static constexpr SensorSet kSensors = kHipAngle | kHipRate;
   SensorSet sensors() const override { return kSensors; }
   double stanceTorque(const SignalView& s) const override;
+  double kinkMargin(const SignalView& s) const override;
 
  private:
   HipSpringSet springs_;
@@ -121,6 +127,7 @@ class ForceModulatedHip : public HipTorqueLaw {
   static constexpr SensorSet kSensors = kLegForce | kHipAngle | kHipRate;
   SensorSet sensors() const override { return kSensors; }
   double stanceTorque(const SignalView& s) const override;
+  double kinkMargin(const SignalView& s) const override;
 
  private:
   HipSpringSet springs_;

@@ -38,6 +38,10 @@ class HipTorqueLaw : public ControlLaw {
  public:
   // Hip torque tau in stance, counter-clockwise on the trunk (N m).
   virtual double stanceTorque(const SignalView& s) const = 0;
+  // Where the torque has a kink (a spring engages): a margin that is zero
+  // there and changes sign across it, as FlightHipLaw::kinkMargin. A smooth
+  // law has no kink: a constant.
+  virtual double kinkMargin(const SignalView& s) const { return 1.0; }
 };
 
 class FlightHipLaw : public ControlLaw {

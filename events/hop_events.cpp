@@ -133,27 +133,34 @@ class PhaseTimeoutEvent : public HopEvent {
   }
 };
 
-// Not a hybrid event: where the XTSLIP flight hip torque enters or leaves
-// its saturation the right-hand side has a kink, and an adaptive step that
-// straddles it fails its error test until it is tiny (measured: up to 20
-// rejected steps after a takeoff). Stopped there, the integration restarts
-// on each side with smooth dynamics. Nothing changes at the event.
-class FlightHipKinkEvent : public WitnessedEvent {
+// Not a hybrid event: where the hip torque law has a kink (a passive hip
+// spring engages in stance, the XTSLIP flight hip torque enters or leaves
+// its saturation) an adaptive step that straddles it fails its error test
+// until it is tiny (measured: up to 20 rejected steps after an XTSLIP
+// takeoff). Stopped there, the integration restarts on each side with
+// smooth dynamics. Nothing changes at the event.
+class KinkEvent : public WitnessedEvent {
  public:
-  FlightHipKinkEvent(const XtslipModel& model, const ControlSet& control)
-      : WitnessedEvent(SimTK::Stage::Velocity), model_(model), control_(control) {
+  explicit KinkEvent(const HopContext& ctx)
+      : WitnessedEvent(SimTK::Stage::Velocity),
+        ctx_(ctx),
+        xtslip_(dynamic_cast<const XtslipModel*>(&ctx.model)) {
     getTriggerInfo().setTriggerOnRisingSignTransition(true);
     getTriggerInfo().setTriggerOnFallingSignTransition(true);
   }
   SimTK::Real witness(const SimTK::State& s) const override {
-    return flightHipKinkMargin(model_, *control_.leg_placement, *control_.flight_hip, s);
+    if (inStance(ctx_.model.phase(s)))
+      return stanceHipKinkMargin(ctx_.model, *ctx_.control.hip_torque, s);
+    // TSLIP's massless leg takes no torque in flight.
+    if (!xtslip_) return 1.0;
+    return flightHipKinkMargin(*xtslip_, *ctx_.control.leg_placement, *ctx_.control.flight_hip, s);
   }
   void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
   bool marksKink() const override { return true; }
 
  private:
-  const XtslipModel& model_;
-  const ControlSet& control_;
+  const HopContext& ctx_;
+  const XtslipModel* xtslip_;  // null for TSLIP
 };
 
 class FallEvent : public HopEvent {
@@ -251,9 +258,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
 std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx) {
   std::vector<WitnessedEvent*> handlers = {
       new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
-      new ApexEvent(ctx), new FallEvent(ctx), new PhaseTimeoutEvent(ctx)};
-  if (const auto* xtslip = dynamic_cast<const XtslipModel*>(&ctx.model))
-    handlers.push_back(new FlightHipKinkEvent(*xtslip, ctx.control));
+      new ApexEvent(ctx), new FallEvent(ctx), new PhaseTimeoutEvent(ctx), new KinkEvent(ctx)};
   for (auto* h : handlers) model.system().addEventHandler(h);
   return handlers;
 }

@@ -14,9 +14,11 @@
 //                    never reaches the ground ("no_touchdown") or takeoff
 //                    never comes ("no_takeoff", e.g. a damped leg that has
 //                    come to rest); a hop phase lasts well under a second
-//   flight hip kink  XTSLIP only, not logged: the flight hip torque enters
-//                    or leaves its saturation (FlightHipLaw::kinkMargin);
-//                    the integration restarts there, nothing else changes
+//   kink             not logged: a hip spring engages in stance
+//                    (HipTorqueLaw::kinkMargin) or the XTSLIP flight hip
+//                    torque enters or leaves its saturation
+//                    (FlightHipLaw::kinkMargin); the integration restarts
+//                    there, nothing else changes
 //
 // Each witness is active only in its phase (a constant 1 elsewhere), so an
 // event can only follow the one before it. The handlers are driven either by
@@ -102,8 +104,8 @@ double verticalGrf(const HopContext& ctx, const SimTK::State& s);
 // Returns true when the run should stop.
 bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
 
-// Adds the handlers (six, and the kink for XTSLIP) to the model's system
-// (which owns them) and returns them in a fixed order for the integrator.
+// Adds the seven handlers to the model's system (which owns them) and
+// returns them in a fixed order for the integrator.
 std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx);
 
 }  // namespace vppsim

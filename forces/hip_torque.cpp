@@ -12,4 +12,9 @@ double stanceHipTorque(const LeggedModel& model, const HipTorqueLaw& law, const 
   return stanceHipTorque(law, model.stanceSignals(s, model.stanceLeg(s)));
 }
 
+double stanceHipKinkMargin(const LeggedModel& model, const HipTorqueLaw& law, const SimTK::State& s) {
+  if (!inStance(model.phase(s))) return 1.0;
+  return law.kinkMargin(SignalView(model.stanceSignals(s, model.stanceLeg(s)), law.sensors()));
+}
+
 }  // namespace vppsim

@@ -13,5 +13,8 @@ namespace vppsim {
 double stanceHipTorque(const LeggedModel& model, const HipTorqueLaw& law, const SimTK::State& s);
 // The same from stance signals already read.
 double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals);
+// The law's kink margin at this state (HipTorqueLaw::kinkMargin); a
+// constant 1 outside stance.
+double stanceHipKinkMargin(const LeggedModel& model, const HipTorqueLaw& law, const SimTK::State& s);
 
 }  // namespace vppsim

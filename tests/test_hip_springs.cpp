@@ -81,6 +81,41 @@ TEST(HipSpringCompliant, Type2DeadZoneHandComputed) {
   EXPECT_NEAR(stance(law, 0.0, -6.0 * kDeg, 0.0), -70.0 * kPi / 9.0, kRel * 25.0);
 }
 
+TEST(HipSpringCompliant, KinkMarginChangesSignWhereASpringEngages) {
+  // Type 1 (psi1 = -5deg, psi2 = 5deg): kinks at both rest angles; the
+  // margin (psi - psi1)(psi - psi2) is negative between them, positive
+  // outside, zero at each. Where the margin changes sign the torque's slope
+  // does: 600 N m/rad inside (both springs), 300 outside.
+  const CompliantHip type1(kType1);
+  const auto margin = [](const HipTorqueLaw& law, double psi) {
+    Signals s;
+    s.hip_angle = psi;
+    return law.kinkMargin(SignalView(s, law.sensors()));
+  };
+  EXPECT_NEAR(margin(type1, 0.0), -25.0 * kDeg * kDeg, 1e-15);
+  EXPECT_NEAR(margin(type1, 10.0 * kDeg), 75.0 * kDeg * kDeg, 1e-15);
+  EXPECT_NEAR(margin(type1, -5.0 * kDeg), 0.0, 1e-18);
+  EXPECT_NEAR(margin(type1, 5.0 * kDeg), 0.0, 1e-18);
+  const double h = 1e-6;
+  const auto slope = [&](double psi) {
+    return (stance(type1, 0.0, psi + h, 0.0) - stance(type1, 0.0, psi - h, 0.0)) / (2 * h);
+  };
+  EXPECT_NEAR(slope(0.0), 600.0, 1e-6);
+  EXPECT_NEAR(slope(10.0 * kDeg), 300.0, 1e-6);
+  // Type 2 (dead zone between psi2 = -2deg and psi1 = 2deg): (0 - 2deg)
+  // (0 + 2deg) = -4 deg^2 in the dead zone, where no spring acts, and
+  // (1deg)(5deg) at 3deg.
+  EXPECT_NEAR(margin(CompliantHip(kType2), 0.0), -4.0 * kDeg * kDeg, 1e-15);
+  EXPECT_NEAR(margin(CompliantHip(kType2), 3.0 * kDeg), 5.0 * kDeg * kDeg, 1e-15);
+  // Equal springs meeting at one rest angle make a linear spring: no kink.
+  HipSpringSet linear{250, 250, 0, 0, 0};
+  EXPECT_EQ(margin(CompliantHip(linear), -0.3), margin(CompliantHip(linear), 0.3));
+  // Unequal ones meeting there: one kink, at that angle.
+  HipSpringSet unequal{250, 100, 0.1, 0.1, 0};
+  EXPECT_NEAR(margin(CompliantHip(unequal), 0.3), 0.2, 1e-15);
+  EXPECT_NEAR(margin(CompliantHip(unequal), -0.3), -0.4, 1e-15);
+}
+
 TEST(HipSpringCompliant, SpringIsRestoringAndDamperDissipates) {
   // The hip delivers P = tau phi' - tau phi_l' = -tau psi' (tau on the
   // trunk, -tau on the leg). Restoring springs: tau = +dV/dpsi with
