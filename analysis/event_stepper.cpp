@@ -234,18 +234,28 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
                                                           theta1 * (dense_[6][i] + theta * dense_[7][i]))))));
 }
 
-double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double wlo,
-                                    double whi, double time_tol) {
+double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double hi,
+                                    double wlo, double whi, double time_tol) {
   // Illinois: keep [lo, hi] bracketing the sign change.
-  double lo = t, hi = t + h;
+  double lo = t;
   int side = 0;
   while (hi - lo > time_tol) {
     double tm = (lo * whi - hi * wlo) / (whi - wlo);
     if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+    // Once one end has converged to the root, the secant keeps landing
+    // next to it, and the witness there is rounding noise: the bracket
+    // would shrink only by the halvings (about ten more iterates, measured).
+    // A trial half a tolerance inside that end closes the bracket at once.
+    const double guard = 0.5 * time_tol;
+    if (tm - lo < guard)
+      tm = lo + guard;
+    else if (hi - tm < guard)
+      tm = hi - guard;
     prepareDenseOutput(s, t, h);
     interpolate((tm - t) / h, ytmp_);
     const double wm = witness(s, j, tm, ytmp_);
-    if ((wm < 0) == (wlo < 0) && wm != 0) {
+    if (wm == 0) return tm;
+    if ((wm < 0) == (wlo < 0)) {
       lo = tm, wlo = wm;
       if (side == -1) whi *= 0.5;
       side = -1;
@@ -274,10 +284,11 @@ double EventStepper::kinkCrossing(SimTK::State& s, double t, double h, double ti
     if (linear < earliest) earliest = linear, first = j, w_first = w1;
   }
   if (first < 0) return t + h;
-  return locateCrossing(s, first, t, h, w0_[first], w_first, time_tol);
+  return locateCrossing(s, first, t, h, t + h, w0_[first], w_first, time_tol);
 }
 
 double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
+  ++stats_.witness_evaluations;
   loadState(s, t, y);
   system_.realize(s, handlers_[handler]->getRequiredStage());
   return handlers_[handler]->witness(s);
@@ -393,13 +404,25 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     double t_event = t + h;
     // The FSAL evaluation left (t + h, y1) realized in the state.
     for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
-    for (int j = 0; j < nh; ++j) {
-      if (!crossed(j, w0_[j], w1_[j])) continue;
-      const double hi = locateCrossing(s, j, t, h, w0_[j], w1_[j], time_tol);
-      if (hi < t_event || fired < 0) {
-        t_event = hi;
-        fired = j;
+    // The likeliest first (by the linear interpolation of the witness)
+    // is located on the whole step; every other crossing only if its
+    // witness has already crossed at the event found so far (a flight step
+    // past the touchdown sees the hip cross the ground as well).
+    crossings_.clear();
+    for (int j = 0; j < nh; ++j)
+      if (crossed(j, w0_[j], w1_[j])) crossings_.push_back({w0_[j] / (w0_[j] - w1_[j]), j});
+    std::sort(crossings_.begin(), crossings_.end());
+    for (const auto& [linear, j] : crossings_) {
+      double hi = t + h, whi = w1_[j];
+      if (fired >= 0) {
+        prepareDenseOutput(s, t, h);
+        interpolate((t_event - t) / h, ytmp_);
+        whi = witness(s, j, t_event, ytmp_);
+        if (!crossed(j, w0_[j], whi)) continue;
+        hi = t_event;
       }
+      t_event = locateCrossing(s, j, t, h, hi, w0_[j], whi, time_tol);
+      fired = j;
     }
 
     if (fired < 0) {

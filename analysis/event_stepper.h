@@ -40,10 +40,15 @@
 // tolerance of min(1e-10, acc/1000) s, and the state handed to the handler
 // is the interpolant's there (a fresh RK step to the event time cost 6
 // realisations per event and changed the apex states after 10 hops by less
-// than the integration error).
+// than the integration error). A trial point is kept half a tolerance
+// inside the bracket, so that an end converged onto the root closes it
+// instead of the halvings; of several crossings in one step the likeliest
+// first is located, the others only if they have crossed by then. Together
+// 45.6 -> 32.9 witness evaluations per TSLIP hop.
 #pragma once
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include <Simbody.h>
@@ -73,6 +78,7 @@ struct StepperStats {
   long steps = 0;           // accepted steps
   long rejected = 0;
   long realizations = 0;    // realize(Acceleration) calls
+  long witness_evaluations = 0;  // witnesses realized off the step ends (event location)
   long events = 0;
 };
 
@@ -118,10 +124,11 @@ class EventStepper {
   // Whether handler j's witness crossed zero from w0 to w1 in its trigger
   // direction.
   bool crossed(int j, double w0, double w1) const;
-  // The time just past the zero of handler j's witness in the step [t, t + h]
-  // (wlo, whi its values at the ends), located on the step's interpolant.
-  double locateCrossing(SimTK::State& s, int j, double t, double h, double wlo, double whi,
-                        double time_tol);
+  // The time just past the zero of handler j's witness in [t, hi] within
+  // the step [t, t + h] (wlo, whi its values at t and hi), located on the
+  // step's interpolant.
+  double locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo,
+                        double whi, double time_tol);
   // The time just past the first kink (WitnessedEvent::marksKink) in the
   // rejected step [t, t + h], or t + h for none.
   double kinkCrossing(SimTK::State& s, double t, double h, double time_tol);
@@ -137,6 +144,7 @@ class EventStepper {
   std::vector<std::vector<double>> dense_;  // continuous extension coefficients
   bool dense_ready_ = false;
   std::vector<double> w0_, w1_;             // witness values at step ends
+  std::vector<std::pair<double, int>> crossings_;  // (linear estimate, handler) in a step
   StepperStats stats_;
 };
 

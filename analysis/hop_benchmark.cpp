@@ -48,6 +48,7 @@ std::vector<HopBenchmarkRow> benchmarkHops(const HopBenchmarkCase& c, const HopB
       row.steps_per_hop = static_cast<double>(r.stats.steps) / n;
       row.rejected_per_hop = static_cast<double>(r.stats.rejected) / n;
       row.realizations_per_hop = static_cast<double>(r.stats.realizations) / n;
+      row.witness_evaluations_per_hop = static_cast<double>(r.stats.witness_evaluations) / n;
     }
     rows.push_back(row);
   }

@@ -36,6 +36,7 @@ struct HopBenchmarkRow {
   double steps_per_hop = 0;
   double rejected_per_hop = 0;  // rejected integration steps
   double realizations_per_hop = 0;
+  double witness_evaluations_per_hop = 0;  // each realizes to the witness's stage only
   double apex_error = 0;  // max |S_10 - S_10(reference)|
   int hops = 0;           // hops actually timed (fewer if the run ended early)
 };

@@ -229,19 +229,21 @@ int animateCommand(const std::string& dir, const AnimationOptions& options) {
 int benchCommand(int hops) {
   HopBenchmarkSettings settings;
   settings.hops = hops;
-  std::printf("ms per hop (fastest of %d repetitions of %d hops), integration steps and realize()\n"
-              "calls per hop, and the largest apex-state error after %d hops against accuracy %.0e\n",
+  std::printf("ms per hop (fastest of %d repetitions of %d hops), integration steps, realize()\n"
+              "calls for derivatives and witness evaluations (event location) per hop, and the\n"
+              "largest apex-state error after %d hops against accuracy %.0e\n",
               settings.repetitions, hops, settings.error_hops, settings.reference_accuracy);
-  std::printf("%-8s %-10s %-9s %-10s %-13s %-12s %s\n", "model", "accuracy", "ms/hop", "steps/hop",
-              "rejected/hop", "realize/hop", "apex error after 10 hops");
+  std::printf("%-8s %-10s %-9s %-10s %-13s %-12s %-12s %s\n", "model", "accuracy", "ms/hop", "steps/hop",
+              "rejected/hop", "realize/hop", "witness/hop", "apex error after 10 hops");
   for (const char* file : {kBenchScenario, kBenchXtslipScenario}) {
     const Scenario sc = readScenarioFile(file);
     const HopBenchmarkCase c{sc.name, sc.model, ControlSelection(sc.control.begin(), sc.control.end()),
                              sc.initial};
     for (const HopBenchmarkRow& row : benchmarkHops(c, settings))
-      std::printf("%-8s %-10.0e %-9.3f %-10.1f %-13.2f %-12.1f %.2e\n",
+      std::printf("%-8s %-10.0e %-9.3f %-10.1f %-13.2f %-12.1f %-12.1f %.2e\n",
                   sc.model.type == ModelType::Xtslip ? "XTSLIP" : "TSLIP", row.accuracy, row.ms_per_hop,
-                  row.steps_per_hop, row.rejected_per_hop, row.realizations_per_hop, row.apex_error);
+                  row.steps_per_hop, row.rejected_per_hop, row.realizations_per_hop,
+                  row.witness_evaluations_per_hop, row.apex_error);
   }
   std::printf("TSLIP: %s; XTSLIP: %s (the base scenarios, VPPC-FP with height control)\n",
               kBenchScenario, kBenchXtslipScenario);

@@ -121,6 +121,48 @@ TEST(EventStepper, EventIsLocatedAtTheClosedFormTime) {
     }
 }
 
+// A second witness, x + 0.1 m falling through zero, crosses at t2 with
+// cos(w t2) = -1/3 (t2 = 0.3822 s), after x's zero at t* = 0.3142 s.
+class LaterCrossing : public WitnessedEvent {
+ public:
+  LaterCrossing() : WitnessedEvent(SimTK::Stage::Position) {
+    getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    getTriggerInfo().setTriggerOnFallingSignTransition(true);
+  }
+  SimTK::Real witness(const SimTK::State& s) const override { return s.getQ()[0] + 0.1; }
+  void handleEvent(SimTK::State&, SimTK::Real, bool& terminate) const override {
+    fired = true;
+    terminate = true;
+  }
+  mutable bool fired = false;
+};
+
+TEST(EventStepper, LocatesTheFirstCrossingInFewEvaluations) {
+  // With one step over both crossings (max_step 0.5 s, a loose accuracy so
+  // that the step is long), the first is located and the second is only
+  // checked at it: its witness has not crossed there yet, so it is not
+  // located at all (locating it too took 13 evaluations, against 6).
+  Oscillator o;
+  auto* later = new LaterCrossing;  // owned by the system
+  o.system.addEventHandler(later);
+  o.state = o.system.realizeTopology();
+  o.state.updQ()[0] = kAmplitude;
+  o.state.updU()[0] = 0.0;
+  EventStepper stepper(o.system, {later, o.event});
+  StepperSettings settings;
+  settings.accuracy = 1e-4;
+  settings.t_end = 10.0;
+  stepper.run(o.state, settings);
+  const double t_star = kPi / (2 * kOmega);
+  std::printf("[EventStepper] first crossing at %.12f s (t* %.12f s) after %ld steps and %ld witness "
+              "evaluations\n", o.state.getTime(), t_star, stepper.stats().steps,
+              stepper.stats().witness_evaluations);
+  EXPECT_FALSE(later->fired);
+  EXPECT_EQ(stepper.stats().events, 1);
+  EXPECT_NEAR(o.state.getTime(), t_star, 1e-4);
+  EXPECT_LE(stepper.stats().witness_evaluations, 8);
+}
+
 TEST(EventStepper, SamplesFromTheDenseOutputFollowTheClosedForm) {
   // Trajectory samples every 0.01 s come from the interpolant between steps
   // (no extra steps): each must match the closed form to the tolerance scale.
