@@ -354,13 +354,18 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   }
 
   double h = initialStep(s, t, set.max_step, acc);
-  // The step size each event's phase started with last time (0: not yet),
-  // and the event whose phase's first step is still to be accepted (-1:
-  // none). Hops repeat nearly, so the step after the same event the hop
-  // before is a far better start than the last step of the phase that
-  // just ended (a flight's step in a stance gets rejected).
-  std::vector<double> h_after_event(nh, 0.0);
-  int first_step_after = -1;
+  // Hops repeat nearly: the phase after an event (not a kink) takes the
+  // steps it took the last time, each the size its error called for
+  // (h 0.9 err^(-1/8); 0 for a step aimed at a kink, which says nothing).
+  // The first step of a phase starts from there, rather than from the last
+  // step of the phase that just ended (a flight's step in a stance gets
+  // rejected), and no later step is proposed larger than its counterpart
+  // (the step-size control cannot see late stance get harder, and was
+  // rejected there once a hop). phase_steps[j] is the phase after event j
+  // the last time, recording[j] the one under way.
+  std::vector<std::vector<double>> phase_steps(nh), recording(nh);
+  int phase_event = -1;       // the event the current phase began with; -1: none yet
+  std::size_t phase_step = 0; // accepted steps in it so far
   int kink_aims = 0;  // consecutive retries aimed at a kink
   // The step size tried before the first aim at a kink: the dynamics are
   // as smooth past the kink as before it, so the step after it goes on
@@ -393,10 +398,10 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       continue;
     }
     ++stats_.steps;
-    // A step aimed at a kink says nothing of the size the phase starts with.
-    if (first_step_after >= 0 && kink_aims == 0)
-      h_after_event[first_step_after] = std::min(set.max_step, h * stepFactor(err));
-    first_step_after = -1;
+    if (phase_event >= 0) {
+      recording[phase_event].push_back(kink_aims == 0 ? std::min(set.max_step, h * stepFactor(err)) : 0.0);
+      ++phase_step;
+    }
     kink_aims = 0;
 
     // Earliest triggered witness in this step, located on the interpolant.
@@ -442,6 +447,9 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
         restart();
       }
       h = std::min(set.max_step, h * stepFactor(err));
+      if (phase_event >= 0 && phase_step < phase_steps[phase_event].size() &&
+          phase_steps[phase_event][phase_step] > 0)
+        h = std::min(h, phase_steps[phase_event][phase_step]);
       if (set.after_step) set.after_step();
       continue;
     }
@@ -462,8 +470,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     if (handlers_[fired]->marksKink()) {
       if (h_past_kink > 0) h = h_past_kink;
     } else {
-      if (h_after_event[fired] > 0) h = h_after_event[fired];
-      first_step_after = fired;
+      if (phase_event >= 0) {
+        phase_steps[phase_event].swap(recording[phase_event]);
+        recording[phase_event].clear();
+      }
+      phase_event = fired;
+      phase_step = 0;
+      if (!phase_steps[fired].empty() && phase_steps[fired][0] > 0) h = phase_steps[fired][0];
     }
     h_past_kink = 0;
   }

@@ -24,11 +24,14 @@
 //   |y1_i|)); step factor 0.9 err^(-1/5) clamped to [0.2, 5].
 // Both scale the error of component i by acc + acc max(|y0_i|, |y1_i|),
 // and start with Hairer's initial step (II.4: from |y0|, |f0| and a
-// difference estimate of |y''|). After an event the first step is the
-// one the same event's phase started with last time, corrected by its error
-// (h_0 * 0.9 err^(-1/8)): hops repeat nearly, and the step the phase before
-// ended with (a flight's 0.1 s in a stance) was rejected about once a hop.
-// Going on from the step before, TSLIP rejected 2.0 steps a hop, 1.1 now;
+// difference estimate of |y''|). Hops repeat nearly, so the phase after an
+// event remembers its steps for the next time: each the size its error
+// called for (h 0.9 err^(-1/8)). The phase's first step starts from its
+// counterpart (the step the phase before ended with, a flight's 0.1 s in a
+// stance, was rejected about once a hop), and no later step is proposed
+// larger than its counterpart (late stance gets harder faster than the
+// step-size control sees). TSLIP rejected 2.0 steps a hop going on from the
+// step before, 1.05 with the first step remembered, 0.06 with all of them;
 // Hairer's starting step after every event rejected no fewer and cost a
 // realisation more.
 // A kink of the dynamics (a torque that saturates: WitnessedEvent::
