@@ -240,17 +240,15 @@ double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, 
   double lo = t;
   int side = 0;
   while (hi - lo > time_tol) {
-    double tm = (lo * whi - hi * wlo) / (whi - wlo);
-    if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
-    // Once one end has converged to the root, the secant keeps landing
-    // next to it, and the witness there is rounding noise: the bracket
-    // would shrink only by the halvings (about ten more iterates, measured).
-    // A trial half a tolerance inside that end closes the bracket at once.
+    // Once one end has converged to the root, the secant lands on it (or
+    // past it, by rounding), and the bracket would shrink only by the
+    // halvings: about ten more iterates, measured. A trial kept half a
+    // tolerance inside the ends closes the bracket at once. (The bracket is
+    // wider than the tolerance, so the clamp is not empty.)
     const double guard = 0.5 * time_tol;
-    if (tm - lo < guard)
-      tm = lo + guard;
-    else if (hi - tm < guard)
-      tm = hi - guard;
+    double tm = (lo * whi - hi * wlo) / (whi - wlo);
+    if (!std::isfinite(tm)) tm = 0.5 * (lo + hi);
+    tm = std::clamp(tm, lo + guard, hi - guard);
     prepareDenseOutput(s, t, h);
     interpolate((tm - t) / h, ytmp_);
     const double wm = witness(s, j, tm, ytmp_);

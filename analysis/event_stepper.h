@@ -47,7 +47,7 @@
 // inside the bracket, so that an end converged onto the root closes it
 // instead of the halvings; of several crossings in one step the likeliest
 // first is located, the others only if they have crossed by then. Together
-// 45.6 -> 32.9 witness evaluations per TSLIP hop.
+// 45.6 -> 25.4 witness evaluations per TSLIP hop.
 #pragma once
 
 #include <functional>
