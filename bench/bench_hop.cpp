@@ -21,12 +21,13 @@ void hops(benchmark::State& state, const char* file) {
   settings.hops = 20;
   settings.max_time = 1e3;
   settings.accuracy = accuracy;
-  long done = 0, steps = 0, realizations = 0;
+  long done = 0, steps = 0, realizations = 0, witness_evaluations = 0;
   for (auto _ : state) {
     const RunResult r = hopper.run(sc.initial, settings);
     done += static_cast<long>(r.apexes.size()) - 1;
     steps += r.stats.steps;
     realizations += r.stats.realizations;
+    witness_evaluations += r.stats.witness_evaluations;
   }
   state.SetItemsProcessed(done);
   // Seconds per hop, printed with an SI prefix ("2.3m" is 2.3 ms).
@@ -34,6 +35,7 @@ void hops(benchmark::State& state, const char* file) {
       static_cast<double>(done), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["steps_per_hop"] = static_cast<double>(steps) / done;
   state.counters["realize_per_hop"] = static_cast<double>(realizations) / done;
+  state.counters["witness_per_hop"] = static_cast<double>(witness_evaluations) / done;
 }
 
 void BM_TslipHop(benchmark::State& state) { hops(state, VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml"); }
