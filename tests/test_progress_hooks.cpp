@@ -14,6 +14,7 @@
 
 #include "analysis/hopper.h"
 #include "analysis/robustness.h"
+#include "map_support.h"
 #include "io/scenario.h"
 #include "io/study.h"
 
@@ -23,15 +24,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
 
-// S_{k+1} - S* = diag(lambda) (S_k - S*).
-ReturnMap linearMap(const Eigen::VectorXd& fixed, const Eigen::VectorXd& lambda) {
-  return [fixed, lambda](const Eigen::VectorXd& s) {
-    MapStep step;
-    step.ok = true;
-    step.next = fixed + lambda.cwiseProduct(s - fixed);
-    return step;
-  };
-}
+using test_support::linearMap;
 
 // --- searchLimit: once per probe, probes_left an upper bound down to 0 -----------
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "analysis/robustness.h"
+#include "map_support.h"
 
 namespace vppsim {
 namespace {
@@ -28,15 +29,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// S_{k+1} - S* = diag(lambda) (S_k - S*).
-ReturnMap linearMap(const Eigen::VectorXd& fixed, const Eigen::VectorXd& lambda) {
-  return [fixed, lambda](const Eigen::VectorXd& s) {
-    MapStep step;
-    step.ok = true;
-    step.next = fixed + lambda.cwiseProduct(s - fixed);
-    return step;
-  };
-}
+using test_support::linearMap;
 
 ProbeSpec scalarSpec(double w, int horizon, int hold_hops) {
   ProbeSpec spec;
