@@ -22,6 +22,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${2:-$root/build-san}
 . "$root/tools/sanitized-build.sh"
 configure_sanitized_build "$root" "$build"
+export_symbolizer
 # The target itself adds -fsanitize=fuzzer (fuzz/CMakeLists.txt).
 cmake --build "$build" --target fuzz_scenario -j"${JOBS:-2}"
 

@@ -16,6 +16,7 @@ packages=(
   gnuplot-nox                       # PNG plots of every run
   libopenmpi-dev openmpi-bin        # MPI for distributed sweeps (mpirun); vppsim builds without it
   clang libclang-rt-14-dev          # libFuzzer and its sanitizer runtimes (tools/fuzz.sh)
+  llvm-14                           # llvm-symbolizer: sanitizer stacks with names (tools/lsan.supp matches them)
 )
 
 missing=()

@@ -17,6 +17,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-san}
 . "$root/tools/sanitized-build.sh"
 configure_sanitized_build "$root" "$build"
+export_symbolizer
 
 # Set before the build: gtest_discover_tests runs the test binary.
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1

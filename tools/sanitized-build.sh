@@ -24,3 +24,23 @@ configure_sanitized_build() {
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
     -DVPPSIM_FUZZ=ON -DVPPSIM_BUILD_TESTS=ON -DVPPSIM_BUILD_BENCH=OFF >/dev/null
 }
+
+# The sanitizer runtimes name the frames of a report through llvm-symbolizer.
+# Without it the frames are bare addresses, and tools/lsan.supp, which
+# recognises third-party leaks by function name, matches nothing: a leak in
+# Open MPI then fails the suite. It is looked up at a fixed place (llvm-14,
+# installed by tools/install-deps.sh) rather than on PATH, and exported as
+# ASAN_SYMBOLIZER_PATH; missing, it is an error that says what to install.
+export_symbolizer() {
+  local candidate
+  for candidate in ${ASAN_SYMBOLIZER_PATH:-} /usr/lib/llvm-14/bin/llvm-symbolizer /usr/bin/llvm-symbolizer-14; do
+    if [ -x "$candidate" ]; then
+      export ASAN_SYMBOLIZER_PATH=$candidate
+      return 0
+    fi
+  done
+  echo "llvm-symbolizer not found (looked for /usr/lib/llvm-14/bin/llvm-symbolizer):" \
+    "without it sanitizer reports have no function names and tools/lsan.supp cannot match;" \
+    "tools/install-deps.sh installs it (Debian package llvm-14)" >&2
+  return 1
+}
