@@ -7,10 +7,15 @@
 #include "io/scenario.h"
 
 #include "analysis/metrics.h"
+#include "io/text_rules.h"
 #include "bodies/legged_model.h"
 #include "controllers/vpp_adaptation.h"
 
 #include <tinyxml2.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -33,6 +38,23 @@ using tinyxml2::XMLNode;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
+
+// The finest integration accuracy the event stepper can honour. Steps and
+// event times are doubles near t <= max_time (1e5 s): their spacing is
+// about t * 2.2e-16, and DOP853's error estimate and the event bracket
+// (accuracy * 1e-3) need headroom above it, or the stepper cannot resolve a
+// step and never ends. 1e-12 is about 4500 machine epsilons.
+constexpr double kFinestAccuracy = 1e-12;
+// The smallest central-difference step of the stability analysis: x +- h
+// must differ from x by many units in the last place for apex states up to
+// 100 (spacing 1.4e-14), or the difference quotient is 0/0.
+constexpr double kFinestJacobianStep = 1e-10;
+// Robustness searches: a bisection stops once its interval is below the
+// tolerance, which must stay far above the spacing of doubles at the caps
+// (<= 100) or the interval never shrinks; a coarse scan makes cap / step
+// probes, so the step bounds the work to at most 1e5 probes per limit.
+constexpr double kFinestRobustnessTolerance = 1e-6;
+constexpr double kFinestRobustnessStep = 1e-3;
 
 // A non-numeric attribute: any non-empty text when choices is empty, else
 // one of choices. Absent and not required: default_value.
@@ -80,7 +102,7 @@ const std::vector<ParamSpec>& simulateSpecs() {
   static const std::vector<ParamSpec> specs = {
       {"hops", Unit::Count, 20, 1, 1e6, true, true, "apex-to-apex hops to simulate"},
       {"max_time", Unit::Second, 60.0, 0.0, 1e5, false, true, "simulated time limit"},
-      {"accuracy", Unit::None, 1e-8, 1e-14, 1e-2, true, true, "relative integration accuracy"},
+      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-2, true, true, "relative integration accuracy"},
   };
   return specs;
 }
@@ -104,7 +126,7 @@ const std::vector<ParamSpec>& outputSpecs() {
 
 const std::vector<ParamSpec>& analysisSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"accuracy", Unit::None, 1e-10, 1e-14, 1e-4, true, true,
+      {"accuracy", Unit::None, 1e-10, kFinestAccuracy, 1e-4, true, true,
        "integration accuracy of the apex map in the analyses"},
   };
   return specs;
@@ -131,7 +153,7 @@ std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& stabilitySpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"steps", Unit::None, kNoDefault, 0.0, 1.0, false, true,
+      {"steps", Unit::None, kNoDefault, kFinestJacobianStep, 1.0, true, true,
        "central-difference steps, one per apex component (SI, rad); default 1e-4 each", true},
   };
   return specs;
@@ -173,6 +195,10 @@ const std::vector<ExpectSchema>& expectSchemas() {
   };
   return schemas;
 }
+
+// Input text for a message, in double quotes: at most kMaxQuotedLength
+// bytes, control characters and bytes that are not UTF-8 escaped.
+std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(text) + "\""; }
 
 std::string join(const std::vector<std::string>& names) {
   if (names.empty()) return "none";
@@ -233,7 +259,7 @@ std::vector<std::string> splitPath(const std::string& path) {
 
 std::string overrideText(const Override& o) {
   if (!o.origin.empty()) return o.origin;
-  return "--set " + (o.text.empty() ? o.path + "@" + o.attribute + "=" + o.value : o.text);
+  return "--set " + quotedForMessage(o.text.empty() ? o.path + "@" + o.attribute + "=" + o.value : o.text);
 }
 
 std::vector<std::string> words(const std::string& text) {
@@ -293,6 +319,7 @@ class Reader {
     Scenario s;
     checkAttributes(root, {"name"});
     s.name = text(root, {"name", true, "", {}});
+    if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
     const Children c =
         children(root, {"description", "model", "control", "initial", "simulate", "output",
                         "analysis", "compare", "sweep", "expect"});
@@ -327,10 +354,10 @@ class Reader {
     try {
       o = parseOverride(path + "=" + value);
     } catch (const ScenarioError&) {
-      failAttr(e, "path", "got \"" + path + "\"; expected path@attribute, e.g. "
+      failAttr(e, "path", "got " + inQuotes(path) + "; expected path@attribute, e.g. "
                           "control/leg_placement/vbla@mu");
     }
-    o.origin = where(e) + ": <set path=\"" + path + "\" value=\"" + value + "\">";
+    o.origin = where(e) + ": <set path=" + inQuotes(path) + " value=" + inQuotes(value) + ">";
     return o;
   }
 
@@ -342,17 +369,21 @@ class Reader {
     std::set<std::string> names;
     for (const XMLElement* v = e->FirstChildElement(); v; v = v->NextSiblingElement()) {
       if (std::strcmp(v->Name(), "variant") != 0)
-        failElem(e, std::string("unknown element <") + v->Name() + ">; allowed: variant", v);
+        failElem(e, "unknown element <" + quotedForMessage(v->Name()) + ">; allowed: variant", v);
+      if (list.size() == kMaxVariants)
+        failElem(e, "has more than " + std::to_string(kMaxVariants) + " <variant>s, the most a comparison may have",
+                 v);
       checkAttributes(v, {"name"});
       checkNoText(v);
       const std::string name = text(v, {"name", true, "", {}});
+      if (const std::string problem = nameProblem(name); !problem.empty()) failAttr(v, "name", problem);
       if (!names.insert(name).second)
-        failAttr(v, "name", "duplicate variant name \"" + name + "\"; names must be unique");
+        failAttr(v, "name", "duplicate variant name " + inQuotes(name) + "; names must be unique");
       for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement()) {
         if (std::strcmp(c->Name(), "set") == 0)
           setOverride(c);
         else if (std::strcmp(c->Name(), "control") != 0)
-          failElem(v, std::string("unknown element <") + c->Name() + ">; allowed: set, control", c);
+          failElem(v, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: set, control", c);
       }
       list.push_back(v);
     }
@@ -370,14 +401,14 @@ class Reader {
     for (const std::string& m : words(metrics)) {
       bool known = false;
       for (const auto& name : allMetricNames()) known = known || name == m;
-      if (!known) failAttr(e, "metrics", "unknown metric \"" + m + "\"; known: " + join(allMetricNames()));
+      if (!known) failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
       o.metrics.push_back(m);
     }
     if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
     std::set<std::string> paths;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
       if (std::strcmp(p->Name(), "parameter") != 0)
-        failElem(e, std::string("unknown element <") + p->Name() + ">; allowed: parameter", p);
+        failElem(e, "unknown element <" + quotedForMessage(p->Name()) + ">; allowed: parameter", p);
       o.parameters.push_back(sweepParameter(p));
       if (!paths.insert(o.parameters.back().path).second)
         failAttr(p, "path", "this path is already swept");
@@ -393,10 +424,9 @@ class Reader {
     const XMLElement* p = sweep_element->FirstChildElement("parameter");
     for (std::size_t a = 0; a < o.parameters.size(); ++a, p = p->NextSiblingElement("parameter")) {
       const SweepParameter& axis = o.parameters[a];
-      char value[32];
-      std::snprintf(value, sizeof value, "%.17g", axis.values[index[a]]);
+      const std::string& value = axis.texts[index[a]];
       Override ov = parseOverride(axis.path + "=" + value);
-      ov.origin = where(p) + ": <parameter path=\"" + axis.path + "\"> value " + value;
+      ov.origin = where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
       list.push_back(ov);
     }
     return list;
@@ -413,7 +443,7 @@ class Reader {
                   "metric=\"settling_time.*\" and at=\"...\"");
     bool swept = false;
     for (const auto& m : o.metrics) swept = swept || m == x.metric;
-    if (!swept) failAttr(e, "metric", "\"" + x.metric + "\" is not among the sweep's metrics: " + join(o.metrics));
+    if (!swept) failAttr(e, "metric", inQuotes(x.metric) + " is not among the sweep's metrics: " + join(o.metrics));
     if (x.at.empty()) failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
     if (x.at == "all") {
       x.at_all = true;
@@ -425,9 +455,9 @@ class Reader {
       std::size_t a = 0;
       while (a < o.parameters.size() && (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq))) ++a;
       if (a == o.parameters.size())
-        failAttr(e, "at", "\"" + word + "\" names no swept parameter; write path@attr=value with a path of the <sweep>");
+        failAttr(e, "at", inQuotes(word) + " names no swept parameter; write path@attr=value with a path of the <sweep>");
       const std::optional<double> v = sweepValue(word.substr(eq + 1));
-      if (!v) failAttr(e, "at", "malformed value in \"" + word + "\"");
+      if (!v) failAttr(e, "at", "malformed value in " + inQuotes(word));
       wanted[a] = *v;
     }
     // A grid changed by --set may no longer hold the point: then the
@@ -445,7 +475,54 @@ class Reader {
     x.at_point = static_cast<int>(point);
   }
 
+  // A copy of base's <scenario> root in doc, without the parts a variant or a
+  // grid point does not read (<compare>, <sweep>, <expect>, <description>):
+  // copying only what is read keeps the work per variant and per point
+  // independent of how many there are.
+  XMLElement* adoptBase(const Reader& base, const XMLElement* root, XMLDocument& doc) {
+    XMLElement* copy = remember(base, root, root->ShallowClone(&doc))->ToElement();
+    for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (std::strcmp(c->Name(), "compare") != 0 && std::strcmp(c->Name(), "sweep") != 0 &&
+          std::strcmp(c->Name(), "expect") != 0 && std::strcmp(c->Name(), "description") != 0)
+        copy->InsertEndChild(adopt(base, c, doc));
+    doc.InsertEndChild(copy);
+    return copy;
+  }
+
+  // A deep copy of base's node src in doc. tinyxml2's copies have no line
+  // numbers, so the copy remembers its original, and what base knew of it
+  // (made or set by an override), for messages.
+  XMLNode* adopt(const Reader& base, const XMLNode* src, XMLDocument& doc) {
+    XMLNode* copy = remember(base, src, src->ShallowClone(&doc));
+    for (const XMLNode* c = src->FirstChild(); c; c = c->NextSibling()) copy->InsertEndChild(adopt(base, c, doc));
+    return copy;
+  }
+
+  // Deletes a node of this reader's document, and the records of it.
+  void remove(XMLNode* n) {
+    forgetChildren(n);
+    forget(n);
+    n->Parent()->DeleteChild(n);
+  }
+
  private:
+  XMLNode* remember(const Reader& base, const XMLNode* src, XMLNode* copy) {
+    const auto original = base.original_.find(src);
+    original_[copy] = original == base.original_.end() ? src : original->second;
+    if (const auto it = base.created_by_.find(src); it != base.created_by_.end()) created_by_.emplace(copy, it->second);
+    if (const XMLElement* e = src->ToElement())
+      for (const auto* a = e->FirstAttribute(); a; a = a->Next())
+        if (const auto it = base.set_by_.find({src, a->Name()}); it != base.set_by_.end())
+          set_by_.emplace(std::make_pair(copy, std::string(a->Name())), it->second);
+    return copy;
+  }
+
+  void forget(const XMLNode* n) {
+    created_by_.erase(n);
+    original_.erase(n);
+    for (auto it = set_by_.begin(); it != set_by_.end();) it = it->first.first == n ? set_by_.erase(it) : std::next(it);
+  }
+
   // The named child of an override's path, created if missing. A law slot
   // holds one law, so naming another law replaces it.
   XMLElement* childFor(XMLElement* parent, const std::string& name, const std::string& origin) {
@@ -472,9 +549,7 @@ class Reader {
   // tinyxml2 reuses their memory for the nodes created next.
   void forgetChildren(const XMLNode* n) {
     for (const XMLNode* c = n->FirstChild(); c; c = c->NextSibling()) {
-      created_by_.erase(c);
-      for (auto it = set_by_.begin(); it != set_by_.end();)
-        it = it->first.first == c ? set_by_.erase(it) : std::next(it);
+      forget(c);
       forgetChildren(c);
     }
   }
@@ -486,6 +561,7 @@ class Reader {
     }
     const auto it = created_by_.find(n);
     if (it != created_by_.end()) return it->second;
+    if (const auto original = original_.find(n); original != original_.end()) n = original->second;
     int line = n->GetLineNum();
     if (const XMLElement* e = n->ToElement(); e && !attr.empty())
       for (const auto* a = e->FirstAttribute(); a; a = a->Next())
@@ -496,13 +572,14 @@ class Reader {
   // "<where>: <element> attr: what"
   [[noreturn]] void failAttr(const XMLElement* e, const std::string& attr,
                              const std::string& what) const {
-    throw ScenarioError(where(e, attr) + ": <" + e->Name() + "> " + attr + ": " + what);
+    throw ScenarioError(where(e, attr) + ": <" + quotedForMessage(e->Name()) + "> " + quotedForMessage(attr) +
+                        ": " + what);
   }
 
   // "<where of at>: <element> what"
   [[noreturn]] void failElem(const XMLElement* e, const std::string& what,
                              const XMLNode* at = nullptr) const {
-    throw ScenarioError(where(at ? at : e) + ": <" + e->Name() + "> " + what);
+    throw ScenarioError(where(at ? at : e) + ": <" + quotedForMessage(e->Name()) + "> " + what);
   }
 
   void checkAttributes(const XMLElement* e, const std::vector<std::string>& allowed) const {
@@ -517,8 +594,8 @@ class Reader {
   void checkNoText(const XMLElement* e) const {
     for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling())
       if (n->ToText())
-        failElem(e, std::string("unexpected text \"") + n->Value() +
-                        "\"; only child elements and attributes are allowed here", n);
+        failElem(e, "unexpected text " + inQuotes(n->Value()) +
+                        "; only child elements and attributes are allowed here", n);
   }
 
   // The child elements of e by name: known and at most one of each.
@@ -529,8 +606,7 @@ class Reader {
       bool known = false;
       for (const auto& name : allowed) known = known || name == c->Name();
       if (!known)
-        failElem(e, std::string("unknown element <") + c->Name() + ">; allowed: " + join(allowed),
-                 c);
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
       if (!found.emplace(c->Name(), c).second)
         failElem(e, std::string("duplicate element <") + c->Name() + ">; it may appear once", c);
     }
@@ -559,7 +635,7 @@ class Reader {
   // One number in the parameter's unit, degrees converted for angles.
   double convert(const XMLElement* e, const ParamSpec& spec, const std::string& raw) const {
     std::string text = raw;
-    const std::string got = "got \"" + raw + "\"";
+    const std::string got = "got " + inQuotes(raw);
     double scale = 1.0;
     const bool deg_s = endsWith(text, "deg/s");
     if (deg_s || endsWith(text, "deg")) {
@@ -599,7 +675,7 @@ class Reader {
       ok = false;
       for (const auto& c : spec.choices) ok = ok || c == raw;
     }
-    if (!ok) failAttr(e, spec.name, std::string("got \"") + raw + "\", allowed: " + allowed);
+    if (!ok) failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed);
     return raw;
   }
 
@@ -637,13 +713,14 @@ class Reader {
     std::string text;
     for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
       if (n->ToElement())
-        failElem(e, std::string("unexpected element <") + n->Value() + ">; only text is allowed",
-                 n);
+        failElem(e, "unexpected element <" + quotedForMessage(n->Value()) + ">; only text is allowed", n);
       if (n->ToText()) text += n->Value();
     }
     const auto first = text.find_first_not_of(" \t\r\n");
     if (first == std::string::npos) return "";
-    return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+    text = text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+    if (const std::string problem = freeTextProblem(text); !problem.empty()) failElem(e, "text: " + problem);
+    return text;
   }
 
   // The model type's defaults ([P1] Table 1), or with leg_mass_ratio the
@@ -788,12 +865,10 @@ class Reader {
     const XMLElement* l = e->FirstChildElement();
     if (!l) failElem(e, "needs one law element; registered: " + lawNames(slot));
     if (const XMLElement* extra = l->NextSiblingElement())
-      failElem(e, std::string("second law element <") + extra->Name() + ">; give exactly one",
-               extra);
+      failElem(e, "second law element <" + quotedForMessage(extra->Name()) + ">; give exactly one", extra);
     const LawEntry* entry = findLaw(slot, l->Name());
     if (!entry)
-      failElem(e, std::string("unknown law <") + l->Name() + ">; registered: " + lawNames(slot),
-               l);
+      failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
     const LawChoice choice{entry->name, read(l, entry->params).numbers};
     checkListLengths(l, choice, type);
     return choice;
@@ -926,8 +1001,7 @@ class Reader {
       for (const auto& s : expectSchemas())
         if (s.element == c->Name()) schema = &s;
       if (!schema)
-        failElem(e, std::string("unknown element <") + c->Name() + ">; allowed: " + join(allowed),
-                 c);
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
       Expectation x = expectation(c, *schema);
       resolveAt(c, x, sweep_options);
       if (variant_names.empty() && !x.variant.empty())
@@ -936,7 +1010,7 @@ class Reader {
         bool known = false;
         for (const auto& n : variant_names) known = known || n == x.variant;
         if (!known)
-          failAttr(c, "variant", (x.variant.empty() ? std::string("required in a comparison") : "unknown variant \"" + x.variant + "\"") +
+          failAttr(c, "variant", (x.variant.empty() ? std::string("required in a comparison") : "unknown variant " + inQuotes(x.variant)) +
                                      "; variants: " + join(variant_names));
       }
       list.push_back(x);
@@ -1002,14 +1076,14 @@ class Reader {
     try {
       parseOverride(p.path + "=0");
     } catch (const ScenarioError&) {
-      failAttr(e, "path", "got \"" + p.path + "\"; expected path@attribute as for --set, e.g. "
+      failAttr(e, "path", "got " + inQuotes(p.path) + "; expected path@attribute as for --set, e.g. "
                           "control/leg_placement/vbla@mu");
     }
     const auto value = [&](const char* attr) {
       const char* raw = e->Attribute(attr);
       if (!raw) failAttr(e, attr, "required with from/to/steps");
       const std::optional<double> v = sweepValue(raw);
-      if (!v) failAttr(e, attr, std::string("malformed number, got \"") + raw + "\"; expected a plain number, or degrees with suffix deg or deg/s");
+      if (!v) failAttr(e, attr, "malformed number, got " + inQuotes(raw) + "; expected a plain number, or degrees with suffix deg or deg/s");
       if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
       return *v;
     };
@@ -1018,21 +1092,35 @@ class Reader {
         failAttr(e, "values", "give either values or from/to/steps, not both");
       for (const std::string& word : words(list)) {
         const std::optional<double> v = sweepValue(word);
-        if (!v) failAttr(e, "values", "malformed number \"" + word + "\"");
+        if (!v) failAttr(e, "values", "malformed number " + inQuotes(word));
         if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
         p.values.push_back(*v);
+        p.texts.push_back(word);
       }
       if (p.values.empty()) failAttr(e, "values", "empty list");
       return p;
     }
     const double from = value("from");
     const double to = value("to");
+    // Only the first point sees from as written (the others are computed, in
+    // SI), so both ends must be in the same unit for its rules to cover all.
+    const auto suffix = [&](const char* attr) {
+      const std::string raw = e->Attribute(attr);
+      return endsWith(raw, "deg/s") ? "deg/s" : endsWith(raw, "deg") ? "deg" : "";
+    };
+    if (std::strcmp(suffix("from"), suffix("to")) != 0)
+      failAttr(e, "to", "written in another unit than from; give both in the same unit");
     const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, 1, 10000, true, true, "grid points"};
     const std::optional<double> steps = number(e, steps_spec);
     if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
     const int n = static_cast<int>(*steps);
     if (n == 1 && from != to) failAttr(e, "steps", "1 step needs from = to");
-    for (int k = 0; k < n; ++k) p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+    for (int k = 0; k < n; ++k) {
+      p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", p.values.back());
+      p.texts.push_back(k == 0 ? e->Attribute("from") : text);
+    }
     return p;
   }
 
@@ -1067,6 +1155,8 @@ class Reader {
   std::string file_;
   std::map<const XMLNode*, std::string> created_by_;
   std::map<std::pair<const XMLNode*, std::string>, std::string> set_by_;
+  // A copied node's original in the document that was parsed (adopt).
+  std::map<const XMLNode*, const XMLNode*> original_;
 };
 }  // namespace
 
@@ -1082,7 +1172,7 @@ const std::vector<ParamSpec>& robustnessSpecs() {
       {"linear_margin", Unit::None, 0.5, 0.0, 1.0, true, true,
        "settled also when it and its continuation by the Jacobian stay inside this fraction "
        "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
-      {"accuracy", Unit::None, 1e-8, 1e-14, 1e-4, true, true, "integration accuracy of the probes"},
+      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-4, true, true, "integration accuracy of the probes"},
       {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, 0.0, 10.0, false, true, "A_n: |vx| below"},
       {"neighbourhood_y", Unit::Meter, 0.005, 0.0, 10.0, false, true, "A_n: |y - y*| below"},
       {"neighbourhood_phi", Unit::Radian, 2 * deg, 0.0, kPi, false, true, "A_n: |phi - phi*| below"},
@@ -1097,15 +1187,15 @@ const std::vector<ParamSpec>& robustnessSpecs() {
        "largest trunk-angle perturbation tried"},
       {"phidot_cap", Unit::RadianPerSecond, 230 * deg, 0.0, 100.0, false, true,
        "largest trunk-rate perturbation tried"},
-      {"vx_step", Unit::MeterPerSecond, 0.25, 0.0, 100.0, false, true, "coarse scan step of vx"},
-      {"phi_step", Unit::Radian, 5 * deg, 0.0, kPi / 2, false, true, "coarse scan step of phi"},
-      {"phidot_step", Unit::RadianPerSecond, 10 * deg, 0.0, 100.0, false, true,
+      {"vx_step", Unit::MeterPerSecond, 0.25, kFinestRobustnessStep, 100.0, true, true, "coarse scan step of vx"},
+      {"phi_step", Unit::Radian, 5 * deg, kFinestRobustnessStep, kPi / 2, true, true, "coarse scan step of phi"},
+      {"phidot_step", Unit::RadianPerSecond, 10 * deg, kFinestRobustnessStep, 100.0, true, true,
        "coarse scan step of phidot"},
-      {"vx_tolerance", Unit::MeterPerSecond, 0.01, 0.0, 100.0, false, true,
+      {"vx_tolerance", Unit::MeterPerSecond, 0.01, kFinestRobustnessTolerance, 100.0, true, true,
        "bisection resolution of vx"},
-      {"phi_tolerance", Unit::Radian, 0.5 * deg, 0.0, kPi / 2, false, true,
+      {"phi_tolerance", Unit::Radian, 0.5 * deg, kFinestRobustnessTolerance, kPi / 2, true, true,
        "bisection resolution of phi"},
-      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, 0.0, 100.0, false, true,
+      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, kFinestRobustnessTolerance, 100.0, true, true,
        "bisection resolution of phidot"},
   };
   return specs;
@@ -1128,7 +1218,7 @@ Override parseOverride(const std::string& text) {
     for (const std::string& part : splitPath(o.path)) ok = ok && isXmlName(part);
   }
   if (!ok)
-    throw ScenarioError("--set " + text +
+    throw ScenarioError("--set " + quotedForMessage(text) +
                         ": malformed override; expected path@attribute=value, e.g. "
                         "control/leg_placement/vbla@mu=0.3 or @name=x for <scenario> itself");
   return o;
@@ -1140,7 +1230,8 @@ XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::strin
     // ErrorStr() repeats name and line before the detail; keep only the detail.
     const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
     const std::size_t colon = full.find(": ");
-    const std::string detail = colon == std::string::npos ? "" : " (" + full.substr(colon + 2) + ")";
+    const std::string detail =
+        colon == std::string::npos ? "" : " (" + quotedForMessage(full.substr(colon + 2)) + ")";
     const int line = doc.ErrorLineNum();
     throw ScenarioError(name_for_messages + (line > 0 ? ":" + std::to_string(line) : "") +
                         ": XML syntax error: " + doc.ErrorName() + detail);
@@ -1149,82 +1240,132 @@ XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::strin
   if (!root) throw ScenarioError(name_for_messages + ": no root element; expected <scenario>");
   if (std::strcmp(root->Name(), "scenario") != 0)
     throw ScenarioError(name_for_messages + ":" + std::to_string(root->GetLineNum()) +
-                        ": root element is <" + root->Name() + ">; expected <scenario>");
+                        ": root element is <" + quotedForMessage(root->Name()) + ">; expected <scenario>");
   if (const XMLElement* second = root->NextSiblingElement())
     throw ScenarioError(name_for_messages + ":" + std::to_string(second->GetLineNum()) +
-                        ": second top-level element <" + second->Name() +
+                        ": second top-level element <" + quotedForMessage(second->Name()) +
                         ">; a file holds one <scenario>");
   return root;
 }
 
-void removeChild(XMLElement* root, const char* name) {
-  if (XMLElement* c = root->FirstChildElement(name)) root->DeleteChild(c);
+// Where in the text the line holding byte `at` is, 1-based.
+int lineAt(const std::string& text, std::size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
-// The scenario of one <variant>: the document with the variant's <control>
-// slots put in place of the base's (moved, so messages keep their lines) and
-// its <set>s applied after the command-line overrides.
-Scenario readVariant(const std::string& xml, const std::string& name, const std::vector<Override>& overrides,
-                     std::size_t index) {
+// The index just past the end marker found from `from` on, or the end of
+// the text when it is missing (the parser then reports the syntax error).
+std::size_t skipPast(const std::string& text, std::size_t from, const char* marker) {
+  const std::size_t at = text.find(marker, from);
+  return at == std::string::npos ? text.size() : at + std::strlen(marker);
+}
+
+// Checks of the raw text before tinyxml2 sees it, each linear in its size:
+// its length, that it is UTF-8 (the JSON writer refuses anything else, and a
+// message can name the line only here), and the number of attributes of each
+// start tag (the parser's duplicate check is quadratic in it). Comments,
+// CDATA sections, processing instructions, declarations and quoted values
+// are skipped, so that an "=" in them is not counted.
+void checkRawText(const std::string& xml, const std::string& name) {
+  if (xml.size() > kMaxScenarioBytes)
+    throw ScenarioError(name + ": " + std::to_string(xml.size()) + " bytes; a scenario may have at most " +
+                        std::to_string(kMaxScenarioBytes) + " (16 MiB)");
+  int line = 1;
+  for (std::size_t begin = 0; begin < xml.size(); ++line) {
+    const std::size_t end = std::min(xml.find('\n', begin), xml.size());
+    const std::string text = xml.substr(begin, end - begin);
+    if (!isValidUtf8(text))
+      throw ScenarioError(name + ":" + std::to_string(line) + ": not valid UTF-8 (a scenario is UTF-8 text): " +
+                          inQuotes(text));
+    begin = end + 1;
+  }
+  for (std::size_t i = 0; (i = xml.find('<', i)) != std::string::npos;) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(xml, i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(xml, i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skipPast(xml, i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "</") == 0) {
+      i = skipPast(xml, i + 2, ">");
+    } else {
+      const std::size_t tag = i++;
+      std::size_t attributes = 0;
+      while (i < xml.size() && xml[i] != '>') {
+        if (xml[i] == '"' || xml[i] == '\'') {
+          const std::size_t close = xml.find(xml[i], i + 1);
+          i = close == std::string::npos ? xml.size() : close + 1;
+          continue;
+        }
+        if (xml[i++] == '=') ++attributes;
+      }
+      if (attributes > kMaxAttributesPerElement) {
+        const std::size_t name_end = xml.find_first_of(" \t\r\n/>", tag + 1);
+        throw ScenarioError(name + ":" + std::to_string(lineAt(xml, tag)) + ": <" +
+                            quotedForMessage(xml.substr(tag + 1, name_end - tag - 1)) + "> has " +
+                            std::to_string(attributes) + " attributes; an element may have at most " +
+                            std::to_string(kMaxAttributesPerElement));
+      }
+    }
+  }
+}
+
+// The scenario of one <variant>: a copy of the base document (with the
+// command-line overrides applied) with the variant's <control> slots in
+// place of the base's and its <set>s applied after the overrides.
+Scenario readVariant(const Reader& base, const XMLElement* root, const XMLElement* variant,
+                     const std::string& name) {
   XMLDocument doc;
-  XMLElement* root = parseRoot(doc, xml, name);
   Reader reader(name);
-  reader.applyOverrides(root, overrides);
-  XMLElement* compare = root->FirstChildElement("compare");
-  XMLElement* variant = compare->FirstChildElement("variant");
-  for (std::size_t i = 0; i < index; ++i) variant = variant->NextSiblingElement("variant");
+  XMLElement* copy = reader.adoptBase(base, root, doc);
   std::vector<Override> sets;
-  std::vector<XMLElement*> slots;
-  for (XMLElement* c = variant->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    if (std::strcmp(c->Name(), "set") == 0) sets.push_back(reader.setOverride(c));
+  std::vector<const XMLElement*> slots;
+  for (const XMLElement* c = variant->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::strcmp(c->Name(), "set") == 0) sets.push_back(base.setOverride(c));
     if (std::strcmp(c->Name(), "control") == 0)
-      for (XMLElement* slot = c->FirstChildElement(); slot; slot = slot->NextSiblingElement())
+      for (const XMLElement* slot = c->FirstChildElement(); slot; slot = slot->NextSiblingElement())
         slots.push_back(slot);
   }
-  XMLElement* control = root->FirstChildElement("control");
+  XMLElement* control = copy->FirstChildElement("control");
   if (!control && !slots.empty()) {
     control = doc.NewElement("control");
-    root->InsertEndChild(control);
+    copy->InsertEndChild(control);
   }
-  for (XMLElement* slot : slots) {
-    if (XMLElement* old = control->FirstChildElement(slot->Name())) control->DeleteChild(old);
-    control->InsertEndChild(slot);
+  for (const XMLElement* slot : slots) {
+    if (XMLElement* old = control->FirstChildElement(slot->Name())) reader.remove(old);
+    control->InsertEndChild(reader.adopt(base, slot, doc));
   }
-  root->DeleteChild(compare);
-  removeChild(root, "expect");
-  reader.applyOverrides(root, sets);
-  return reader.read(root);
+  reader.applyOverrides(copy, sets);
+  return reader.read(copy);
 }
 
-// The scenario at one grid point of the <sweep>.
-Scenario readSweepPoint(const std::string& xml, const std::string& name, const std::vector<Override>& overrides,
-                        const SweepOptions& sweep, const std::vector<std::size_t>& index) {
+// The scenario at one grid point of the <sweep>: a copy of the base
+// document with the point's values applied after the overrides.
+Scenario readSweepPoint(const Reader& base, const XMLElement* root, const SweepOptions& sweep,
+                        const std::vector<std::size_t>& index, const std::string& name) {
   XMLDocument doc;
-  XMLElement* root = parseRoot(doc, xml, name);
   Reader reader(name);
-  reader.applyOverrides(root, overrides);
-  const std::vector<Override> point = reader.pointOverrides(root->FirstChildElement("sweep"), sweep, index);
-  removeChild(root, "sweep");
-  removeChild(root, "expect");
-  reader.applyOverrides(root, point);
-  return reader.read(root);
+  XMLElement* copy = reader.adoptBase(base, root, doc);
+  reader.applyOverrides(copy, base.pointOverrides(root->FirstChildElement("sweep"), sweep, index));
+  return reader.read(copy);
 }
 }  // namespace
 
 Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
                           const std::vector<Override>& overrides) {
+  checkRawText(xml, name_for_messages);
+  for (const Override& o : overrides)
+    if (!isValidUtf8(o.value))
+      throw ScenarioError(overrideText(o) + ": the value is not valid UTF-8");
   XMLDocument doc;
   XMLElement* root = parseRoot(doc, xml, name_for_messages);
   Reader reader(name_for_messages);
   reader.applyOverrides(root, overrides);
   Scenario scenario = reader.read(root);
-  if (const XMLElement* compare = root->FirstChildElement("compare")) {
-    std::size_t index = 0;
-    for (const XMLElement* v = compare->FirstChildElement("variant"); v;
-         v = v->NextSiblingElement("variant"), ++index)
-      scenario.variants.push_back({v->Attribute("name"), v->GetLineNum(),
-                                   readVariant(xml, name_for_messages, overrides, index)});
-  }
+  if (const XMLElement* compare = root->FirstChildElement("compare"))
+    for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
+      scenario.variants.push_back(
+          {v->Attribute("name"), v->GetLineNum(), readVariant(reader, root, v, name_for_messages)});
   SweepOptions& sweep = scenario.sweep;
   if (!sweep.parameters.empty()) {
     // Each grid point is a whole scenario, read and kept before anything
@@ -1251,25 +1392,44 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
       }
       SweepGridPoint point;
       for (std::size_t a = 0; a < index.size(); ++a) point.values.push_back(sweep.parameters[a].values[index[a]]);
-      point.scenario = readSweepPoint(xml, name_for_messages, overrides, sweep, index);
+      point.scenario = readSweepPoint(reader, root, sweep, index, name_for_messages);
       sweep.points.push_back(std::move(point));
     }
   }
   return scenario;
 }
 
-Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw ScenarioError(path + ": cannot read: " + std::strerror(errno));
-  std::string xml;
+std::string readScenarioBytes(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ScenarioError(path + ": cannot read: " + std::strerror(errno));
+  const auto fail = [&](const std::string& what) {
+    ::close(fd);
+    throw ScenarioError(path + ": cannot read: " + what);
+  };
+  const std::string too_large = "more than " + std::to_string(kMaxScenarioBytes) +
+                                " bytes (16 MiB), the most a scenario file may have";
+  struct stat st;
+  if (::fstat(fd, &st) != 0) fail(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) fail("not a regular file (a folder, a FIFO or a device); a scenario is a file");
+  if (static_cast<unsigned long long>(st.st_size) > kMaxScenarioBytes) fail(too_large);
+  // The size may change after fstat: read at most one byte more than allowed.
+  std::string bytes;
   char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) xml.append(buffer, n);
-  const bool failed = std::ferror(f) != 0;
-  const int error = errno;
-  std::fclose(f);
-  if (failed) throw ScenarioError(path + ": cannot read: " + std::strerror(error));
-  Scenario s = readScenarioText(xml, path, overrides);
+  while (bytes.size() <= kMaxScenarioBytes) {
+    const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, kMaxScenarioBytes + 1 - bytes.size()));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(std::strerror(errno));
+    if (n == 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  if (bytes.size() > kMaxScenarioBytes) fail(too_large);
+  ::close(fd);
+  return bytes;
+}
+
+Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides) {
+  Scenario s = readScenarioText(readScenarioBytes(path), path, overrides);
   s.file = path;
   return s;
 }

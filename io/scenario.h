@@ -89,6 +89,10 @@ struct SweepGridPoint;
 struct SweepParameter {
   std::string path;             // "control/leg_placement/vbla@mu"
   std::vector<double> values;   // SI
+  // Each value as the grid point's reader sees it: a word of values= as
+  // written ("10deg"), so that the attribute's own unit rules apply to it;
+  // from/to/steps: from as written for the first value, the others in SI.
+  std::vector<std::string> texts;
   bool angle = false;           // written in degrees
   int line = 0;
 };
@@ -98,6 +102,19 @@ struct SweepParameter {
 // (measured: about 2.5 kB and 35 us per point, so 250 MB and 3.5 s at the
 // limit); a larger grid is bad input.
 constexpr std::size_t kMaxSweepPoints = 100000;
+
+// The most <variant>s a <compare> may have: each is a whole scenario, read
+// and run before the comparison is written.
+constexpr std::size_t kMaxVariants = 1000;
+
+// The largest scenario file the reader accepts (16 MiB); the bundled ones
+// are a few kB.
+constexpr std::size_t kMaxScenarioBytes = 16u << 20;
+
+// The most attributes one element may carry: no element of the schema has
+// more than about 25. Checked by a linear scan before the XML parser sees
+// the text, because tinyxml2 looks for duplicate attributes pairwise.
+constexpr std::size_t kMaxAttributesPerElement = 64;
 
 struct SweepOptions {
   std::vector<SweepParameter> parameters;  // empty: no sweep
@@ -149,6 +166,11 @@ struct Override {
   std::string origin;  // where it came from when not the command line ("file:12: <set>")
 };
 Override parseOverride(const std::string& text);  // throws ScenarioError
+
+// The bytes of a scenario file: only a regular file (not a FIFO, which would
+// block, nor a device such as /dev/zero, which never ends) of at most
+// kMaxScenarioBytes. Throws ScenarioError naming the path.
+std::string readScenarioBytes(const std::string& path);
 
 // Reads, applies the overrides to the document, and validates. Throws
 // ScenarioError with "file:line: <element> attr: ..." on any problem.

@@ -599,7 +599,7 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "t.xml:8: <parameter path=\"control/leg_placement/vbla@mu\"> value 1.3: "
             "<vbla> mu: must be in [0, 1], got 1.3");
   EXPECT_EQ(replaced("values=\"0deg 5deg\"", "values=\"5deg 100deg\""),
-            "t.xml:9: <parameter path=\"control/hip_torque/vppc@gamma\"> value 1.7453292519943295: "
+            "t.xml:9: <parameter path=\"control/hip_torque/vppc@gamma\"> value 100deg: "
             "<vppc> gamma: must be in (-90deg, 90deg), got 100deg");
   EXPECT_EQ(replaced("metrics=\"lambda_max final_apex.y\"", "metrics=\"lambda\""),
             "t.xml:7: <sweep> metrics: unknown metric \"lambda\"; known: hops, t_end, final_apex.y, "
