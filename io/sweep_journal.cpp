@@ -2,19 +2,22 @@
 #include "io/sweep_journal.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "events/hop_events.h"
+#include "io/text_rules.h"
 
 namespace vppsim {
 namespace {
@@ -136,6 +139,42 @@ std::string readAll(int fd, const std::string& path) {
   }
 }
 
+// What is wrong with a record whose line checks out, or "" when nothing is.
+// The checksum only shows that a line was written whole, not by whom: a
+// line written by hand with a recomputed checksum would otherwise go into
+// sweep.csv unchecked. A record must be one vppsim can write: a known
+// outcome (io/sweep_run.cpp: "ok", "error", "no_stability", a study's
+// outcome), a reason that is free text, no metrics at a failed point, and
+// at an ok point finite values of the metrics that an ok point always has.
+std::string recordProblem(const JournalRecord& r) {
+  static const std::vector<std::string> outcomes = [] {
+    std::vector<std::string> names = {"ok", "error", "no_stability", "lqr_design_failed"};
+    for (const std::string& n : finalOutcomeNames()) names.push_back(n);
+    return names;
+  }();
+  // Every ok run has these (analysis/metrics.cpp; lambda_max only when the
+  // stability analysis succeeded, else the point is no_stability); the
+  // others, a settling time or a robustness limit, may be undefined (NaN).
+  static const std::vector<std::string> always_finite = {
+      "hops", "t_end", "final_apex.y", "final_apex.phi", "final_apex.vx", "final_apex.phidot",
+      "max_trunk_deviation", "lambda_max"};
+  const auto& p = r.point;
+  bool known = false;
+  for (const std::string& o : outcomes) known = known || o == p.outcome;
+  if (!known) return "unknown outcome \"" + quotedForMessage(p.outcome) + "\"";
+  if (const std::string problem = freeTextProblem(p.reason); !problem.empty()) return "reason: " + problem;
+  for (double v : p.values)
+    if (!std::isfinite(v)) return "a parameter value is not finite";
+  if (p.outcome != "ok") {
+    if (!p.metrics.empty()) return "metrics at a failed point (" + p.outcome + ")";
+    return "";
+  }
+  for (const auto& [name, v] : p.metrics)
+    for (const std::string& f : always_finite)
+      if (f == name && !std::isfinite(v)) return "metric " + name + " is not finite at an ok point";
+  return "";
+}
+
 // The new file's directory entry must be durable too, or a power cut could
 // lose the whole journal.
 void syncDirectory(const std::string& dir) {
@@ -150,15 +189,14 @@ void syncDirectory(const std::string& dir) {
 std::string sweepFingerprint(const Scenario& sc, const std::vector<std::string>& overrides) {
   if (sc.file.empty())
     throw std::invalid_argument("a sweep journal needs a scenario read from a file");
-  std::ifstream in(sc.file, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  if (!in) throw ScenarioError(sc.file + ": cannot be read again for the sweep journal's fingerprint");
+  // Read with the scenario reader's own bounds: the file may have been
+  // replaced (by a FIFO, a device) since it was read.
+  const std::string bytes = readScenarioBytes(sc.file);
   // Each part is preceded by its length, so no two different inputs give
   // the same byte sequence.
   std::uint64_t hash = fnv1a(kFormat);
   auto add = [&](const std::string& part) { hash = fnv1a(std::to_string(part.size()) + ':' + part, hash); };
-  add(bytes.str());
+  add(bytes);
   add(std::to_string(overrides.size()));
   for (const std::string& o : overrides) add(o);
   add(std::to_string(sc.sweep.metrics.size()));
@@ -216,9 +254,21 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
                            const std::string& scenario_name, std::size_t points)
     : path_((std::filesystem::path(dir) / kFileName).string()) {
   std::filesystem::create_directories(dir);
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // Never through a symbolic link: a results folder may come from someone
+  // else, and a link would make the sweep write wherever it points.
+  // O_NONBLOCK: a FIFO in its place must not block the open.
+  const int flags = O_RDWR | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK;
+  fd_ = ::open(path_.c_str(), flags);
+  if (fd_ < 0 && errno == ENOENT) fd_ = ::open(path_.c_str(), flags | O_CREAT | O_EXCL, 0644);
+  if (fd_ < 0 && errno == ELOOP)
+    throw ScenarioError(path_ + ": is a symbolic link; a sweep journal is a file of its own. Remove the link "
+                        "or use another --out");
   if (fd_ < 0) throw systemError("open", path_);
   try {
+    struct stat st;
+    if (::fstat(fd_, &st) != 0) throw systemError("stat", path_);
+    if (!S_ISREG(st.st_mode))
+      throw ScenarioError(path_ + ": is not a regular file; remove it or use another --out");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno == EWOULDBLOCK)
         throw ScenarioError(path_ + ": in use by another vppsim sweep (it holds the file's lock); "
@@ -280,6 +330,9 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
         throw ScenarioError(path_ + ":" + std::to_string(damaged_line) +
                             ": damaged, and valid records follow it: the journal was changed by something "
                             "else than vppsim; delete it to start again");
+      } else if (const std::string problem = recordProblem(record); !problem.empty()) {
+        throw ScenarioError(where + problem + ": not a record vppsim writes; the journal was changed by "
+                            "something else than vppsim. Delete it (or use another --out) to start again");
       } else if (record.index >= points) {
         throw ScenarioError(where + "grid index " + std::to_string(record.index) + " outside the " +
                             std::to_string(points) + " points of the sweep");

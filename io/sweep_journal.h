@@ -63,8 +63,13 @@ class SweepJournal {
   // records and cuts off a damaged tail (a torn last line). Throws
   // ScenarioError, naming the file and the line, when the journal belongs
   // to another fingerprint, is not a sweep journal, has a damaged line with
-  // valid records after it, repeats a grid index or has an index outside
-  // [0, points), or is locked by another process; std::runtime_error when
+  // valid records after it, holds a record vppsim does not write (an
+  // unknown outcome, a reason that is not free text, metrics at a failed
+  // point, a non-finite value of a metric every ok point has: a line forged
+  // with a recomputed checksum is refused, not recomputed), repeats a grid
+  // index or has an index outside [0, points), is a symbolic link or not a
+  // regular file (never followed: created with O_EXCL, opened with
+  // O_NOFOLLOW), or is locked by another process; std::runtime_error when
   // it cannot be created, read or written.
   SweepJournal(const std::string& dir, const std::string& fingerprint, const std::string& scenario_name,
                std::size_t points);

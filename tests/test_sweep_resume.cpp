@@ -310,6 +310,101 @@ TEST(SweepJournalFormat, DamagedLineBeforeValidOnesRepeatsAndLocksAreRefused) {
   EXPECT_THROW(SweepJournal(dir.string(), fp, "map", 5), ScenarioError);
 }
 
+// A line written by hand with a recomputed checksum (finding 12 of issue
+// 14) passes the torn-line check: it is refused for what it holds, naming
+// its line, rather than mixed into sweep.csv or silently recomputed.
+TEST(SweepJournalFormat, ForgedRecordsAreRefusedNotMixedIn) {
+  const ScratchDir scratch("forged");
+  const fs::path& dir = scratch.path();
+  const fs::path file = dir / SweepJournal::kFileName;
+  const std::string fp = "00000000000000bb";
+  const auto ok = [](std::size_t i) {
+    JournalRecord r;
+    r.index = i;
+    r.point.values = {0.3};
+    r.point.outcome = "ok";
+    r.point.metrics = {{"lambda_max", 0.9}, {"settling_time.vx", std::nan("")}};
+    return r;
+  };
+  { SweepJournal j(dir.string(), fp, "map", 5); }
+  const std::string header = readFile(file);
+  const auto refused = [&](const JournalRecord& forged, const std::string& message) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << header << journalLine(ok(0)) << journalLine(forged);
+    try {
+      SweepJournal j(dir.string(), fp, "map", 5);
+      ADD_FAILURE() << "a forged record was accepted: " << message;
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("sweep.journal:3: " + message), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a record vppsim writes"), std::string::npos) << e.what();
+    }
+  };
+  JournalRecord forged = ok(1);
+  forged.point.metrics["lambda_max"] = std::nan("");
+  refused(forged, "metric lambda_max is not finite at an ok point");
+  forged = ok(1);
+  forged.point.outcome = "pwned";
+  refused(forged, "unknown outcome \"pwned\"");
+  forged = ok(1);
+  forged.point.outcome = "fell";
+  forged.point.reason = "fell\x1b]0;owned\x07";
+  forged.point.metrics.clear();
+  refused(forged, "reason: control character at byte 5");
+  forged.point.reason = "fell at hop 2";
+  forged.point.metrics = {{"hops", 2}};
+  refused(forged, "metrics at a failed point (fell)");
+  // What vppsim writes is accepted: an undefined settling time at an ok
+  // point, and a failure with its reason.
+  forged.point.metrics.clear();
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << header << journalLine(ok(0)) << journalLine(forged);
+  EXPECT_EQ(SweepJournal(dir.string(), fp, "map", 5).records().size(), 2u);
+}
+
+TEST(SweepResume, ForgedJournalLineIsRefusedWithExitTwo) {
+  const ScratchDir scratch("forged-cli");
+  const fs::path out = scratch.path() / "out";
+  const Scenario sc = readScenarioFile(kMap, {parseOverride(kCut)});
+  {
+    SweepJournal j(out.string(), sweepFingerprint(sc, {kCut}), sc.name, kPoints);
+    JournalRecord r;
+    r.point.values = sc.sweep.points[0].values;
+    r.point.outcome = "pwned";
+    j.append(r);
+  }
+  EXPECT_EQ(runSweepToEnd(out), 2);
+  const std::string log = readFile(out.string() + ".log");
+  EXPECT_NE(log.find("sweep.journal:2: unknown outcome \"pwned\""), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "sweep.csv"));
+}
+
+// A journal in a shared results folder may be a link to anywhere: it is
+// never written through, nor created at a dangling link's target.
+TEST(SweepJournalFormat, ASymbolicLinkIsNeverFollowed) {
+  const ScratchDir scratch("symlink");
+  const fs::path& dir = scratch.path();
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  const fs::path target = dir / "elsewhere";
+  std::ofstream(target).close();
+  fs::create_symlink(target, out / SweepJournal::kFileName);
+  const auto refused = [&] {
+    try {
+      SweepJournal j(out.string(), "00000000000000cc", "map", 5);
+      ADD_FAILURE() << "a symbolic link was followed";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("sweep.journal: is a symbolic link"), std::string::npos) << e.what();
+    }
+  };
+  refused();
+  EXPECT_EQ(fs::file_size(target), 0u);
+  fs::remove(target);
+  refused();
+  EXPECT_FALSE(fs::exists(target));
+  // The command line refuses it with exit status 2 (today already because
+  // the folder holds a file that is not a journal) and creates nothing.
+  EXPECT_EQ(runSweepToEnd(out), 2);
+  EXPECT_FALSE(fs::exists(target));
+}
+
 // The processes of a distributed sweep as threads of this test, talking
 // through queues: the protocol of runDistributedSweep without MPI.
 class Hub {
