@@ -30,6 +30,8 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/vppsim-fuzz.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" "$build/fuzz-artifacts"
 cp "$root"/scenarios/*.xml "$root"/scenarios/studies/*.xml "$work/corpus/"
+# Hostile inputs of the reader's regression tests (tests/test_scenario_reader_hostile.cpp).
+cp "$root"/fuzz/hostile/*.xml "$work/corpus/"
 # Leading "--set" lines are command-line overrides (fuzz/fuzz_scenario.cpp):
 # one seed with two, on a comparison and on a map.
 for f in tslip-fig6-compare tslip-fig4-fp-map; do

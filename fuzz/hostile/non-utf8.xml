@@ -1,0 +1,3 @@
+<scenario name="s">
+<description>café</description>
+</scenario>

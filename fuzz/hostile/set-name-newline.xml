@@ -1,0 +1,2 @@
+--set @name=a	b
+<scenario name="s"/>

@@ -1,0 +1,2 @@
+--set @name=café
+<scenario name="s"/>

@@ -1,0 +1,5 @@
+<scenario name="s">
+<sweep metrics="hops">
+<parameter path="initial/apex@trunk_rate" from="0" to="10deg/s" steps="2"/>
+</sweep>
+</scenario>

@@ -1,0 +1,4 @@
+<scenario name="s">
+<compare><variant name="v"><set path="@name" value="a&#9;b"/></variant>
+<variant name="a&#27;[2J"/></compare>
+</scenario>
