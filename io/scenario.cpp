@@ -354,8 +354,10 @@ class Reader {
     try {
       o = parseOverride(path + "=" + value);
     } catch (const ScenarioError&) {
-      failAttr(e, "path", "got " + inQuotes(path) + "; expected path@attribute, e.g. "
-                          "control/leg_placement/vbla@mu");
+      failAttr(e, "path",
+               "got " + inQuotes(path) +
+                   "; expected path@attribute, e.g. "
+                   "control/leg_placement/vbla@mu");
     }
     o.origin = where(e) + ": <set path=" + inQuotes(path) + " value=" + inQuotes(value) + ">";
     return o;
@@ -371,8 +373,10 @@ class Reader {
       if (std::strcmp(v->Name(), "variant") != 0)
         failElem(e, "unknown element <" + quotedForMessage(v->Name()) + ">; allowed: variant", v);
       if (list.size() == kMaxVariants)
-        failElem(e, "has more than " + std::to_string(kMaxVariants) + " <variant>s, the most a comparison may have",
-                 v);
+        failElem(
+            e,
+            "has more than " + std::to_string(kMaxVariants) + " <variant>s, the most a comparison may have",
+            v);
       checkAttributes(v, {"name"});
       checkNoText(v);
       const std::string name = text(v, {"name", true, "", {}});
@@ -401,7 +405,8 @@ class Reader {
     for (const std::string& m : words(metrics)) {
       bool known = false;
       for (const auto& name : allMetricNames()) known = known || name == m;
-      if (!known) failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
+      if (!known)
+        failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
       o.metrics.push_back(m);
     }
     if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
@@ -426,7 +431,8 @@ class Reader {
       const SweepParameter& axis = o.parameters[a];
       const std::string& value = axis.texts[index[a]];
       Override ov = parseOverride(axis.path + "=" + value);
-      ov.origin = where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
+      ov.origin =
+          where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
       list.push_back(ov);
     }
     return list;
@@ -443,7 +449,8 @@ class Reader {
                   "metric=\"settling_time.*\" and at=\"...\"");
     bool swept = false;
     for (const auto& m : o.metrics) swept = swept || m == x.metric;
-    if (!swept) failAttr(e, "metric", inQuotes(x.metric) + " is not among the sweep's metrics: " + join(o.metrics));
+    if (!swept)
+      failAttr(e, "metric", inQuotes(x.metric) + " is not among the sweep's metrics: " + join(o.metrics));
     if (x.at.empty()) failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
     if (x.at == "all") {
       x.at_all = true;
@@ -455,7 +462,9 @@ class Reader {
       std::size_t a = 0;
       while (a < o.parameters.size() && (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq))) ++a;
       if (a == o.parameters.size())
-        failAttr(e, "at", inQuotes(word) + " names no swept parameter; write path@attr=value with a path of the <sweep>");
+        failAttr(
+            e, "at",
+            inQuotes(word) + " names no swept parameter; write path@attr=value with a path of the <sweep>");
       const std::optional<double> v = sweepValue(word.substr(eq + 1));
       if (!v) failAttr(e, "at", "malformed value in " + inQuotes(word));
       wanted[a] = *v;
@@ -494,7 +503,8 @@ class Reader {
   // (made or set by an override), for messages.
   XMLNode* adopt(const Reader& base, const XMLNode* src, XMLDocument& doc) {
     XMLNode* copy = remember(base, src, src->ShallowClone(&doc));
-    for (const XMLNode* c = src->FirstChild(); c; c = c->NextSibling()) copy->InsertEndChild(adopt(base, c, doc));
+    for (const XMLNode* c = src->FirstChild(); c; c = c->NextSibling())
+      copy->InsertEndChild(adopt(base, c, doc));
     return copy;
   }
 
@@ -509,7 +519,8 @@ class Reader {
   XMLNode* remember(const Reader& base, const XMLNode* src, XMLNode* copy) {
     const auto original = base.original_.find(src);
     original_[copy] = original == base.original_.end() ? src : original->second;
-    if (const auto it = base.created_by_.find(src); it != base.created_by_.end()) created_by_.emplace(copy, it->second);
+    if (const auto it = base.created_by_.find(src); it != base.created_by_.end())
+      created_by_.emplace(copy, it->second);
     if (const XMLElement* e = src->ToElement())
       for (const auto* a = e->FirstAttribute(); a; a = a->Next())
         if (const auto it = base.set_by_.find({src, a->Name()}); it != base.set_by_.end())
@@ -520,7 +531,8 @@ class Reader {
   void forget(const XMLNode* n) {
     created_by_.erase(n);
     original_.erase(n);
-    for (auto it = set_by_.begin(); it != set_by_.end();) it = it->first.first == n ? set_by_.erase(it) : std::next(it);
+    for (auto it = set_by_.begin(); it != set_by_.end();)
+      it = it->first.first == n ? set_by_.erase(it) : std::next(it);
   }
 
   // The named child of an override's path, created if missing. A law slot
@@ -594,8 +606,10 @@ class Reader {
   void checkNoText(const XMLElement* e) const {
     for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling())
       if (n->ToText())
-        failElem(e, "unexpected text " + inQuotes(n->Value()) +
-                        "; only child elements and attributes are allowed here", n);
+        failElem(e,
+                 "unexpected text " + inQuotes(n->Value()) +
+                     "; only child elements and attributes are allowed here",
+                 n);
   }
 
   // The child elements of e by name: known and at most one of each.
@@ -1010,8 +1024,10 @@ class Reader {
         bool known = false;
         for (const auto& n : variant_names) known = known || n == x.variant;
         if (!known)
-          failAttr(c, "variant", (x.variant.empty() ? std::string("required in a comparison") : "unknown variant " + inQuotes(x.variant)) +
-                                     "; variants: " + join(variant_names));
+          failAttr(c, "variant",
+                   (x.variant.empty() ? std::string("required in a comparison")
+                                      : "unknown variant " + inQuotes(x.variant)) +
+                       "; variants: " + join(variant_names));
       }
       list.push_back(x);
     }
@@ -1076,14 +1092,19 @@ class Reader {
     try {
       parseOverride(p.path + "=0");
     } catch (const ScenarioError&) {
-      failAttr(e, "path", "got " + inQuotes(p.path) + "; expected path@attribute as for --set, e.g. "
-                          "control/leg_placement/vbla@mu");
+      failAttr(e, "path",
+               "got " + inQuotes(p.path) +
+                   "; expected path@attribute as for --set, e.g. "
+                   "control/leg_placement/vbla@mu");
     }
     const auto value = [&](const char* attr) {
       const char* raw = e->Attribute(attr);
       if (!raw) failAttr(e, attr, "required with from/to/steps");
       const std::optional<double> v = sweepValue(raw);
-      if (!v) failAttr(e, attr, "malformed number, got " + inQuotes(raw) + "; expected a plain number, or degrees with suffix deg or deg/s");
+      if (!v)
+        failAttr(e, attr,
+                 "malformed number, got " + inQuotes(raw) +
+                     "; expected a plain number, or degrees with suffix deg or deg/s");
       if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
       return *v;
     };
@@ -1187,8 +1208,10 @@ const std::vector<ParamSpec>& robustnessSpecs() {
        "largest trunk-angle perturbation tried"},
       {"phidot_cap", Unit::RadianPerSecond, 230 * deg, 0.0, 100.0, false, true,
        "largest trunk-rate perturbation tried"},
-      {"vx_step", Unit::MeterPerSecond, 0.25, kFinestRobustnessStep, 100.0, true, true, "coarse scan step of vx"},
-      {"phi_step", Unit::Radian, 5 * deg, kFinestRobustnessStep, kPi / 2, true, true, "coarse scan step of phi"},
+      {"vx_step", Unit::MeterPerSecond, 0.25, kFinestRobustnessStep, 100.0, true, true,
+       "coarse scan step of vx"},
+      {"phi_step", Unit::Radian, 5 * deg, kFinestRobustnessStep, kPi / 2, true, true,
+       "coarse scan step of phi"},
       {"phidot_step", Unit::RadianPerSecond, 10 * deg, kFinestRobustnessStep, 100.0, true, true,
        "coarse scan step of phidot"},
       {"vx_tolerance", Unit::MeterPerSecond, 0.01, kFinestRobustnessTolerance, 100.0, true, true,
@@ -1239,8 +1262,8 @@ XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::strin
   XMLElement* root = doc.RootElement();
   if (!root) throw ScenarioError(name_for_messages + ": no root element; expected <scenario>");
   if (std::strcmp(root->Name(), "scenario") != 0)
-    throw ScenarioError(name_for_messages + ":" + std::to_string(root->GetLineNum()) +
-                        ": root element is <" + quotedForMessage(root->Name()) + ">; expected <scenario>");
+    throw ScenarioError(name_for_messages + ":" + std::to_string(root->GetLineNum()) + ": root element is <" +
+                        quotedForMessage(root->Name()) + ">; expected <scenario>");
   if (const XMLElement* second = root->NextSiblingElement())
     throw ScenarioError(name_for_messages + ":" + std::to_string(second->GetLineNum()) +
                         ": second top-level element <" + quotedForMessage(second->Name()) +
@@ -1275,8 +1298,8 @@ void checkRawText(const std::string& xml, const std::string& name) {
     const std::size_t end = std::min(xml.find('\n', begin), xml.size());
     const std::string text = xml.substr(begin, end - begin);
     if (!isValidUtf8(text))
-      throw ScenarioError(name + ":" + std::to_string(line) + ": not valid UTF-8 (a scenario is UTF-8 text): " +
-                          inQuotes(text));
+      throw ScenarioError(name + ":" + std::to_string(line) +
+                          ": not valid UTF-8 (a scenario is UTF-8 text): " + inQuotes(text));
     begin = end + 1;
   }
   for (std::size_t i = 0; (i = xml.find('<', i)) != std::string::npos;) {
@@ -1355,8 +1378,7 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
                           const std::vector<Override>& overrides) {
   checkRawText(xml, name_for_messages);
   for (const Override& o : overrides)
-    if (!isValidUtf8(o.value))
-      throw ScenarioError(overrideText(o) + ": the value is not valid UTF-8");
+    if (!isValidUtf8(o.value)) throw ScenarioError(overrideText(o) + ": the value is not valid UTF-8");
   XMLDocument doc;
   XMLElement* root = parseRoot(doc, xml, name_for_messages);
   Reader reader(name_for_messages);
@@ -1407,8 +1429,8 @@ std::string readScenarioBytes(const std::string& path) {
     ::close(fd);
     throw ScenarioError(path + ": cannot read: " + what);
   };
-  const std::string too_large = "more than " + std::to_string(kMaxScenarioBytes) +
-                                " bytes (16 MiB), the most a scenario file may have";
+  const std::string too_large =
+      "more than " + std::to_string(kMaxScenarioBytes) + " bytes (16 MiB), the most a scenario file may have";
   struct stat st;
   if (::fstat(fd, &st) != 0) fail(std::strerror(errno));
   if (!S_ISREG(st.st_mode)) fail("not a regular file (a folder, a FIFO or a device); a scenario is a file");

@@ -261,7 +261,8 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
   fd_ = ::open(path_.c_str(), flags);
   if (fd_ < 0 && errno == ENOENT) fd_ = ::open(path_.c_str(), flags | O_CREAT | O_EXCL, 0644);
   if (fd_ < 0 && errno == ELOOP)
-    throw ScenarioError(path_ + ": is a symbolic link; a sweep journal is a file of its own. Remove the link "
+    throw ScenarioError(path_ +
+                        ": is a symbolic link; a sweep journal is a file of its own. Remove the link "
                         "or use another --out");
   if (fd_ < 0) throw systemError("open", path_);
   try {
@@ -331,7 +332,8 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
                             ": damaged, and valid records follow it: the journal was changed by something "
                             "else than vppsim; delete it to start again");
       } else if (const std::string problem = recordProblem(record); !problem.empty()) {
-        throw ScenarioError(where + problem + ": not a record vppsim writes; the journal was changed by "
+        throw ScenarioError(where + problem +
+                            ": not a record vppsim writes; the journal was changed by "
                             "something else than vppsim. Delete it (or use another --out) to start again");
       } else if (record.index >= points) {
         throw ScenarioError(where + "grid index " + std::to_string(record.index) + " outside the " +

@@ -5,7 +5,7 @@
 // take quadratic time (FIFOs, devices, size, attribute and variant counts),
 // nor echo a huge value in a message; sweep values obey the attribute's unit
 // rules, and accuracies and steps finer than doubles can resolve are refused.
-// Each file here is also a fuzzer seed in fuzz/hostile/.
+// The small inputs here are also fuzzer seeds, in fuzz/hostile/.
 #include <gtest/gtest.h>
 
 #include "reader_support.h"
@@ -57,7 +57,8 @@ TEST(ScenarioReaderHostile, NameWithANewlineWouldEndAGnuplotCommand) {
   const std::string name = "x&#10;system(&quot;touch /tmp/owned&quot;)&#10;print 1&#10;";
   expectMessage(errorOf("<scenario name=\"" + name + "\"/>"),
                 "t.xml:1: <scenario> name: control character at byte 2; a name is one line");
-  expectMessage(errorOf("<scenario name=\"\"/>"), "t.xml:1: <scenario> name: got \"\", allowed: any non-empty text");
+  expectMessage(errorOf("<scenario name=\"\"/>"),
+                "t.xml:1: <scenario> name: got \"\", allowed: any non-empty text");
   expectMessage(errorOf("<scenario name=\"" + std::string(101, 'n') + "\"/>"),
                 "t.xml:1: <scenario> name: 101 bytes long; at most 100");
   // The same through --set, and through a variant's <set>.
@@ -79,10 +80,12 @@ TEST(ScenarioReaderHostile, DescriptionIsFreeTextOfBoundedLength) {
 }
 
 TEST(ScenarioReaderHostile, BytesThatAreNotUtf8NameTheirLine) {
-  expectMessage(errorOf(scenarioWith({"<description>ok</description>", "<description>caf\xE9</description>"})),
-                "t.xml:3: not valid UTF-8 (a scenario is UTF-8 text): \"<description>caf\\xE9</description>\"");
+  expectMessage(
+      errorOf(scenarioWith({"<description>ok</description>", "<description>caf\xE9</description>"})),
+      "t.xml:3: not valid UTF-8 (a scenario is UTF-8 text): \"<description>caf\\xE9</description>\"");
   expectMessage(errorOf("<scenario name=\"\xC3\x28\"/>"), "t.xml:1: not valid UTF-8");
-  expectMessage(errorOf(scenarioWith({}), {"@name=caf\xE9"}), "--set @name=caf\\xE9: the value is not valid UTF-8");
+  expectMessage(errorOf(scenarioWith({}), {"@name=caf\xE9"}),
+                "--set @name=caf\\xE9: the value is not valid UTF-8");
   // A character reference that makes an invalid sequence is caught by the
   // name rule (and would be a malformed number anywhere else).
   expectMessage(errorOf("<scenario name=\"a&#xD800;\"/>"), "t.xml:1: <scenario> name: not valid UTF-8");
@@ -95,7 +98,8 @@ TEST(ScenarioReaderHostile, OnlyARegularFileOfBoundedSizeIsRead) {
   // Blocked forever before: a FIFO without a writer.
   expectMessage(errorOfFile(fifo), fifo + ": cannot read: not a regular file");
   expectMessage(errorOfFile("/dev/zero"), "/dev/zero: cannot read: not a regular file");
-  expectMessage(errorOfFile(scratch.path.string()), scratch.path.string() + ": cannot read: not a regular file");
+  expectMessage(errorOfFile(scratch.path.string()),
+                scratch.path.string() + ": cannot read: not a regular file");
   // A sparse file: its size alone is refused, nothing is read.
   const fs::path big = scratch.path / "big.xml";
   std::ofstream(big) << "<scenario name=\"s\"/>";
@@ -110,9 +114,9 @@ TEST(ScenarioReaderHostile, MessagesQuoteAtMost80BytesOfAValue) {
   const std::string huge(1 << 20, '7');
   for (const std::string& xml :
        {scenarioWith({"<control><leg_placement><vbla mu=\"" + huge + "\"/></leg_placement></control>"}),
-        scenarioWith({"<simulate integrator=\"" + huge + "\"/>"}), scenarioWith({"<model>" + huge + "</model>"}),
-        scenarioWith({"<model a" + huge + "=\"1\"/>"}), scenarioWith({"<m" + huge + "/>"}),
-        "<s" + huge + "/>"}) {
+        scenarioWith({"<simulate integrator=\"" + huge + "\"/>"}),
+        scenarioWith({"<model>" + huge + "</model>"}), scenarioWith({"<model a" + huge + "=\"1\"/>"}),
+        scenarioWith({"<m" + huge + "/>"}), "<s" + huge + "/>"}) {
     const std::string message = errorOf(xml);
     EXPECT_FALSE(message.empty());
     EXPECT_LT(message.size(), 600u) << message.substr(0, 600);
@@ -128,17 +132,19 @@ TEST(ScenarioReaderHostile, AnElementWithTooManyAttributesIsRefusedBeforeParsing
                 "t.xml:3: <model> has 65 attributes; an element may have at most 64");
   // Equals signs in values, comments and CDATA are not attributes.
   const std::string equals(200, '=');
-  EXPECT_EQ(readScenarioText(scenarioWith({"<!-- " + equals + " -->",
-                                           "<description><![CDATA[" + equals + "]]>" + equals + "</description>",
-                                           "<compare><variant name=\"" + equals.substr(0, 100) + "\"/></compare>"}),
-                             "t.xml")
-                .variants.size(),
-            1u);
+  EXPECT_EQ(
+      readScenarioText(scenarioWith({"<!-- " + equals + " -->",
+                                     "<description><![CDATA[" + equals + "]]>" + equals + "</description>",
+                                     "<compare><variant name=\"" + equals.substr(0, 100) + "\"/></compare>"}),
+                       "t.xml")
+          .variants.size(),
+      1u);
 }
 
 TEST(ScenarioReaderHostile, VariantsAreCappedAndKeepNoDescription) {
   std::string variants;
-  for (std::size_t i = 0; i <= kMaxVariants; ++i) variants += "<variant name=\"v" + std::to_string(i) + "\"/>";
+  for (std::size_t i = 0; i <= kMaxVariants; ++i)
+    variants += "<variant name=\"v" + std::to_string(i) + "\"/>";
   expectMessage(errorOf(scenarioWith({"<compare>", variants, "</compare>"})),
                 "t.xml:3: <compare> has more than 1000 <variant>s");
   const Scenario s = readScenarioText(
@@ -151,26 +157,31 @@ TEST(ScenarioReaderHostile, SweepValuesFollowTheAttributesUnitRules) {
   // Swept 0.1745 and 0.349 kg before; --set refuses the same value.
   const std::string mass = "<parameter path=\"model/trunk@mass\" ";
   const std::string refused = "\"deg\" is allowed only on angles and angular rates";
-  expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "values=\"10deg 20deg\"/>", "</sweep>"})),
-                "t.xml:3: <parameter path=\"model/trunk@mass\"> value 10deg: <trunk> mass: got \"10deg\"",
-                {refused.c_str()});
-  expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "values=\"80 20deg\"/>", "</sweep>"})),
-                "t.xml:3: <parameter path=\"model/trunk@mass\"> value 20deg: <trunk> mass", {refused.c_str()});
-  expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "from=\"10deg\" to=\"20deg\" steps=\"3\"/>",
-                                      "</sweep>"})),
-                "t.xml:3: <parameter path=\"model/trunk@mass\"> value 10deg: <trunk> mass", {refused.c_str()});
-  expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "from=\"70\" to=\"20deg\" steps=\"3\"/>",
-                                      "</sweep>"})),
-                "t.xml:3: <parameter> to: written in another unit than from");
+  expectMessage(
+      errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "values=\"10deg 20deg\"/>", "</sweep>"})),
+      "t.xml:3: <parameter path=\"model/trunk@mass\"> value 10deg: <trunk> mass: got \"10deg\"",
+      {refused.c_str()});
+  expectMessage(
+      errorOf(scenarioWith({"<sweep metrics=\"hops\">", mass + "values=\"80 20deg\"/>", "</sweep>"})),
+      "t.xml:3: <parameter path=\"model/trunk@mass\"> value 20deg: <trunk> mass", {refused.c_str()});
   expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">",
-                                      "<parameter path=\"initial/apex@trunk_rate\" values=\"10deg\"/>", "</sweep>"})),
-                "t.xml:3: <parameter path=\"initial/apex@trunk_rate\"> value 10deg: <apex> trunk_rate: got "
-                "\"10deg\"; an angular rate in degrees is written with suffix deg/s");
+                                      mass + "from=\"10deg\" to=\"20deg\" steps=\"3\"/>", "</sweep>"})),
+                "t.xml:3: <parameter path=\"model/trunk@mass\"> value 10deg: <trunk> mass",
+                {refused.c_str()});
+  expectMessage(errorOf(scenarioWith({"<sweep metrics=\"hops\">",
+                                      mass + "from=\"70\" to=\"20deg\" steps=\"3\"/>", "</sweep>"})),
+                "t.xml:3: <parameter> to: written in another unit than from");
+  expectMessage(
+      errorOf(scenarioWith({"<sweep metrics=\"hops\">",
+                            "<parameter path=\"initial/apex@trunk_rate\" values=\"10deg\"/>", "</sweep>"})),
+      "t.xml:3: <parameter path=\"initial/apex@trunk_rate\"> value 10deg: <apex> trunk_rate: got "
+      "\"10deg\"; an angular rate in degrees is written with suffix deg/s");
   // Angles in degrees, from/to included, give the same SI values as before.
   const Scenario s = readScenarioText(
-      scenarioWith({"<sweep metrics=\"hops\">",
-                    "<parameter path=\"control/hip_torque/vppc@gamma\" from=\"-10deg\" to=\"10deg\" steps=\"3\"/>",
-                    "</sweep>"}),
+      scenarioWith(
+          {"<sweep metrics=\"hops\">",
+           "<parameter path=\"control/hip_torque/vppc@gamma\" from=\"-10deg\" to=\"10deg\" steps=\"3\"/>",
+           "</sweep>"}),
       "t.xml");
   ASSERT_EQ(s.sweep.points.size(), 3u);
   for (const SweepGridPoint& p : s.sweep.points)
@@ -188,12 +199,14 @@ TEST(ScenarioReaderHostile, AccuraciesAndStepsFinerThanDoublesResolveAreRefused)
   expectMessage(errorOf(scenarioWith({robust}), {"analysis/robustness@accuracy=1e-13"}),
                 "--set analysis/robustness@accuracy=1e-13: <robustness> accuracy: must be in [1e-12");
   // A non-finite Jacobian before.
-  expectMessage(errorOf(scenarioWith({robust}), {"analysis/stability@steps=1e-20 1e-4 1e-4 1e-4"}),
-                "--set analysis/stability@steps=1e-20 1e-4 1e-4 1e-4: <stability> steps: each element must be in "
-                "[1e-10, 1]");
+  expectMessage(
+      errorOf(scenarioWith({robust}), {"analysis/stability@steps=1e-20 1e-4 1e-4 1e-4"}),
+      "--set analysis/stability@steps=1e-20 1e-4 1e-4 1e-4: <stability> steps: each element must be in "
+      "[1e-10, 1]");
   // A bisection that could never shrink its interval, a scan of 1e302 probes.
-  expectMessage(errorOf(scenarioWith({robust}), {"analysis/robustness@vx_tolerance=1e-300"}),
-                "--set analysis/robustness@vx_tolerance=1e-300: <robustness> vx_tolerance: must be in [1e-06, 100]");
+  expectMessage(
+      errorOf(scenarioWith({robust}), {"analysis/robustness@vx_tolerance=1e-300"}),
+      "--set analysis/robustness@vx_tolerance=1e-300: <robustness> vx_tolerance: must be in [1e-06, 100]");
   expectMessage(errorOf(scenarioWith({robust}), {"analysis/robustness@vx_step=1e-300"}),
                 "--set analysis/robustness@vx_step=1e-300: <robustness> vx_step: must be in [0.001, 100]");
   EXPECT_EQ(errorOf(scenarioWith({robust}), {"simulate@accuracy=1e-12", "analysis@accuracy=1e-12"}), "");

@@ -329,7 +329,8 @@ TEST(SweepJournalFormat, ForgedRecordsAreRefusedNotMixedIn) {
   { SweepJournal j(dir.string(), fp, "map", 5); }
   const std::string header = readFile(file);
   const auto refused = [&](const JournalRecord& forged, const std::string& message) {
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << header << journalLine(ok(0)) << journalLine(forged);
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        << header << journalLine(ok(0)) << journalLine(forged);
     try {
       SweepJournal j(dir.string(), fp, "map", 5);
       ADD_FAILURE() << "a forged record was accepted: " << message;
@@ -355,7 +356,8 @@ TEST(SweepJournalFormat, ForgedRecordsAreRefusedNotMixedIn) {
   // What vppsim writes is accepted: an undefined settling time at an ok
   // point, and a failure with its reason.
   forged.point.metrics.clear();
-  std::ofstream(file, std::ios::binary | std::ios::trunc) << header << journalLine(ok(0)) << journalLine(forged);
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      << header << journalLine(ok(0)) << journalLine(forged);
   EXPECT_EQ(SweepJournal(dir.string(), fp, "map", 5).records().size(), 2u);
 }
 
@@ -391,7 +393,8 @@ TEST(SweepJournalFormat, ASymbolicLinkIsNeverFollowed) {
       SweepJournal j(out.string(), "00000000000000cc", "map", 5);
       ADD_FAILURE() << "a symbolic link was followed";
     } catch (const ScenarioError& e) {
-      EXPECT_NE(std::string(e.what()).find("sweep.journal: is a symbolic link"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("sweep.journal: is a symbolic link"), std::string::npos)
+          << e.what();
     }
   };
   refused();
