@@ -1268,6 +1268,12 @@ XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::strin
     throw ScenarioError(name_for_messages + ":" + std::to_string(second->GetLineNum()) +
                         ": second top-level element <" + quotedForMessage(second->Name()) +
                         ">; a file holds one <scenario>");
+  // tinyxml2 keeps text outside the root element as a node and reads on: it
+  // would be silently ignored.
+  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n; n = n->NextSibling())
+    if (const tinyxml2::XMLText* stray = n->ToText())
+      throw ScenarioError(name_for_messages + ":" + std::to_string(stray->GetLineNum()) + ": text \"" +
+                          quotedForMessage(stray->Value()) + "\" outside <scenario>; a file holds one element");
   return root;
 }
 
@@ -1297,6 +1303,10 @@ void checkRawText(const std::string& xml, const std::string& name) {
   for (std::size_t begin = 0; begin < xml.size(); ++line) {
     const std::size_t end = std::min(xml.find('\n', begin), xml.size());
     const std::string text = xml.substr(begin, end - begin);
+    // tinyxml2 stops at a NUL byte and would ignore the rest of the file.
+    if (text.find('\0') != std::string::npos)
+      throw ScenarioError(name + ":" + std::to_string(line) +
+                          ": a NUL byte (a scenario is UTF-8 text): " + inQuotes(text));
     if (!isValidUtf8(text))
       throw ScenarioError(name + ":" + std::to_string(line) +
                           ": not valid UTF-8 (a scenario is UTF-8 text): " + inQuotes(text));

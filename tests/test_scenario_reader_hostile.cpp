@@ -91,6 +91,17 @@ TEST(ScenarioReaderHostile, BytesThatAreNotUtf8NameTheirLine) {
   expectMessage(errorOf("<scenario name=\"a&#xD800;\"/>"), "t.xml:1: <scenario> name: not valid UTF-8");
 }
 
+TEST(ScenarioReaderHostile, NothingOfTheFileIsSilentlyIgnored) {
+  // tinyxml2 stops at a NUL byte: the rest of the file would be dropped.
+  expectMessage(errorOf(std::string("<scenario name=\"a\"/>\0<junk/>", 28)),
+                "t.xml:1: a NUL byte (a scenario is UTF-8 text)");
+  // Text outside the root element is kept by the parser, never read.
+  expectMessage(errorOf("--set control/leg_placement/vbla@mu=0.3\n<scenario name=\"a\"/>"),
+                "t.xml:1: text \"--set control/leg_placement/vbla@mu=0.3\\x0A\" outside <scenario>");
+  // After it, the parser itself refuses text.
+  expectMessage(errorOf("<scenario name=\"a\"/>\ntrailing words"), "t.xml:2: XML syntax error");
+}
+
 TEST(ScenarioReaderHostile, OnlyARegularFileOfBoundedSizeIsRead) {
   const Scratch scratch("files");
   const std::string fifo = (scratch.path / "fifo.xml").string();
@@ -105,8 +116,11 @@ TEST(ScenarioReaderHostile, OnlyARegularFileOfBoundedSizeIsRead) {
   std::ofstream(big) << "<scenario name=\"s\"/>";
   fs::resize_file(big, kMaxScenarioBytes + 1);
   expectMessage(errorOfFile(big.string()), big.string() + ": cannot read: more than 16777216 bytes (16 MiB)");
+  // At the limit it is read (and its padding refused as such, not ignored).
   fs::resize_file(big, kMaxScenarioBytes);
-  // At the limit it is read (the parser stops at the first NUL byte).
+  expectMessage(errorOfFile(big.string()), big.string() + ":1: a NUL byte");
+  std::ofstream(big, std::ios::trunc) << "<scenario name=\"s\"/>" << std::string(kMaxScenarioBytes - 20, ' ');
+  ASSERT_EQ(fs::file_size(big), kMaxScenarioBytes);
   EXPECT_EQ(errorOfFile(big.string()), "");
 }
 
