@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@
 #include "analysis/metrics.h"
 #include "io/animation.h"
 #include "io/catalogue.h"
+#include "io/output_folder.h"
 #include "io/results.h"
 #include "io/scenario.h"
 #include "io/study.h"
@@ -83,52 +85,32 @@ bool reportExpectations(const std::vector<ExpectationResult>& results) {
   return ok;
 }
 
-// What a run or sweep writes into its output folder (io/results.cpp,
-// io/sweep_output.cpp, io/animation.cpp), removed by --force before a new run
-// so that no file of an earlier, different run is left beside the new ones.
-const char* const kResultEntries[] = {
-    "summary.json",     "apex.csv",          "events.csv",           "trajectory.csv",
-    "compare.csv",      "sweep.csv",         "variants",             "plots.gp",
-    "animation.gif",    "animation.gp",      "time_response.png",    "apex_sequence.png",
-    "hip_torque_angle.png", "gait_cycle.png", "grf_vpp.png"};
-
-// An output folder that already holds results is not overwritten without
-// --force: a typo in --out must not destroy an earlier study. A sweep may go
-// on in a folder with its journal (the journal itself refuses another
-// scenario's), which is how a killed sweep resumes.
-void claimOutputFolder(const std::string& dir, bool force, bool sweep) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(dir) || (fs::is_directory(dir) && fs::is_empty(dir))) return;
-  if (!fs::is_directory(dir)) throw ScenarioError(dir + ": --out names a file, not a folder");
-  if (sweep && fs::exists(fs::path(dir) / "sweep.journal")) return;
-  if (!force)
-    throw ScenarioError(dir + ": the output folder already holds files; pass --force to replace "
-                        "its results, or choose another --out");
-  for (const char* entry : kResultEntries) fs::remove_all(fs::path(dir) / entry);
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().rfind("sweep_", 0) == 0) fs::remove_all(e.path());  // the map's plots and data
-}
-
 // A map, checkpointed in out_dir/sweep.journal and resumed from it
-// (docs/distributed-sweeps.md); under mpirun only rank 0 writes the outputs.
-int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const SweepRunOptions& opt) {
+// (docs/distributed-sweeps.md); under mpirun only rank 0 claims the folder
+// and writes the outputs. The journal is written in the folder itself (it
+// must survive a kill); the other files go through the staging folder.
+int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool force,
+             const SweepRunOptions& opt) {
+  std::optional<OutputFolder> folder;
+  if (mpiLaunch().rank == 0) folder.emplace(OutputFolder::claim(out_dir, force, OutputFolder::Kind::Sweep));
   SweepRunOptions journaled = opt;
   journaled.journal_dir = out_dir;
   const std::optional<SweepResult> job = runSweepJob(sc, journaled);
   if (!job) return 0;
   const SweepResult& sweep = *job;
   const auto expectations = evaluateSweepExpectations(sc, sweep);
-  writeSweepCsv(out_dir, sweep);
-  writeSweepSummary(out_dir, sc, sweep, expectations);
+  writeSweepCsv(folder->staging(), sweep);
+  writeSweepSummary(folder->staging(), sc, sweep, expectations);
   std::size_t failed = 0;
   for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
   std::printf("scenario  %s%s\n", sc.name.c_str(), sc.description.empty() ? "" : (" — " + sc.description).c_str());
   std::printf("sweep     %zu grid points (%zu failed) on %u %s in %.1f s\n", sweep.points.size(),
               failed, sweep.threads, mpiLaunch().size > 1 ? "MPI processes" : "threads", sweep.seconds);
   if (plots && sc.output.plots) {
-    const std::string problem = writeSweepPlots(out_dir, sweep);
+    const std::string problem = writeSweepPlots(folder->staging(), sweep, out_dir);
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
+  folder->commit();
   std::printf("results   %s/ (summary.json, sweep.csv, sweep.journal%s)\n", out_dir.c_str(),
               plots && sc.output.plots ? ", plots" : "");
   return 0;
@@ -137,16 +119,17 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, const S
 int runCommand(const std::string& file, const std::string& out_dir,
                const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
-  claimOutputFolder(out_dir, force, !sc.sweep.parameters.empty());
-  if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, opt);
+  if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
+  OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run);
   const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc, opt.progress));
   const auto expectations = evaluateExpectations(sc, runs);
-  writeStudyOutputs(out_dir, sc, runs, expectations);
+  writeStudyOutputs(folder.staging(), sc, runs, expectations);
   std::cout << summaryText(sc, runs);
   if (plots && sc.output.plots) {
-    const std::string problem = writePlots(out_dir, sc, runs);
+    const std::string problem = writePlots(folder.staging(), sc, runs, out_dir);
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
+  folder.commit();
   std::cout << "results   " << out_dir << "/ (summary.json"
             << (sc.variants.empty() ? ", apex.csv, events.csv, trajectory.csv" : ", compare.csv, variants/")
             << (plots && sc.output.plots ? ", plots" : "") << ")\n";
@@ -160,8 +143,7 @@ int sweepCommand(const std::string& file, const std::string& out_dir,
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (sc.sweep.parameters.empty())
     throw ScenarioError(file + ": has no <sweep>; `vppsim run` runs it");
-  claimOutputFolder(out_dir, force, true);
-  return sweepRun(sc, out_dir, plots, opt);
+  return sweepRun(sc, out_dir, plots, force, opt);
 }
 
 int checkCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets,
@@ -252,6 +234,8 @@ int benchCommand(int hops) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread starts: an interrupted run removes its staging folder.
+  removeStagingOnTermination();
   CLI::App app{"vppsim: planar hopping with virtual pivot point posture control"};
   app.require_subcommand(0, 1);
   std::string out_dir = "vppsim-out";

@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/output_folder.h"
 #include "io/results.h"
+#include "io/text_rules.h"
 
 namespace vppsim {
 namespace {
@@ -71,7 +73,8 @@ double jsonNumber(const nlohmann::json& run, std::initializer_list<const char*> 
       throw std::invalid_argument(file.string() + ": no entry " + where);
     j = &(*j)[key];
   }
-  if (!j->is_number()) throw std::invalid_argument(file.string() + ": " + where + " is not a number");
+  if (!j->is_number() || !std::isfinite(j->get<double>()))
+    throw std::invalid_argument(file.string() + ": " + where + " is not a finite number");
   return j->get<double>();
 }
 
@@ -91,9 +94,39 @@ AnimationBody bodyOf(const nlohmann::json& run, const fs::path& file) {
   return b;
 }
 
-std::string scenarioName(const nlohmann::json& summary) {
+// A name read back from summary.json titles the animation: it must be one
+// the scenario reader would accept (io/text_rules.h), since the file may
+// have been edited since vppsim wrote it.
+std::string checkedName(const nlohmann::json& name, const std::string& where, const fs::path& file) {
+  if (!name.is_string()) throw std::invalid_argument(file.string() + ": " + where + " is not a string");
+  const std::string problem = nameProblem(name.get<std::string>());
+  if (!problem.empty()) throw std::invalid_argument(file.string() + ": " + where + ": " + problem);
+  return name.get<std::string>();
+}
+
+std::string scenarioName(const nlohmann::json& summary, const fs::path& file) {
   const nlohmann::json& name = member(member(summary, "scenario"), "name");
-  return name.is_string() ? name.get<std::string>() : std::string("vppsim run");
+  return name.is_null() || name.empty() ? std::string("vppsim run") : checkedName(name, "scenario/name", file);
+}
+
+// A variant's folder as variantFolder() writes it, "variants/<k>-<slug>":
+// one folder below variants/, lowercase letters, digits and '-' only, and
+// both real folders, not symlinks, so that the GIF stays inside dir.
+fs::path checkedVariantFolder(const fs::path& dir, const nlohmann::json& folder, const fs::path& file) {
+  const std::string f = folder.is_string() ? folder.get<std::string>() : std::string();
+  const std::string prefix = "variants/";
+  const std::string rest = f.rfind(prefix, 0) == 0 ? f.substr(prefix.size()) : std::string();
+  const bool well_formed = !rest.empty() && rest.size() <= 120 &&
+                           std::all_of(rest.begin(), rest.end(), [](char c) {
+                             return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+                           });
+  if (!well_formed)
+    throw std::invalid_argument(file.string() + ": variant folder \"" + quotedForMessage(f) +
+                                "\" is not variants/<k>-<name>");
+  for (const fs::path& p : {dir / "variants", dir / f})
+    if (!fs::is_directory(fs::symlink_status(p)))
+      throw std::invalid_argument(p.string() + ": not a folder (a symlink is not followed)");
+  return dir / f;
 }
 
 // The variant entry of a comparison's summary whose folder is `folder`.
@@ -201,15 +234,15 @@ std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
       const std::string& c = cells[i];
       char* end = nullptr;
       const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0')
-        throw std::invalid_argument(where + header[i] + ": not a number: '" + c + "'");
+      if (c.empty() || *end != '\0' || !std::isfinite(v))
+        throw std::invalid_argument(where + header[i] + ": not a finite number: '" + quotedForMessage(c) + "'");
       return v;
     };
     AnimationSample s;
     const std::string& p = cells[phase];
     if (p == "stance_compression" || p == "stance_decompression") s.stance = true;
     else if (p != "flight_ascent" && p != "flight_descent")
-      throw std::invalid_argument(where + "phase: unknown phase '" + p + "'");
+      throw std::invalid_argument(where + "phase: unknown phase '" + quotedForMessage(p) + "'");
     s.t = number(t);
     s.x = number(x);
     s.y = number(y);
@@ -265,7 +298,7 @@ AnimationSource findAnimationSource(const std::string& dir) {
   const fs::path summary_file = d / "summary.json";
   if (fs::exists(summary_file)) {
     const nlohmann::json summary = readJson(summary_file);
-    const std::string name = scenarioName(summary);
+    const std::string name = scenarioName(summary, summary_file);
     if (summary.contains("sweep"))
       throw std::invalid_argument(summary_file.string() +
                                   ": a sweep has no trajectory to animate; animate a run of one of its points");
@@ -275,8 +308,10 @@ AnimationSource findAnimationSource(const std::string& dir) {
           !variants[0].contains("folder") || !variants[0]["folder"].is_string())
         throw std::invalid_argument(summary_file.string() + ": no entry variants/0/folder");
       const nlohmann::json& first = variants[0];
-      return sourceOfRun(first, summary_file, d / first["folder"].get<std::string>(),
-                         name + " — " + first.value("name", std::string("variant 1")));
+      const std::string variant =
+          first.contains("name") ? checkedName(first["name"], "variants/0/name", summary_file) : "variant 1";
+      return sourceOfRun(first, summary_file, checkedVariantFolder(d, first["folder"], summary_file),
+                         name + " — " + variant);
     }
     return sourceOfRun(summary, summary_file, d, name);
   }
@@ -289,8 +324,10 @@ AnimationSource findAnimationSource(const std::string& dir) {
     const nlohmann::json* variant = summary.contains("variants") ? findVariant(summary, folder) : nullptr;
     if (!variant)
       throw std::invalid_argument(compare_summary.string() + ": no variant with folder " + folder);
-    return sourceOfRun(*variant, compare_summary, d,
-                       scenarioName(summary) + " — " + variant->value("name", folder));
+    const std::string variant_name =
+        variant->contains("name") ? checkedName((*variant)["name"], "variant name", compare_summary) : folder;
+    checkedVariantFolder(compare_dir.empty() ? fs::path(".") : compare_dir, folder, compare_summary);
+    return sourceOfRun(*variant, compare_summary, d, scenarioName(summary, compare_summary) + " — " + variant_name);
   }
   throw std::invalid_argument(summary_file.string() +
                               ": not found (DIR must be an output folder of `vppsim run`)");
@@ -308,7 +345,7 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   const double width = kViewAspect * (y_top - y_bottom);
   const bool has_vpp = !std::isnan(source.body.r_vpp);
   std::ostringstream g;
-  g << "# vppsim animate: " << frames.size() << " frames of " << source.trajectory_path << "\n"
+  g << "# vppsim animate: " << frames.size() << " frames of " << gpString(source.trajectory_path) << "\n"
     << "set terminal gif animate delay " << plan.delay_centiseconds
     << " size 640,480 noenhanced font ',10'\n"
     << "set output " << gpString(output_name) << "\n"
@@ -364,12 +401,16 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     throw std::runtime_error("gnuplot not found: cannot render " + source.gif_path +
                              " (tools/install-deps.sh installs it)");
+  // Drawn in the staging folder of the run's folder and added to its results.
   const fs::path gif(source.gif_path);
   const fs::path folder = gif.parent_path().empty() ? fs::path(".") : gif.parent_path();
   const std::string name = gif.filename().string();
-  const std::string problem = runGnuplot(folder.string(), "animation.gp",
-                                         animationScript(frames, source, options, plan, plotTemporary(name)), {name});
+  OutputFolder output = OutputFolder::claim(folder.string(), false, OutputFolder::Kind::Addition);
+  const std::string problem =
+      runGnuplot(output.staging(), "animation.gp", animationScript(frames, source, options, plan, plotTemporary(name)),
+                 {name}, folder.string());
   if (!problem.empty()) throw std::runtime_error(problem);
+  output.commit();
 
   AnimationReport report;
   report.gif_path = source.gif_path;

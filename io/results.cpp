@@ -9,7 +9,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
+
+#include "io/output_folder.h"
+#include "io/text_rules.h"
 
 namespace vppsim {
 namespace {
@@ -267,22 +276,17 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   std::vector<std::pair<std::string, std::string>> sources;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const std::string folder = compare_runs ? variantFolder(k, runs[k].name) + "/" : "";
-    std::string title = compare_runs ? runs[k].name : sc.name;
-    for (char& c : title)
-      if (c == '\'') c = '"';
-    sources.push_back({folder, title});
+    sources.push_back({folder, compare_runs ? runs[k].name : sc.name});
   }
   const auto panel = [&](const std::string& file, const std::string& using_, const char* style,
                          const std::string& ylabel) {
-    g << "set ylabel '" << ylabel << "'\nplot ";
+    g << "set ylabel " << gpString(ylabel) << "\nplot ";
     for (std::size_t k = 0; k < sources.size(); ++k)
-      g << (k ? ", " : "") << "'" << sources[k].first << file << "' using " << using_
-        << " with " << style << " title '" << sources[k].second << "'";
+      g << (k ? ", " : "") << gpString(sources[k].first + file) << " using " << using_ << " with " << style
+        << " title " << gpString(sources[k].second);
     g << "\n";
   };
-  std::string title = sc.name;
-  for (char& c : title)
-    if (c == '\'') c = '"';
+  const std::string& title = sc.name;
   // The apex height settles at the top of its panel: its key goes below.
   const auto height_panel = [&](const std::string& using_, const char* style) {
     g << "set key bottom right\n";
@@ -299,8 +303,8 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   // Three rows of panels get the height of two rows at 800 px.
   if (xtslip) g << "set terminal pngcairo size 1200,1150 font ',10'\n";
   if (have_trajectory) {
-    g << output("time_response.png") << "set multiplot layout " << layout << " title '" << title
-      << " — time response'\nset xlabel 't (s)'\n";
+    g << output("time_response.png") << "set multiplot layout " << layout << " title "
+      << gpString(title + " — time response") << "\nset xlabel 't (s)'\n";
     panel("trajectory.csv", "1:($5*d)", "lines", "trunk angle {/Symbol f} (deg)");
     panel("trajectory.csv", "1:($8*d)", "lines", "trunk rate d{/Symbol f}/dt (deg/s)");
     panel("trajectory.csv", "1:6", "lines", "forward speed v_x (m/s)");
@@ -311,8 +315,8 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     }
     g << "unset multiplot\n";
   }
-  g << output("apex_sequence.png") << "set multiplot layout " << layout << " title '" << title
-    << " — apex states per hop'\nset xlabel 'hop'\n";
+  g << output("apex_sequence.png") << "set multiplot layout " << layout << " title "
+    << gpString(title + " — apex states per hop") << "\nset xlabel 'hop'\n";
   height_panel("1:3", "linespoints pt 7 ps 0.4");
   panel("apex.csv", "1:($4*d)", "linespoints pt 7 ps 0.4", "trunk angle {/Symbol f} (deg)");
   panel("apex.csv", "1:5", "linespoints pt 7 ps 0.4", "forward speed v_x (m/s)");
@@ -327,28 +331,28 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     // [P2] Fig. 4: hip torque against the hip angle psi = phi_l - phi, stance only.
     g << "stance(c) = strcol(2)[1:6] eq 'stance' ? c : NaN\n"
       << output("hip_torque_angle.png") << "unset multiplot\nset key top left\n"
-         "set title '" << title << " — hip torque against hip angle, stance'\n"
+         "set title " << gpString(title + " — hip torque against hip angle, stance") << "\n"
          "set xlabel 'hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)'\n";
     g << "set ylabel 'hip torque (N m)'\nplot ";
     for (std::size_t k = 0; k < sources.size(); ++k)
-      g << (k ? ", " : "") << "'" << sources[k].first << "trajectory.csv' using "
-        << "(stance(($10-$5)*d)):(stance($12)) with lines title '" << sources[k].second << "'";
+      g << (k ? ", " : "") << gpString(sources[k].first + "trajectory.csv") << " using "
+        << "(stance(($10-$5)*d)):(stance($12)) with lines title " << gpString(sources[k].second);
     g << "\n";
     // [P2] Fig. 3: trunk angle and hip torque over the last whole gait cycle
     // (apex to apex), its time normalised to 1.
-    g << output("gait_cycle.png") << "unset title\nset multiplot layout 2,1 title '" << title
-      << " — last gait cycle, apex to apex'\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
+    g << output("gait_cycle.png") << "unset title\nset multiplot layout 2,1 title "
+      << gpString(title + " — last gait cycle, apex to apex") << "\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
     const auto cycle = [&](const char* column, const char* ylabel) {
-      g << "set ylabel '" << ylabel << "'\nplot ";
+      g << "set ylabel " << gpString(ylabel) << "\nplot ";
       bool first = true;
       for (std::size_t k = 0; k < sources.size(); ++k) {
         const std::vector<ApexRecord>& apexes = runs[k].run.apexes;
         if (apexes.size() < 2) continue;
         const double t0 = apexes[apexes.size() - 2].t, t1 = apexes.back().t;
-        g << (first ? "" : ", ") << "'" << sources[k].first << "trajectory.csv' using "
+        g << (first ? "" : ", ") << gpString(sources[k].first + "trajectory.csv") << " using "
           << "(($1 >= " << num(t0) << " && $1 <= " << num(t1) << ") ? ($1 - " << num(t0)
-          << ") / " << num(t1 - t0) << " : NaN):" << column << " with lines title '"
-          << sources[k].second << "'";
+          << ") / " << num(t1 - t0) << " : NaN):" << column << " with lines title "
+          << gpString(sources[k].second);
         first = false;
       }
       if (first) g << "NaN notitle";
@@ -361,21 +365,21 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     // trunk frame (forward = -across, up = along), 1 kN drawn as 0.4 m, and
     // the estimated VPP.
     g << output("grf_vpp.png") << "set size ratio -1\nset key top right\n"
-         "set title '" << title << " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)'\n"
+         "set title " << gpString(title + " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)") << "\n"
          "set xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nsc = 0.4 / 1000\n"
          // centre of pressure relative to the CoM, and the trunk angle's sine and cosine
          "cx(u) = column(15) - column(3)\ncy(u) = -column(4)\n"
          "sn(u) = sin(column(5))\ncs(u) = cos(column(5))\n";
     g << "plot ";
     for (std::size_t k = 0; k < sources.size(); ++k) {
-      g << (k ? ", " : "") << "'" << sources[k].first << "trajectory.csv' every 10 using "
+      g << (k ? ", " : "") << gpString(sources[k].first + "trajectory.csv") << " every 10 using "
         << "(stance(cx(0)*sn(0) - cy(0)*cs(0))):(stance(cx(0)*cs(0) + cy(0)*sn(0))):"
         << "(stance(sc*($13*sn(0) - $14*cs(0)))):(stance(sc*($13*cs(0) + $14*sn(0)))) "
-        << "with vectors nohead lw 0.5 title '" << sources[k].second << "'";
+        << "with vectors nohead lw 0.5 title " << gpString(sources[k].second);
       const auto& v = runs[k].vpp_estimate;
       if (v && v->ok)
         g << ", '+' using (" << -v->across << "):(" << v->along
-          << ") every ::0::0 with points pt 7 ps 1.5 title 'VPP " << sources[k].second << "'";
+          << ") every ::0::0 with points pt 7 ps 1.5 title " << gpString("VPP " + sources[k].second);
     }
     g << "\nset size noratio\n";
   }
@@ -388,7 +392,9 @@ std::string compareCsv(const std::vector<StudyRun>& runs) {
   for (const auto& m : allMetricNames()) os << ',' << m;
   os << '\n';
   for (const StudyRun& r : runs) {
-    os << '"' << r.name << "\"," << r.outcome();
+    os << '"';
+    for (char c : r.name) os << (c == '"' ? "\"\"" : std::string(1, c));
+    os << "\"," << r.outcome();
     for (const auto& m : allMetricNames()) os << ',' << num(r.metrics.at(m));
     os << '\n';
   }
@@ -413,12 +419,7 @@ std::string formatNumber(double v) {
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
+  writeNewFile(tmp, text);
   std::filesystem::rename(tmp, path);
 }
 
@@ -556,10 +557,24 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
 }
 
 std::string gpString(const std::string& s) {
+  // Inside '...' gnuplot expands nothing (no backquotes, no escapes); only a
+  // line break ends the string, and with it the command: text from a file
+  // could then run system(). So every control character, and every byte of
+  // text that is not UTF-8, becomes '?'.
+  const bool utf8 = isValidUtf8(s);
   std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += '\'';
-    q += c;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const bool c1 = c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) <= 0x9F;
+    if (c < 0x20 || c == 0x7F || (c >= 0x80 && !utf8)) {
+      q += '?';
+    } else if (c1) {
+      q += '?';
+      ++i;
+    } else {
+      if (c == '\'') q += '\'';
+      q += static_cast<char>(c);
+    }
   }
   return q + "'";
 }
@@ -567,39 +582,57 @@ std::string gpString(const std::string& s) {
 std::string plotTemporary(const std::string& file) { return file + ".tmp"; }
 
 namespace {
-// A POSIX shell single-quoted word.
-std::string shellWord(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
+// Runs `gnuplot script` with dir as its working directory and its stderr in
+// dir/gnuplot.log; true when it exits with status 0. No shell is involved,
+// and gnuplot gets the default signal mask and actions (vppsim blocks SIGINT
+// and SIGTERM in its own threads: io/output_folder.h).
+bool gnuplotSucceeds(const std::string& dir, const std::string& script) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, 2, "gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, reset;
+  sigemptyset(&none);
+  sigemptyset(&reset);
+  for (int sig : {SIGINT, SIGTERM, SIGXFSZ}) sigaddset(&reset, sig);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &reset);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  std::string program = "gnuplot", argument = script;
+  char* argv[] = {program.data(), argument.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attributes, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) return false;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return false;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 }  // namespace
 
 std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
-                       const std::vector<std::string>& outputs) {
+                       const std::vector<std::string>& outputs, const std::string& shown_dir) {
   namespace fs = std::filesystem;
-  const fs::path d(dir);
+  const fs::path d(dir), shown(shown_dir.empty() ? dir : shown_dir);
   writeFileAtomically((d / name).string(), script);
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
   const auto removeTemporaries = [&] {
     for (const std::string& f : outputs) fs::remove(d / plotTemporary(f));
   };
-  const std::string cmd = "cd " + shellWord(dir) + " && gnuplot " + shellWord(name) + " 2>gnuplot.log";
-  if (std::system(cmd.c_str()) != 0) {
+  if (!gnuplotSucceeds(dir, name)) {
     removeTemporaries();
-    return "gnuplot failed; see " + (d / "gnuplot.log").string();
+    return "gnuplot failed; see " + (shown / "gnuplot.log").string();
   }
   for (const std::string& f : outputs) {
     const fs::path drawn = d / plotTemporary(f);
     if (!fs::exists(drawn) || fs::file_size(drawn) == 0) {
       removeTemporaries();
-      return "gnuplot drew no " + (d / f).string();
+      return "gnuplot drew no " + (shown / f).string();
     }
   }
   for (const std::string& f : outputs) fs::rename(d / plotTemporary(f), d / f);
@@ -607,13 +640,14 @@ std::string runGnuplot(const std::string& dir, const std::string& name, const st
   return "";
 }
 
-std::string writePlots(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs) {
+std::string writePlots(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
+                       const std::string& shown_dir) {
   bool simulated = true;
   for (const StudyRun& r : runs) simulated = simulated && r.simulated;
   if (!simulated) return "";
   std::vector<std::string> outputs;
   const std::string script = apexPlotScript(sc, runs, !sc.variants.empty(), outputs);
-  return runGnuplot(dir, "plots.gp", script, outputs);
+  return runGnuplot(dir, "plots.gp", script, outputs, shown_dir);
 }
 
 namespace {

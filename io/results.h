@@ -47,8 +47,10 @@ std::string variantFolder(std::size_t k, const std::string& name);
 // hip torque against hip angle, the last gait cycle, GRF vectors with the
 // VPP. Angles in degrees. Returns an explanation when plotting was not
 // possible.
+// shown_dir is the folder named in messages (the output folder, when dir is
+// its staging folder: io/output_folder.h); "" for dir.
 std::string writePlots(const std::string& dir, const Scenario& scenario,
-                       const std::vector<StudyRun>& runs);
+                       const std::vector<StudyRun>& runs, const std::string& shown_dir = "");
 
 // A few lines for a person: outcome, hops, final apex, settling times and
 // the analyses; a table for a comparison.
@@ -58,7 +60,8 @@ std::string summaryText(const Scenario& scenario, const std::vector<StudyRun>& r
 // run gives the same bytes), "nan", "inf", "-inf".
 std::string formatNumber(double v);
 
-// Writes text to path atomically (temporary file + rename).
+// Writes text to path atomically: to path.tmp, created new and never through
+// a symlink (writeNewFile, io/output_folder.h), then renamed.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 // The name a plot file is drawn to until gnuplot has succeeded (FILE.tmp).
@@ -67,10 +70,13 @@ std::string plotTemporary(const std::string& file);
 // each of `outputs` (file names in dir) to its plotTemporary name; only when
 // gnuplot succeeds and has drawn every one are they renamed into place, so
 // a failed or interrupted run leaves no half-drawn file under a final name.
-// "" on success, else why not.
+// "" on success, else why not, naming shown_dir (default: dir) as the folder.
 std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
-                       const std::vector<std::string>& outputs);
-// A gnuplot single-quoted string literal of s (a quote is written twice).
+                       const std::vector<std::string>& outputs, const std::string& shown_dir = "");
+// A gnuplot single-quoted string literal of s (a quote is written twice):
+// the one way text enters a gnuplot script. Control characters and bytes
+// that are not UTF-8 become '?', since a line break would end the string and
+// start a command of the text's choosing (system("...")).
 std::string gpString(const std::string& s);
 
 }  // namespace vppsim

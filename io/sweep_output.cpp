@@ -189,7 +189,7 @@ void writeSweepCsv(const std::string& dir, const SweepResult& r) {
   writeFileAtomically((std::filesystem::path(dir) / "sweep.csv").string(), text);
 }
 
-std::string writeSweepPlots(const std::string& dir, const SweepResult& r) {
+std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const std::string& shown_dir) {
   validate(r);
   std::vector<std::string> stems;
   for (const std::string& m : r.metrics) stems.push_back(fileStem(m));
@@ -222,7 +222,7 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r) {
   }
   const std::string note = skipped.empty() ? "" : "no plot for " + skipped + ": no point has a value";
   if (script.empty()) return note;
-  const std::string problem = runGnuplot(dir, "sweep_plots.gp", script, outputs);
+  const std::string problem = runGnuplot(dir, "sweep_plots.gp", script, outputs, shown_dir);
   return problem.empty() ? note : problem;
 }
 

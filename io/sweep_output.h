@@ -44,6 +44,8 @@ void writeSweepCsv(const std::string& dir, const SweepResult& result);
 // (gnuplot missing or failing, too many axes, a metric with no value).
 // Throws std::invalid_argument as sweepCsv does, and for a metric name that
 // is not made of letters, digits, '_' and '.' (it becomes a file name).
-std::string writeSweepPlots(const std::string& dir, const SweepResult& result);
+// Messages name shown_dir (default: dir) as the folder.
+std::string writeSweepPlots(const std::string& dir, const SweepResult& result,
+                            const std::string& shown_dir = "");
 
 }  // namespace vppsim
