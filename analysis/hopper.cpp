@@ -46,6 +46,15 @@ ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& 
   }
   return values;
 }
+
+// A trajectory sample goes to the run's sink when it has one, else into the result.
+void keepSample(RunResult& result, const TrajectorySample& sample, const RunSettings& settings) {
+  ++result.trajectory_samples;
+  if (settings.trajectory_sink)
+    settings.trajectory_sink(sample);
+  else
+    result.trajectory.push_back(sample);
+}
 }  // namespace
 
 Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
@@ -162,7 +171,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     EventStepper::Sampler sampler;
     if (trajectory)
       sampler = [&](const SimTK::State& st) {
-        result.trajectory.push_back(sample(st));
+        keepSample(result, sample(st), settings);
         if (settings.observer) settings.observer(st);
       };
     StepperStop stop;
@@ -198,6 +207,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     result.outcome = stepped.outcome;
     result.reason = stepped.reason;
     result.trajectory = stepped.trajectory;
+    result.trajectory_samples = stepped.trajectory_samples;
     result.t_end = stepped.t_end;
     result.stats = stepped.stats;
   }
@@ -225,11 +235,11 @@ RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& setting
   stepper.initialize(s);
   RunResult result;
   const double interval = settings.trajectory_interval;
-  if (interval > 0) result.trajectory.push_back(sample(stepper.getState()));
+  if (interval > 0) keepSample(result, sample(stepper.getState()), settings);
   for (long k = 1;; ++k) {
     const double target = interval > 0 ? std::min(settings.max_time, k * interval) : settings.max_time;
     const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(target);
-    if (interval > 0) result.trajectory.push_back(sample(stepper.getState()));
+    if (interval > 0) keepSample(result, sample(stepper.getState()), settings);
     report_apexes();
     if (status == SimTK::Integrator::EndOfSimulation) {
       result.outcome = context_->log.outcome;

@@ -26,6 +26,16 @@ namespace vppsim {
 // with the 8th- or 5th-order pair; the other two are Simbody's TimeStepper.
 enum class Integrator { Dop853, Dopri5, SimbodyMerson, SimbodyCpodes };
 
+// One trajectory.csv row (SI, radians).
+struct TrajectorySample {
+  double t;
+  Phase phase;
+  double x, y, phi, vx, vy, phidot;
+  double leg_length, leg_angle, leg_force, hip_torque, grf_x, grf_y;
+  double foot_x, rest_length, vpp_angle;
+  double energy;
+};
+
 struct RunSettings {
   int hops = 20;
   double max_time = 60.0;        // s
@@ -45,16 +55,11 @@ struct RunSettings {
   // next trajectory sample, or at the end of the run without a trajectory.
   // Every hop is reported before run() returns.
   std::function<void(const ApexRecord&)> on_apex;
-};
-
-// One trajectory.csv row (SI, radians).
-struct TrajectorySample {
-  double t;
-  Phase phase;
-  double x, y, phi, vx, vy, phidot;
-  double leg_length, leg_angle, leg_force, hip_torque, grf_x, grf_y;
-  double foot_x, rest_length, vpp_angle;
-  double energy;
+  // When set, every trajectory sample is handed to it, in order, instead of
+  // being kept in RunResult::trajectory: a long run's trajectory does not fit
+  // in memory (io/study.cpp streams it to trajectory.csv). An exception it
+  // throws (a full disk) ends the run and leaves run().
+  std::function<void(const TrajectorySample&)> trajectory_sink;
 };
 
 struct RunResult {
@@ -62,7 +67,8 @@ struct RunResult {
   std::string reason;
   std::vector<ApexRecord> apexes;  // apexes[0] is the initial apex
   std::vector<EventRecord> events;
-  std::vector<TrajectorySample> trajectory;
+  std::vector<TrajectorySample> trajectory;  // empty with a trajectory_sink
+  std::size_t trajectory_samples = 0;        // samples taken, kept or handed to the sink
   double t_end = 0;
   StepperStats stats;
 };

@@ -121,7 +121,9 @@ int runCommand(const std::string& file, const std::string& out_dir,
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run);
-  const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc, opt.progress));
+  StudyOptions options = studyOptionsOf(sc, opt.progress);
+  options.trajectory_folder = folder.staging();  // streamed there while the run goes
+  const std::vector<StudyRun> runs = runScenario(sc, options);
   const auto expectations = evaluateExpectations(sc, runs);
   writeStudyOutputs(folder.staging(), sc, runs, expectations);
   std::cout << summaryText(sc, runs);

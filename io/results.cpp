@@ -54,17 +54,23 @@ std::string eventsCsv(const RunResult& r) {
   return os.str();
 }
 
-std::string trajectoryCsv(const RunResult& r) {
-  std::ostringstream os;
-  os << "t,phase,x,y,phi,vx,vy,phidot,leg_length,leg_angle,leg_force,hip_torque,grf_x,grf_y,"
-        "foot_x,rest_length,vpp_angle,energy\n";
-  for (const auto& s : r.trajectory)
+const char* const kTrajectoryHeader =
+    "t,phase,x,y,phi,vx,vy,phidot,leg_length,leg_angle,leg_force,hip_torque,grf_x,grf_y,"
+    "foot_x,rest_length,vpp_angle,energy\n";
+
+void trajectoryRow(std::ostream& os, const TrajectorySample& s) {
     os << num(s.t) << ',' << phaseName(s.phase) << ',' << num(s.x) << ',' << num(s.y) << ','
        << num(s.phi) << ',' << num(s.vx) << ',' << num(s.vy) << ',' << num(s.phidot) << ','
        << num(s.leg_length) << ',' << num(s.leg_angle) << ',' << num(s.leg_force) << ','
        << num(s.hip_torque) << ',' << num(s.grf_x) << ',' << num(s.grf_y) << ','
        << num(s.foot_x) << ',' << num(s.rest_length) << ',' << num(s.vpp_angle) << ','
        << num(s.energy) << '\n';
+}
+
+std::string trajectoryCsv(const RunResult& r) {
+  std::ostringstream os;
+  os << kTrajectoryHeader;
+  for (const auto& s : r.trajectory) trajectoryRow(os, s);
   return os.str();
 }
 
@@ -294,7 +300,7 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     g << "set key top right\n";
   };
   bool have_trajectory = true;
-  for (const StudyRun& r : runs) have_trajectory = have_trajectory && !r.run.trajectory.empty();
+  for (const StudyRun& r : runs) have_trajectory = have_trajectory && r.run.trajectory_samples > 0;
   // XTSLIP's leg is a body with its own angle: its panels are added (apex.csv
   // has phi_leg and phi_leg_rate in columns 7 and 8 only for XTSLIP).
   bool xtslip = true;
@@ -408,6 +414,23 @@ void writeRunFiles(const std::filesystem::path& d, const RunResult& r, ModelType
   if (!r.trajectory.empty()) writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(r));
 }
 }  // namespace
+
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::string path) : path_(std::move(path)) {}
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;
+
+void TrajectoryCsvWriter::add(const TrajectorySample& sample) {
+  if (!out_) {
+    out_ = std::make_unique<NewFileWriter>(path_);
+    out_->write(kTrajectoryHeader);
+  }
+  std::ostringstream row;
+  trajectoryRow(row, sample);
+  out_->write(row.str());
+}
+
+void TrajectoryCsvWriter::close() {
+  if (out_) out_->close();
+}
 
 std::string formatNumber(double v) {
   if (std::isnan(v)) return "nan";

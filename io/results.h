@@ -1,15 +1,18 @@
 // Result files of a run (DESIGN.md, "Outputs"; columns in
 // docs/conventions.md): summary.json, apex.csv, events.csv, trajectory.csv
-// and PNG plots. Every file is written to a temporary name in the output
-// folder and renamed into place, so a reader never sees half a file.
+// and PNG plots. vppsim writes them into the staging folder of the output
+// folder (io/output_folder.h), each created new and never through a
+// symlink; the trajectory is streamed to its file while the run goes.
 // Numbers are written with 17 significant digits: the same run gives the
 // same bytes.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "analysis/sweep_types.h"
+#include "io/output_folder.h"
 #include "io/scenario.h"
 #include "io/study.h"
 
@@ -59,6 +62,22 @@ std::string summaryText(const Scenario& scenario, const std::vector<StudyRun>& r
 // A number as the result files write it: 17 significant digits (the same
 // run gives the same bytes), "nan", "inf", "-inf".
 std::string formatNumber(double v);
+
+// trajectory.csv written row by row while the run goes, through a bounded
+// buffer (NewFileWriter, io/output_folder.h): the file is created new at the
+// first sample, and none without samples. Destroyed without close(), it
+// removes the partial file. Throws std::runtime_error when a write fails.
+class TrajectoryCsvWriter {
+ public:
+  explicit TrajectoryCsvWriter(std::string path);
+  ~TrajectoryCsvWriter();
+  void add(const TrajectorySample& sample);
+  void close();
+
+ private:
+  std::string path_;
+  std::unique_ptr<NewFileWriter> out_;
+};
 
 // Writes text to path atomically: to path.tmp, created new and never through
 // a symlink (writeNewFile, io/output_folder.h), then renamed.

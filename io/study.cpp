@@ -4,11 +4,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
+
+#include "io/results.h"  // TrajectoryCsvWriter, variantFolder
 
 namespace vppsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// The most stance samples the VPP estimate keeps (64 MB): a million is
+// hundreds of thousands of hops at the default 5 ms interval.
+constexpr std::size_t kMaxVppSamples = 1000000;
 // Work predicted to take less than this (wall clock) shows no progress: a
 // bar or line for every short run would clutter `vppsim check` and the test
 // logs, and Progress's own rate limit still prints its final line.
@@ -174,8 +180,27 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   }
 
   Hopper hopper(sc.model, control);
+  // The trajectory is streamed, never kept whole: to trajectory.csv when the
+  // results are written, and its stance samples for the VPP estimate, at
+  // most kMaxVppSamples of them.
+  std::vector<GrfSample> stance;
+  bool stance_cut = false;
   if (options.simulate) {
     RunSettings run_settings = runSettingsOf(sc, options.trajectory);
+    std::unique_ptr<TrajectoryCsvWriter> csv;
+    if (options.trajectory && !options.trajectory_folder.empty()) {
+      std::filesystem::create_directories(options.trajectory_folder);
+      csv = std::make_unique<TrajectoryCsvWriter>(
+          (std::filesystem::path(options.trajectory_folder) / "trajectory.csv").string());
+    }
+    run_settings.trajectory_sink = [&](const TrajectorySample& t) {
+      if (csv) csv->add(t);
+      if (!options.vpp_estimate || !inStance(t.phase)) return;
+      if (stance.size() < kMaxVppSamples)
+        stance.push_back({t.t, t.foot_x, 0.0, t.grf_x, t.grf_y, t.x, t.y, t.phi});
+      else
+        stance_cut = true;
+    };
     // The unit is the limit that ends the run first, judged from the hops so
     // far: hops against the hop limit, or whole simulated seconds against
     // max_time. A run that ends at the other limit jumps to done.
@@ -195,6 +220,7 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
         progress.update(in_hops ? static_cast<std::size_t>(apex.hop) : static_cast<std::size_t>(apex.t));
       };
     out.run = hopper.run(sc.initial, run_settings);
+    if (csv) csv->close();
     progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
     out.simulated = true;
     for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
@@ -204,10 +230,15 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
                                ? out.run.apexes[static_cast<std::size_t>(sc.analysis.vpp_skip_hops)].t
                                : out.run.t_end;
     std::vector<GrfSample> samples;
-    for (const TrajectorySample& t : out.run.trajectory)
-      if (inStance(t.phase) && t.t >= t_start)
-        samples.push_back({t.t, t.foot_x, 0.0, t.grf_x, t.grf_y, t.x, t.y, t.phi});
-    out.vpp_estimate = estimateVpp(samples, sc.analysis.vpp_min_force);
+    for (const GrfSample& g : stance)
+      if (g.t >= t_start) samples.push_back(g);
+    if (stance_cut) {
+      out.vpp_estimate = VppEstimate{};
+      out.vpp_estimate->failure = "more than " + std::to_string(kMaxVppSamples) +
+                                  " stance samples: choose a larger output@trajectory_interval";
+    } else {
+      out.vpp_estimate = estimateVpp(samples, sc.analysis.vpp_min_force);
+    }
     if (out.vpp_estimate->ok) {
       out.metrics["vpp.r_vpp"] = out.vpp_estimate->r_vpp;
       out.metrics["vpp.rms_miss"] = out.vpp_estimate->rms_miss;
@@ -285,7 +316,13 @@ std::vector<StudyRun> runScenario(const Scenario& sc, const StudyOptions& option
     runs.push_back(runStudy(sc, options));
     return runs;
   }
-  for (const Variant& v : sc.variants) runs.push_back(runStudy(v.scenario, options, v.name));
+  for (std::size_t k = 0; k < sc.variants.size(); ++k) {
+    StudyOptions variant = options;
+    if (!options.trajectory_folder.empty())
+      variant.trajectory_folder =
+          (std::filesystem::path(options.trajectory_folder) / variantFolder(k, sc.variants[k].name)).string();
+    runs.push_back(runStudy(sc.variants[k].scenario, variant, sc.variants[k].name));
+  }
   return runs;
 }
 

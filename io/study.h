@@ -49,6 +49,10 @@ struct StudyOptions {
   bool stability = false;
   bool robustness = false;
   bool vpp_estimate = false;  // needs the trajectory
+  // When set, each run streams its trajectory to trajectory_folder/trajectory.csv
+  // (a comparison: to its variant's folder below it) while it runs; it is
+  // never held in memory (RunResult::trajectory stays empty).
+  std::string trajectory_folder;
   // Quiet by default: a sweep's grid points show nothing of their own (the
   // sweep counts the points); `vppsim run` and `check` pass --quiet or Auto.
   Progress::Mode progress = Progress::Mode::Quiet;

@@ -368,5 +368,24 @@ TEST(OutputFolderLock, TwoRunsIntoOneNewFolderNeverMix) {
   EXPECT_NE(readFile(out / "summary.json").find("\"hops\": " + std::to_string(hops) + ","), std::string::npos);
 }
 
+// ---- finding 9: the trajectory is streamed, not held -----------------------
+
+TEST(TrajectoryStreaming, PeakMemoryDoesNotGrowWithTheTrajectory) {
+  // 100 000 rows (24 MB of CSV): vppsim 0.x held them as samples and as one
+  // string, about 90 MB; streamed, the run stays near its base size (18 MB).
+  const fs::path out = scratchDir("trajectory-memory") / "out";
+  const pid_t pid = spawnVppsim({"run", kHop, "--set", "simulate@hops=2", "--set", "output@trajectory_interval=1e-5",
+                                 "--no-plots", "--quiet", "--out", out.string()});
+  int status = 0;
+  struct rusage usage {};
+  ASSERT_EQ(wait4(pid, &status, 0, &usage), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_GT(fs::file_size(out / "trajectory.csv"), 20u << 20);
+  EXPECT_LT(usage.ru_maxrss, 50 * 1024) << "peak RSS kB";  // ru_maxrss is in kB
+  const std::string csv = readFile(out / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("t,phase,x,y,", 0), 0u);
+  EXPECT_EQ(csv.back(), '\n');
+}
+
 }  // namespace
 }  // namespace vppsim
