@@ -234,8 +234,10 @@ std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
       const std::string& c = cells[i];
       char* end = nullptr;
       const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0' || !std::isfinite(v))
-        throw std::invalid_argument(where + header[i] + ": not a finite number: '" + quotedForMessage(c) + "'");
+      if (c.empty() || *end != '\0')
+        throw std::invalid_argument(where + header[i] + ": not a number: '" + quotedForMessage(c) + "'");
+      if (!std::isfinite(v))  // the geometry and the view need finite values
+        throw std::invalid_argument(where + header[i] + ": not a finite number: '" + c + "'");
       return v;
     };
     AnimationSample s;

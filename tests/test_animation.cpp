@@ -238,6 +238,14 @@ TEST(AnimationInput, TrajectoryErrorsNameFileLineAndColumn) {
   EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(bad_number.string()); })
                 .find("bad_number.csv:3: y: not a number: '1.1x'"),
             std::string::npos);
+  // strtod reads "nan" and "inf": a results folder read back may hold them, the drawing cannot.
+  const fs::path not_finite = dir / "not_finite.csv";
+  std::ofstream(not_finite) << kTrajectoryHeader
+                            << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
+                            << "0.005,flight_descent,inf,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";
+  EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(not_finite.string()); })
+                .find("not_finite.csv:3: x: not a finite number: 'inf'"),
+            std::string::npos);
   EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv((dir / "none.csv").string()); })
                 .find("none.csv: not found"),
             std::string::npos);
