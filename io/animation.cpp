@@ -106,7 +106,8 @@ std::string checkedName(const nlohmann::json& name, const std::string& where, co
 
 std::string scenarioName(const nlohmann::json& summary, const fs::path& file) {
   const nlohmann::json& name = member(member(summary, "scenario"), "name");
-  return name.is_null() || name.empty() ? std::string("vppsim run") : checkedName(name, "scenario/name", file);
+  if (name.is_null() || name.empty()) return "vppsim run";
+  return checkedName(name, "scenario/name", file);
 }
 
 // A variant's folder as variantFolder() writes it, "variants/<k>-<slug>":
@@ -329,7 +330,8 @@ AnimationSource findAnimationSource(const std::string& dir) {
     const std::string variant_name =
         variant->contains("name") ? checkedName((*variant)["name"], "variant name", compare_summary) : folder;
     checkedVariantFolder(compare_dir.empty() ? fs::path(".") : compare_dir, folder, compare_summary);
-    return sourceOfRun(*variant, compare_summary, d, scenarioName(summary, compare_summary) + " — " + variant_name);
+    return sourceOfRun(*variant, compare_summary, d,
+                       scenarioName(summary, compare_summary) + " — " + variant_name);
   }
   throw std::invalid_argument(summary_file.string() +
                               ": not found (DIR must be an output folder of `vppsim run`)");
@@ -408,9 +410,8 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   const fs::path folder = gif.parent_path().empty() ? fs::path(".") : gif.parent_path();
   const std::string name = gif.filename().string();
   OutputFolder output = OutputFolder::claim(folder.string(), false, OutputFolder::Kind::Addition);
-  const std::string problem =
-      runGnuplot(output.staging(), "animation.gp", animationScript(frames, source, options, plan, plotTemporary(name)),
-                 {name}, folder.string());
+  const std::string script = animationScript(frames, source, options, plan, plotTemporary(name));
+  const std::string problem = runGnuplot(output.staging(), "animation.gp", script, {name}, folder.string());
   if (!problem.empty()) throw std::runtime_error(problem);
   output.commit();
 

@@ -101,9 +101,11 @@ bool isResultEntryName(const std::string& name) {
   // A map's files: sweep_<metric>.png, sweep_grid_<metric>.dat, sweep_line_<metric>.dat,
   // sweep_plots.gp; <metric> is letters, digits and '_' (io/sweep_output.cpp).
   const auto endsWith = [&](const std::string& suffix) {
-    return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  if (name.rfind("sweep_", 0) != 0 || !(endsWith(".png") || endsWith(".dat") || endsWith(".gp"))) return false;
+  if (name.rfind("sweep_", 0) != 0) return false;
+  if (!(endsWith(".png") || endsWith(".dat") || endsWith(".gp"))) return false;
   const std::string stem = name.substr(6, name.rfind('.') - 6);
   if (stem.empty() || stem.size() > 100) return false;
   return std::all_of(stem.begin(), stem.end(), [](char c) {

@@ -347,7 +347,8 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     // [P2] Fig. 3: trunk angle and hip torque over the last whole gait cycle
     // (apex to apex), its time normalised to 1.
     g << output("gait_cycle.png") << "unset title\nset multiplot layout 2,1 title "
-      << gpString(title + " — last gait cycle, apex to apex") << "\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
+      << gpString(title + " — last gait cycle, apex to apex")
+      << "\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
     const auto cycle = [&](const char* column, const char* ylabel) {
       g << "set ylabel " << gpString(ylabel) << "\nplot ";
       bool first = true;
@@ -613,7 +614,8 @@ bool gnuplotSucceeds(const std::string& dir, const std::string& script) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 2, "gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW,
+                                   0644);
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   sigset_t none, reset;

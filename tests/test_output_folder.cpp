@@ -85,6 +85,12 @@ bool waitForStaging(const fs::path& dir) {
 const std::vector<std::string> kLongRun = {"run", kHop, "--set", "simulate@hops=1000000",
                                            "--set", "simulate@max_time=100000", "--quiet", "--no-plots"};
 
+// `vppsim run` of the in-place hopping scenario for a few hops into out, without plots.
+test_support::CommandResult shortRun(const fs::path& out, int hops, const std::string& more = "") {
+  return runVppsim("run " + kHop + " --set simulate@hops=" + std::to_string(hops) + " --no-plots --quiet " +
+                   more + " --out " + quoted(out));
+}
+
 // ---- finding 1: gnuplot runs no text of a file ----------------------------
 
 TEST(GnuplotString, ControlCharactersCannotEndTheString) {
@@ -135,7 +141,7 @@ TEST(GnuplotString, AnimateRejectsAnEditedSummary) {
   const fs::path dir = scratchDir("gp-inject-animate");
   const fs::path marker = dir / "owned";
   const fs::path out = dir / "out";
-  ASSERT_EQ(runVppsim("run " + kHop + " --set simulate@hops=2 --no-plots --quiet --out " + quoted(out)).status, 0);
+  ASSERT_EQ(shortRun(out, 2).status, 0);
   const std::string pristine = readFile(out / "summary.json");
   std::string summary = pristine;
   const std::string was = "\"name\": \"tslip-hop-in-place\"";
@@ -145,7 +151,8 @@ TEST(GnuplotString, AnimateRejectsAnEditedSummary) {
   writeText(out / "summary.json", summary);
   const auto r = runVppsim("animate " + quoted(out));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find((out / "summary.json").string() + ": scenario/name"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((out / "summary.json").string() + ": scenario/name"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(marker));
   EXPECT_FALSE(fs::exists(out / "animation.gif"));
 
@@ -219,15 +226,14 @@ TEST(OutputFolderSymlinks, ASweepFolderWithAJournalFollowsNoSymlink) {
 TEST(OutputFolderForce, KeepsWhatVppsimDidNotWrite) {
   const fs::path dir = scratchDir("force-keeps");
   const fs::path out = dir / "out";
-  const std::string run = "run " + kHop + " --set simulate@hops=2 --no-plots --quiet --force --out " + quoted(out);
-  ASSERT_EQ(runVppsim(run).status, 0);
+  ASSERT_EQ(shortRun(out, 2, "--force").status, 0);
   fs::create_directories(out / "sweep_results_2023");
   writeText(out / "sweep_results_2023" / "mine.csv", "mine\n");
   fs::create_directories(out / "variants");
   writeText(out / "variants" / "notes.txt", "mine\n");
   writeText(out / "gnuplot.log", "mine\n");
   writeText(out / "sweep_lambda_max.png", "mine\n");
-  ASSERT_EQ(runVppsim(run).status, 0);
+  ASSERT_EQ(shortRun(out, 2, "--force").status, 0);
   EXPECT_EQ(readFile(out / "sweep_results_2023" / "mine.csv"), "mine\n");
   EXPECT_EQ(readFile(out / "variants" / "notes.txt"), "mine\n");
   EXPECT_EQ(readFile(out / "gnuplot.log"), "mine\n");
@@ -239,7 +245,8 @@ TEST(OutputFolderForce, KeepsWhatVppsimDidNotWrite) {
               "<compare><variant name=\"a\"/></compare>");
   writeText(dir / "compare.xml", xml);
   const auto before = snapshot(out);
-  const auto r = runVppsim("run " + quoted(dir / "compare.xml") + " --no-plots --quiet --force --out " + quoted(out));
+  const auto r =
+      runVppsim("run " + quoted(dir / "compare.xml") + " --no-plots --quiet --force --out " + quoted(out));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("a folder vppsim did not write"), std::string::npos) << r.output;
   EXPECT_EQ(snapshot(out), before);
@@ -249,7 +256,7 @@ TEST(OutputFolderForce, RemovesTheOldResultsItListsAndNothingElse) {
   const fs::path dir = scratchDir("force-manifest");
   const fs::path out = dir / "out";
   writeText(dir / "victim", "victim\n");
-  ASSERT_EQ(runVppsim("run " + kHop + " --set simulate@hops=2 --no-plots --quiet --out " + quoted(out)).status, 0);
+  ASSERT_EQ(shortRun(out, 2).status, 0);
   // An edited manifest: paths out of the folder and names vppsim never writes.
   std::ofstream(out / ".vppsim-manifest", std::ios::app)
       << "../victim\n/etc/passwd\n.\n..\nnotes.txt\n" << (dir / "victim").string() << "\n";
@@ -260,10 +267,11 @@ TEST(OutputFolderForce, RemovesTheOldResultsItListsAndNothingElse) {
   std::string xml = readFile(kHop);
   xml.replace(xml.find("<simulate hops=\"20\""), 19, "<simulate hops=\"2\"");
   xml.replace(xml.find("<expect"), xml.find("</expect>") + 9 - xml.find("<expect"),
-              "<sweep metrics=\"hops\"><parameter path=\"control/leg_placement/vbla@mu\" values=\"0.3 0.36\"/>"
-              "</sweep>");
+              "<sweep metrics=\"hops\">"
+              "<parameter path=\"control/leg_placement/vbla@mu\" values=\"0.3 0.36\"/></sweep>");
   writeText(dir / "map.xml", xml);
-  const auto r = runVppsim("sweep " + quoted(dir / "map.xml") + " --no-plots --quiet --force --out " + quoted(out));
+  const auto r =
+      runVppsim("sweep " + quoted(dir / "map.xml") + " --no-plots --quiet --force --out " + quoted(out));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(out / "apex.csv"));
   EXPECT_FALSE(fs::exists(out / "trajectory.csv"));
@@ -280,8 +288,7 @@ class OldResults : public ::testing::Test {
  protected:
   void writeOld(const std::string& name) {
     out_ = scratchDir(name);
-    ASSERT_EQ(runVppsim("run " + kHop + " --set simulate@hops=3 --no-plots --quiet --force --out " + quoted(out_))
-                  .status, 0);
+    ASSERT_EQ(shortRun(out_, 3, "--force").status, 0);
     old_ = snapshot(out_);
   }
   std::vector<std::string> args() const {
@@ -304,8 +311,7 @@ TEST_F(OldResults, SurviveASigkillDuringAForceRun) {
     EXPECT_TRUE(old_.count(e.path().filename().string()) || !stagingLeft(out_).empty()) << e.path();
   for (const auto& [file, bytes] : old_) EXPECT_EQ(readFile(out_ / file), bytes) << file;
   // The next run removes what the killed one left.
-  ASSERT_EQ(runVppsim("run " + kHop + " --set simulate@hops=2 --no-plots --quiet --force --out " + quoted(out_))
-                .status, 0);
+  ASSERT_EQ(shortRun(out_, 2, "--force").status, 0);
   EXPECT_TRUE(stagingLeft(out_).empty());
 }
 
@@ -365,7 +371,8 @@ TEST(OutputFolderLock, TwoRunsIntoOneNewFolderNeverMix) {
   const int hops = WEXITSTATUS(sa) == 0 ? 7 : 4;
   const std::string apex = readFile(out / "apex.csv");
   EXPECT_EQ(std::count(apex.begin(), apex.end(), '\n'), hops + 2);  // header, hop 0 .. hops
-  EXPECT_NE(readFile(out / "summary.json").find("\"hops\": " + std::to_string(hops) + ","), std::string::npos);
+  const std::string summary = readFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"hops\": " + std::to_string(hops) + ","), std::string::npos);
 }
 
 // ---- finding 9: the trajectory is streamed, not held -----------------------
@@ -374,8 +381,9 @@ TEST(TrajectoryStreaming, PeakMemoryDoesNotGrowWithTheTrajectory) {
   // 100 000 rows (24 MB of CSV): vppsim 0.x held them as samples and as one
   // string, about 90 MB; streamed, the run stays near its base size (18 MB).
   const fs::path out = scratchDir("trajectory-memory") / "out";
-  const pid_t pid = spawnVppsim({"run", kHop, "--set", "simulate@hops=2", "--set", "output@trajectory_interval=1e-5",
-                                 "--no-plots", "--quiet", "--out", out.string()});
+  const pid_t pid = spawnVppsim({"run", kHop, "--set", "simulate@hops=2", "--set",
+                                 "output@trajectory_interval=1e-5", "--no-plots", "--quiet",
+                                 "--out", out.string()});
   int status = 0;
   struct rusage usage {};
   ASSERT_EQ(wait4(pid, &status, 0, &usage), pid);
