@@ -274,7 +274,11 @@ void removeStagingOnTermination() {
     sigwait(&set, &sig);
     // Held to the end, so that no commit starts after the removal.
     stagingMutex().lock();
-    for (const std::string& folder : stagingFolders()) removeQuietly(folder);
+    // The run goes on writing while this thread removes its files, so a
+    // file created meanwhile can keep the folder: try again until it is gone.
+    for (const std::string& folder : stagingFolders())
+      for (int attempt = 0; attempt < 100 && fs::exists(fs::symlink_status(folder)); ++attempt)
+        removeQuietly(folder);
     // End by the signal itself, as without this handler.
     std::signal(sig, SIG_DFL);
     pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
