@@ -120,7 +120,10 @@ int runCommand(const std::string& file, const std::string& out_dir,
                const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
-  OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run);
+  // A comparison writes variants/, which replaces the old one whole.
+  const std::vector<std::string> folders_written =
+      sc.variants.empty() ? std::vector<std::string>{} : std::vector<std::string>{"variants"};
+  OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run, folders_written);
   StudyOptions options = studyOptionsOf(sc, opt.progress);
   options.trajectory_folder = folder.staging();  // streamed there while the run goes
   const std::vector<StudyRun> runs = runScenario(sc, options);

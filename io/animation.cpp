@@ -402,7 +402,7 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   for (double t : plan.times) frames.push_back(frameGeometry(sampleAt(samples, t), source.body, options.grf_scale));
 
   // Checked before anything is written, so a missing gnuplot leaves DIR as it was.
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+  if (!gnuplotAvailable())
     throw std::runtime_error("gnuplot not found: cannot render " + source.gif_path +
                              " (tools/install-deps.sh installs it)");
   // Drawn in the staging folder of the run's folder and added to its results.

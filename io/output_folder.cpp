@@ -69,8 +69,14 @@ std::runtime_error systemFailure(const std::string& what, const std::string& pat
 // writes (a path, "..", "/etc/passwd") is ignored.
 std::set<std::string> readManifest(int dir_fd) {
   std::set<std::string> entries;
-  const int fd = ::openat(dir_fd, kManifest, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO planted under the manifest's name must not block.
+  const int fd = ::openat(dir_fd, kManifest, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return entries;
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return entries;
+  }
   std::string text;
   char buf[4096];
   ssize_t n;
@@ -132,7 +138,8 @@ OutputFolder::~OutputFolder() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kind) {
+OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kind,
+                                 const std::vector<std::string>& folders) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(target)) && !fs::is_directory(target))
     throw ScenarioError(target + ": --out names a file, not a folder");
@@ -161,6 +168,20 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
   if (kind != Kind::Addition && holds_files && !force && !(kind == Kind::Sweep && has_journal))
     throw ScenarioError(target + ": the output folder already holds files; pass --force to replace "
                                  "its results, or choose another --out");
+  // A results folder the run will write (variants/) is replaced whole, so it
+  // must be one a vppsim listed: refused here, before the run, rather than
+  // after it in commit() (which checks again).
+  if (!folders.empty() && holds_files) {
+    const std::set<std::string> listed = readManifest(fd);
+    for (const std::string& name : folders) {
+      struct stat st;
+      if (!listed.count(name) && statEntry(fd, name, st) && S_ISDIR(st.st_mode))
+        throw ScenarioError((fs::path(target) / name).string() + ": a folder vppsim did not write (not in " +
+                            (fs::path(target) / kManifest).string() +
+                            "; someone else's, or a vppsim's from before manifests); move it away or "
+                            "choose another --out");
+    }
+  }
   std::string pattern = (fs::path(target) / kStagingPrefix).string() + "XXXXXX";
   std::lock_guard<std::mutex> lock(stagingMutex());
   if (!::mkdtemp(pattern.data())) throw systemFailure("create a staging folder in", target, errno);

@@ -37,8 +37,12 @@ class OutputFolder {
 
   // Creates target (with its parents) and claims it as described above.
   // Throws ScenarioError (exit status 2) when target is not a folder, holds
-  // files and force is not set, or is in use by another vppsim.
-  static OutputFolder claim(const std::string& target, bool force, Kind kind);
+  // files and force is not set, is in use by another vppsim, or holds one of
+  // the result folders the run will write (`folders`, e.g. "variants") that
+  // its manifest does not list: that is checked here, before the run, as
+  // commit() would refuse it after.
+  static OutputFolder claim(const std::string& target, bool force, Kind kind,
+                            const std::vector<std::string>& folders = {});
 
   OutputFolder(OutputFolder&& other) noexcept;
   OutputFolder& operator=(OutputFolder&&) = delete;

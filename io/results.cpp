@@ -605,6 +605,21 @@ std::string gpString(const std::string& s) {
 
 std::string plotTemporary(const std::string& file) { return file + ".tmp"; }
 
+bool gnuplotAvailable() {
+  // As posix_spawnp searches: each PATH folder in turn (an empty entry is
+  // the current folder).
+  const char* path = std::getenv("PATH");
+  const std::string folders = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (std::size_t start = 0; start <= folders.size();) {
+    std::size_t end = folders.find(':', start);
+    if (end == std::string::npos) end = folders.size();
+    const std::string folder = end == start ? "." : folders.substr(start, end - start);
+    if (::access((folder + "/gnuplot").c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 namespace {
 // Runs `gnuplot script` with dir as its working directory and its stderr in
 // dir/gnuplot.log; true when it exits with status 0. No shell is involved,
@@ -644,7 +659,7 @@ std::string runGnuplot(const std::string& dir, const std::string& name, const st
   namespace fs = std::filesystem;
   const fs::path d(dir), shown(shown_dir.empty() ? dir : shown_dir);
   writeFileAtomically((d / name).string(), script);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+  if (!gnuplotAvailable())
     return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
   const auto removeTemporaries = [&] {
     for (const std::string& f : outputs) fs::remove(d / plotTemporary(f));

@@ -83,6 +83,8 @@ class TrajectoryCsvWriter {
 // a symlink (writeNewFile, io/output_folder.h), then renamed.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+// Whether a gnuplot executable is on PATH (looked up directly, no shell).
+bool gnuplotAvailable();
 // The name a plot file is drawn to until gnuplot has succeeded (FILE.tmp).
 std::string plotTemporary(const std::string& file);
 // Runs gnuplot on script (written to dir/name) inside dir. The script draws

@@ -14,6 +14,7 @@
 #include <spawn.h>
 #include <string>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <vector>
@@ -239,7 +240,8 @@ TEST(OutputFolderForce, KeepsWhatVppsimDidNotWrite) {
   EXPECT_EQ(readFile(out / "gnuplot.log"), "mine\n");
   EXPECT_EQ(readFile(out / "sweep_lambda_max.png"), "mine\n");
 
-  // A comparison would replace variants/, which is not in the manifest: refused, nothing changed.
+  // A comparison would replace variants/, which is not in the manifest: refused before it runs,
+  // nothing changed.
   std::string xml = readFile(kHop);
   xml.replace(xml.find("<expect"), xml.find("</expect>") + 9 - xml.find("<expect"),
               "<compare><variant name=\"a\"/></compare>");
@@ -249,7 +251,21 @@ TEST(OutputFolderForce, KeepsWhatVppsimDidNotWrite) {
       runVppsim("run " + quoted(dir / "compare.xml") + " --no-plots --quiet --force --out " + quoted(out));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("a folder vppsim did not write"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("outcome"), std::string::npos) << "ran before refusing:\n" << r.output;
   EXPECT_EQ(snapshot(out), before);
+}
+
+TEST(OutputFolderForce, AManifestThatIsNotAFileListsNothingAndNeverBlocks) {
+  const fs::path out = scratchDir("force-fifo-manifest") / "out";
+  ASSERT_EQ(shortRun(out, 2).status, 0);
+  fs::remove(out / ".vppsim-manifest");
+  // A FIFO without a writer blocked the reader of the manifest forever.
+  ASSERT_EQ(mkfifo((out / ".vppsim-manifest").c_str(), 0600), 0);
+  const auto r = runVppsim("run " + kHop + " --set simulate@hops=2 --no-plots --quiet --force --out " +
+                               quoted(out),
+                           "timeout 30");
+  EXPECT_EQ(r.status, 0) << r.output;  // 124: timed out
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / ".vppsim-manifest")));
 }
 
 TEST(OutputFolderForce, RemovesTheOldResultsItListsAndNothingElse) {
