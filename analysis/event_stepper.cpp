@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "analysis/dop853_tableau.h"
 
@@ -46,10 +47,25 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 
+// The spacing of doubles at time t (s): no time step or event bracket can be
+// narrower. At t = 1e3 s it is 1.1e-13 s, so an absolute tolerance such as
+// accuracy / 1000 can lie below it.
+double timeResolution(double t) {
+  const double a = std::fabs(t);
+  return std::nextafter(a, std::numeric_limits<double>::infinity()) - a;
+}
+// An event bracket is never asked to be narrower than this many time
+// resolutions: a trial point half a tolerance inside it then always moves
+// off its ends (half a tolerance below half a resolution rounds back onto
+// the end, and the bracket stopped shrinking: accuracy 1e-13 hung).
+constexpr double kMinToleranceResolutions = 4;
+
 bool allFinite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 }  // namespace
+
+double minStepSize(double t) { return 1e-14 * std::max(1.0, std::fabs(t)); }
 
 EventStepper::EventStepper(const SimTK::MultibodySystem& system,
                            std::vector<WitnessedEvent*> handlers)
@@ -239,16 +255,21 @@ double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, 
   // Illinois: keep [lo, hi] bracketing the sign change.
   double lo = t;
   int side = 0;
-  while (hi - lo > time_tol) {
+  const double tol =
+      std::max(time_tol, kMinToleranceResolutions * timeResolution(std::max(std::fabs(t), std::fabs(hi))));
+  while (hi - lo > tol) {
     // Once one end has converged to the root, the secant lands on it (or
     // past it, by rounding), and the bracket would shrink only by the
     // halvings: about ten more iterates, measured. A trial kept half a
     // tolerance inside the ends closes the bracket at once. (The bracket is
     // wider than the tolerance, so the clamp is not empty.)
-    const double guard = 0.5 * time_tol;
+    const double guard = 0.5 * tol;
     double tm = (lo * whi - hi * wlo) / (whi - wlo);
     if (!std::isfinite(tm)) tm = 0.5 * (lo + hi);
     tm = std::clamp(tm, lo + guard, hi - guard);
+    // By the floor on tol this does not happen; should rounding ever leave
+    // the trial on an end, the bracket is as narrow as t can resolve.
+    if (tm <= lo || tm >= hi) break;
     prepareDenseOutput(s, t, h);
     interpolate((tm - t) / h, ytmp_);
     const double wm = witness(s, j, tm, ytmp_);
@@ -372,6 +393,13 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   while (t < set.t_end) {
     const bool last = t + h >= set.t_end;
     if (last) h = set.t_end - t;
+    // Checked before every step, not only after a rejection: a step this
+    // short is pure rounding (t + h can equal t), and the last step to
+    // t_end may be shorter by right.
+    else if (h < minStepSize(t)) return StepperStop::StepSizeTooSmall;
+    if (set.max_steps_per_phase > 0 && stats_.phase_steps >= set.max_steps_per_phase)
+      return StepperStop::TooManySteps;
+    ++stats_.phase_steps;
     const double err = rkStep(s, t, h, acc);
     if (!allFinite(y1_)) return StepperStop::NonFinite;
     if (err > 1.0) {
@@ -392,7 +420,6 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       if (aim && h_past_kink == 0) h_past_kink = h;
       h = aim ? to_kink : h * stepFactor(err);
       kink_aims = aim ? kink_aims + 1 : 0;
-      if (h < 1e-14 * std::max(1.0, std::fabs(t))) return StepperStop::StepSizeTooSmall;
       continue;
     }
     ++stats_.steps;
@@ -462,6 +489,7 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     bool terminate = false;
     handlers_[fired]->handleEvent(s, acc, terminate);
     ++stats_.events;
+    if (!handlers_[fired]->marksKink()) stats_.phase_steps = 0;
     if (set.after_step) set.after_step();
     if (terminate) return StepperStop::Terminated;
     restart();

@@ -40,7 +40,9 @@
 // kink is retried to just past it, located on the failed step's
 // interpolant (up to 20 rejected steps after an XTSLIP takeoff before).
 // An event is located by the Illinois method on the interpolant to a time
-// tolerance of min(1e-10, acc/1000) s, and the state handed to the handler
+// tolerance of min(1e-10, acc/1000) s, but never below 4 spacings of
+// doubles at t (at accuracy 1e-13, or at t = 1e3 s with 1e-10, the
+// tolerance fell below them and the bracket stopped shrinking), and the state handed to the handler
 // is the interpolant's there (a fresh RK step to the event time cost 6
 // realisations per event and changed the apex states after 10 hops by less
 // than the integration error). A trial point is kept half a tolerance
@@ -71,6 +73,12 @@ struct StepperSettings {
   double max_step = 0.5;
   double t_end = 60.0;      // s
   double sample_interval = 0;  // s between sampler calls; 0: none
+  // A watchdog on runaway work: the most steps, accepted and rejected,
+  // between two events (kinks excluded), after which the run ends as
+  // StepperStop::TooManySteps; 0: no limit. Stiff dynamics (a trunk
+  // inertia of 1e-12 kg m^2) force an explicit method to steps far below
+  // the event scale, and would otherwise run for hours without an event.
+  long max_steps_per_phase = 0;
   // Called after every accepted step and every handled event, with no
   // state: for progress reports that must not cost interpolation (DOP853
   // evaluates 3 more stages in every step that is sampled).
@@ -83,9 +91,16 @@ struct StepperStats {
   long realizations = 0;    // realize(Acceleration) calls
   long witness_evaluations = 0;  // witnesses realized off the step ends (event location)
   long events = 0;
+  long phase_steps = 0;     // steps, accepted and rejected, since the last event (kinks excluded)
 };
 
-enum class StepperStop { Terminated, TimeLimit, StepSizeTooSmall, NonFinite };
+enum class StepperStop { Terminated, TimeLimit, StepSizeTooSmall, NonFinite, TooManySteps };
+
+// The shortest step the stepper takes at time t (s): 1e-14 s up to t = 1 s,
+// 1e-14 t after, which is at least 45 times the spacing of doubles at t, so
+// that t + h always moves t. A step that must be shorter ends the run
+// (StepperStop::StepSizeTooSmall); the last step to t_end may be shorter.
+double minStepSize(double t);
 
 class EventStepper {
  public:

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "bodies/tslip_model.h"
@@ -13,6 +14,13 @@
 namespace vppsim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A number for a reason, as short as it prints ("1e-08").
+std::string shortNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
   const auto it = control.find(slot);
@@ -165,6 +173,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     ss.method = settings.integrator == Integrator::Dop853 ? RkMethod::Dop853 : RkMethod::Dopri5;
     ss.accuracy = settings.accuracy;
     ss.t_end = settings.max_time;
+    ss.max_steps_per_phase = settings.max_steps_per_phase;
     const bool trajectory = settings.trajectory_interval > 0;
     ss.sample_interval = trajectory ? settings.trajectory_interval : 0.0;
     if (settings.on_apex) ss.after_step = report_apexes;
@@ -194,7 +203,16 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
       case StepperStop::TimeLimit: result.outcome = Outcome::TimeLimit; break;
       case StepperStop::StepSizeTooSmall:
         result.outcome = Outcome::IntegratorFailure;
-        result.reason = "step size fell below 1e-14 s at t = " + std::to_string(s.getTime()) + " s";
+        result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) + " s at t = " +
+                        std::to_string(s.getTime()) + " s";
+        break;
+      case StepperStop::TooManySteps:
+        result.outcome = Outcome::IntegratorFailure;
+        result.reason = "more than " + std::to_string(settings.max_steps_per_phase) + " integration steps in the " +
+                        phaseName(model_->phase(s)) + " of hop " + std::to_string(log.hops_done + 1) +
+                        " (t = " + std::to_string(s.getTime()) +
+                        " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
+                        " (a very small mass or inertia?)";
         break;
       case StepperStop::NonFinite:
         result.outcome = Outcome::NonFinite;

@@ -42,6 +42,14 @@ struct RunSettings {
   double accuracy = 1e-8;
   Integrator integrator = Integrator::Dop853;
   double trajectory_interval = 0;  // s; 0: no trajectory
+  // The watchdog on runaway work (vppsim's integrator only): a flight or
+  // stance phase that takes more steps, accepted and rejected, ends the run
+  // as integrator_failure. Measured with DOP853: a phase takes at most 31
+  // steps at accuracy 1e-8 and 69 at 1e-13 (XTSLIP, [P1] Fig. 11); 10 000
+  // leaves a factor of 140 for stiff but honest models, and ends a model too
+  // stiff for an explicit method (trunk inertia 1e-12 kg m^2: 240 000
+  // realisations for 20 000 steps, 6 s) within a few seconds.
+  long max_steps_per_phase = 10000;
   // VPP angle for the first stance (rad); NaN: the VPP adaptation law
   // decides at the initial apex. The apex map's input B_gamma uses it.
   double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();

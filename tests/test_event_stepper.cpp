@@ -121,6 +121,58 @@ TEST(EventStepper, EventIsLocatedAtTheClosedFormTime) {
     }
 }
 
+TEST(EventStepper, EventLocationEndsWhereTheToleranceIsBelowTheResolutionOfTime) {
+  // min(1e-10, acc / 1000) s was the bracket tolerance: at accuracy 1e-13
+  // it is 1e-16 s, below two spacings of doubles at t* = 0.314 s (5.6e-17
+  // s each), and at t0 = 1000 s with accuracy 1e-10 it is 1e-13 s, below
+  // the spacing there (1.1e-13 s). The bracket stopped shrinking and the run
+  // never ended; now the tolerance is at least 4 spacings.
+  const double t_star = kPi / (2 * kOmega);
+  struct Start {
+    double t0, accuracy;
+  };
+  for (const Start start : {Start{0.0, 1e-13}, Start{0.0, 1e-14}, Start{1000.0, 1e-10}, Start{1e6, 1e-8}}) {
+    SCOPED_TRACE("t0 " + std::to_string(start.t0) + " s, accuracy " + std::to_string(start.accuracy));
+    Oscillator o;
+    o.state.updTime() = start.t0;
+    EventStepper stepper(o.system, {o.event});
+    StepperSettings settings;
+    settings.accuracy = start.accuracy;
+    settings.t_end = start.t0 + 10.0;
+    EXPECT_EQ(stepper.run(o.state, settings), StepperStop::Terminated);
+    EXPECT_EQ(stepper.stats().events, 1);
+    // The event time to the integration error or a few spacings of t.
+    EXPECT_NEAR(o.event->fired_at - start.t0, t_star, std::max(10 * start.accuracy, 1e-15 * start.t0));
+  }
+}
+
+TEST(EventStepper, TooManyStepsInAPhaseStopTheRun) {
+  // The watchdog on runaway work: a phase (the time between two events)
+  // that takes more steps, accepted and rejected, than max_steps_per_phase
+  // ends the run. At accuracy 1e-12 the first quarter period takes more
+  // than 5 steps; 1000 is plenty for a run of many events.
+  for (const long limit : {5L, 1000L}) {
+    Oscillator o;
+    o.event->stop = false;
+    EventStepper stepper(o.system, {o.event});
+    StepperSettings settings;
+    settings.accuracy = 1e-12;
+    settings.t_end = 10.0;
+    settings.max_steps_per_phase = limit;
+    const StepperStop stop = stepper.run(o.state, settings);
+    std::printf("[EventStepper] limit %ld: %ld steps, %ld rejected, %ld events, stopped at t = %.3f s\n", limit,
+                stepper.stats().steps, stepper.stats().rejected, stepper.stats().events, o.state.getTime());
+    if (limit == 5) {
+      EXPECT_EQ(stop, StepperStop::TooManySteps);
+      EXPECT_EQ(stepper.stats().steps + stepper.stats().rejected, 5);
+      EXPECT_EQ(stepper.stats().events, 0);
+    } else {
+      EXPECT_EQ(stop, StepperStop::TimeLimit);
+      EXPECT_GE(stepper.stats().events, 7);  // one falling zero per period, 1.26 s
+    }
+  }
+}
+
 // A second witness, x + 0.1 m falling through zero, crosses at t2 with
 // cos(w t2) = -1/3 (t2 = 0.3822 s), after x's zero at t* = 0.3142 s.
 class LaterCrossing : public WitnessedEvent {

@@ -104,6 +104,47 @@ TEST(FailureOutcomes, NonFiniteStateEndsTheRunWithItsReason) {
   EXPECT_NE(r.reason.find("NaN or infinite"), std::string::npos) << r.reason;
 }
 
+TEST(FailureOutcomes, ATooStiffModelEndsAsIntegratorFailureNamingTheHop) {
+  // A trunk inertia of 1e-12 kg m^2 makes the stance too stiff for an
+  // explicit method: it ran for minutes with no event and no progress.
+  // The watchdog ends the phase after max_steps_per_phase steps (here 1000,
+  // so that the test is quick; the default 10 000 takes a few seconds).
+  ControlSelection control;
+  control[Slot::LegPlacement] = {"vbla", {{"mu", 0.36}}};
+  control[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.08}, {"gamma", 0.0}}};
+  ModelParams params = defaultTslipParams();
+  params.trunk.inertia = 1e-12;
+  Hopper hopper(params, control);
+  RunSettings rs;
+  rs.hops = 3;
+  rs.max_steps_per_phase = 1000;
+  const RunResult r = hopper.run(ApexState{1.125, 1.5707963267948966, 0.0, 0.0}, rs);
+  EXPECT_EQ(r.outcome, Outcome::IntegratorFailure) << outcomeName(r.outcome) << ": " << r.reason;
+  EXPECT_NE(r.reason.find("more than 1000 integration steps in the stance_compression of hop 1"),
+            std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("too stiff for accuracy 1e-08"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.stats.steps + r.stats.rejected, 1000 + 2);  // the flight took 2
+}
+
+TEST(FailureOutcomes, AccuraciesBelowTheResolutionOfTimeStillEnd) {
+  // simulate@accuracy=1e-13 and analysis@accuracy=1e-14 (the apex map's
+  // runs) never ended: the event bracket tolerance, accuracy / 1000, fell
+  // below the spacing of doubles at t. The reader may refuse such
+  // accuracies; the engine must end on its own, so this is an API test.
+  ControlSelection control;
+  control[Slot::LegPlacement] = {"vbla", {{"mu", 0.36}}};
+  control[Slot::HipTorque] = {"vppc", {{"r_vpp", 0.08}, {"gamma", 0.0}}};
+  control[Slot::Height] = {"rest_length_at_mlc", {{"apex_height", 1.125}}};
+  Hopper hopper(defaultTslipParams(), control);
+  for (const double accuracy : {1e-13, 1e-14}) {
+    RunSettings rs;
+    rs.hops = 2;
+    rs.accuracy = accuracy;
+    const RunResult r = hopper.run(ApexState{1.125, 1.5707963267948966, 0.0, 0.0}, rs);
+    EXPECT_EQ(r.outcome, Outcome::Completed) << accuracy << ": " << outcomeName(r.outcome) << ": " << r.reason;
+  }
+}
+
 // A body pulled into a point by F = -c / x^2 reaches it in finite time with
 // infinite speed: no step size is small enough, and the integrator says so.
 class InverseSquarePull : public SimTK::Force::Custom::Implementation {
