@@ -133,6 +133,13 @@ void validate(const SearchSettings& s, const char* what) {
   }
 }
 
+void checkBudget(long long most_probes, const char* what) {
+  if (most_probes > kMaxRobustnessProbes)
+    throw std::invalid_argument(std::string(what) + ": the settings could need " + std::to_string(most_probes) +
+                                " probes, more than the budget of " + std::to_string(kMaxRobustnessProbes) +
+                                "; use a larger scan step or tolerance");
+}
+
 // The scan grid's last point: p = i scan_step is the cap from within 1e-9
 // relative below it on (the same test as searchLimit's scan).
 bool reachesCap(long long i, const SearchSettings& s) {
@@ -236,6 +243,7 @@ long long maxSearchProbes(const SearchSettings& settings) {
 SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings,
                          const SearchProbeReport& after_probe) {
   validate(settings, "searchLimit");
+  checkBudget(maxSearchProbes(settings), "searchLimit");
   SearchResult out;
   const long long scan_points = scanPoints(settings);
   const long long step_bisection = bisectionProbes(settings.scan_step, settings.tolerance);
@@ -273,9 +281,10 @@ SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const 
     }
   }
 
-  // Bisection keeps p_s converged and p_f not.
+  // Bisection keeps p_s converged and p_f not, down to the resolution of p.
   while (p_f - p_s > settings.tolerance) {
     const double mid = 0.5 * (p_s + p_f);
+    if (mid <= p_s || mid >= p_f) break;
     if (run(mid)) p_s = mid;
     else p_f = mid;
     report(bisectionProbes(p_f - p_s, settings.tolerance));
@@ -306,6 +315,7 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
   validate(settings.vx_search, "analyseRobustness vx_search");
   validate(settings.phi_search, "analyseRobustness phi_search");
   validate(settings.phidot_search, "analyseRobustness phidot_search");
+  checkBudget(maxRobustnessProbes(settings), "analyseRobustness");
 
   ProbeSpec base;
   base.fixed_point = fixed_point;

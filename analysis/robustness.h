@@ -146,14 +146,27 @@ using SearchProbeReport = std::function<void(const ProbeResult& probe, long long
 // and p_f until p_f - p_s <= tolerance; limit = p_s. The probe's result has
 // its perturbation field set to the p it was called with.
 // (DESIGN.md "Studies at scale": coarse scan, then bisection between last
-// success and first failure.) Throws std::invalid_argument unless cap,
-// scan_step and tolerance are finite and > 0.
+// success and first failure.) The bisection also stops when the midpoint
+// rounds onto an end (p_s and p_f adjacent doubles: a tolerance of 1e-300
+// never ended). Throws std::invalid_argument unless cap, scan_step and
+// tolerance are finite and > 0, and when maxSearchProbes exceeds
+// kMaxRobustnessProbes.
 SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const SearchSettings& settings,
                          const SearchProbeReport& after_probe = nullptr);
 
 // The most probes searchLimit runs with these settings: the whole scan grid,
 // then the bisection of one scan step. Throws like searchLimit.
 long long maxSearchProbes(const SearchSettings& settings);
+
+// The most probes one robustness analysis (the three searches together) may
+// need before it starts; searchLimit and analyseRobustness refuse settings
+// that could need more, and the scenario reader refuses them when it reads
+// <robustness>. The [P1] defaults need 78; the bundled studies use them.
+// Every probe is kept in the result (a few hundred bytes each) and runs up
+// to horizon + hold hops (about 0.1 s at the defaults), so the budget bounds
+// both: at most a few MB, and hours rather than years. A scan step of
+// 1e-300 m/s asked for 6e300 probes: 2.8 GB in 25 s, with no end.
+constexpr long long kMaxRobustnessProbes = 10000;
 
 // [P1] Definition 1 and the three tolerable amounts, for an apex state with named component indices.
 struct ApexComponents {
@@ -209,7 +222,8 @@ struct RobustnessResult {
 // additionally |phi - phi*| < min(A_n phi, dphi0 * phi_reduction); for
 // dphidot additionally |phidot| < phidot_final. Other components (leg angle
 // etc.) are unconstrained. Throws std::invalid_argument for indices out of
-// range or repeated, or non-positive widths.
+// range or repeated, or non-positive widths, and when maxRobustnessProbes
+// exceeds kMaxRobustnessProbes (before any probe runs).
 RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& fixed_point,
                                    const ApexComponents& idx, const RobustnessSettings& settings);
 

@@ -7,6 +7,7 @@
 #include "io/scenario.h"
 
 #include "analysis/metrics.h"
+#include "analysis/robustness.h"
 #include "io/text_rules.h"
 #include "bodies/legged_model.h"
 #include "controllers/vpp_adaptation.h"
@@ -1078,8 +1079,34 @@ class Reader {
     if (const XMLElement* ro = find(c, "robustness")) {
       o.robustness = true;
       o.robustness_params = read(ro, robustnessSpecs()).numbers;
+      checkProbeBudget(ro, o.robustness_params);
     }
     return o;
+  }
+
+  // The most probes the three searches can need, against the budget that
+  // analyseRobustness enforces too (analysis/robustness.h): a tiny step or
+  // tolerance is refused here, naming the attribute that asks for the most.
+  void checkProbeBudget(const XMLElement* e, const ParamValues& p) const {
+    long long total = 0, worst = -1;
+    std::string attribute;
+    for (const char* kind : {"vx", "phi", "phidot"}) {
+      const std::string k = kind;
+      const double cap = p.at(k + "_cap"), step = p.at(k + "_step"), tolerance = p.at(k + "_tolerance");
+      const long long scan = maxSearchProbes({cap, step, step});
+      const long long bisection = maxSearchProbes({cap, step, tolerance}) - scan;
+      total += scan + bisection;
+      if (std::max(scan, bisection) > worst) {
+        worst = std::max(scan, bisection);
+        attribute = k + (scan >= bisection ? "_step" : "_tolerance");
+      }
+    }
+    // maxSearchProbes stops counting a scan at 1e15 points.
+    const auto count = [](long long n) { return n >= 1000000000000000LL ? "1e15 or more" : std::to_string(n); };
+    if (total > kMaxRobustnessProbes)
+      failAttr(e, attribute, "the three searches could need " + count(total) + " probes, more than the budget of " +
+                                 std::to_string(kMaxRobustnessProbes) + " (" + attribute + " asks for " +
+                                 count(worst) + "); use a larger step or tolerance");
   }
 
   // A <parameter> of a <sweep>: path@attr and either from/to/steps or values.

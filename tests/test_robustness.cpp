@@ -452,6 +452,48 @@ TEST(RobustnessSearch, RejectsNonPositiveSettings) {
   EXPECT_THROW(searchLimit(probe, SearchSettings{1.0, 1.0, -0.1}), std::invalid_argument);
 }
 
+TEST(RobustnessSearch, AToleranceBelowTheResolutionOfPEndsAtAdjacentDoubles) {
+  // vx_tolerance = 1e-300 never ended: once p_s and p_f are adjacent
+  // doubles the midpoint rounds onto one of them and the bracket stops
+  // shrinking. The bisection now stops there, at the threshold itself.
+  const double c = 3.3;
+  const auto probe = [c](double p) {
+    ProbeResult r;
+    r.verdict = p <= c ? ProbeVerdict::Converged : ProbeVerdict::Failed;
+    return r;
+  };
+  const SearchResult s = searchLimit(probe, SearchSettings{10.0, 1.0, 1e-300});
+  EXPECT_EQ(s.limit, c);
+  EXPECT_TRUE(s.probes.back().perturbation == c || s.probes.back().perturbation == std::nextafter(c, 4.0));
+  EXPECT_LE(static_cast<int>(s.probes.size()), 4 + 60);  // 52 bits below 1, 2 above
+}
+
+TEST(RobustnessSearch, SettingsOverTheProbeBudgetAreRefusedBeforeAnyProbe) {
+  // scan_step = 1e-300 asked for 6e300 probes; each was recorded, 2.8 GB in
+  // 25 s. The search refuses settings that could need more than
+  // kMaxRobustnessProbes, before the first probe.
+  int calls = 0;
+  const auto probe = [&calls](double) {
+    ++calls;
+    ProbeResult r;
+    r.verdict = ProbeVerdict::Converged;
+    return r;
+  };
+  try {
+    searchLimit(probe, SearchSettings{6.0, 1e-300, 0.01});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the budget of 10000"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(searchLimit(probe, SearchSettings{6.0, 6.0 / kMaxRobustnessProbes / 2, 0.01}),
+               std::invalid_argument);
+  EXPECT_EQ(calls, 0);
+  // At the budget it runs: 9 995 scan points and 5 halvings of 6e-4 to 2e-5.
+  const SearchSettings at_budget{6.0, 6.0 / 9995, 2e-5};
+  EXPECT_EQ(maxSearchProbes(at_budget), kMaxRobustnessProbes);
+  EXPECT_TRUE(searchLimit(probe, at_budget).capped);
+}
+
 // --- analyseRobustness -------------------------------------------------------------
 // Fixed point [y, phi, vx, phidot] = [1.125, 90 deg, 0, 0]; a perturbation of
 // one component leaves the others at the fixed point of a decoupled map.
@@ -587,6 +629,26 @@ TEST(RobustnessAnalysis, SixDimensionalStateIgnoresLegComponents) {
   EXPECT_GE(r.dphi.limit, L_phi - settings.phi_search.tolerance);
   EXPECT_LT(r.dphidot.limit, L_phidot);
   EXPECT_GE(r.dphidot.limit, L_phidot - settings.phidot_search.tolerance);
+}
+
+TEST(RobustnessAnalysis, ThreeSearchesOverTheProbeBudgetAreRefusedBeforeAnyHop) {
+  // Each search alone fits the budget (4 000 scan points), the three
+  // together do not: refused before the map is called.
+  int calls = 0;
+  const ReturnMap map = [&calls](const Eigen::VectorXd& s) {
+    ++calls;
+    MapStep step;
+    step.ok = true;
+    step.next = s;
+    return step;
+  };
+  RobustnessSettings settings;
+  settings.vx_search = {6.0, 6.0 / 4000, 0.01};
+  settings.phi_search = {90 * kDeg, 90 * kDeg / 4000, 0.5 * kDeg};
+  settings.phidot_search = {230 * kDeg, 230 * kDeg / 4000, 1 * kDeg};
+  EXPECT_GT(maxRobustnessProbes(settings), kMaxRobustnessProbes);
+  EXPECT_THROW(analyseRobustness(map, kFixed, kIdx, settings), std::invalid_argument);
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(RobustnessAnalysis, RejectsBadIndices) {
