@@ -57,6 +57,14 @@ JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::Vector
     Eigen::VectorXd plus = x, minus = x;
     plus[j] += steps[j];
     minus[j] -= steps[j];
+    // A step below the resolution of x_j (1e-20 at x_j = 1.125) leaves both
+    // points at x, and the quotient 0 / 0: a failure, not a NaN column.
+    if (plus[j] == minus[j]) {
+      result.failure = "column " + std::to_string(j) + ": the step h_" + std::to_string(j) + " = " +
+                       number(steps[j]) + " is below the resolution of x_" + std::to_string(j) + " = " +
+                       number(x[j]) + " (x + h and x - h round to x)";
+      return result;
+    }
     const std::optional<Eigen::VectorXd> f_plus = evaluate(f, plus);
     if (!f_plus) {
       result.failure = "column " + std::to_string(j) + ", side +h: map failed at x + h_" + std::to_string(j) +
@@ -77,6 +85,11 @@ JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::Vector
     // Divide by the step actually taken: x_j + h_j is rounded, and for a
     // linear or quadratic map this keeps the column exact to the rounding of f.
     result.jacobian.col(j) = (*f_plus - *f_minus) / (plus[j] - minus[j]);
+    if (!result.jacobian.col(j).allFinite()) {
+      result.failure = "column " + std::to_string(j) + ": non-finite difference quotient with step h_" +
+                       std::to_string(j) + " = " + number(steps[j]);
+      return result;
+    }
   }
   result.ok = true;
   return result;

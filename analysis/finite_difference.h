@@ -41,7 +41,9 @@ struct JacobianResult {
 // steps.size() == x.size(), all > 0. f may map to R^m with m != n (the
 // Jacobian is then m x n), but every evaluation must return the same size.
 // Throws std::invalid_argument on empty x, bad steps or inconsistent sizes;
-// a failing evaluation is reported in failure, not thrown.
+// a failing evaluation, a step below the resolution of x_j (x_j + h_j and
+// x_j - h_j round to the same number) and a non-finite column are reported
+// in failure, not thrown.
 JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::VectorXd& x,
                                          const Eigen::VectorXd& steps);
 

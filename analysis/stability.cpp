@@ -111,7 +111,14 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
     return r;
   }
   r.jacobian = j.jacobian;
-  r.eigen = eigenvaluesOf(j.jacobian);
+  try {
+    r.eigen = eigenvaluesOf(j.jacobian);
+  } catch (const std::invalid_argument& e) {
+    // The Jacobian is finite here; a Schur iteration that does not converge
+    // is a failure of this analysis, reported with the run, not bad input.
+    r.failure = std::string("eigenvalues of the Jacobian: ") + e.what();
+    return r;
+  }
   if (settings.exclude_neutral && !r.eigen.values.empty()) {
     std::size_t nearest = 0;
     for (std::size_t k = 1; k < r.eigen.values.size(); ++k)

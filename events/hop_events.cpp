@@ -40,7 +40,25 @@ class HopEvent : public WitnessedEvent {
   HopContext& ctx_;
 };
 
-void takeOff(HopContext& ctx, SimTK::State& s, bool& terminate) {
+// A hip at the ground ends the run as fell, whichever event sees it first.
+// The fall witness and the takeoff witness cross together when the hip
+// passes the foot (the leg turns over and the vertical GRF changes sign: a
+// drop from 100 m), and the takeoff, located first, went on to an "apex"
+// with the hip on the ground and ended as no_touchdown. Within `accuracy`
+// (m) of the ground counts as on it: the event is located to about that.
+bool fellAtEvent(HopContext& ctx, const SimTK::State& s, double accuracy) {
+  if (ctx.model.hipY(s) > accuracy) return false;
+  logEvent(ctx, s, "fall");
+  ctx.log.outcome = Outcome::Fell;
+  ctx.log.reason = "the hip reached the ground";
+  return true;
+}
+
+void takeOff(HopContext& ctx, SimTK::State& s, double accuracy, bool& terminate) {
+  if (fellAtEvent(ctx, s, accuracy)) {
+    terminate = true;
+    return;
+  }
   ctx.model.liftOff(s);
   ctx.model.setPhase(s, Phase::FlightAscent);
   logEvent(ctx, s, "takeoff");
@@ -74,7 +92,7 @@ class MaxCompressionEvent : public HopEvent {
     if (ctx_.model.phase(s) != Phase::StanceCompression) return -kInactive;
     return ctx_.model.stanceLeg(s).rate;
   }
-  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+  void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& terminate) const override {
     const HeightLaw& law = *ctx_.control.height;
     const Signals signals = ctx_.model.readSignals(s, 0.0, -1.0);
     if (auto rest = law.restLengthAtMaxCompression(SignalView(signals, law.sensors())))
@@ -84,7 +102,7 @@ class MaxCompressionEvent : public HopEvent {
     logEvent(ctx_, s, "max_compression");
     // A rest length below the current leg length pulls: the foot leaves now.
     ctx_.model.system().realize(s, ctx_.model.groundReactionStage());
-    if (verticalGrf(ctx_, s) <= 0.0) takeOff(ctx_, s, terminate);
+    if (verticalGrf(ctx_, s) <= 0.0) takeOff(ctx_, s, accuracy, terminate);
   }
 };
 
@@ -96,8 +114,8 @@ class TakeoffEvent : public HopEvent {
     if (!inStance(ctx_.model.phase(s))) return kInactive;
     return verticalGrf(ctx_, s);
   }
-  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
-    takeOff(ctx_, s, terminate);
+  void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& terminate) const override {
+    takeOff(ctx_, s, accuracy, terminate);
   }
 };
 
@@ -108,8 +126,8 @@ class ApexEvent : public HopEvent {
     if (ctx_.model.phase(s) != Phase::FlightAscent) return kInactive;
     return ctx_.model.comVy(s);
   }
-  void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
-    terminate = closeHopAtApex(ctx_, s);
+  void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& terminate) const override {
+    terminate = fellAtEvent(ctx_, s, accuracy) || closeHopAtApex(ctx_, s);
   }
 };
 
