@@ -235,12 +235,17 @@ void validate(const ModelParams& p) {
   }
   if (!(std::isfinite(p.leg.damping_ratio) && p.leg.damping_ratio >= 0))
     throw std::invalid_argument("leg damping ratio must be >= 0, got " + number(p.leg.damping_ratio));
-  // The test is on d itself, as the stance dynamics sees it.
+  // The test is on d itself, as the stance dynamics sees it, in the form
+  // d / (2 sqrt(m) sqrt(k)) < 1: d^2 < 4 k m underflowed to 0 < 0 for a
+  // mass of 2e-308 kg and rejected d~ = 0.
   const double d = p.legDamping();
-  if (d * d >= 4.0 * p.leg.stiffness * p.totalMass())
+  const double ratio = d / (2.0 * std::sqrt(p.totalMass()) * std::sqrt(p.leg.stiffness));
+  if (!(p.leg.damping_ratio < 1 && ratio < 1))
     throw std::invalid_argument(
-        "leg damping ratio must be below 1: with d^2 >= 4 k m the stance is overdamped and never "
-        "reaches takeoff ([P1] 2.4.2), got d~ = " + number(p.leg.damping_ratio));
+        "leg damping ratio must be below 1: with mass m = " + number(p.totalMass()) + " kg, stiffness k = " +
+        number(p.leg.stiffness) + " N/m and d~ = " + number(p.leg.damping_ratio) + ", the damping d = " +
+        number(d) + " N s/m gives d / (2 sqrt(m k)) = " + number(ratio) +
+        "; with d^2 >= 4 k m the stance is overdamped and never reaches takeoff ([P1] 2.4.2)");
 }
 
 double apexFootHeight(const ModelParams& p, const ApexState& apex, double placement_dir_y) {

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,14 @@ std::string rejection(const ModelParams& p) {
     return e.what();
   }
   return "";
+}
+
+// A number as validate() writes it (12 significant digits).
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
 }
 
 // Whole-body CoM height standing: leg vertical at rest length on the ground,
@@ -173,20 +182,37 @@ TEST(ParametersFamily, RatioOutsideRangeRejected) {
 }
 
 TEST(ParametersValidate, OverdampedLegRejected) {
-  const std::string overdamped =
-      "leg damping ratio must be below 1: with d^2 >= 4 k m the stance is overdamped and never "
-      "reaches takeoff ([P1] 2.4.2), got d~ = ";
+  const auto overdamped = [](const ModelParams& p, const std::string& ratio) {
+    return "leg damping ratio must be below 1: with mass m = " + number(p.totalMass()) +
+           " kg, stiffness k = " + number(p.leg.stiffness) + " N/m and d~ = " + ratio + ", the damping d = " +
+           number(p.legDamping()) + " N s/m gives d / (2 sqrt(m k)) = ";
+  };
   for (const ModelParams& base : {defaultTslipParams(), defaultXtslipParams()}) {
     ModelParams p = base;
     p.leg.damping_ratio = 1.0;
-    EXPECT_EQ(rejection(p), overdamped + "1");
+    EXPECT_EQ(rejection(p).rfind(overdamped(p, "1"), 0), 0u) << rejection(p);
     p.leg.damping_ratio = 1.5;
-    EXPECT_EQ(rejection(p), overdamped + "1.5");
+    EXPECT_EQ(rejection(p).rfind(overdamped(p, "1.5"), 0), 0u) << rejection(p);
+    EXPECT_NE(rejection(p).find("= 1.5; with d^2 >= 4 k m the stance is overdamped"), std::string::npos);
     p.leg.damping_ratio = 0.999;
     EXPECT_EQ(rejection(p), "");
     p.leg.damping_ratio = -0.1;
     EXPECT_EQ(rejection(p), "leg damping ratio must be >= 0, got -0.1");
   }
+}
+
+TEST(ParametersValidate, DampingLimitDoesNotUnderflowForTinyMasses) {
+  // A trunk mass of 2e-308 kg: 4 k m underflowed to 0 and d~ = 0 was
+  // "not below 1". Masses and stiffnesses this small are accepted here (the
+  // run then ends as an outcome); a ratio that is too large names them.
+  ModelParams p = defaultTslipParams();
+  p.trunk.mass = 2e-308;
+  p.leg.stiffness = stiffnessFromRelative(20.0, p);
+  EXPECT_EQ(rejection(p), "");
+  p.leg.damping_ratio = 0.5;
+  EXPECT_EQ(rejection(p), "");
+  p.leg.damping_ratio = 1.0;
+  EXPECT_NE(rejection(p).find("with mass m = 2e-308 kg, stiffness k = "), std::string::npos) << rejection(p);
 }
 
 TEST(ParametersValidate, DampingLimitUsesTheTotalMass) {
