@@ -218,6 +218,23 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 // A plain decimal number and nothing else: strtod alone would also accept
 // leading blanks, hex, "nan" and "inf".
+// Why a well-formed number cannot be read as a double, or "": strtod
+// turns 1e-400 into 0 and 1e400 into infinity, and a value below the
+// smallest normal double has lost digits; each would be a silently
+// different number.
+std::string representationProblem(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return "";
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return "";  // malformed: said by the caller
+  if (std::isinf(v)) return "too large for a double (at most 1.8e308)";
+  if (errno == ERANGE && std::fabs(v) < std::numeric_limits<double>::min())
+    return std::string("too small for a double: it would be read as ") + (v == 0 ? "0" : "a denormal") +
+           " (the smallest normal magnitude is 2.2e-308; write 0 for zero)";
+  return "";
+}
+
 std::optional<double> parsePlain(const std::string& text) {
   if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos)
     return std::nullopt;
@@ -665,6 +682,8 @@ class Reader {
       text.resize(text.size() - (deg_s ? 5 : 3));
       scale = kPi / 180.0;
     }
+    if (const std::string problem = representationProblem(text); !problem.empty())
+      failAttr(e, spec.name, got + ": " + problem);
     const std::optional<double> plain = parsePlain(text);
     if (!plain)
       failAttr(e, spec.name, "malformed number, " + got + "; expected " + expectedForm(spec.unit) +

@@ -102,6 +102,21 @@ TEST(ScenarioReaderHostile, NothingOfTheFileIsSilentlyIgnored) {
   expectMessage(errorOf("<scenario name=\"a\"/>\ntrailing words"), "t.xml:2: XML syntax error");
 }
 
+TEST(ScenarioReaderHostile, NumbersADoubleCannotHoldAreRefusedNotRounded) {
+  // strtod reads 1e-400 as 0 and 1e400 as infinity: a silently other value.
+  expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e-400"}),
+                "--set model/trunk@mass=1e-400: <trunk> mass: got \"1e-400\": too small for a double: it "
+                "would be read as 0");
+  expectMessage(errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=-1e-400deg"}),
+                "--set control/hip_torque/vppc@gamma=-1e-400deg: <vppc> gamma: got \"-1e-400deg\": too small");
+  expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e400"}),
+                "--set model/trunk@mass=1e400: <trunk> mass: got \"1e400\": too large for a double");
+  expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=2e-308"}), "--set model/trunk@mass=2e-308",
+                {"a denormal"});
+  EXPECT_EQ(errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=0"}), "");
+  EXPECT_EQ(errorOf(scenarioWith({}), {"model/trunk@mass=2.3e-308"}), "");
+}
+
 TEST(ScenarioReaderHostile, OnlyARegularFileOfBoundedSizeIsRead) {
   const Scratch scratch("files");
   const std::string fifo = (scratch.path / "fifo.xml").string();
