@@ -40,10 +40,14 @@ const char* const kResultEntries[] = {
     "time_response.png",    "apex_sequence.png", "hip_torque_angle.png", "gait_cycle.png",
     "grf_vpp.png",          "gnuplot.log"};
 
-// The staging folders of this process, removed on SIGINT / SIGTERM. The
-// mutex also keeps a commit and that removal apart.
-std::mutex& stagingMutex() {
-  static std::mutex m;
+// The staging folders of this process, removed on SIGINT / SIGTERM, and
+// the mutex held while an entry is created in a staging folder or a
+// staging folder is made, committed or removed. The SIGTERM thread takes it and never lets
+// go (io/output_folder.h): a run that goes on writing then blocks at its
+// next new file or folder instead of making the removed staging folder
+// again. Recursive: commit() writes the manifest while it holds it.
+std::recursive_mutex& stagingMutex() {
+  static std::recursive_mutex m;
   return m;
 }
 std::set<std::string>& stagingFolders() {
@@ -131,7 +135,7 @@ OutputFolder::OutputFolder(OutputFolder&& other) noexcept
 
 OutputFolder::~OutputFolder() {
   if (!staging_.empty()) {
-    std::lock_guard<std::mutex> lock(stagingMutex());
+    std::lock_guard<std::recursive_mutex> lock(stagingMutex());
     removeQuietly(staging_);
     stagingFolders().erase(staging_);
   }
@@ -183,7 +187,7 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
     }
   }
   std::string pattern = (fs::path(target) / kStagingPrefix).string() + "XXXXXX";
-  std::lock_guard<std::mutex> lock(stagingMutex());
+  std::lock_guard<std::recursive_mutex> lock(stagingMutex());
   if (!::mkdtemp(pattern.data())) throw systemFailure("create a staging folder in", target, errno);
   folder.staging_ = pattern;
   stagingFolders().insert(pattern);
@@ -191,7 +195,7 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
 }
 
 void OutputFolder::commit() {
-  std::lock_guard<std::mutex> lock(stagingMutex());
+  std::lock_guard<std::recursive_mutex> lock(stagingMutex());
   const std::set<std::string> old_entries = readManifest(fd_);
   std::set<std::string> new_entries;
   for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
@@ -237,6 +241,7 @@ void OutputFolder::commit() {
 }
 
 NewFileWriter::NewFileWriter(const std::string& path) : path_(path) {
+  std::lock_guard<std::recursive_mutex> lock(stagingMutex());
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) throw systemFailure("create", path, errno);
   buffer_.reserve(kWriteBuffer);
@@ -281,6 +286,11 @@ void writeNewFile(const std::string& path, const std::string& text) {
   out.close();
 }
 
+void createFolder(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(stagingMutex());
+  fs::create_directories(path);
+}
+
 void removeStagingOnTermination() {
   // A full disk or a file size limit must be an error the run reports and
   // cleans up after (EFBIG), not a signal that kills it.
@@ -295,8 +305,8 @@ void removeStagingOnTermination() {
     sigwait(&set, &sig);
     // Held to the end, so that no commit starts after the removal.
     stagingMutex().lock();
-    // The run goes on writing while this thread removes its files, so a
-    // file created meanwhile can keep the folder: try again until it is gone.
+    // The run's other threads block at their next new file or folder; a
+    // file an open writer extends meanwhile can keep the folder: try again.
     for (const std::string& folder : stagingFolders())
       for (int attempt = 0; attempt < 100 && fs::exists(fs::symlink_status(folder)); ++attempt)
         removeQuietly(folder);

@@ -92,6 +92,11 @@ class NewFileWriter {
   std::string buffer_;
 };
 
+// Creates a folder (and its parents) for result files, as
+// std::filesystem::create_directories does, but never while an interrupted
+// run removes its staging folder (which it would make again).
+void createFolder(const std::string& path);
+
 // Makes SIGINT and SIGTERM remove the staging folders of this process before
 // it ends by the signal. Call once at the start of main(), before any thread
 // is started (the signals are blocked in every thread and taken by one).

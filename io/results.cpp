@@ -409,7 +409,7 @@ std::string compareCsv(const std::vector<StudyRun>& runs) {
 }
 
 void writeRunFiles(const std::filesystem::path& d, const RunResult& r, ModelType type) {
-  std::filesystem::create_directories(d);
+  createFolder(d.string());
   writeFileAtomically((d / "apex.csv").string(), apexCsv(r, type));
   writeFileAtomically((d / "events.csv").string(), eventsCsv(r));
   if (!r.trajectory.empty()) writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(r));
@@ -533,7 +533,7 @@ std::string variantFolder(std::size_t k, const std::string& name) {
 void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
                        const std::vector<ExpectationResult>& expectations) {
   const std::filesystem::path d(dir);
-  std::filesystem::create_directories(d);
+  createFolder(d.string());
   nlohmann::json j;
   j["scenario"] = scenarioJson(sc);
   if (sc.variants.empty()) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "io/output_folder.h"
 #include "io/results.h"  // TrajectoryCsvWriter, variantFolder
 
 namespace vppsim {
@@ -189,7 +190,7 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
     RunSettings run_settings = runSettingsOf(sc, options.trajectory);
     std::unique_ptr<TrajectoryCsvWriter> csv;
     if (options.trajectory && !options.trajectory_folder.empty()) {
-      std::filesystem::create_directories(options.trajectory_folder);
+      createFolder(options.trajectory_folder);
       csv = std::make_unique<TrajectoryCsvWriter>(
           (std::filesystem::path(options.trajectory_folder) / "trajectory.csv").string());
     }

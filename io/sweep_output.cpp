@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/output_folder.h"
 #include "io/results.h"
 
 namespace vppsim {
@@ -185,7 +186,7 @@ std::string sweepCsv(const SweepResult& r) {
 
 void writeSweepCsv(const std::string& dir, const SweepResult& r) {
   const std::string text = sweepCsv(r);
-  std::filesystem::create_directories(dir);
+  createFolder(dir);
   writeFileAtomically((std::filesystem::path(dir) / "sweep.csv").string(), text);
 }
 
@@ -200,7 +201,7 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const 
   if (heat && (r.axes[0].values.size() < 2 || r.axes[1].values.size() < 2))
     return "no plots: a heat map needs at least 2 values on each axis";
 
-  std::filesystem::create_directories(dir);
+  createFolder(dir);
   const std::filesystem::path d(dir);
   std::string script;
   std::vector<std::string> outputs;
