@@ -393,7 +393,20 @@ TEST(OutputFolderLock, TwoRunsIntoOneNewFolderNeverMix) {
 
 // ---- finding 9: the trajectory is streamed, not held -----------------------
 
+// AddressSanitizer keeps freed memory in a quarantine (256 MB) and adds
+// shadow memory: a peak-memory bound says nothing about the program there.
+#if defined(__SANITIZE_ADDRESS__)
+#define VPPSIM_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VPPSIM_UNDER_ASAN 1
+#endif
+#endif
+
 TEST(TrajectoryStreaming, PeakMemoryDoesNotGrowWithTheTrajectory) {
+#ifdef VPPSIM_UNDER_ASAN
+  GTEST_SKIP() << "under AddressSanitizer; the bound is checked by the normal build's suite";
+#endif
   // 100 000 rows (24 MB of CSV): vppsim 0.x held them as samples and as one
   // string, about 90 MB; streamed, the run stays near its base size (18 MB).
   const fs::path out = scratchDir("trajectory-memory") / "out";
