@@ -26,7 +26,7 @@ struct ApexStep {
   Eigen::VectorXd next;  // the next apex state when ok
   double hop_time = 0;   // s, apex to apex
   Outcome outcome = Outcome::Running;
-  std::string reason;    // when !ok
+  std::string reason;  // when !ok
 };
 
 struct ApexMapSettings {

@@ -33,8 +33,7 @@ constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
-                 a54 = -212.0 / 729;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
 constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
                  a65 = -5103.0 / 18656;
 constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
@@ -67,8 +66,7 @@ bool allFinite(const std::vector<double>& v) {
 
 double minStepSize(double t) { return 1e-14 * std::max(1.0, std::fabs(t)); }
 
-EventStepper::EventStepper(const SimTK::MultibodySystem& system,
-                           std::vector<WitnessedEvent*> handlers)
+EventStepper::EventStepper(const SimTK::MultibodySystem& system, std::vector<WitnessedEvent*> handlers)
     : system_(system), handlers_(std::move(handlers)) {
   for (auto* h : handlers_) {
     rising_.push_back(h->getTriggerInfo().shouldTriggerOnRisingSignTransition());
@@ -115,18 +113,14 @@ double EventStepper::dopri5Step(SimTK::State& s, double t, double h, double acc)
   derivative(s, t + c4 * h, ytmp_, k[3]);
   stage([&](int i) { return a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]; });
   derivative(s, t + c5 * h, ytmp_, k[4]);
-  stage([&](int i) {
-    return a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i];
-  });
+  stage([&](int i) { return a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i]; });
   derivative(s, t + h, ytmp_, k[5]);
   for (int i = 0; i < n_; ++i)
-    y1_[i] = y0_[i] + h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] +
-                           a76 * k[5][i]);
+    y1_[i] = y0_[i] + h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] + a76 * k[5][i]);
   derivative(s, t + h, y1_, k[6]);  // FSAL: k7 = f(t + h, y1), next step's k1
   double sum = 0;
   for (int i = 0; i < n_; ++i) {
-    err_[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] +
-                   e7 * k[6][i]);
+    err_[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] + e7 * k[6][i]);
     const double scale = acc + acc * std::max(std::fabs(y0_[i]), std::fabs(y1_[i]));
     sum += (err_[i] / scale) * (err_[i] / scale);
   }
@@ -217,8 +211,8 @@ void EventStepper::prepareDenseOutput(SimTK::State& s, double t, double h) {
   }
   if (method_ == RkMethod::Dopri5) {
     for (int i = 0; i < n_; ++i)
-      dense_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
-                          d6 * k_[5][i] + d7 * k_[6][i]);
+      dense_[4][i] =
+          h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] + d6 * k_[5][i] + d7 * k_[6][i]);
     return;
   }
   using namespace dop853;
@@ -235,9 +229,9 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
   const double theta1 = 1.0 - theta;
   if (method_ == RkMethod::Dopri5) {
     for (int i = 0; i < n_; ++i)
-      y[i] = dense_[0][i] +
-             theta * (dense_[1][i] +
-                      theta1 * (dense_[2][i] + theta * (dense_[3][i] + theta1 * dense_[4][i])));
+      y[i] =
+          dense_[0][i] +
+          theta * (dense_[1][i] + theta1 * (dense_[2][i] + theta * (dense_[3][i] + theta1 * dense_[4][i])));
     return;
   }
   for (int i = 0; i < n_; ++i)
@@ -250,8 +244,8 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
                                                           theta1 * (dense_[6][i] + theta * dense_[7][i]))))));
 }
 
-double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double hi,
-                                    double wlo, double whi, double time_tol) {
+double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo,
+                                    double whi, double time_tol) {
   // Illinois: keep [lo, hi] bracketing the sign change.
   double lo = t;
   int side = 0;
@@ -383,9 +377,9 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   // rejected there once a hop). phase_steps[j] is the phase after event j
   // the last time, recording[j] the one under way.
   std::vector<std::vector<double>> phase_steps(nh), recording(nh);
-  int phase_event = -1;       // the event the current phase began with; -1: none yet
-  std::size_t phase_step = 0; // accepted steps in it so far
-  int kink_aims = 0;  // consecutive retries aimed at a kink
+  int phase_event = -1;        // the event the current phase began with; -1: none yet
+  std::size_t phase_step = 0;  // accepted steps in it so far
+  int kink_aims = 0;           // consecutive retries aimed at a kink
   // The step size tried before the first aim at a kink: the dynamics are
   // as smooth past the kink as before it, so the step after it goes on
   // from there rather than from the short aimed step.
@@ -396,7 +390,8 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
     // Checked before every step, not only after a rejection: a step this
     // short is pure rounding (t + h can equal t), and the last step to
     // t_end may be shorter by right.
-    else if (h < minStepSize(t)) return StepperStop::StepSizeTooSmall;
+    else if (h < minStepSize(t))
+      return StepperStop::StepSizeTooSmall;
     if (set.max_steps_per_phase > 0 && stats_.phase_steps >= set.max_steps_per_phase)
       return StepperStop::TooManySteps;
     ++stats_.phase_steps;
@@ -415,8 +410,8 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
       const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
       // A kink at the very start (the step before ended within rounding
       // short of it) is no reason to shorten the step.
-      const bool aim = to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h &&
-                       kink_aims < kMaxKinkAims;
+      const bool aim =
+          to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h && kink_aims < kMaxKinkAims;
       if (aim && h_past_kink == 0) h_past_kink = h;
       h = aim ? to_kink : h * stepFactor(err);
       kink_aims = aim ? kink_aims + 1 : 0;

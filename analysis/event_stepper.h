@@ -71,7 +71,7 @@ struct StepperSettings {
   // TSLIP flight (0.2 s) is exact for the integrator: 0.5 s lets it take
   // it in two steps (0.1 s took four).
   double max_step = 0.5;
-  double t_end = 60.0;      // s
+  double t_end = 60.0;         // s
   double sample_interval = 0;  // s between sampler calls; 0: none
   // A watchdog on runaway work: the most steps, accepted and rejected,
   // between two events (kinks excluded), after which the run ends as
@@ -86,12 +86,12 @@ struct StepperSettings {
 };
 
 struct StepperStats {
-  long steps = 0;           // accepted steps
+  long steps = 0;  // accepted steps
   long rejected = 0;
-  long realizations = 0;    // realize(Acceleration) calls
+  long realizations = 0;         // realize(Acceleration) calls
   long witness_evaluations = 0;  // witnesses realized off the step ends (event location)
   long events = 0;
-  long phase_steps = 0;     // steps, accepted and rejected, since the last event (kinks excluded)
+  long phase_steps = 0;  // steps, accepted and rejected, since the last event (kinks excluded)
 };
 
 enum class StepperStop { Terminated, TimeLimit, StepSizeTooSmall, NonFinite, TooManySteps };
@@ -106,14 +106,12 @@ class EventStepper {
  public:
   using Sampler = std::function<void(const SimTK::State&)>;
 
-  EventStepper(const SimTK::MultibodySystem& system,
-               std::vector<WitnessedEvent*> handlers);
+  EventStepper(const SimTK::MultibodySystem& system, std::vector<WitnessedEvent*> handlers);
 
   // Advances `state` in place until a handler asks to terminate or t_end.
   // The sampler, if any, sees the state at t0 and every sample_interval
   // after (interpolated; the discrete variables are those in force).
-  StepperStop run(SimTK::State& state, const StepperSettings& settings,
-                  const Sampler& sampler = nullptr);
+  StepperStop run(SimTK::State& state, const StepperSettings& settings, const Sampler& sampler = nullptr);
 
   const StepperStats& stats() const { return stats_; }
 
@@ -145,8 +143,8 @@ class EventStepper {
   // The time just past the zero of handler j's witness in [t, hi] within
   // the step [t, t + h] (wlo, whi its values at t and hi), located on the
   // step's interpolant.
-  double locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo,
-                        double whi, double time_tol);
+  double locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo, double whi,
+                        double time_tol);
   // The time just past the first kink (WitnessedEvent::marksKink) in the
   // rejected step [t, t + h], or t + h for none.
   double kinkCrossing(SimTK::State& s, double t, double h, double time_tol);
@@ -157,11 +155,11 @@ class EventStepper {
   int nq_ = 0, nu_ = 0, n_ = 0;
   std::vector<double> y0_, y1_, ytmp_, err_;
   RkMethod method_ = RkMethod::Dop853;
-  std::vector<std::vector<double>> k_;      // stage i in k_[i - 1]; FSAL stage at k_[fsal_]
+  std::vector<std::vector<double>> k_;  // stage i in k_[i - 1]; FSAL stage at k_[fsal_]
   int fsal_ = 0;
   std::vector<std::vector<double>> dense_;  // continuous extension coefficients
   bool dense_ready_ = false;
-  std::vector<double> w0_, w1_;             // witness values at step ends
+  std::vector<double> w0_, w1_;                    // witness values at step ends
   std::vector<std::pair<double, int>> crossings_;  // (linear estimate, handler) in a step
   StepperStats stats_;
 };

@@ -34,14 +34,15 @@ std::string vectorText(const Eigen::VectorXd& v) {
 
 void checkSteps(const char* who, const Eigen::VectorXd& x, const Eigen::VectorXd& steps) {
   if (x.size() == 0) throw std::invalid_argument(std::string(who) + ": empty point x");
-  if (!x.allFinite()) throw std::invalid_argument(std::string(who) + ": non-finite point x = " + vectorText(x));
+  if (!x.allFinite())
+    throw std::invalid_argument(std::string(who) + ": non-finite point x = " + vectorText(x));
   if (steps.size() != x.size())
     throw std::invalid_argument(std::string(who) + ": " + std::to_string(steps.size()) + " steps for " +
                                 std::to_string(x.size()) + " coordinates");
   for (Eigen::Index j = 0; j < steps.size(); ++j)
     if (!(steps[j] > 0) || !std::isfinite(steps[j]))
-      throw std::invalid_argument(std::string(who) + ": step " + std::to_string(j) + " = " + number(steps[j]) +
-                                  ", must be finite and > 0");
+      throw std::invalid_argument(std::string(who) + ": step " + std::to_string(j) + " = " +
+                                  number(steps[j]) + ", must be finite and > 0");
 }
 
 double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
@@ -80,8 +81,9 @@ JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::Vector
     if (j == 0) result.jacobian.resize(f_plus->size(), n);
     if (f_plus->size() != result.jacobian.rows() || f_minus->size() != result.jacobian.rows())
       throw std::invalid_argument("centralDifferenceJacobian: the map returned vectors of different sizes (" +
-                                  std::to_string(result.jacobian.rows()) + ", " + std::to_string(f_plus->size()) +
-                                  ", " + std::to_string(f_minus->size()) + ")");
+                                  std::to_string(result.jacobian.rows()) + ", " +
+                                  std::to_string(f_plus->size()) + ", " + std::to_string(f_minus->size()) +
+                                  ")");
     // Divide by the step actually taken: x_j + h_j is rounded, and for a
     // linear or quadratic map this keeps the column exact to the rounding of f.
     result.jacobian.col(j) = (*f_plus - *f_minus) / (plus[j] - minus[j]);
@@ -95,8 +97,8 @@ JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::Vector
   return result;
 }
 
-std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const Eigen::VectorXd& x,
-                                                      double u, double h) {
+std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const Eigen::VectorXd& x, double u,
+                                                      double h) {
   if (!(h > 0) || !std::isfinite(h))
     throw std::invalid_argument("centralDifferenceInput: step h = " + number(h) + ", must be finite and > 0");
   if (!std::isfinite(u)) throw std::invalid_argument("centralDifferenceInput: non-finite input u");
@@ -115,10 +117,11 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
                                 const NewtonSettings& settings) {
   checkSteps("findFixedPoint", x0, steps);
   if (!(settings.tolerance >= 0))
-    throw std::invalid_argument("findFixedPoint: tolerance = " + number(settings.tolerance) + ", must be >= 0");
-  if (settings.max_iterations < 0)
-    throw std::invalid_argument("findFixedPoint: max_iterations = " + std::to_string(settings.max_iterations) +
+    throw std::invalid_argument("findFixedPoint: tolerance = " + number(settings.tolerance) +
                                 ", must be >= 0");
+  if (settings.max_iterations < 0)
+    throw std::invalid_argument(
+        "findFixedPoint: max_iterations = " + std::to_string(settings.max_iterations) + ", must be >= 0");
   if (!(settings.rank_threshold >= 0 && settings.rank_threshold < 1))
     throw std::invalid_argument("findFixedPoint: rank_threshold = " + number(settings.rank_threshold) +
                                 ", must be in [0, 1)");
@@ -140,9 +143,8 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
 
   while (result.residual > settings.tolerance) {
     if (result.iterations == settings.max_iterations) {
-      result.failure = "not converged after " + std::to_string(result.iterations) +
-                       " iterations: residual " + number(result.residual) + " > tolerance " +
-                       number(settings.tolerance);
+      result.failure = "not converged after " + std::to_string(result.iterations) + " iterations: residual " +
+                       number(result.residual) + " > tolerance " + number(settings.tolerance);
       return result;
     }
     const Eigen::VectorXd g = fx - result.x;
@@ -175,9 +177,10 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
       }
     }
     if (!accepted) {
-      result.failure = "iteration " + std::to_string(result.iterations) + ": no step along the Newton direction (" +
-                       std::to_string(kMaxHalvings) + " halvings) decreased the residual " +
-                       number(result.residual) + " or kept the map from failing";
+      result.failure = "iteration " + std::to_string(result.iterations) +
+                       ": no step along the Newton direction (" + std::to_string(kMaxHalvings) +
+                       " halvings) decreased the residual " + number(result.residual) +
+                       " or kept the map from failing";
       return result;
     }
     ++result.iterations;
@@ -188,8 +191,8 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
 
 EigenSummary eigenvaluesOf(const Eigen::MatrixXd& m) {
   if (m.size() == 0 || m.rows() != m.cols())
-    throw std::invalid_argument("eigenvaluesOf: needs a non-empty square matrix, got " + std::to_string(m.rows()) +
-                                " x " + std::to_string(m.cols()));
+    throw std::invalid_argument("eigenvaluesOf: needs a non-empty square matrix, got " +
+                                std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
   if (!m.allFinite()) throw std::invalid_argument("eigenvaluesOf: non-finite matrix entry");
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
   if (solver.info() != Eigen::Success)

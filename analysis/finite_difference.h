@@ -52,21 +52,21 @@ JacobianResult centralDifferenceJacobian(const VectorMap& f, const Eigen::Vector
 // non-finite) at u + h or u - h; throws std::invalid_argument on bad h or
 // results of different sizes.
 using InputMap = std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd& x, double u)>;
-std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const Eigen::VectorXd& x,
-                                                      double u, double h);
+std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const Eigen::VectorXd& x, double u,
+                                                      double h);
 
 struct NewtonSettings {
-  double tolerance = 1e-10;      // converged when max_i |F(x)_i - x_i| <= tolerance
+  double tolerance = 1e-10;  // converged when max_i |F(x)_i - x_i| <= tolerance
   int max_iterations = 20;
   double rank_threshold = 1e-8;  // singular values of (J - I) below this (relative) are treated as zero
 };
 
 struct FixedPointResult {
   bool converged = false;
-  Eigen::VectorXd x;  // best point found
+  Eigen::VectorXd x;                                           // best point found
   double residual = std::numeric_limits<double>::quiet_NaN();  // max |F(x) - x|
-  int iterations = 0;  // Newton steps taken
-  std::string failure;  // why not converged
+  int iterations = 0;                                          // Newton steps taken
+  std::string failure;                                         // why not converged
 };
 
 // Newton iteration on G(x) = F(x) - x = 0 with the Jacobian by central
@@ -80,8 +80,8 @@ struct FixedPointResult {
 // halved (up to 10 times) while F fails or the residual does not decrease.
 // Throws std::invalid_argument on bad sizes or settings; every failure of the
 // iteration itself is reported in failure.
-FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0,
-                                const Eigen::VectorXd& steps, const NewtonSettings& settings);
+FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, const Eigen::VectorXd& steps,
+                                const NewtonSettings& settings);
 
 struct EigenSummary {
   // Sorted by magnitude, largest first (ties: by real part, then imaginary

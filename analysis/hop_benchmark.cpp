@@ -41,7 +41,8 @@ std::vector<HopBenchmarkRow> benchmarkHops(const HopBenchmarkCase& c, const HopB
     for (int rep = 0; rep < std::max(1, s.repetitions); ++rep) {
       const auto start = std::chrono::steady_clock::now();
       const RunResult r = runAt(hopper, c, accuracy, s.hops);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       const double n = static_cast<double>(r.apexes.size() - 1);
       row.hops = static_cast<int>(n);
       row.ms_per_hop = std::min(row.ms_per_hop, ms / n);

@@ -24,8 +24,8 @@ struct HopBenchmarkCase {
 
 struct HopBenchmarkSettings {
   std::vector<double> accuracies = {1e-6, 1e-8, 1e-10};
-  int hops = 200;           // timed hops per accuracy and repetition
-  int repetitions = 3;      // the fastest repetition is reported
+  int hops = 200;       // timed hops per accuracy and repetition
+  int repetitions = 3;  // the fastest repetition is reported
   int error_hops = 10;
   double reference_accuracy = 1e-12;
 };
@@ -37,8 +37,8 @@ struct HopBenchmarkRow {
   double rejected_per_hop = 0;  // rejected integration steps
   double realizations_per_hop = 0;
   double witness_evaluations_per_hop = 0;  // each realizes to the witness's stage only
-  double apex_error = 0;  // max |S_10 - S_10(reference)|
-  int hops = 0;           // hops actually timed (fewer if the run ended early)
+  double apex_error = 0;                   // max |S_10 - S_10(reference)|
+  int hops = 0;                            // hops actually timed (fewer if the run ended early)
 };
 
 // Throws std::runtime_error if a run ends before its hops (the benchmark

@@ -44,8 +44,8 @@ ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& 
   }
   for (const auto& spec : entry.params) {
     const auto bad = [&](double v) {
-      throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " +
-                                  spec.rangeText() + ", got " + formatValue(spec, v));
+      throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " + spec.rangeText() +
+                                  ", got " + formatValue(spec, v));
     };
     const bool absent = spec.optional && std::isnan(values[spec.name]);
     if (!spec.list && !absent && !spec.inRange(values[spec.name])) bad(values[spec.name]);
@@ -75,14 +75,22 @@ Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
     const LawEntry& entry = lawFor(slot, selection);
     const ParamValues values = paramsFor(entry, slot, selection);
     switch (slot) {
-      case Slot::LegPlacement: control_.leg_placement = entry.make_leg_placement(values, context); break;
+      case Slot::LegPlacement:
+        control_.leg_placement = entry.make_leg_placement(values, context);
+        break;
       case Slot::HipTorque:
         control_.hip_torque = entry.make_hip_torque(values, context);
         if (values.count("gamma")) nominal_gamma_ = values.at("gamma");
         break;
-      case Slot::VppAdaptation: control_.vpp_adaptation = entry.make_vpp_adaptation(values, context); break;
-      case Slot::Height: control_.height = entry.make_height(values, context); break;
-      case Slot::FlightHip: control_.flight_hip = entry.make_flight_hip(values, context); break;
+      case Slot::VppAdaptation:
+        control_.vpp_adaptation = entry.make_vpp_adaptation(values, context);
+        break;
+      case Slot::Height:
+        control_.height = entry.make_height(values, context);
+        break;
+      case Slot::FlightHip:
+        control_.flight_hip = entry.make_flight_hip(values, context);
+        break;
     }
   }
   if (auto* tslip = dynamic_cast<TslipModel*>(model_.get())) {
@@ -91,9 +99,9 @@ Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
   } else {
     const auto& xtslip = static_cast<const XtslipModel&>(*model_);
     SimTK::Force::Custom(model_->forces(), new XtslipLegSpring(xtslip));
-    SimTK::Force::Custom(model_->forces(),
-                         new XtslipHipActuator(xtslip, *control_.hip_torque,
-                                               *control_.leg_placement, *control_.flight_hip));
+    SimTK::Force::Custom(
+        model_->forces(),
+        new XtslipHipActuator(xtslip, *control_.hip_torque, *control_.leg_placement, *control_.flight_hip));
   }
   context_.reset(new HopContext{*model_, control_, nominal_gamma_, {}});
   handlers_ = addHopEvents(*model_, *context_);
@@ -199,18 +207,22 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     result.stats = stepper_->stats();
     result.t_end = s.getTime();
     switch (stop) {
-      case StepperStop::Terminated: result.outcome = log.outcome; break;
-      case StepperStop::TimeLimit: result.outcome = Outcome::TimeLimit; break;
+      case StepperStop::Terminated:
+        result.outcome = log.outcome;
+        break;
+      case StepperStop::TimeLimit:
+        result.outcome = Outcome::TimeLimit;
+        break;
       case StepperStop::StepSizeTooSmall:
         result.outcome = Outcome::IntegratorFailure;
-        result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) + " s at t = " +
-                        std::to_string(s.getTime()) + " s";
+        result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) +
+                        " s at t = " + std::to_string(s.getTime()) + " s";
         break;
       case StepperStop::TooManySteps:
         result.outcome = Outcome::IntegratorFailure;
-        result.reason = "more than " + std::to_string(settings.max_steps_per_phase) + " integration steps in the " +
-                        phaseName(model_->phase(s)) + " of hop " + std::to_string(log.hops_done + 1) +
-                        " (t = " + std::to_string(s.getTime()) +
+        result.reason = "more than " + std::to_string(settings.max_steps_per_phase) +
+                        " integration steps in the " + phaseName(model_->phase(s)) + " of hop " +
+                        std::to_string(log.hops_done + 1) + " (t = " + std::to_string(s.getTime()) +
                         " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
                         " (a very small mass or inertia?)";
         break;
@@ -231,8 +243,8 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   }
   if (result.outcome == Outcome::TimeLimit)
     result.reason = "max_time " + std::to_string(settings.max_time) + " s reached after " +
-                    std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) +
-                    " hops, in " + phaseName(model_->phase(s));
+                    std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) + " hops, in " +
+                    phaseName(model_->phase(s));
   if (result.reason.empty()) result.reason = log.reason;
   report_apexes();
   result.apexes = log.apexes;

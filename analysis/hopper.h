@@ -38,7 +38,7 @@ struct TrajectorySample {
 
 struct RunSettings {
   int hops = 20;
-  double max_time = 60.0;        // s
+  double max_time = 60.0;  // s
   double accuracy = 1e-8;
   Integrator integrator = Integrator::Dop853;
   double trajectory_interval = 0;  // s; 0: no trajectory

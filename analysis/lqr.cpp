@@ -40,7 +40,8 @@ void checkSymmetricPsd(const char* name, const Eigen::MatrixXd& m) {
   const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
   if (lowest < -kShapeTolerance * largest)
     throw std::invalid_argument(std::string("solveDiscreteLqr: ") + name +
-                                " is not positive semi-definite (smallest eigenvalue " + number(lowest) + ")");
+                                " is not positive semi-definite (smallest eigenvalue " + number(lowest) +
+                                ")");
 }
 
 // The factorisation of S = R + B^T P B, or nullopt when S is (nearly) singular.
@@ -66,25 +67,27 @@ Eigen::MatrixXd riccatiUpdate(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
 LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R, const LqrSettings& settings) {
   const Eigen::Index n = A.rows(), m = B.cols();
-  if (n == 0 || A.cols() != n) throw std::invalid_argument("solveDiscreteLqr: A must be non-empty square, is " + sizeText(A));
+  if (n == 0 || A.cols() != n)
+    throw std::invalid_argument("solveDiscreteLqr: A must be non-empty square, is " + sizeText(A));
   if (B.rows() != n || m == 0)
     throw std::invalid_argument("solveDiscreteLqr: B must be " + std::to_string(n) + " x m with m >= 1, is " +
                                 sizeText(B));
   if (Q.rows() != n || Q.cols() != n)
-    throw std::invalid_argument("solveDiscreteLqr: Q must be " + std::to_string(n) + " x " + std::to_string(n) +
-                                ", is " + sizeText(Q));
+    throw std::invalid_argument("solveDiscreteLqr: Q must be " + std::to_string(n) + " x " +
+                                std::to_string(n) + ", is " + sizeText(Q));
   if (R.rows() != m || R.cols() != m)
-    throw std::invalid_argument("solveDiscreteLqr: R must be " + std::to_string(m) + " x " + std::to_string(m) +
-                                ", is " + sizeText(R));
+    throw std::invalid_argument("solveDiscreteLqr: R must be " + std::to_string(m) + " x " +
+                                std::to_string(m) + ", is " + sizeText(R));
   if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite())
     throw std::invalid_argument("solveDiscreteLqr: non-finite entry in A, B, Q or R");
   checkSymmetricPsd("Q", Q);
   checkSymmetricPsd("R", R);
   if (!(settings.tolerance >= 0))
-    throw std::invalid_argument("solveDiscreteLqr: tolerance = " + number(settings.tolerance) + ", must be >= 0");
+    throw std::invalid_argument("solveDiscreteLqr: tolerance = " + number(settings.tolerance) +
+                                ", must be >= 0");
   if (settings.max_iterations < 1)
-    throw std::invalid_argument("solveDiscreteLqr: max_iterations = " + std::to_string(settings.max_iterations) +
-                                ", must be >= 1");
+    throw std::invalid_argument(
+        "solveDiscreteLqr: max_iterations = " + std::to_string(settings.max_iterations) + ", must be >= 1");
   const Eigen::MatrixXd Qs = 0.5 * (Q + Q.transpose());
   const Eigen::MatrixXd Rs = 0.5 * (R + R.transpose());
 
@@ -105,7 +108,8 @@ LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
     Eigen::MatrixXd next = riccatiUpdate(A, B, Qs, result.P, *S);
     ++result.iterations;
     if (!next.allFinite()) {
-      result.failure = "P diverged at iteration " + std::to_string(result.iterations) + " (is (A, B) stabilisable?)";
+      result.failure =
+          "P diverged at iteration " + std::to_string(result.iterations) + " (is (A, B) stabilisable?)";
       return result;
     }
     // stableNorm: a diverging P passes 1e154 long before it overflows, and
@@ -127,10 +131,11 @@ LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
   result.closed_loop = eigenvaluesOf(A - B * result.K);
 
   if (!settled)
-    result.failure = "no convergence in " + std::to_string(result.iterations) + " iterations (relative change " +
-                     number(p_norm > 0 ? change / p_norm : change) + ")";
+    result.failure = "no convergence in " + std::to_string(result.iterations) +
+                     " iterations (relative change " + number(p_norm > 0 ? change / p_norm : change) + ")";
   else if (!(result.residual <= kMaxResidual))
-    result.failure = "residual of the Riccati equation " + number(result.residual) + " > " + number(kMaxResidual);
+    result.failure =
+        "residual of the Riccati equation " + number(result.residual) + " > " + number(kMaxResidual);
   else if (!(result.closed_loop.lambda_max < 1))
     result.failure = "closed loop not stable: max |eig(A - B K)| = " + number(result.closed_loop.lambda_max) +
                      " (is (A, W) detectable?)";

@@ -37,8 +37,8 @@ struct LqrSettings {
 
 struct LqrResult {
   bool converged = false;
-  Eigen::MatrixXd K;  // m x n, u = -K x (eq. 10); eq. 12 when R = 0
-  Eigen::MatrixXd P;  // n x n, symmetric, solution of the DARE (eq. 13 with R)
+  Eigen::MatrixXd K;   // m x n, u = -K x (eq. 10); eq. 12 when R = 0
+  Eigen::MatrixXd P;   // n x n, symmetric, solution of the DARE (eq. 13 with R)
   int iterations = 0;  // Riccati updates performed
   // || P - (Q + A^T (P - P B (R + B^T P B)^{-1} B^T P) A) ||_F / ||P||_F
   // (absolute when P = 0).

@@ -28,8 +28,8 @@ LqrDesignSettings lqrDesignSettings(const LawSelection& lqr) {
   return s;
 }
 
-LqrDesign designLqr(const ModelParams& model, const ControlSelection& control,
-                    const Eigen::VectorXd& start, const LqrDesignSettings& settings) {
+LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, const Eigen::VectorXd& start,
+                    const LqrDesignSettings& settings) {
   LqrDesign d;
   ControlSelection fp = control;
   fp[Slot::VppAdaptation] = {"fixed", {}};
@@ -85,9 +85,8 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control,
   for (Eigen::Index i = 0; i < m; ++i) {
     d.B(i, 0) = d.B_full[d.states[i]];
     for (Eigen::Index j = 0; j < m; ++j) d.A(i, j) = d.A_full(d.states[i], d.states[j]);
-    d.dropped_coupling = std::max({d.dropped_coupling,
-                                   std::abs(d.A_full(y, d.states[i])),
-                                   std::abs(d.A_full(d.states[i], y))});
+    d.dropped_coupling = std::max(
+        {d.dropped_coupling, std::abs(d.A_full(y, d.states[i])), std::abs(d.A_full(d.states[i], y))});
   }
   d.dropped_coupling = std::max(d.dropped_coupling, std::abs(d.B_full[y]));
   d.open_loop = eigenvaluesOf(d.A);

@@ -33,26 +33,26 @@
 namespace vppsim {
 
 struct LqrDesignSettings {
-  Eigen::VectorXd weights;  // diag(W) over X; empty: defaultLqrWeights
-  double r = 0;             // R
-  double accuracy = 1e-10;  // integration accuracy of the linearisation
-  double gamma_step = 1e-4; // rad
+  Eigen::VectorXd weights;   // diag(W) over X; empty: defaultLqrWeights
+  double r = 0;              // R
+  double accuracy = 1e-10;   // integration accuracy of the linearisation
+  double gamma_step = 1e-4;  // rad
   NewtonSettings newton;
 };
 
 struct LqrDesign {
   bool ok = false;
   std::string failure;
-  Eigen::VectorXd fixed_point;   // S* of the VPPC-FP map
-  double residual = 0;           // max |F(S*) - S*|
-  std::vector<int> states;       // indices of X in S
+  Eigen::VectorXd fixed_point;  // S* of the VPPC-FP map
+  double residual = 0;          // max |F(S*) - S*|
+  std::vector<int> states;      // indices of X in S
   std::vector<std::string> state_names;
-  Eigen::MatrixXd A_full;        // A_S
-  Eigen::VectorXd B_full;        // B_gamma
-  Eigen::MatrixXd A, B, Q, R;    // eq. 9 and 11
-  double dropped_coupling = 0;   // max |A_S(y, X)|, |A_S(X, y)|, |B_gamma(y)|
-  EigenSummary open_loop;        // eig(A)
-  LqrResult lqr;                 // K, P, closed-loop eigenvalues
+  Eigen::MatrixXd A_full;       // A_S
+  Eigen::VectorXd B_full;       // B_gamma
+  Eigen::MatrixXd A, B, Q, R;   // eq. 9 and 11
+  double dropped_coupling = 0;  // max |A_S(y, X)|, |A_S(X, y)|, |B_gamma(y)|
+  EigenSummary open_loop;       // eig(A)
+  LqrResult lqr;                // K, P, closed-loop eigenvalues
 };
 
 // The weights of [P1]: TSLIP W = diag(8, 1, 1) (3.1.2) on [phi, xdot,
@@ -63,8 +63,8 @@ Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout);
 // Designs K for the hopper described by model and control (its VPP
 // adaptation slot is replaced by `fixed` for the linearisation), starting the
 // fixed-point search at start.
-LqrDesign designLqr(const ModelParams& model, const ControlSelection& control,
-                    const Eigen::VectorXd& start, const LqrDesignSettings& settings);
+LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, const Eigen::VectorXd& start,
+                    const LqrDesignSettings& settings);
 
 // The design settings an lqr selection asks for (weights, r, accuracy).
 LqrDesignSettings lqrDesignSettings(const LawSelection& lqr);

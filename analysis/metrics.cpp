@@ -11,9 +11,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double deviation(const ApexState& s, SettlingSignal signal) {
   switch (signal) {
-    case SettlingSignal::TrunkAngle: return std::fabs(s.phi - kPi / 2);
-    case SettlingSignal::Vx: return std::fabs(s.vx);
-    case SettlingSignal::TrunkRate: return std::fabs(s.phidot);
+    case SettlingSignal::TrunkAngle:
+      return std::fabs(s.phi - kPi / 2);
+    case SettlingSignal::Vx:
+      return std::fabs(s.vx);
+    case SettlingSignal::TrunkRate:
+      return std::fabs(s.phidot);
   }
   return kNaN;
 }
@@ -28,9 +31,12 @@ SettlingSignal settlingSignalFromName(const std::string& name) {
 
 const char* settlingSignalName(SettlingSignal s) {
   switch (s) {
-    case SettlingSignal::TrunkAngle: return "trunk_angle";
-    case SettlingSignal::Vx: return "vx";
-    case SettlingSignal::TrunkRate: return "trunk_rate";
+    case SettlingSignal::TrunkAngle:
+      return "trunk_angle";
+    case SettlingSignal::Vx:
+      return "vx";
+    case SettlingSignal::TrunkRate:
+      return "trunk_rate";
   }
   return "?";
 }
@@ -50,10 +56,18 @@ double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal
 }
 
 const std::vector<std::string>& metricNames() {
-  static const std::vector<std::string> names = {
-      "hops", "t_end", "final_apex.y", "final_apex.phi", "final_apex.vx", "final_apex.phidot",
-      "max_trunk_deviation", "settling_time.trunk_angle", "settling_time.vx",
-      "settling_time.trunk_rate", "mean_hop_period", "steps_per_hop"};
+  static const std::vector<std::string> names = {"hops",
+                                                 "t_end",
+                                                 "final_apex.y",
+                                                 "final_apex.phi",
+                                                 "final_apex.vx",
+                                                 "final_apex.phidot",
+                                                 "max_trunk_deviation",
+                                                 "settling_time.trunk_angle",
+                                                 "settling_time.vx",
+                                                 "settling_time.trunk_rate",
+                                                 "mean_hop_period",
+                                                 "steps_per_hop"};
   return names;
 }
 
@@ -75,8 +89,7 @@ const std::vector<std::string>& vppEstimateMetricNames() {
 const std::vector<std::string>& allMetricNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> all = metricNames();
-    for (const auto* group :
-         {&stabilityMetricNames(), &robustnessMetricNames(), &vppEstimateMetricNames()})
+    for (const auto* group : {&stabilityMetricNames(), &robustnessMetricNames(), &vppEstimateMetricNames()})
       all.insert(all.end(), group->begin(), group->end());
     return all;
   }();

@@ -20,8 +20,7 @@ void parallelFor(std::size_t n, unsigned threads,
                  const std::function<void(std::size_t done)>& on_done) {
   if (!body) throw std::invalid_argument("parallelFor: empty body");
   if (n == 0) return;
-  const auto workers =
-      static_cast<unsigned>(std::min<std::size_t>(resolveThreadCount(threads), n));
+  const auto workers = static_cast<unsigned>(std::min<std::size_t>(resolveThreadCount(threads), n));
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};

@@ -89,17 +89,16 @@ void validate(const ProbeSpec& spec) {
   if (spec.component < 0 || spec.component >= n)
     throw std::invalid_argument("runProbe: component " + std::to_string(spec.component) +
                                 " out of range for a " + std::to_string(n) + "-D state");
-  if (!std::isfinite(spec.perturbation))
-    throw std::invalid_argument("runProbe: non-finite perturbation");
+  if (!std::isfinite(spec.perturbation)) throw std::invalid_argument("runProbe: non-finite perturbation");
   if (spec.half_widths.size() != n)
     throw std::invalid_argument("runProbe: " + std::to_string(spec.half_widths.size()) +
                                 " half-widths for a " + std::to_string(n) + "-D state");
   bool any = false;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double w = spec.half_widths[i];
-    if (!(w > 0)) // also rejects NaN
-      throw std::invalid_argument("runProbe: half-width " + std::to_string(i) + " is " +
-                                  std::to_string(w) + "; must be > 0 or +inf");
+    if (!(w > 0))  // also rejects NaN
+      throw std::invalid_argument("runProbe: half-width " + std::to_string(i) + " is " + std::to_string(w) +
+                                  "; must be > 0 or +inf");
     any = any || constrained(w);
   }
   if (!any) throw std::invalid_argument("runProbe: every half-width is +inf; the region constrains nothing");
@@ -110,8 +109,8 @@ void validate(const ProbeSpec& spec) {
   if (!(spec.settled_fraction >= 0 && spec.settled_fraction < 1))
     throw std::invalid_argument("runProbe: settled_fraction " + std::to_string(spec.settled_fraction) +
                                 " not in [0, 1)");
-  if (spec.jacobian.size() != 0 && (spec.jacobian.rows() != n || spec.jacobian.cols() != n ||
-                                    !spec.jacobian.allFinite()))
+  if (spec.jacobian.size() != 0 &&
+      (spec.jacobian.rows() != n || spec.jacobian.cols() != n || !spec.jacobian.allFinite()))
     throw std::invalid_argument("runProbe: the Jacobian must be a finite " + std::to_string(n) + " x " +
                                 std::to_string(n) + " matrix, got " + std::to_string(spec.jacobian.rows()) +
                                 " x " + std::to_string(spec.jacobian.cols()));
@@ -119,8 +118,8 @@ void validate(const ProbeSpec& spec) {
     throw std::invalid_argument("runProbe: linear_margin " + std::to_string(spec.linear_margin) +
                                 " not in [0, 1]");
   if (!spec.labels.empty() && static_cast<Eigen::Index>(spec.labels.size()) != n)
-    throw std::invalid_argument("runProbe: " + std::to_string(spec.labels.size()) +
-                                " labels for a " + std::to_string(n) + "-D state");
+    throw std::invalid_argument("runProbe: " + std::to_string(spec.labels.size()) + " labels for a " +
+                                std::to_string(n) + "-D state");
 }
 
 void validate(const SearchSettings& s, const char* what) {
@@ -135,8 +134,9 @@ void validate(const SearchSettings& s, const char* what) {
 
 void checkBudget(long long most_probes, const char* what) {
   if (most_probes > kMaxRobustnessProbes)
-    throw std::invalid_argument(std::string(what) + ": the settings could need " + std::to_string(most_probes) +
-                                " probes, more than the budget of " + std::to_string(kMaxRobustnessProbes) +
+    throw std::invalid_argument(std::string(what) + ": the settings could need " +
+                                std::to_string(most_probes) + " probes, more than the budget of " +
+                                std::to_string(kMaxRobustnessProbes) +
                                 "; use a larger scan step or tolerance");
 }
 
@@ -167,9 +167,12 @@ long long bisectionProbes(double width, double tolerance) {
 
 const char* probeVerdictName(ProbeVerdict v) {
   switch (v) {
-    case ProbeVerdict::Converged: return "converged";
-    case ProbeVerdict::TooSlow: return "too_slow";
-    case ProbeVerdict::Failed: return "failed";
+    case ProbeVerdict::Converged:
+      return "converged";
+    case ProbeVerdict::TooSlow:
+      return "too_slow";
+    case ProbeVerdict::Failed:
+      return "failed";
   }
   return "?";
 }
@@ -285,8 +288,10 @@ SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const 
   while (p_f - p_s > settings.tolerance) {
     const double mid = 0.5 * (p_s + p_f);
     if (mid <= p_s || mid >= p_f) break;
-    if (run(mid)) p_s = mid;
-    else p_f = mid;
+    if (run(mid))
+      p_s = mid;
+    else
+      p_f = mid;
     report(bisectionProbes(p_f - p_s, settings.tolerance));
   }
   out.limit = p_s;
@@ -306,12 +311,13 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
         throw std::invalid_argument("analyseRobustness: component index " + std::to_string(indices[a]) +
                                     " used twice");
   }
-  const double widths[] = {settings.y, settings.phi, settings.vx, settings.phidot,
-                           settings.phi_reduction, settings.phidot_final};
+  const double widths[] = {settings.y,      settings.phi,           settings.vx,
+                           settings.phidot, settings.phi_reduction, settings.phidot_final};
   for (double w : widths)
     if (!(std::isfinite(w) && w > 0))
-      throw std::invalid_argument("analyseRobustness: neighbourhood widths, phi_reduction and phidot_final "
-                                  "must be finite and > 0");
+      throw std::invalid_argument(
+          "analyseRobustness: neighbourhood widths, phi_reduction and phidot_final "
+          "must be finite and > 0");
   validate(settings.vx_search, "analyseRobustness vx_search");
   validate(settings.phi_search, "analyseRobustness phi_search");
   validate(settings.phidot_search, "analyseRobustness phidot_search");
@@ -330,7 +336,8 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
   base.jacobian = settings.jacobian;
   base.linear_margin = settings.linear_margin;
   base.labels.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) base.labels[static_cast<std::size_t>(i)] = {"S[" + std::to_string(i) + "]", "", 1};
+  for (int i = 0; i < n; ++i)
+    base.labels[static_cast<std::size_t>(i)] = {"S[" + std::to_string(i) + "]", "", 1};
   base.labels[static_cast<std::size_t>(idx.y)] = {"y", "m", 1};
   base.labels[static_cast<std::size_t>(idx.phi)] = {"phi", "deg", kRadToDeg};
   base.labels[static_cast<std::size_t>(idx.vx)] = {"vx", "m/s", 1};

@@ -83,28 +83,28 @@ struct ComponentLabel {
 // One perturbed start: fixed point + perturbation in one component, iterated hop by hop.
 struct ProbeSpec {
   Eigen::VectorXd fixed_point;
-  int component = 0;              // index of the perturbed component
-  double perturbation = 0;        // added to fixed_point[component]
-  Eigen::VectorXd half_widths;    // region |S_i - S*_i| < half_widths[i]; +inf = unconstrained
-  int horizon = 100;              // Definition 1: inside within this many hops...
-  int hold_hops = 20;             // ...and still inside for this many more hops, unless settled
-  double settled_fraction = 0.01; // inside settled_fraction * half_widths: settled, stop as converged
+  int component = 0;               // index of the perturbed component
+  double perturbation = 0;         // added to fixed_point[component]
+  Eigen::VectorXd half_widths;     // region |S_i - S*_i| < half_widths[i]; +inf = unconstrained
+  int horizon = 100;               // Definition 1: inside within this many hops...
+  int hold_hops = 20;              // ...and still inside for this many more hops, unless settled
+  double settled_fraction = 0.01;  // inside settled_fraction * half_widths: settled, stop as converged
   // The map's Jacobian at fixed_point (empty: not known). With it, a state
   // inside linear_margin * the region whose linearised continuation
   // S* + J^j (S_k - S*) stays inside linear_margin * the region for every
   // remaining hop up to horizon + hold_hops is settled as well (see above).
   Eigen::MatrixXd jacobian;
-  double linear_margin = 0.5;     // in (0, 1]; 0 disables the linearised stop
+  double linear_margin = 0.5;          // in (0, 1]; 0 disables the linearised stop
   std::vector<ComponentLabel> labels;  // optional, one per component; empty: "S[i]", SI
 };
 
 struct ProbeResult {
   double perturbation = 0;
   ProbeVerdict verdict = ProbeVerdict::Failed;
-  int hops = 0;            // map evaluations, a failing one included
-  int entered_at = -1;     // hop index from which the state stayed inside (-1: outside at the end)
-  std::string outcome;     // "converged", "too_slow", or the map's failure outcome ("non_finite" for NaN/inf)
-  std::string reason;      // empty when converged
+  int hops = 0;         // map evaluations, a failing one included
+  int entered_at = -1;  // hop index from which the state stayed inside (-1: outside at the end)
+  std::string outcome;  // "converged", "too_slow", or the map's failure outcome ("non_finite" for NaN/inf)
+  std::string reason;   // empty when converged
 };
 
 // S_0 = fixed point + perturbation; S_k after k hops. Converged at the first
@@ -127,10 +127,10 @@ struct SearchSettings {
 };
 
 struct SearchResult {
-  double limit = 0;      // largest perturbation with Converged, found as below
-  bool capped = false;   // every probe up to the cap converged
+  double limit = 0;                 // largest perturbation with Converged, found as below
+  bool capped = false;              // every probe up to the cap converged
   std::vector<ProbeResult> probes;  // every probe, in the order run
-  long long hops = 0;    // sum of the probes' hops: the cost of the search
+  long long hops = 0;               // sum of the probes' hops: the cost of the search
 };
 
 // Called after every probe of a search, for progress displays, with the
@@ -179,10 +179,10 @@ struct ApexComponents {
 // probes + probes_left <= maxRobustnessProbes(settings), up to the rounding
 // noted at SearchProbeReport.
 struct RobustnessProgress {
-  int search = 0;              // the search running: 0 Delta xdot_max, 1 Delta phi_max, 2 Delta phidot_max
-  int probes = 0;              // probes run so far, all searches
-  long long hops = 0;          // map evaluations of those probes
-  long long probes_left = 0;   // the most probes still to come, all searches
+  int search = 0;             // the search running: 0 Delta xdot_max, 1 Delta phi_max, 2 Delta phidot_max
+  int probes = 0;             // probes run so far, all searches
+  long long hops = 0;         // map evaluations of those probes
+  long long probes_left = 0;  // the most probes still to come, all searches
 };
 
 struct RobustnessSettings {
@@ -190,10 +190,10 @@ struct RobustnessSettings {
   // Neighbourhood A_n of [P1] 2.5 (half-widths, SI): about 1.5 standard
   // deviations of human hopping, apex height tight because height control
   // is dead beat.
-  double vx = 0.05;               // m/s
-  double y = 0.005;               // m
-  double phi = 2 * kDeg;          // rad
-  double phidot = 10 * kDeg;      // rad/s
+  double vx = 0.05;           // m/s
+  double y = 0.005;           // m
+  double phi = 2 * kDeg;      // rad
+  double phidot = 10 * kDeg;  // rad/s
   int horizon = 100;
   int hold_hops = 20;
   double settled_fraction = 0.01;
@@ -201,11 +201,11 @@ struct RobustnessSettings {
   // test of ProbeSpec (empty: that test is off); linear_margin as there.
   Eigen::MatrixXd jacobian;
   double linear_margin = 0.5;
-  double phi_reduction = 0.1;     // Delta phi_max: reduce to below Delta phi_0 / 10
-  double phidot_final = 5 * kDeg; // Delta phidot_max: reduce to below 5 deg/s (rad/s)
-  SearchSettings vx_search{6.0, 0.25, 0.01};                          // m/s
-  SearchSettings phi_search{90 * kDeg, 5 * kDeg, 0.5 * kDeg};         // rad
-  SearchSettings phidot_search{230 * kDeg, 10 * kDeg, 1 * kDeg};      // rad/s
+  double phi_reduction = 0.1;                 // Delta phi_max: reduce to below Delta phi_0 / 10
+  double phidot_final = 5 * kDeg;             // Delta phidot_max: reduce to below 5 deg/s (rad/s)
+  SearchSettings vx_search{6.0, 0.25, 0.01};  // m/s
+  SearchSettings phi_search{90 * kDeg, 5 * kDeg, 0.5 * kDeg};     // rad
+  SearchSettings phidot_search{230 * kDeg, 10 * kDeg, 1 * kDeg};  // rad/s
   // Called after every probe; results do not depend on it (empty: none).
   std::function<void(const RobustnessProgress&)> on_probe;
 };
@@ -214,7 +214,8 @@ struct RobustnessSettings {
 long long maxRobustnessProbes(const RobustnessSettings& settings);
 
 struct RobustnessResult {
-  SearchResult dvx, dphi, dphidot;  // dvx.limit = Delta xdot_max (m/s), dphi.limit (rad), dphidot.limit (rad/s)
+  SearchResult dvx, dphi,
+      dphidot;  // dvx.limit = Delta xdot_max (m/s), dphi.limit (rad), dphidot.limit (rad/s)
 };
 
 // Perturbations are positive (vx0 > 0, phi0 = 90deg + dphi, phidot0 > 0),

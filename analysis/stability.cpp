@@ -53,8 +53,8 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
       if (!next) return std::nullopt;
       return reduce(*next);
     };
-    const FixedPointResult fp = findFixedPoint(reduced, reduce(start), reduce(r.steps),
-                                               newtonSettingsFor(map, settings.newton));
+    const FixedPointResult fp =
+        findFixedPoint(reduced, reduce(start), reduce(r.steps), newtonSettingsFor(map, settings.newton));
     r.refined = true;
     r.newton_iterations = fp.iterations;
     r.fixed_point = embed(fp.x);
@@ -86,8 +86,7 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
       return r;
     }
   } else if (settings.refine) {
-    const FixedPointResult fp =
-        findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
+    const FixedPointResult fp = findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
     r.refined = true;
     r.newton_iterations = fp.iterations;
     r.fixed_point = fp.x;
@@ -99,8 +98,8 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
   } else {
     const ApexStep step = map(start);
     if (!step.ok) {
-      r.failure = std::string("the given fixed point does not complete a hop: ") +
-                  outcomeName(step.outcome) + ", " + step.reason;
+      r.failure = std::string("the given fixed point does not complete a hop: ") + outcomeName(step.outcome) +
+                  ", " + step.reason;
       return r;
     }
     r.residual = (step.next - start).cwiseAbs().maxCoeff();

@@ -51,14 +51,14 @@ struct StabilityResult {
   bool ok = false;
   std::string failure;
   std::vector<std::string> components;  // apex component names, in vector order
-  Eigen::VectorXd start;        // where the search started (or the given S*)
-  Eigen::VectorXd fixed_point;  // S*
-  double residual = 0;          // max |F(S*) - S*|
+  Eigen::VectorXd start;                // where the search started (or the given S*)
+  Eigen::VectorXd fixed_point;          // S*
+  double residual = 0;                  // max |F(S*) - S*|
   int newton_iterations = 0;
   bool refined = false;
   Eigen::VectorXd steps;
   Eigen::MatrixXd jacobian;
-  EigenSummary eigen;            // lambda_max without the neutral one when excluded
+  EigenSummary eigen;  // lambda_max without the neutral one when excluded
   bool neutral_excluded = false;
   std::complex<double> neutral;  // the eigenvalue taken as neutral
 };

@@ -12,23 +12,23 @@
 namespace vppsim {
 
 struct SweepAxis {
-  std::string path;           // "control/leg_placement/vbla@mu", as written
-  std::vector<double> values; // SI, radians
-  bool angle = false;         // radians; plots label it in degrees
+  std::string path;            // "control/leg_placement/vbla@mu", as written
+  std::vector<double> values;  // SI, radians
+  bool angle = false;          // radians; plots label it in degrees
 };
 
 struct SweepPoint {
-  std::vector<double> values;         // one per axis
-  std::string outcome;                // "ok", or the failure outcome name
-  std::string reason;                 // empty when ok
+  std::vector<double> values;             // one per axis
+  std::string outcome;                    // "ok", or the failure outcome name
+  std::string reason;                     // empty when ok
   std::map<std::string, double> metrics;  // chosen metric -> value (NaN: undefined)
 };
 
 struct SweepResult {
   std::vector<SweepAxis> axes;
-  std::vector<std::string> metrics;   // the chosen metric names, in column order
-  std::vector<SweepPoint> points;     // grid order, first axis slowest
-  double seconds = 0;                 // wall time of the sweep
+  std::vector<std::string> metrics;  // the chosen metric names, in column order
+  std::vector<SweepPoint> points;    // grid order, first axis slowest
+  double seconds = 0;                // wall time of the sweep
   unsigned threads = 1;
 };
 

@@ -39,13 +39,13 @@ void checkSample(const GrfSample& s, std::size_t index, const GrfSample* previou
   const double fields[] = {s.t, s.cop_x, s.cop_y, s.grf_x, s.grf_y, s.com_x, s.com_y, s.trunk_angle};
   for (double v : fields) {
     if (!std::isfinite(v)) {
-      throw std::invalid_argument("estimateVpp: sample " + std::to_string(index) + " (t = " +
-                                  number(s.t) + ") has a non-finite field");
+      throw std::invalid_argument("estimateVpp: sample " + std::to_string(index) + " (t = " + number(s.t) +
+                                  ") has a non-finite field");
     }
   }
   if (previous != nullptr && s.t < previous->t) {
-    throw std::invalid_argument("estimateVpp: sample " + std::to_string(index) + " has t = " +
-                                number(s.t) + " before its predecessor's t = " + number(previous->t));
+    throw std::invalid_argument("estimateVpp: sample " + std::to_string(index) + " has t = " + number(s.t) +
+                                " before its predecessor's t = " + number(previous->t));
   }
 }
 
@@ -86,9 +86,9 @@ VppEstimate estimateVpp(const std::vector<GrfSample>& samples, double min_force)
   const double det = s11 * s22 - s12 * s12;
   const double relative = det / ((s11 + s22) * (s11 + s22));
   if (!(relative >= kParallelDeterminant)) {
-    result.failure = "the " + std::to_string(feet.size()) +
-                     " GRFs are parallel (relative determinant " + number(relative) +
-                     " < " + number(kParallelDeterminant) + "): their lines have no single intersection";
+    result.failure = "the " + std::to_string(feet.size()) + " GRFs are parallel (relative determinant " +
+                     number(relative) + " < " + number(kParallelDeterminant) +
+                     "): their lines have no single intersection";
     return result;
   }
   const Vec2 p{(s11 * b1 + s12 * b2) / det, (s12 * b1 + s22 * b2) / det};

@@ -51,14 +51,20 @@ constexpr int kExitSetupFailed = 9;
 // The exit status of a run that ended with a failure outcome.
 int exitStatusOf(Outcome o) {
   switch (o) {
-    case Outcome::Fell: return 3;
-    case Outcome::NoTouchdown: return 5;
-    case Outcome::NoTakeoff: return 6;
-    case Outcome::IntegratorFailure: return 7;
-    case Outcome::NonFinite: return 8;
+    case Outcome::Fell:
+      return 3;
+    case Outcome::NoTouchdown:
+      return 5;
+    case Outcome::NoTakeoff:
+      return 6;
+    case Outcome::IntegratorFailure:
+      return 7;
+    case Outcome::NonFinite:
+      return 8;
     case Outcome::Running:
     case Outcome::Completed:
-    case Outcome::TimeLimit: return 0;
+    case Outcome::TimeLimit:
+      return 0;
   }
   return 4;
 }
@@ -80,8 +86,7 @@ bool reportExpectations(const std::vector<ExpectationResult>& results) {
   bool ok = !results.empty();
   for (const auto& e : results) ok = ok && e.passed;
   if (results.empty()) std::printf("  FAIL no <expect> elements: nothing to check\n");
-  for (const auto& e : results)
-    std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
+  for (const auto& e : results) std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
   return ok;
 }
 
@@ -103,9 +108,10 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
   writeSweepSummary(folder->staging(), sc, sweep, expectations);
   std::size_t failed = 0;
   for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
-  std::printf("scenario  %s%s\n", sc.name.c_str(), sc.description.empty() ? "" : (" — " + sc.description).c_str());
-  std::printf("sweep     %zu grid points (%zu failed) on %u %s in %.1f s\n", sweep.points.size(),
-              failed, sweep.threads, mpiLaunch().size > 1 ? "MPI processes" : "threads", sweep.seconds);
+  std::printf("scenario  %s%s\n", sc.name.c_str(),
+              sc.description.empty() ? "" : (" — " + sc.description).c_str());
+  std::printf("sweep     %zu grid points (%zu failed) on %u %s in %.1f s\n", sweep.points.size(), failed,
+              sweep.threads, mpiLaunch().size > 1 ? "MPI processes" : "threads", sweep.seconds);
   if (plots && sc.output.plots) {
     const std::string problem = writeSweepPlots(folder->staging(), sweep, out_dir);
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
@@ -116,8 +122,8 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
   return 0;
 }
 
-int runCommand(const std::string& file, const std::string& out_dir,
-               const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
+int runCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
+               bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   // A comparison writes variants/, which replaces the old one whole.
@@ -143,11 +149,10 @@ int runCommand(const std::string& file, const std::string& out_dir,
   return 0;
 }
 
-int sweepCommand(const std::string& file, const std::string& out_dir,
-                 const std::vector<std::string>& sets, bool plots, bool force, const SweepRunOptions& opt) {
+int sweepCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
+                 bool plots, bool force, const SweepRunOptions& opt) {
   const Scenario sc = readScenarioFile(file, parseOverrides(sets));
-  if (sc.sweep.parameters.empty())
-    throw ScenarioError(file + ": has no <sweep>; `vppsim run` runs it");
+  if (sc.sweep.parameters.empty()) throw ScenarioError(file + ": has no <sweep>; `vppsim run` runs it");
   return sweepRun(sc, out_dir, plots, force, opt);
 }
 
@@ -175,11 +180,14 @@ int checkCommand(const std::vector<std::string>& files, const std::vector<std::s
                                  : std::to_string(runs.size()) + " variants";
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s %s (%s, %.2f s)\n", [&] {
-      bool ok = !results.empty();
-      for (const auto& e : results) ok = ok && e.passed;
-      return ok ? "PASS" : "FAIL";
-    }(), sc.file.c_str(), what.c_str(), s);
+    std::printf(
+        "%s %s (%s, %.2f s)\n",
+        [&] {
+          bool ok = !results.empty();
+          for (const auto& e : results) ok = ok && e.passed;
+          return ok ? "PASS" : "FAIL";
+        }(),
+        sc.file.c_str(), what.c_str(), s);
     failed += reportExpectations(results) ? 0 : 1;
   }
   std::printf("%zu passed, %d failed\n", scenarios.size() - failed, failed);
@@ -216,10 +224,11 @@ int animateCommand(const std::string& dir, const AnimationOptions& options) {
 int benchCommand(int hops) {
   HopBenchmarkSettings settings;
   settings.hops = hops;
-  std::printf("ms per hop (fastest of %d repetitions of %d hops), integration steps, realize()\n"
-              "calls for derivatives and witness evaluations (event location) per hop, and the\n"
-              "largest apex-state error after %d hops against accuracy %.0e\n",
-              settings.repetitions, hops, settings.error_hops, settings.reference_accuracy);
+  std::printf(
+      "ms per hop (fastest of %d repetitions of %d hops), integration steps, realize()\n"
+      "calls for derivatives and witness evaluations (event location) per hop, and the\n"
+      "largest apex-state error after %d hops against accuracy %.0e\n",
+      settings.repetitions, hops, settings.error_hops, settings.reference_accuracy);
   std::printf("%-8s %-10s %-9s %-10s %-13s %-12s %-12s %s\n", "model", "accuracy", "ms/hop", "steps/hop",
               "rejected/hop", "realize/hop", "witness/hop", "apex error after 10 hops");
   for (const char* file : {kBenchScenario, kBenchXtslipScenario}) {
@@ -232,8 +241,8 @@ int benchCommand(int hops) {
                   row.steps_per_hop, row.rejected_per_hop, row.realizations_per_hop,
                   row.witness_evaluations_per_hop, row.apex_error);
   }
-  std::printf("TSLIP: %s; XTSLIP: %s (the base scenarios, VPPC-FP with height control)\n",
-              kBenchScenario, kBenchXtslipScenario);
+  std::printf("TSLIP: %s; XTSLIP: %s (the base scenarios, VPPC-FP with height control)\n", kBenchScenario,
+              kBenchXtslipScenario);
   return 0;
 }
 }  // namespace
@@ -261,11 +270,13 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "worker threads of a sweep; 0: every core");
   run->add_flag("--quiet", quiet, "no progress output");
   bool animate_run = false;
-  run->add_flag("--animate", animate_run, "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
+  run->add_flag("--animate", animate_run,
+                "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
 
   auto* sweep = app.add_subcommand("sweep", "run the parameter map of a scenario with a <sweep>");
   sweep->add_option("FILE", run_file, "scenario XML file")->required();
-  sweep->add_option("--out", out_dir, "output folder, with the sweep.journal checkpoint")->capture_default_str();
+  sweep->add_option("--out", out_dir, "output folder, with the sweep.journal checkpoint")
+      ->capture_default_str();
   sweep->add_option("--set", sets, "override a value: path@attr=value");
   sweep->add_flag("--no-plots", no_plots, "do not render PNG plots");
   sweep->add_flag("--force", force, "write into an output folder that holds other files (a journal is kept)");
@@ -290,9 +301,10 @@ int main(int argc, char** argv) {
   std::string animate_dir;
   AnimationOptions animation;
   auto* animate = app.add_subcommand("animate", "draw a run's output folder as an animated GIF");
-  animate->add_option("DIR", animate_dir,
-                      "output folder of `vppsim run` (of a comparison: its first variant), or a "
-                      "variant's folder; animation.gif goes next to the trajectory.csv drawn")
+  animate
+      ->add_option("DIR", animate_dir,
+                   "output folder of `vppsim run` (of a comparison: its first variant), or a "
+                   "variant's folder; animation.gif goes next to the trajectory.csv drawn")
       ->required();
   animate->add_option("--speed", animation.speed, "playback speed: 1 real time, 0.25 four times slower")
       ->capture_default_str();

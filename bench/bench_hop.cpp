@@ -31,8 +31,8 @@ void hops(benchmark::State& state, const char* file) {
   }
   state.SetItemsProcessed(done);
   // Seconds per hop, printed with an SI prefix ("2.3m" is 2.3 ms).
-  state.counters["s_per_hop"] = benchmark::Counter(
-      static_cast<double>(done), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_hop"] = benchmark::Counter(static_cast<double>(done),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["steps_per_hop"] = static_cast<double>(steps) / done;
   state.counters["realize_per_hop"] = static_cast<double>(realizations) / done;
   state.counters["witness_per_hop"] = static_cast<double>(witness_evaluations) / done;

@@ -23,9 +23,7 @@ Phase LeggedModel::phase(const SimTK::State& s) const {
   return static_cast<Phase>(static_cast<int>(phase_.getValue(s)));
 }
 
-void LeggedModel::setPhase(SimTK::State& s, Phase p) const {
-  phase_.setValue(s, static_cast<double>(p));
-}
+void LeggedModel::setPhase(SimTK::State& s, Phase p) const { phase_.setValue(s, static_cast<double>(p)); }
 
 Signals LeggedModel::bodySignals(const SimTK::State& s) const {
   Signals out;
@@ -64,8 +62,7 @@ double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
 
 const ApexLayout& apexLayoutOf(ModelType type) {
   static const ApexLayout tslip{{"y", "phi", "vx", "phidot"}, 0, 1, 2, 3};
-  static const ApexLayout xtslip{{"y", "phi_leg", "phi", "vx", "phi_leg_rate", "phidot"},
-                                 0, 2, 3, 5, 1, 4};
+  static const ApexLayout xtslip{{"y", "phi_leg", "phi", "vx", "phi_leg_rate", "phidot"}, 0, 2, 3, 5, 1, 4};
   return type == ModelType::Tslip ? tslip : xtslip;
 }
 

@@ -20,11 +20,11 @@ namespace vppsim {
 
 // The leg of a stance phase, from the foot point to the hip.
 struct StanceLeg {
-  double ex = 0, ey = 0;    // unit vector foot -> hip
-  double length = 0;        // l (m)
-  double rate = 0;          // dl/dt (m/s)
-  double angle = 0;         // phi_l (rad)
-  double angle_rate = 0;    // dphi_l/dt (rad/s)
+  double ex = 0, ey = 0;  // unit vector foot -> hip
+  double length = 0;      // l (m)
+  double rate = 0;        // dl/dt (m/s)
+  double angle = 0;       // phi_l (rad)
+  double angle_rate = 0;  // dphi_l/dt (rad/s)
 };
 
 struct Force2 {
@@ -37,8 +37,8 @@ struct Point2 {
 
 // The apex state as a vector ([P1] eq. 1) and the places of its components.
 struct ApexLayout {
-  std::vector<std::string> names;  // "y", "phi", "vx", "phidot"[, "phi_leg", "phi_leg_rate"]
-  int y, phi, vx, phidot;          // indices
+  std::vector<std::string> names;       // "y", "phi", "vx", "phidot"[, "phi_leg", "phi_leg_rate"]
+  int y, phi, vx, phidot;               // indices
   int phi_leg = -1, phi_leg_rate = -1;  // XTSLIP only
   std::size_t size() const { return names.size(); }
 };
@@ -91,8 +91,7 @@ class LeggedModel {
 
   // Every signal a law may read. In flight the leg placement law's direction
   // (hip -> foot) describes a massless leg; a leg with mass has its own.
-  virtual Signals readSignals(const SimTK::State& s, double flight_dir_x,
-                              double flight_dir_y) const = 0;
+  virtual Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const = 0;
   virtual Signals stanceSignals(const SimTK::State& s, const StanceLeg& leg) const = 0;
 
   // Puts the model at an apex: whole-body CoM at (0, y), vertical velocity
@@ -106,8 +105,7 @@ class LeggedModel {
 
   // The foot in flight: where the placement direction puts a massless leg,
   // where the leg body is for a leg with mass.
-  virtual Point2 flightFoot(const SimTK::State& s, double placement_dir_x,
-                            double placement_dir_y) const = 0;
+  virtual Point2 flightFoot(const SimTK::State& s, double placement_dir_x, double placement_dir_y) const = 0;
   // Touchdown at foot_x: starts the stance (and its impact, for a leg with
   // mass); returns the kinetic energy the impact removed (J).
   virtual double touchDown(SimTK::State& s, double foot_x) const = 0;

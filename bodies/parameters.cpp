@@ -35,21 +35,36 @@ constexpr XtslipTable kXtslip{54.0, 10.6, 0.33, 26.0, 2.76, 0.45};
 
 const char* unitSymbol(Unit unit) {
   switch (unit) {
-    case Unit::None: return "1";
-    case Unit::Meter: return "m";
-    case Unit::Kilogram: return "kg";
-    case Unit::KilogramMeter2: return "kg m^2";
-    case Unit::NewtonPerMeter: return "N/m";
-    case Unit::MeterPerSecond2: return "m/s^2";
-    case Unit::MeterPerSecond: return "m/s";
-    case Unit::Radian: return "rad";
-    case Unit::RadianPerSecond: return "rad/s";
-    case Unit::Second: return "s";
-    case Unit::NewtonMeter: return "N m";
-    case Unit::NewtonMeterPerRadian: return "N m/rad";
-    case Unit::NewtonMeterSecondPerRadian: return "N m s/rad";
-    case Unit::Newton: return "N";
-    case Unit::Count: return "count";
+    case Unit::None:
+      return "1";
+    case Unit::Meter:
+      return "m";
+    case Unit::Kilogram:
+      return "kg";
+    case Unit::KilogramMeter2:
+      return "kg m^2";
+    case Unit::NewtonPerMeter:
+      return "N/m";
+    case Unit::MeterPerSecond2:
+      return "m/s^2";
+    case Unit::MeterPerSecond:
+      return "m/s";
+    case Unit::Radian:
+      return "rad";
+    case Unit::RadianPerSecond:
+      return "rad/s";
+    case Unit::Second:
+      return "s";
+    case Unit::NewtonMeter:
+      return "N m";
+    case Unit::NewtonMeterPerRadian:
+      return "N m/rad";
+    case Unit::NewtonMeterSecondPerRadian:
+      return "N m s/rad";
+    case Unit::Newton:
+      return "N";
+    case Unit::Count:
+      return "count";
   }
   return "?";
 }
@@ -98,8 +113,10 @@ double stiffnessFromRelative(double relative_stiffness, const ModelParams& p) {
 
 const char* modelTypeName(ModelType type) {
   switch (type) {
-    case ModelType::Tslip: return "tslip";
-    case ModelType::Xtslip: return "xtslip";
+    case ModelType::Tslip:
+      return "tslip";
+    case ModelType::Xtslip:
+      return "xtslip";
   }
   return "?";
 }
@@ -158,8 +175,7 @@ const std::vector<ParamSpec>& trunkParamSpecs(ModelType type) {
     };
   };
   const TrunkParams tslip;
-  static const std::vector<ParamSpec> tslip_specs =
-      make(tslip.mass, tslip.inertia, tslip.hip_to_com);
+  static const std::vector<ParamSpec> tslip_specs = make(tslip.mass, tslip.inertia, tslip.hip_to_com);
   static const std::vector<ParamSpec> xtslip_specs =
       make(kXtslip.trunk_mass, kXtslip.trunk_inertia, kXtslip.trunk_hip_to_com);
   return type == ModelType::Xtslip ? xtslip_specs : tslip_specs;
@@ -177,8 +193,8 @@ const std::vector<ParamSpec>& legParamSpecs(ModelType type) {
   };
   static const std::vector<ParamSpec> xtslip_specs = [] {
     std::vector<ParamSpec> specs = tslip_specs;
-    specs.push_back({"mass", Unit::Kilogram, kXtslip.leg_mass, 0.0, 1e4, false, true,
-                     "leg mass m_l ([P1] Table 1)"});
+    specs.push_back(
+        {"mass", Unit::Kilogram, kXtslip.leg_mass, 0.0, 1e4, false, true, "leg mass m_l ([P1] Table 1)"});
     specs.push_back({"inertia", Unit::KilogramMeter2, kXtslip.leg_inertia, 0.0, 1e4, false, true,
                      "leg moment of inertia J_l about the leg CoM"});
     specs.push_back({"hip_to_com", Unit::Meter, kXtslip.leg_hip_to_com, 0.0, 10.0, false, false,
@@ -197,7 +213,13 @@ const std::vector<ParamSpec>& gravityParamSpecs() {
 
 const ParamSpec& legMassRatioSpec() {
   static const ParamSpec spec{
-      "leg_mass_ratio", Unit::None, kNoDefault, 0.0, 0.5, false, true,
+      "leg_mass_ratio",
+      Unit::None,
+      kNoDefault,
+      0.0,
+      0.5,
+      false,
+      true,
       "p = m_l / m: the XTSLIP model of the leg-mass family ([P1] 3.2.1) replaces masses, "
       "inertias and trunk hip_to_com; p = 0 is <model type=\"tslip\">"};
   return spec;
@@ -206,32 +228,28 @@ const ParamSpec& legMassRatioSpec() {
 void validate(const ModelParams& p) {
   const auto positive = [](double x) { return std::isfinite(x) && x > 0; };
   if (!positive(p.trunk.mass) || !positive(p.trunk.inertia))
-    throw std::invalid_argument("trunk mass and inertia must be positive, got m_t = " +
-                                number(p.trunk.mass) + " kg, J_t = " + number(p.trunk.inertia) +
-                                " kg m^2");
+    throw std::invalid_argument("trunk mass and inertia must be positive, got m_t = " + number(p.trunk.mass) +
+                                " kg, J_t = " + number(p.trunk.inertia) + " kg m^2");
   if (!(std::isfinite(p.trunk.hip_to_com) && p.trunk.hip_to_com >= 0))
-    throw std::invalid_argument("trunk hip_to_com must be >= 0, got " + number(p.trunk.hip_to_com) +
-                                " m");
+    throw std::invalid_argument("trunk hip_to_com must be >= 0, got " + number(p.trunk.hip_to_com) + " m");
   if (!positive(p.leg.rest_length) || !positive(p.leg.stiffness))
     throw std::invalid_argument("leg rest length and stiffness must be positive, got l0 = " +
-                                number(p.leg.rest_length) + " m, k = " + number(p.leg.stiffness) +
-                                " N/m");
+                                number(p.leg.rest_length) + " m, k = " + number(p.leg.stiffness) + " N/m");
   if (!positive(p.gravity)) throw std::invalid_argument("gravity must be positive, got " + number(p.gravity));
   if (p.type == ModelType::Tslip) {
     if (p.leg.mass != 0 || p.leg.inertia != 0 || p.leg.hip_to_com != 0)
       throw std::invalid_argument(
           "the TSLIP leg is massless: leg mass, inertia and hip_to_com must be 0, got m_l = " +
-          number(p.leg.mass) + " kg, J_l = " + number(p.leg.inertia) + " kg m^2, r_leg = " +
-          number(p.leg.hip_to_com) + " m; use the XTSLIP model for a leg with mass");
+          number(p.leg.mass) + " kg, J_l = " + number(p.leg.inertia) +
+          " kg m^2, r_leg = " + number(p.leg.hip_to_com) + " m; use the XTSLIP model for a leg with mass");
   } else {
     if (!positive(p.leg.mass) || !positive(p.leg.inertia))
-      throw std::invalid_argument("XTSLIP leg mass and inertia must be positive, got m_l = " +
-                                  number(p.leg.mass) + " kg, J_l = " + number(p.leg.inertia) +
-                                  " kg m^2 (a massless leg is the TSLIP model)");
+      throw std::invalid_argument(
+          "XTSLIP leg mass and inertia must be positive, got m_l = " + number(p.leg.mass) +
+          " kg, J_l = " + number(p.leg.inertia) + " kg m^2 (a massless leg is the TSLIP model)");
     if (!(positive(p.leg.hip_to_com) && p.leg.hip_to_com < p.leg.rest_length))
       throw std::invalid_argument("XTSLIP leg hip_to_com must be in (0, rest_length) = (0, " +
-                                  number(p.leg.rest_length) + ") m, got " +
-                                  number(p.leg.hip_to_com) + " m");
+                                  number(p.leg.rest_length) + ") m, got " + number(p.leg.hip_to_com) + " m");
   }
   if (!(std::isfinite(p.leg.damping_ratio) && p.leg.damping_ratio >= 0))
     throw std::invalid_argument("leg damping ratio must be >= 0, got " + number(p.leg.damping_ratio));
@@ -242,9 +260,9 @@ void validate(const ModelParams& p) {
   const double ratio = d / (2.0 * std::sqrt(p.totalMass()) * std::sqrt(p.leg.stiffness));
   if (!(p.leg.damping_ratio < 1 && ratio < 1))
     throw std::invalid_argument(
-        "leg damping ratio must be below 1: with mass m = " + number(p.totalMass()) + " kg, stiffness k = " +
-        number(p.leg.stiffness) + " N/m and d~ = " + number(p.leg.damping_ratio) + ", the damping d = " +
-        number(d) + " N s/m gives d / (2 sqrt(m k)) = " + number(ratio) +
+        "leg damping ratio must be below 1: with mass m = " + number(p.totalMass()) +
+        " kg, stiffness k = " + number(p.leg.stiffness) + " N/m and d~ = " + number(p.leg.damping_ratio) +
+        ", the damping d = " + number(d) + " N s/m gives d / (2 sqrt(m k)) = " + number(ratio) +
         "; with d^2 >= 4 k m the stance is overdamped and never reaches takeoff ([P1] 2.4.2)");
 }
 
@@ -256,8 +274,8 @@ double apexFootHeight(const ModelParams& p, const ApexState& apex, double placem
   // trunk CoM - r_CoM e_t, foot = hip - l_0 e_l (bodies/xtslip_model.cpp).
   const double w = p.leg.mass / p.totalMass();
   const double st = std::sin(apex.phi), sl = std::sin(apex.phi_leg);
-  const double hip_y = apex.y + w * (p.trunk.hip_to_com * st + p.leg.hip_to_com * sl) -
-                       p.trunk.hip_to_com * st;
+  const double hip_y =
+      apex.y + w * (p.trunk.hip_to_com * st + p.leg.hip_to_com * sl) - p.trunk.hip_to_com * st;
   return hip_y - l0 * sl;
 }
 

@@ -23,9 +23,21 @@ namespace vppsim {
 // Physical unit of a parameter. Angles and angular rates are radians inside
 // the code; a scenario may write them in degrees with a `deg` / `deg/s` suffix.
 enum class Unit {
-  None, Meter, Kilogram, KilogramMeter2, NewtonPerMeter, MeterPerSecond2,
-  MeterPerSecond, Radian, RadianPerSecond, Second, NewtonMeter,
-  NewtonMeterPerRadian, NewtonMeterSecondPerRadian, Newton, Count
+  None,
+  Meter,
+  Kilogram,
+  KilogramMeter2,
+  NewtonPerMeter,
+  MeterPerSecond2,
+  MeterPerSecond,
+  Radian,
+  RadianPerSecond,
+  Second,
+  NewtonMeter,
+  NewtonMeterPerRadian,
+  NewtonMeterSecondPerRadian,
+  Newton,
+  Count
 };
 
 const char* unitSymbol(Unit unit);
@@ -69,26 +81,26 @@ std::string formatValue(const ParamSpec& spec, double value);
 enum class ModelType { Tslip, Xtslip };
 
 struct TrunkParams {
-  double mass = 80.0;        // m_t, kg
-  double inertia = 10.5;     // J_t about the trunk CoM, kg m^2
-  double hip_to_com = 0.075; // r_CoM, m
+  double mass = 80.0;         // m_t, kg
+  double inertia = 10.5;      // J_t about the trunk CoM, kg m^2
+  double hip_to_com = 0.075;  // r_CoM, m
 };
 
 struct LegParams {
-  double rest_length = 1.0;  // l_0, m
-  double stiffness = 0.0;    // k, N/m (derived from relative_stiffness if not given)
-  double damping_ratio = 0.0;// d~ = d / (2 sqrt(m k)), m the total mass, [P1] 2.1.2
+  double rest_length = 1.0;    // l_0, m
+  double stiffness = 0.0;      // k, N/m (derived from relative_stiffness if not given)
+  double damping_ratio = 0.0;  // d~ = d / (2 sqrt(m k)), m the total mass, [P1] 2.1.2
   // XTSLIP only; 0 for the massless TSLIP leg.
-  double mass = 0.0;         // m_l, kg
-  double inertia = 0.0;      // J_l about the leg CoM, kg m^2
-  double hip_to_com = 0.0;   // r_leg, from the hip down the leg axis to the leg CoM, m
+  double mass = 0.0;        // m_l, kg
+  double inertia = 0.0;     // J_l about the leg CoM, kg m^2
+  double hip_to_com = 0.0;  // r_leg, from the hip down the leg axis to the leg CoM, m
 };
 
 struct ModelParams {
   ModelType type = ModelType::Tslip;
   TrunkParams trunk;
   LegParams leg;
-  double gravity = 9.81;     // g, m/s^2
+  double gravity = 9.81;  // g, m/s^2
   // p = m_l / m, for reporting only (the model reads trunk and leg); set by
   // defaultXtslipParams, xtslipFamily and the scenario reader.
   double leg_mass_ratio = 0;

@@ -5,17 +5,21 @@
 
 namespace vppsim {
 namespace {
-const char* const kSensorNames[] = {"leg_force", "leg_length", "leg_rate", "hip_angle",
-                                    "hip_rate", "trunk_angle", "trunk_rate", "com_velocity",
-                                    "com_position", "leg_angle", "foot_position"};
+const char* const kSensorNames[] = {"leg_force",    "leg_length",  "leg_rate",     "hip_angle",
+                                    "hip_rate",     "trunk_angle", "trunk_rate",   "com_velocity",
+                                    "com_position", "leg_angle",   "foot_position"};
 }
 
 const char* phaseName(Phase p) {
   switch (p) {
-    case Phase::FlightAscent: return "flight_ascent";
-    case Phase::FlightDescent: return "flight_descent";
-    case Phase::StanceCompression: return "stance_compression";
-    case Phase::StanceDecompression: return "stance_decompression";
+    case Phase::FlightAscent:
+      return "flight_ascent";
+    case Phase::FlightDescent:
+      return "flight_descent";
+    case Phase::StanceCompression:
+      return "stance_compression";
+    case Phase::StanceDecompression:
+      return "stance_decompression";
   }
   return "?";
 }

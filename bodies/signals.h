@@ -15,28 +15,26 @@
 namespace vppsim {
 
 enum class Phase : int {
-  FlightAscent = 0,   // takeoff -> apex
-  FlightDescent = 1,  // apex -> touchdown
+  FlightAscent = 0,        // takeoff -> apex
+  FlightDescent = 1,       // apex -> touchdown
   StanceCompression = 2,   // touchdown -> maximum leg compression
   StanceDecompression = 3  // maximum leg compression -> takeoff
 };
-inline bool inStance(Phase p) {
-  return p == Phase::StanceCompression || p == Phase::StanceDecompression;
-}
+inline bool inStance(Phase p) { return p == Phase::StanceCompression || p == Phase::StanceDecompression; }
 const char* phaseName(Phase p);
 
 enum Sensor : std::uint32_t {
-  kLegForce = 1u << 0,     // F_leg = F_s + F_d along the leg (N)
-  kLegLength = 1u << 1,    // l (m)
-  kLegRate = 1u << 2,      // dl/dt (m/s)
-  kHipAngle = 1u << 3,     // psi = phi_l - phi (rad)
-  kHipRate = 1u << 4,      // dpsi/dt (rad/s)
-  kTrunkAngle = 1u << 5,   // phi, absolute (rad)
-  kTrunkRate = 1u << 6,    // dphi/dt (rad/s)
-  kComVelocity = 1u << 7,  // [vx, vy] of the whole-body CoM (m/s)
-  kComPosition = 1u << 8,  // [x, y] of the whole-body CoM (m)
-  kLegAngle = 1u << 9,     // phi_l, absolute (rad)
-  kFootPosition = 1u << 10,// contact point on the ground (m)
+  kLegForce = 1u << 0,       // F_leg = F_s + F_d along the leg (N)
+  kLegLength = 1u << 1,      // l (m)
+  kLegRate = 1u << 2,        // dl/dt (m/s)
+  kHipAngle = 1u << 3,       // psi = phi_l - phi (rad)
+  kHipRate = 1u << 4,        // dpsi/dt (rad/s)
+  kTrunkAngle = 1u << 5,     // phi, absolute (rad)
+  kTrunkRate = 1u << 6,      // dphi/dt (rad/s)
+  kComVelocity = 1u << 7,    // [vx, vy] of the whole-body CoM (m/s)
+  kComPosition = 1u << 8,    // [x, y] of the whole-body CoM (m)
+  kLegAngle = 1u << 9,       // phi_l, absolute (rad)
+  kFootPosition = 1u << 10,  // contact point on the ground (m)
 };
 using SensorSet = std::uint32_t;
 constexpr SensorSet kFullState = (1u << 11) - 1;

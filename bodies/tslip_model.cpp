@@ -13,10 +13,9 @@ Force2 masslessLegGrf(const StanceLeg& leg, double leg_force, double hip_torque)
 
 TslipModel::TslipModel(const ModelParams& params) : LeggedModel(params) {
   // Body frame origin at the trunk CoM, x axis along the trunk (hip -> CoM).
-  const SimTK::Body::Rigid body(SimTK::MassProperties(
-      params_.trunk.mass, SimTK::Vec3(0), SimTK::Inertia(params_.trunk.inertia)));
-  trunk_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), body,
-                                        SimTK::Transform());
+  const SimTK::Body::Rigid body(
+      SimTK::MassProperties(params_.trunk.mass, SimTK::Vec3(0), SimTK::Inertia(params_.trunk.inertia)));
+  trunk_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), body, SimTK::Transform());
 }
 
 double TslipModel::hipX(const SimTK::State& s) const {
@@ -49,8 +48,7 @@ Signals TslipModel::stanceSignals(const SimTK::State& s, const StanceLeg& leg) c
   return readSignals(s, 0.0, -1.0, &leg);
 }
 
-Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x,
-                                double flight_dir_y) const {
+Signals TslipModel::readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const {
   return readSignals(s, flight_dir_x, flight_dir_y, nullptr);
 }
 
@@ -90,8 +88,7 @@ void TslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) c
 
 ApexState TslipModel::apexState(const SimTK::State& s) const { return bodyApexState(s); }
 
-Point2 TslipModel::flightFoot(const SimTK::State& s, double placement_dir_x,
-                              double placement_dir_y) const {
+Point2 TslipModel::flightFoot(const SimTK::State& s, double placement_dir_x, double placement_dir_y) const {
   const double l = restLength(s);
   return {hipX(s) + l * placement_dir_x, hipY(s) + l * placement_dir_y};
 }
@@ -109,8 +106,7 @@ Force2 TslipModel::groundReaction(const SimTK::State& s, double stance_hip_torqu
 double TslipModel::mechanicalEnergy(const SimTK::State& s) const {
   const double m = params_.trunk.mass;
   double e = 0.5 * m * (comVx(s) * comVx(s) + comVy(s) * comVy(s)) +
-             0.5 * params_.trunk.inertia * trunkRate(s) * trunkRate(s) +
-             m * params_.gravity * comY(s);
+             0.5 * params_.trunk.inertia * trunkRate(s) * trunkRate(s) + m * params_.gravity * comY(s);
   if (inStance(phase(s))) {
     const double compression = restLength(s) - stanceLeg(s).length;
     e += 0.5 * params_.leg.stiffness * compression * compression;

@@ -44,16 +44,14 @@ class TslipModel : public LeggedModel {
   double hipY(const SimTK::State& s) const override;
   StanceLeg stanceLeg(const SimTK::State& s) const override;
 
-  Signals readSignals(const SimTK::State& s, double flight_dir_x,
-                      double flight_dir_y) const override;
+  Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const override;
   Signals stanceSignals(const SimTK::State& s, const StanceLeg& leg) const override;
 
   void setApex(SimTK::State& s, const ApexState& apex, double gamma) const override;
   ApexState apexState(const SimTK::State& s) const override;
   double mechanicalEnergy(const SimTK::State& s) const override;
 
-  Point2 flightFoot(const SimTK::State& s, double placement_dir_x,
-                    double placement_dir_y) const override;
+  Point2 flightFoot(const SimTK::State& s, double placement_dir_x, double placement_dir_y) const override;
   double touchDown(SimTK::State& s, double foot_x) const override;
   void liftOff(SimTK::State&) const override {}
   SimTK::Stage groundReactionStage() const override { return SimTK::Stage::Velocity; }

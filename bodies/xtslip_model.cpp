@@ -36,10 +36,9 @@ XtslipModel::Kinematics XtslipModel::kinematics(const SimTK::State& s) const {
 }
 
 XtslipModel::XtslipModel(const ModelParams& params) : LeggedModel(params) {
-  const SimTK::Body::Rigid trunk_body(SimTK::MassProperties(
-      params_.trunk.mass, SimTK::Vec3(0), SimTK::Inertia(params_.trunk.inertia)));
-  trunk_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), trunk_body,
-                                        SimTK::Transform());
+  const SimTK::Body::Rigid trunk_body(
+      SimTK::MassProperties(params_.trunk.mass, SimTK::Vec3(0), SimTK::Inertia(params_.trunk.inertia)));
+  trunk_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), trunk_body, SimTK::Transform());
   const SimTK::Vec3 leg_com = legComStation();
   const SimTK::Body::Rigid leg_body(SimTK::MassProperties(
       params_.leg.mass, leg_com,
@@ -55,9 +54,9 @@ XtslipModel::XtslipModel(const ModelParams& params) : LeggedModel(params) {
   constexpr double r = 0.1;
   const SimTK::Rotation plane_axes(SimTK::UnitVec3(0, 1, 0), SimTK::ZAxis, SimTK::Vec3(1, 0, 0),
                                    SimTK::XAxis);
-  contact_ = SimTK::Constraint::SphereOnPlaneContact(
-      leg_, SimTK::Transform(plane_axes, SimTK::Vec3(0, -r, 0)), matter_.updGround(),
-      SimTK::Vec3(0), r, false);
+  contact_ =
+      SimTK::Constraint::SphereOnPlaneContact(leg_, SimTK::Transform(plane_axes, SimTK::Vec3(0, -r, 0)),
+                                              matter_.updGround(), SimTK::Vec3(0), r, false);
   contact_.setDisabledByDefault(true);
 }
 
@@ -65,8 +64,7 @@ XtslipModel::XtslipModel(const ModelParams& params) : LeggedModel(params) {
 XtslipModel::Com XtslipModel::com(const SimTK::State& s) const {
   const Kinematics k = kinematics(s);
   const double wt = params_.trunk.mass / params_.totalMass(), wl = params_.leg.mass / params_.totalMass();
-  return {wt * k.tx + wl * k.lx, wt * k.ty + wl * k.ly, wt * k.tvx + wl * k.lvx,
-          wt * k.tvy + wl * k.lvy};
+  return {wt * k.tx + wl * k.lx, wt * k.ty + wl * k.ly, wt * k.tvx + wl * k.lvx, wt * k.tvy + wl * k.lvy};
 }
 
 double XtslipModel::hipX(const SimTK::State& s) const { return kinematics(s).hx; }
@@ -112,9 +110,7 @@ Signals XtslipModel::signals(const SimTK::State& s, const StanceLeg* known_leg) 
   return out;
 }
 
-Signals XtslipModel::readSignals(const SimTK::State& s, double, double) const {
-  return signals(s, nullptr);
-}
+Signals XtslipModel::readSignals(const SimTK::State& s, double, double) const { return signals(s, nullptr); }
 
 Signals XtslipModel::stanceSignals(const SimTK::State& s, const StanceLeg& leg) const {
   return signals(s, &leg);
@@ -158,8 +154,7 @@ double XtslipModel::kineticEnergy(const SimTK::State& s) const {
 
 double XtslipModel::mechanicalEnergy(const SimTK::State& s) const {
   const Kinematics k = kinematics(s);
-  double e = kineticEnergy(s) +
-             params_.gravity * (params_.trunk.mass * k.ty + params_.leg.mass * k.ly);
+  double e = kineticEnergy(s) + params_.gravity * (params_.trunk.mass * k.ty + params_.leg.mass * k.ly);
   if (inStance(phase(s))) {
     const double compression = restLength(s) - stanceLeg(s).length;
     e += 0.5 * params_.leg.stiffness * compression * compression;
@@ -170,12 +165,10 @@ double XtslipModel::mechanicalEnergy(const SimTK::State& s) const {
 double XtslipModel::angularMomentumAbout(const SimTK::State& s, double x) const {
   const Kinematics k = kinematics(s);
   // Sum of r x (m v) about (x, 0) plus the bodies' spin.
-  const auto moment = [x](double px, double py, double vx, double vy) {
-    return (px - x) * vy - py * vx;
-  };
+  const auto moment = [x](double px, double py, double vx, double vy) { return (px - x) * vy - py * vx; };
   return params_.trunk.mass * moment(k.tx, k.ty, k.tvx, k.tvy) +
-         params_.leg.mass * moment(k.lx, k.ly, k.lvx, k.lvy) +
-         params_.trunk.inertia * k.phidot + params_.leg.inertia * k.phi_l_dot;
+         params_.leg.mass * moment(k.lx, k.ly, k.lvx, k.lvy) + params_.trunk.inertia * k.phidot +
+         params_.leg.inertia * k.phi_l_dot;
 }
 
 Point2 XtslipModel::flightFoot(const SimTK::State& s, double, double) const {

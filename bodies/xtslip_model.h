@@ -51,8 +51,7 @@ class XtslipModel : public LeggedModel {
   double hipY(const SimTK::State& s) const override;
   StanceLeg stanceLeg(const SimTK::State& s) const override;
 
-  Signals readSignals(const SimTK::State& s, double flight_dir_x,
-                      double flight_dir_y) const override;
+  Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const override;
   Signals stanceSignals(const SimTK::State& s, const StanceLeg& leg) const override;
 
   void setApex(SimTK::State& s, const ApexState& apex, double gamma) const override;

@@ -13,29 +13,26 @@ bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0; }
 bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
 
 // The bodies' parameters, shared by the law's constructor and each call.
-void checkBodies(double m_t, double J_t, double r_t, double m_l, double J_l, double r_l,
-                 double g) {
+void checkBodies(double m_t, double J_t, double r_t, double m_l, double J_l, double r_l, double g) {
   if (!std::isfinite(g)) throw std::invalid_argument("evppc: gravity must be finite");
   if (!finitePositive(m_t) || !finitePositive(J_t) || !finiteNonNegative(r_t))
-    throw std::invalid_argument(
-        "evppc: needs finite trunk mass > 0, inertia > 0, hip_to_com >= 0, got " +
-        std::to_string(m_t) + " kg, " + std::to_string(J_t) + " kg m^2, " + std::to_string(r_t) +
-        " m");
+    throw std::invalid_argument("evppc: needs finite trunk mass > 0, inertia > 0, hip_to_com >= 0, got " +
+                                std::to_string(m_t) + " kg, " + std::to_string(J_t) + " kg m^2, " +
+                                std::to_string(r_t) + " m");
   if (!finiteNonNegative(m_l) || !finiteNonNegative(J_l) || !finiteNonNegative(r_l))
     throw std::invalid_argument("evppc: needs finite leg mass, inertia, hip_to_com >= 0, got " +
-                                std::to_string(m_l) + " kg, " + std::to_string(J_l) +
-                                " kg m^2, " + std::to_string(r_l) + " m");
+                                std::to_string(m_l) + " kg, " + std::to_string(J_l) + " kg m^2, " +
+                                std::to_string(r_l) + " m");
 }
 
 void checkStance(const XtslipStance& s) {
   checkBodies(s.m_t, s.J_t, s.r_t, s.m_l, s.J_l, s.r_l, s.g);
-  const double state[] = {s.foot_x, s.leg_length, s.leg_rate, s.leg_angle, s.leg_angle_rate,
-                          s.trunk_angle, s.trunk_rate, s.leg_force};
+  const double state[] = {s.foot_x,         s.leg_length,  s.leg_rate,   s.leg_angle,
+                          s.leg_angle_rate, s.trunk_angle, s.trunk_rate, s.leg_force};
   for (double v : state)
     if (!std::isfinite(v)) throw std::invalid_argument("evppc: non-finite XTSLIP stance state");
   if (!(s.leg_length > 0))
-    throw std::invalid_argument("evppc: leg length must be > 0, got " +
-                                std::to_string(s.leg_length) + " m");
+    throw std::invalid_argument("evppc: leg length must be > 0, got " + std::to_string(s.leg_length) + " m");
 }
 
 }  // namespace
@@ -51,9 +48,8 @@ ConstraintForceLaw xtslipConstraintForce(const XtslipStance& s) {
   const double mr = s.m_t * s.r_t;
 
   Eigen::Matrix3d M;
-  M << m, 0.0, mr * spsi,
-       0.0, s.J_l + s.m_l * (l - s.r_l) * (l - s.r_l) + s.m_t * l * l, mr * l * cpsi,
-       mr * spsi, mr * l * cpsi, s.J_t + mr * s.r_t;
+  M << m, 0.0, mr * spsi, 0.0, s.J_l + s.m_l * (l - s.r_l) * (l - s.r_l) + s.m_t * l * l, mr * l * cpsi,
+      mr * spsi, mr * l * cpsi, s.J_t + mr * s.r_t;
   // Generalised forces at tau = 0, and the tau column [0, -1, 1].
   const Eigen::Vector3d q0(
       s.leg_force - m * s.g * std::sin(s.leg_angle) + S * dphil * dphil + mr * cpsi * dphi * dphi,
@@ -78,8 +74,8 @@ double evppcTorque(const XtslipStance& s, double r_vpp, double gamma) {
   const ConstraintForceLaw law = xtslipConstraintForce(s);
   const double l = s.leg_length;
   if (std::abs(law.f1) * l < 1e-12)
-    throw std::domain_error("evppc: the hip torque cannot steer the GRF here (dF_N/dtau = " +
-                            std::to_string(law.f1) + " 1/m)");
+    throw std::domain_error(
+        "evppc: the hip torque cannot steer the GRF here (dF_N/dtau = " + std::to_string(law.f1) + " 1/m)");
   const double psi = s.leg_angle - s.trunk_angle;
   const double a = l + s.r_t * std::cos(psi) + r_vpp * std::cos(psi - gamma);
   const double b = s.r_t * std::sin(psi) + r_vpp * std::sin(psi - gamma);

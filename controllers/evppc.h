@@ -75,14 +75,14 @@ namespace vppsim {
 
 // One stance configuration of XTSLIP, SI units, radians; foot at (foot_x, 0).
 struct XtslipStance {
-  double m_t, J_t, r_t;         // trunk: mass, inertia about its CoM, hip -> CoM
-  double m_l, J_l, r_l;         // leg: mass, inertia about its CoM, hip -> CoM (towards the foot)
+  double m_t, J_t, r_t;  // trunk: mass, inertia about its CoM, hip -> CoM
+  double m_l, J_l, r_l;  // leg: mass, inertia about its CoM, hip -> CoM (towards the foot)
   double g;
   double foot_x;
-  double leg_length, leg_rate;  // l, dl/dt
-  double leg_angle, leg_angle_rate;   // phi_l, dphi_l/dt
-  double trunk_angle, trunk_rate;     // phi, dphi/dt
-  double leg_force;             // F_leg along e
+  double leg_length, leg_rate;       // l, dl/dt
+  double leg_angle, leg_angle_rate;  // phi_l, dphi_l/dt
+  double trunk_angle, trunk_rate;    // phi, dphi/dt
+  double leg_force;                  // F_leg along e
 };
 
 // The constraint force F_N (along n) that results from hip torque tau:

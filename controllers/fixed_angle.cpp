@@ -10,9 +10,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 void checkAngle(double angle_of_attack) {
   if (!(angle_of_attack > 0.0 && angle_of_attack < kPi))
-    throw std::invalid_argument(
-        "fixed_angle: angle_of_attack must be in (0, 180deg), got " +
-        std::to_string(angle_of_attack * 180.0 / kPi) + "deg");
+    throw std::invalid_argument("fixed_angle: angle_of_attack must be in (0, 180deg), got " +
+                                std::to_string(angle_of_attack * 180.0 / kPi) + "deg");
 }
 }  // namespace
 

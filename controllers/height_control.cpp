@@ -28,10 +28,10 @@ constexpr int kMaxBisections = 200;
 
 // The l_d-independent constants of the stance.
 struct Stance {
-  double mg_over_k;   // static spring deflection m g / k (m)
-  double omega;       // damped frequency sqrt(4 k m - d^2) / (2 m) (rad/s)
-  double beta;        // d / (2 m omega)
-  double s;           // d g / k (m/s)
+  double mg_over_k;  // static spring deflection m g / k (m)
+  double omega;      // damped frequency sqrt(4 k m - d^2) / (2 m) (rad/s)
+  double beta;       // d / (2 m omega)
+  double s;          // d g / k (m/s)
   double gravity;
   double damping_over_k;
   double compressed_length;
@@ -67,14 +67,15 @@ TrialTakeoff evaluateTrial(const Stance& st, double rest_length) {
 }  // namespace
 
 std::optional<DeadBeatSolution> solveDeadBeatRestLength(const DeadBeatProblem& p) {
-  const bool finite = std::isfinite(p.mass) && std::isfinite(p.stiffness) &&
-                      std::isfinite(p.damping) && std::isfinite(p.gravity) &&
-                      std::isfinite(p.compressed_length) && std::isfinite(p.target_height);
+  const bool finite = std::isfinite(p.mass) && std::isfinite(p.stiffness) && std::isfinite(p.damping) &&
+                      std::isfinite(p.gravity) && std::isfinite(p.compressed_length) &&
+                      std::isfinite(p.target_height);
   if (!finite || p.mass <= 0 || p.stiffness <= 0 || p.gravity <= 0 || p.damping < 0)
     throw std::invalid_argument(
         "solveDeadBeatRestLength: need finite inputs with mass, stiffness, gravity > 0 and "
-        "damping >= 0 (got m=" + std::to_string(p.mass) + ", k=" + std::to_string(p.stiffness) +
-        ", d=" + std::to_string(p.damping) + ", g=" + std::to_string(p.gravity) + ")");
+        "damping >= 0 (got m=" +
+        std::to_string(p.mass) + ", k=" + std::to_string(p.stiffness) + ", d=" + std::to_string(p.damping) +
+        ", g=" + std::to_string(p.gravity) + ")");
 
   // Damping ratio >= 1: the leg never returns to a force zero after MLC.
   const double disc = 4.0 * p.stiffness * p.mass - p.damping * p.damping;
@@ -104,8 +105,7 @@ std::optional<DeadBeatSolution> solveDeadBeatRestLength(const DeadBeatProblem& p
   // l_graze > l_max means the target apex is below the lowest apex reachable
   // from y_c (l_graze - s^2/(2 g)).
   const double l_graze =
-      p.compressed_length +
-      st.mg_over_k * (1.0 + std::exp(st.beta * (kPi - 2.0 * std::atan(st.beta))));
+      p.compressed_length + st.mg_over_k * (1.0 + std::exp(st.beta * (kPi - 2.0 * std::atan(st.beta))));
   const double l_max = p.target_height + st.s * st.s / (2.0 * p.gravity);
   if (!(l_graze <= l_max)) return std::nullopt;
 

@@ -28,10 +28,10 @@
 namespace vppsim {
 
 struct DeadBeatProblem {
-  double mass = 0;        // m (kg), the whole body
-  double stiffness = 0;   // k (N/m)
-  double damping = 0;     // d (N s/m), d^2 < 4 k m
-  double gravity = 0;     // g (m/s^2)
+  double mass = 0;               // m (kg), the whole body
+  double stiffness = 0;          // k (N/m)
+  double damping = 0;            // d (N s/m), d^2 < 4 k m
+  double gravity = 0;            // g (m/s^2)
   double compressed_length = 0;  // y_c, leg length at MLC (m)
   double target_height = 0;      // y_d, apex height of the spring's top end (m)
 };
@@ -56,9 +56,7 @@ class NoHeightControl : public HeightLaw {
  public:
   static constexpr SensorSet kSensors = 0;
   SensorSet sensors() const override { return kSensors; }
-  std::optional<double> restLengthAtMaxCompression(const SignalView&) const override {
-    return std::nullopt;
-  }
+  std::optional<double> restLengthAtMaxCompression(const SignalView&) const override { return std::nullopt; }
 };
 
 class RestLengthAtMlc : public HeightLaw {

@@ -16,19 +16,16 @@ void validate(const HipSpringSet& s, const char* law) {
     throw std::invalid_argument(std::string(law) +
                                 ": stiffnesses and damping must be finite and >= 0, got k1 = " +
                                 std::to_string(s.k1) + " N m/rad, k2 = " + std::to_string(s.k2) +
-                                " N m/rad, damping = " + std::to_string(s.damping) +
-                                " N m s/rad");
+                                " N m/rad, damping = " + std::to_string(s.damping) + " N m s/rad");
   if (!std::isfinite(s.psi1) || !std::isfinite(s.psi2))
     throw std::invalid_argument(std::string(law) + ": rest angles psi1, psi2 must be finite");
 }
 
 void checkLegAndNorm(double leg_length, double force_norm, const char* what) {
-  if (!(std::isfinite(leg_length) && leg_length > 0) ||
-      !(std::isfinite(force_norm) && force_norm > 0))
-    throw std::invalid_argument(std::string(what) +
-                                ": needs leg length > 0 and force norm > 0, got l = " +
-                                std::to_string(leg_length) + " m, F_n = " +
-                                std::to_string(force_norm) + " N");
+  if (!(std::isfinite(leg_length) && leg_length > 0) || !(std::isfinite(force_norm) && force_norm > 0))
+    throw std::invalid_argument(std::string(what) + ": needs leg length > 0 and force norm > 0, got l = " +
+                                std::to_string(leg_length) + " m, F_n = " + std::to_string(force_norm) +
+                                " N");
 }
 
 }  // namespace
@@ -43,16 +40,14 @@ double hipSpringTorque(const HipSpringSet& springs, double stiffness_scale, doub
 double hipSpringKinkMargin(const HipSpringSet& springs, double hip_angle) {
   // The slope in psi changes by k1 at psi1 and by -k2 at psi2; where the
   // two rest angles coincide, by k1 - k2 there.
-  if (springs.psi1 == springs.psi2)
-    return springs.k1 != springs.k2 ? hip_angle - springs.psi1 : 1.0;
+  if (springs.psi1 == springs.psi2) return springs.k1 != springs.k2 ? hip_angle - springs.psi1 : 1.0;
   double margin = 1.0;
   if (springs.k1 > 0) margin *= hip_angle - springs.psi1;
   if (springs.k2 > 0) margin *= hip_angle - springs.psi2;
   return margin;
 }
 
-double forceModulatedStiffnessForVpp(double r_vpp, double r_com, double leg_length,
-                                     double force_norm) {
+double forceModulatedStiffnessForVpp(double r_vpp, double r_com, double leg_length, double force_norm) {
   checkLegAndNorm(leg_length, force_norm, "forceModulatedStiffnessForVpp");
   const double r = r_vpp + r_com;
   if (!(std::isfinite(r) && r >= 0))
@@ -69,8 +64,8 @@ double vppDistanceForForceModulatedStiffness(double stiffness, double r_com, dou
   if (!(std::isfinite(c) && c >= 0 && c < leg_length) || !std::isfinite(r_com))
     throw std::invalid_argument(
         "vppDistanceForForceModulatedStiffness: needs 0 <= k^0 / F_n < l for a VPP at finite "
-        "distance, got k^0 / F_n = " + std::to_string(c) + " m, l = " +
-        std::to_string(leg_length) + " m");
+        "distance, got k^0 / F_n = " +
+        std::to_string(c) + " m, l = " + std::to_string(leg_length) + " m");
   return leg_length * c / (leg_length - c) - r_com;
 }
 

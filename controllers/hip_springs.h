@@ -97,8 +97,7 @@ double hipSpringTorque(const HipSpringSet& springs, double stiffness_scale, doub
 // force F_n whose force-modulated torque matches VPPC (gamma = 0) for small
 // psi at leg length l. Throws std::invalid_argument unless l > 0, F_n > 0,
 // r >= 0 (a VPP below the hip would need a negative stiffness) and all finite.
-double forceModulatedStiffnessForVpp(double r_vpp, double r_com, double leg_length,
-                                     double force_norm);
+double forceModulatedStiffnessForVpp(double r_vpp, double r_com, double leg_length, double force_norm);
 
 // Eq. 14 solved for the VPP: r_VPP = l c / (l - c) - r_com, c = k^0 / F_n.
 // Throws std::invalid_argument unless l > 0, F_n > 0, 0 <= c < l, all finite.

@@ -42,9 +42,8 @@ namespace vppsim {
 // The feedback-linearising torque above (N m). kp in 1/s^2, kd in 1/s,
 // angles in rad; inertia J_t about the trunk CoM (kg m^2), r_com = r_CoM (m).
 // Throws std::logic_error if leg_length <= r_com.
-double hzdTorque(double leg_force, double leg_length, double hip_angle, double trunk_angle,
-                 double trunk_rate, double inertia, double r_com, double kp, double kd,
-                 double phi_ref);
+double hzdTorque(double leg_force, double leg_length, double hip_angle, double trunk_angle, double trunk_rate,
+                 double inertia, double r_com, double kp, double kd, double phi_ref);
 
 class Hzd : public HipTorqueLaw {
  public:

@@ -44,9 +44,8 @@ std::vector<LawEntry> legPlacementLaws() {
   vbla.make_leg_placement = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vbla>(p.at("mu"), c.model.gravity);
   };
-  LawEntry fixed_angle = entry("fixed_angle",
-                               "fixed angle of attack, classic SLIP running, [P2] II.B.1",
-                               FixedAngle::kSensors);
+  LawEntry fixed_angle =
+      entry("fixed_angle", "fixed angle of attack, classic SLIP running, [P2] II.B.1", FixedAngle::kSensors);
   fixed_angle.params = {{"angle_of_attack", Unit::Radian, 68.0 * kPi / 180, 0.0, kPi, false, false,
                          "leg angle to the ground at touchdown, foot ahead in the direction of "
                          "travel; 90deg is vertical"}};
@@ -61,8 +60,7 @@ std::vector<LawEntry> hipTorqueLaws() {
   none.make_hip_torque = [](const ParamValues&, const LawContext&) {
     return std::make_unique<NoHipTorque>();
   };
-  LawEntry vppc =
-      entry("vppc", "virtual pendulum posture control, [P1] eq. 2", Vppc::kSensors);
+  LawEntry vppc = entry("vppc", "virtual pendulum posture control, [P1] eq. 2", Vppc::kSensors);
   vppc.params = {
       {"r_vpp", Unit::Meter, 0.08, -0.5, 2.0, true, true,
        "distance CoM to VPP; positive puts the VPP above the CoM"},
@@ -72,9 +70,8 @@ std::vector<LawEntry> hipTorqueLaws() {
   vppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vppc>(p.at("r_vpp"), c.model.trunk.hip_to_com);
   };
-  LawEntry hzd = entry("hzd",
-                       "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3",
-                       Hzd::kSensors);
+  LawEntry hzd =
+      entry("hzd", "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3", Hzd::kSensors);
   hzd.params = {
       {"kp", Unit::None, 400.0, 0.0, 1e6, true, true,
        "stiffness of the trunk-angle error dynamics (1/s^2); ours, [P1] gives none"},
@@ -111,21 +108,27 @@ std::vector<LawEntry> hipTorqueLaws() {
   const auto springSet = [](const ParamValues& p) {
     return HipSpringSet{p.at("k1"), p.at("k2"), p.at("psi1"), p.at("psi2"), p.at("damping")};
   };
-  LawEntry compliant = entry("compliant_hip", "passive hip springs and damper, [P2] eq. 8",
-                             CompliantHip::kSensors);
+  LawEntry compliant =
+      entry("compliant_hip", "passive hip springs and damper, [P2] eq. 8", CompliantHip::kSensors);
   compliant.params = springParams(300.0, -5.0 * kPi / 180, 5.0 * kPi / 180, 0.5);
   compliant.make_hip_torque = [springSet](const ParamValues& p, const LawContext&) {
     return std::make_unique<CompliantHip>(springSet(p));
   };
-  LawEntry modulated = entry("force_modulated_hip",
-                             "hip springs with stiffness k0 F_leg / F_n, [P2] eq. 9, App. A",
-                             ForceModulatedHip::kSensors);
+  LawEntry modulated =
+      entry("force_modulated_hip", "hip springs with stiffness k0 F_leg / F_n, [P2] eq. 9, App. A",
+            ForceModulatedHip::kSensors);
   modulated.params = springParams(250.0, 0.0, 0.0, 0.0);
   modulated.params[0].meaning = "stiffness k1^0 at leg force force_norm, spring for psi > psi1";
   modulated.params[1].meaning = "stiffness k2^0 at leg force force_norm, spring for psi < psi2";
-  modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, 0.0, 1e6, false,
-                              true, "leg force F_s^n at which the stiffnesses are k1, k2"});
-  ParamSpec vpp_distance{"vpp_distance", Unit::Meter, kNaN, 0.0, 2.0, true, true,
+  modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, 0.0, 1e6, false, true,
+                              "leg force F_s^n at which the stiffnesses are k1, k2"});
+  ParamSpec vpp_distance{"vpp_distance",
+                         Unit::Meter,
+                         kNaN,
+                         0.0,
+                         2.0,
+                         true,
+                         true,
                          "r_VPP to mimic: k1 = k2 from [P2] eq. 14 at the rest length "
                          "(replaces k1, k2); default: k1, k2 as given"};
   vpp_distance.optional = true;
@@ -133,9 +136,8 @@ std::vector<LawEntry> hipTorqueLaws() {
   modulated.make_hip_torque = [springSet](const ParamValues& p, const LawContext& c) {
     HipSpringSet springs = springSet(p);
     if (!std::isnan(p.at("vpp_distance")))
-      springs.k1 = springs.k2 =
-          forceModulatedStiffnessForVpp(p.at("vpp_distance"), c.model.trunk.hip_to_com,
-                                        c.model.leg.rest_length, p.at("force_norm"));
+      springs.k1 = springs.k2 = forceModulatedStiffnessForVpp(p.at("vpp_distance"), c.model.trunk.hip_to_com,
+                                                              c.model.leg.rest_length, p.at("force_norm"));
     return std::make_unique<ForceModulatedHip>(springs, p.at("force_norm"));
   };
   return {none, vppc, hzd, evppc, compliant, modulated};
@@ -153,8 +155,7 @@ std::vector<LawEntry> vppAdaptationLaws() {
                        kTrunkAngle | kTrunkRate | kComVelocity);
   lqr.params = {
       {"weights", Unit::None, kNaN, 0.0, 1e6, true, true,
-       "diagonal of W, Q = W^T W, one per state X in SI/rad; default TSLIP 8 1 1, XTSLIP 0 8 1 0 1",
-       true},
+       "diagonal of W, Q = W^T W, one per state X in SI/rad; default TSLIP 8 1 1, XTSLIP 0 8 1 0 1", true},
       {"r", Unit::None, 0.0, 0.0, 1e9, true, true, "input weight R on gamma (rad); 0 allowed"},
       {"gain", Unit::None, kNaN, -1e9, 1e9, true, true,
        "K given explicitly (rad per SI unit of each state of X); default: designed", true},
@@ -189,11 +190,11 @@ std::vector<LawEntry> heightLaws() {
   none.make_height = [](const ParamValues&, const LawContext&) {
     return std::make_unique<NoHeightControl>();
   };
-  LawEntry mlc = entry("rest_length_at_mlc",
-                       "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
-                       RestLengthAtMlc::kSensors);
-  mlc.params = {{"apex_height", Unit::Meter, 1.125, 0.0, 10.0, false, true,
-                 "desired CoM height y_d at apex"}};
+  LawEntry mlc =
+      entry("rest_length_at_mlc", "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
+            RestLengthAtMlc::kSensors);
+  mlc.params = {
+      {"apex_height", Unit::Meter, 1.125, 0.0, 10.0, false, true, "desired CoM height y_d at apex"}};
   mlc.make_height = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<RestLengthAtMlc>(p.at("apex_height"), c.model);
   };
@@ -204,8 +205,8 @@ std::vector<LawEntry> flightHipLaws() {
   none.make_flight_hip = [](const ParamValues&, const LawContext&) {
     return std::make_unique<NoFlightHipTorque>();
   };
-  LawEntry pd = entry("pd", "PD on the leg angle to the placement law's, saturated, [P1] 2.4.1",
-                      PdFlightHip::kSensors);
+  LawEntry pd =
+      entry("pd", "PD on the leg angle to the placement law's, saturated, [P1] 2.4.1", PdFlightHip::kSensors);
   pd.params = {
       {"kp", Unit::NewtonMeterPerRadian, 8000.0, 0.0, 1e6, true, true,
        "stiffness on the leg-angle error; ours, [P1] gives none"},
@@ -223,29 +224,39 @@ std::vector<LawEntry> flightHipLaws() {
 
 const char* slotName(Slot slot) {
   switch (slot) {
-    case Slot::LegPlacement: return "leg_placement";
-    case Slot::HipTorque: return "hip_torque";
-    case Slot::VppAdaptation: return "vpp_adaptation";
-    case Slot::Height: return "height";
-    case Slot::FlightHip: return "flight_hip";
+    case Slot::LegPlacement:
+      return "leg_placement";
+    case Slot::HipTorque:
+      return "hip_torque";
+    case Slot::VppAdaptation:
+      return "vpp_adaptation";
+    case Slot::Height:
+      return "height";
+    case Slot::FlightHip:
+      return "flight_hip";
   }
   return "?";
 }
 
 const char* defaultLawName(Slot slot) {
   switch (slot) {
-    case Slot::LegPlacement: return "vbla";
-    case Slot::HipTorque: return "none";
-    case Slot::VppAdaptation: return "fixed";
-    case Slot::Height: return "none";
-    case Slot::FlightHip: return "pd";
+    case Slot::LegPlacement:
+      return "vbla";
+    case Slot::HipTorque:
+      return "none";
+    case Slot::VppAdaptation:
+      return "fixed";
+    case Slot::Height:
+      return "none";
+    case Slot::FlightHip:
+      return "pd";
   }
   return "none";
 }
 
 const std::vector<Slot>& allSlots() {
-  static const std::vector<Slot> slots = {Slot::LegPlacement, Slot::HipTorque,
-                                          Slot::VppAdaptation, Slot::Height, Slot::FlightHip};
+  static const std::vector<Slot> slots = {Slot::LegPlacement, Slot::HipTorque, Slot::VppAdaptation,
+                                          Slot::Height, Slot::FlightHip};
   return slots;
 }
 
@@ -256,11 +267,16 @@ const std::vector<LawEntry>& lawsOf(Slot slot) {
   static const std::vector<LawEntry> height = sorted(heightLaws());
   static const std::vector<LawEntry> flight = sorted(flightHipLaws());
   switch (slot) {
-    case Slot::LegPlacement: return leg;
-    case Slot::HipTorque: return hip;
-    case Slot::VppAdaptation: return vpp;
-    case Slot::Height: return height;
-    case Slot::FlightHip: return flight;
+    case Slot::LegPlacement:
+      return leg;
+    case Slot::HipTorque:
+      return hip;
+    case Slot::VppAdaptation:
+      return vpp;
+    case Slot::Height:
+      return height;
+    case Slot::FlightHip:
+      return flight;
   }
   return leg;
 }

@@ -26,8 +26,8 @@ struct LawContext {
 };
 
 struct LawEntry {
-  std::string name;                // XML element name, e.g. "vppc"
-  std::string summary;             // one line for `vppsim list`
+  std::string name;     // XML element name, e.g. "vppc"
+  std::string summary;  // one line for `vppsim list`
   std::vector<ParamSpec> params;
   SensorSet sensors;
   // Exactly one of these is set, matching the slot.

@@ -25,9 +25,7 @@ namespace vppsim {
 
 class FixedVpp : public VppAdaptationLaw {
  public:
-  double vppAngleAtApex(const ApexState&, double nominal_gamma) const override {
-    return nominal_gamma;
-  }
+  double vppAngleAtApex(const ApexState&, double nominal_gamma) const override { return nominal_gamma; }
 };
 
 class LqrVpp : public VppAdaptationLaw {
@@ -39,10 +37,9 @@ class LqrVpp : public VppAdaptationLaw {
       : gain_(std::move(gain)), reference_(std::move(reference)), layout_(layout) {
     const std::size_t n = layout_.size() - 1;
     if (gain_.size() != n || reference_.size() != n)
-      throw std::invalid_argument("<lqr> gain and reference need " + std::to_string(n) +
-                                  " values each (" + controlledStates(layout_) + "), got " +
-                                  std::to_string(gain_.size()) + " and " +
-                                  std::to_string(reference_.size()));
+      throw std::invalid_argument("<lqr> gain and reference need " + std::to_string(n) + " values each (" +
+                                  controlledStates(layout_) + "), got " + std::to_string(gain_.size()) +
+                                  " and " + std::to_string(reference_.size()));
   }
   double vppAngleAtApex(const ApexState& apex, double nominal_gamma) const override {
     const Eigen::VectorXd s = apexVector(apex, layout_);

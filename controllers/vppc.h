@@ -18,8 +18,8 @@
 namespace vppsim {
 
 // Eq. (2).
-double vppcTorque(double leg_force, double leg_length, double hip_angle, double r_com,
-                  double r_vpp, double gamma);
+double vppcTorque(double leg_force, double leg_length, double hip_angle, double r_com, double r_vpp,
+                  double gamma);
 
 class Vppc : public HipTorqueLaw {
  public:

@@ -108,8 +108,7 @@ class MaxCompressionEvent : public HopEvent {
 
 class TakeoffEvent : public HopEvent {
  public:
-  explicit TakeoffEvent(HopContext& ctx)
-      : HopEvent(ctx, ctx.model.groundReactionStage(), false) {}
+  explicit TakeoffEvent(HopContext& ctx) : HopEvent(ctx, ctx.model.groundReactionStage(), false) {}
   SimTK::Real witness(const SimTK::State& s) const override {
     if (!inStance(ctx_.model.phase(s))) return kInactive;
     return verticalGrf(ctx_, s);
@@ -142,9 +141,8 @@ class PhaseTimeoutEvent : public HopEvent {
     const bool stance = inStance(ctx_.model.phase(s));
     ctx_.log.outcome = stance ? Outcome::NoTakeoff : Outcome::NoTouchdown;
     std::ostringstream why;
-    why << (stance ? "no takeoff: the stance" : "no touchdown: the flight") << " of hop "
-        << currentHop(ctx_) << " has lasted " << kMaxPhaseDuration << " s (from t = "
-        << ctx_.log.phase_start << " s)"
+    why << (stance ? "no takeoff: the stance" : "no touchdown: the flight") << " of hop " << currentHop(ctx_)
+        << " has lasted " << kMaxPhaseDuration << " s (from t = " << ctx_.log.phase_start << " s)"
         << (stance ? "; the leg has come to rest under load" : "; the leg never reaches the ground");
     ctx_.log.reason = why.str();
     terminate = true;
@@ -167,8 +165,7 @@ class KinkEvent : public WitnessedEvent {
     getTriggerInfo().setTriggerOnFallingSignTransition(true);
   }
   SimTK::Real witness(const SimTK::State& s) const override {
-    if (inStance(ctx_.model.phase(s)))
-      return stanceHipKinkMargin(ctx_.model, *ctx_.control.hip_torque, s);
+    if (inStance(ctx_.model.phase(s))) return stanceHipKinkMargin(ctx_.model, *ctx_.control.hip_torque, s);
     // TSLIP's massless leg takes no torque in flight.
     if (!xtslip_) return 1.0;
     return flightHipKinkMargin(*xtslip_, *ctx_.control.leg_placement, *ctx_.control.flight_hip, s);
@@ -188,8 +185,8 @@ class FallEvent : public HopEvent {
   void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
     logEvent(ctx_, s, "fall");
     ctx_.log.outcome = Outcome::Fell;
-    ctx_.log.reason = ctx_.model.hipY(s) <= 1e-9 ? "the hip reached the ground"
-                                                 : "the trunk turned horizontal";
+    ctx_.log.reason =
+        ctx_.model.hipY(s) <= 1e-9 ? "the hip reached the ground" : "the trunk turned horizontal";
     terminate = true;
   }
 };
@@ -202,14 +199,22 @@ double fallMargin(const LeggedModel& model, const SimTK::State& s) {
 
 const char* outcomeName(Outcome o) {
   switch (o) {
-    case Outcome::Running: return "running";
-    case Outcome::Completed: return "completed";
-    case Outcome::TimeLimit: return "time_limit";
-    case Outcome::Fell: return "fell";
-    case Outcome::NoTouchdown: return "no_touchdown";
-    case Outcome::NoTakeoff: return "no_takeoff";
-    case Outcome::IntegratorFailure: return "integrator_failure";
-    case Outcome::NonFinite: return "non_finite";
+    case Outcome::Running:
+      return "running";
+    case Outcome::Completed:
+      return "completed";
+    case Outcome::TimeLimit:
+      return "time_limit";
+    case Outcome::Fell:
+      return "fell";
+    case Outcome::NoTouchdown:
+      return "no_touchdown";
+    case Outcome::NoTakeoff:
+      return "no_takeoff";
+    case Outcome::IntegratorFailure:
+      return "integrator_failure";
+    case Outcome::NonFinite:
+      return "non_finite";
   }
   return "?";
 }
@@ -217,8 +222,8 @@ const char* outcomeName(Outcome o) {
 const std::vector<std::string>& finalOutcomeNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown, Outcome::NoTakeoff,
-                      Outcome::IntegratorFailure, Outcome::NonFinite})
+    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown,
+                      Outcome::NoTakeoff, Outcome::IntegratorFailure, Outcome::NonFinite})
       out.emplace_back(outcomeName(o));
     return out;
   }();
@@ -254,8 +259,7 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
   ++log.hops_done;
   const ApexState apex = ctx.model.apexState(s);
   const double gamma = ctx.control.vpp_adaptation->vppAngleAtApex(apex, ctx.nominal_gamma);
-  log.apexes.push_back(
-      {log.hops_done, s.getTime(), apex, gamma, log.mlc_rest_length, log.impact_loss});
+  log.apexes.push_back({log.hops_done, s.getTime(), apex, gamma, log.mlc_rest_length, log.impact_loss});
   ctx.model.setRestLength(s, ctx.model.params().leg.rest_length);
   ctx.model.setVppAngle(s, gamma);
   ctx.model.setPhase(s, Phase::FlightDescent);
@@ -275,8 +279,8 @@ bool closeHopAtApex(HopContext& ctx, SimTK::State& s) {
 
 std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx) {
   std::vector<WitnessedEvent*> handlers = {
-      new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx),
-      new ApexEvent(ctx), new FallEvent(ctx), new PhaseTimeoutEvent(ctx), new KinkEvent(ctx)};
+      new TouchdownEvent(ctx), new MaxCompressionEvent(ctx), new TakeoffEvent(ctx), new ApexEvent(ctx),
+      new FallEvent(ctx),      new PhaseTimeoutEvent(ctx),   new KinkEvent(ctx)};
   for (auto* h : handlers) model.system().addEventHandler(h);
   return handlers;
 }

@@ -39,14 +39,14 @@
 namespace vppsim {
 
 enum class Outcome {
-  Running,           // not finished yet
-  Completed,         // the requested number of hops
-  TimeLimit,         // max_time reached first
-  Fell,              // hip on the ground or trunk horizontal
-  NoTouchdown,       // the leg cannot be placed above the ground at apex, or never reaches it
-  NoTakeoff,         // a stance that never ends (the leg came to rest loaded)
-  IntegratorFailure, // the integrator could not continue
-  NonFinite          // NaN or infinite state
+  Running,            // not finished yet
+  Completed,          // the requested number of hops
+  TimeLimit,          // max_time reached first
+  Fell,               // hip on the ground or trunk horizontal
+  NoTouchdown,        // the leg cannot be placed above the ground at apex, or never reaches it
+  NoTakeoff,          // a stance that never ends (the leg came to rest loaded)
+  IntegratorFailure,  // the integrator could not continue
+  NonFinite           // NaN or infinite state
 };
 const char* outcomeName(Outcome o);
 
@@ -62,12 +62,12 @@ struct EventRecord {
 };
 
 struct ApexRecord {
-  int hop;            // 0 for the initial apex
+  int hop;  // 0 for the initial apex
   double t;
   ApexState state;
-  double gamma;       // VPP angle chosen for the next stance (rad)
-  double rest_length; // rest length set at the preceding MLC (m); NaN for hop 0
-  double impact_loss; // kinetic energy lost at the preceding touchdown (J); NaN for hop 0
+  double gamma;        // VPP angle chosen for the next stance (rad)
+  double rest_length;  // rest length set at the preceding MLC (m); NaN for hop 0
+  double impact_loss;  // kinetic energy lost at the preceding touchdown (J); NaN for hop 0
 };
 
 // The longest flight or stance before the run ends as no_touchdown or

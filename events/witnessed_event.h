@@ -24,9 +24,7 @@ class WitnessedEvent : public SimTK::TriggeredEventHandler {
   // the trigger info. The state is realized to getRequiredStage().
   virtual SimTK::Real witness(const SimTK::State& s) const = 0;
 
-  SimTK::Real getValue(const SimTK::State& s) const final {
-    return read_by_simbody_ ? witness(s) : 0.0;
-  }
+  SimTK::Real getValue(const SimTK::State& s) const final { return read_by_simbody_ ? witness(s) : 0.0; }
   void readBySimbody(bool on) { read_by_simbody_ = on; }
   // True for a handler that marks a kink of the dynamics (a torque that
   // saturates) rather than a change of phase: the integrator aims a step

@@ -25,8 +25,7 @@ class LegSpringForce : public SimTK::Force::Custom::Implementation {
  public:
   explicit LegSpringForce(const TslipModel& model) : model_(model) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
-                 SimTK::Vector& mobility_forces) const override;
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
@@ -37,8 +36,7 @@ class HipActuatorForce : public SimTK::Force::Custom::Implementation {
  public:
   HipActuatorForce(const TslipModel& model, const HipTorqueLaw& law) : model_(model), law_(law) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
-                 SimTK::Vector& mobility_forces) const override;
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:

@@ -25,8 +25,8 @@ FlightHipInput flightHipInput(const XtslipModel& model, const LegPlacementLaw& p
 }
 }  // namespace
 
-double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement,
-                       const FlightHipLaw& law, const SimTK::State& s) {
+double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement, const FlightHipLaw& law,
+                       const SimTK::State& s) {
   if (inStance(model.phase(s))) return 0.0;
   const FlightHipInput in = flightHipInput(model, placement, s);
   return law.flightTorque(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
@@ -39,14 +39,12 @@ double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& plac
   return law.kinkMargin(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
 }
 
-void XtslipLegSpring::calcForce(const SimTK::State& s,
-                                SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+void XtslipLegSpring::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   if (!inStance(model_.phase(s))) return;
   const StanceLeg leg = model_.stanceLeg(s);
   const double f = model_.legForce(leg, model_.restLength(s));
-  model_.leg().applyForceToBodyPoint(s, SimTK::Vec3(0), SimTK::Vec3(f * leg.ex, f * leg.ey, 0),
-                                     body_forces);
+  model_.leg().applyForceToBodyPoint(s, SimTK::Vec3(0), SimTK::Vec3(f * leg.ex, f * leg.ey, 0), body_forces);
 }
 
 SimTK::Real XtslipLegSpring::calcPotentialEnergy(const SimTK::State& s) const {
@@ -55,8 +53,7 @@ SimTK::Real XtslipLegSpring::calcPotentialEnergy(const SimTK::State& s) const {
   return 0.5 * model_.params().leg.stiffness * compression * compression;
 }
 
-void XtslipHipActuator::calcForce(const SimTK::State& s,
-                                  SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+void XtslipHipActuator::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   const double tau = inStance(model_.phase(s)) ? stanceHipTorque(model_, stance_, s)
                                                : flightHipTorque(model_, placement_, flight_, s);

@@ -19,8 +19,8 @@
 namespace vppsim {
 
 // The flight hip torque at this state (zero in stance).
-double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement,
-                       const FlightHipLaw& law, const SimTK::State& s);
+double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement, const FlightHipLaw& law,
+                       const SimTK::State& s);
 // The flight law's kink margin at this state (FlightHipLaw::kinkMargin; a
 // constant 1 in stance).
 double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& placement,
@@ -30,8 +30,7 @@ class XtslipLegSpring : public SimTK::Force::Custom::Implementation {
  public:
   explicit XtslipLegSpring(const XtslipModel& model) : model_(model) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
-                 SimTK::Vector& mobility_forces) const override;
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
@@ -40,12 +39,11 @@ class XtslipLegSpring : public SimTK::Force::Custom::Implementation {
 
 class XtslipHipActuator : public SimTK::Force::Custom::Implementation {
  public:
-  XtslipHipActuator(const XtslipModel& model, const HipTorqueLaw& stance,
-                    const LegPlacementLaw& placement, const FlightHipLaw& flight)
+  XtslipHipActuator(const XtslipModel& model, const HipTorqueLaw& stance, const LegPlacementLaw& placement,
+                    const FlightHipLaw& flight)
       : model_(model), stance_(stance), placement_(placement), flight_(flight) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
-                 SimTK::Vector& mobility_forces) const override;
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:

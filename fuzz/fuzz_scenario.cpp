@@ -91,8 +91,7 @@ bool namesWhere(const std::string& message) {
   const std::size_t at = prefix.size();
   if (at < message.size() && message[at] == ' ') return true;
   std::size_t digits = at;
-  while (digits < message.size() && std::isdigit(static_cast<unsigned char>(message[digits])))
-    ++digits;
+  while (digits < message.size() && std::isdigit(static_cast<unsigned char>(message[digits]))) ++digits;
   return digits > at && digits < message.size() && message[digits] == ':';
 }
 }  // namespace
@@ -109,8 +108,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Too large to expand quickly but small enough that the reader would:
   // valid and slow, not interesting. Larger grids go on: the reader must
   // reject them at once.
-  if (points > kMaxExpandedPoints && points <= static_cast<double>(vppsim::kMaxSweepPoints))
-    return -1;
+  if (points > kMaxExpandedPoints && points <= static_cast<double>(vppsim::kMaxSweepPoints)) return -1;
   try {
     std::vector<vppsim::Override> overrides;
     for (const std::string& set : sets) overrides.push_back(vppsim::parseOverride(set));
@@ -118,10 +116,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // An accepted map holds every point of its grid, no more, no fewer.
     double grid = 1;
     for (const vppsim::SweepParameter& p : scenario.sweep.parameters) grid *= p.values.size();
-    if (!scenario.sweep.parameters.empty() &&
-        static_cast<double>(scenario.sweep.points.size()) != grid)
-      bug("accepted sweep with a wrong grid", std::to_string(scenario.sweep.points.size()) +
-                                                  " points for a grid of " + std::to_string(grid));
+    if (!scenario.sweep.parameters.empty() && static_cast<double>(scenario.sweep.points.size()) != grid)
+      bug("accepted sweep with a wrong grid",
+          std::to_string(scenario.sweep.points.size()) + " points for a grid of " + std::to_string(grid));
   } catch (const vppsim::ScenarioError& e) {
     if (!namesWhere(e.what())) bug("ScenarioError without file:line or --set", e.what());
   } catch (const std::exception& e) {

@@ -63,8 +63,7 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key) {
 }
 
 // The number at a path of keys ("model", "trunk", "mass") of a run's entry.
-double jsonNumber(const nlohmann::json& run, std::initializer_list<const char*> keys,
-                  const fs::path& file) {
+double jsonNumber(const nlohmann::json& run, std::initializer_list<const char*> keys, const fs::path& file) {
   const nlohmann::json* j = &run;
   std::string where;
   for (const char* key : keys) {
@@ -117,10 +116,10 @@ fs::path checkedVariantFolder(const fs::path& dir, const nlohmann::json& folder,
   const std::string f = folder.is_string() ? folder.get<std::string>() : std::string();
   const std::string prefix = "variants/";
   const std::string rest = f.rfind(prefix, 0) == 0 ? f.substr(prefix.size()) : std::string();
-  const bool well_formed = !rest.empty() && rest.size() <= 120 &&
-                           std::all_of(rest.begin(), rest.end(), [](char c) {
-                             return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
-                           });
+  const bool well_formed =
+      !rest.empty() && rest.size() <= 120 && std::all_of(rest.begin(), rest.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+      });
   if (!well_formed)
     throw std::invalid_argument(file.string() + ": variant folder \"" + quotedForMessage(f) +
                                 "\" is not variants/<k>-<name>");
@@ -137,8 +136,8 @@ const nlohmann::json* findVariant(const nlohmann::json& summary, const std::stri
   return nullptr;
 }
 
-AnimationSource sourceOfRun(const nlohmann::json& run, const fs::path& summary_file,
-                            const fs::path& run_dir, const std::string& title) {
+AnimationSource sourceOfRun(const nlohmann::json& run, const fs::path& summary_file, const fs::path& run_dir,
+                            const std::string& title) {
   AnimationSource s;
   s.trajectory_path = (run_dir / "trajectory.csv").string();
   s.gif_path = (run_dir / "animation.gif").string();
@@ -207,8 +206,7 @@ AnimationSample sampleAt(const std::vector<AnimationSample>& samples, double t) 
 
 std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
   std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument(path + ": not found (the output folder of `vppsim run` has it)");
+  if (!in) throw std::invalid_argument(path + ": not found (the output folder of `vppsim run` has it)");
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(path + ": empty file");
   const std::vector<std::string> header = splitCsv(line);
@@ -243,7 +241,8 @@ std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
     };
     AnimationSample s;
     const std::string& p = cells[phase];
-    if (p == "stance_compression" || p == "stance_decompression") s.stance = true;
+    if (p == "stance_compression" || p == "stance_decompression")
+      s.stance = true;
     else if (p != "flight_ascent" && p != "flight_descent")
       throw std::invalid_argument(where + "phase: unknown phase '" + quotedForMessage(p) + "'");
     s.t = number(t);
@@ -287,8 +286,8 @@ FramePlan planFrames(double t_first, double t_last, const AnimationOptions& o) {
   const double step = o.speed * plan.delay_centiseconds / 100.0;
   // The tolerance keeps a frame at `to` when (to - from) / step is whole.
   const double wanted = std::floor((to - from) / step + 1e-9) + 1.0;
-  const std::size_t n = wanted > static_cast<double>(o.max_frames) ? o.max_frames
-                                                                     : static_cast<std::size_t>(wanted);
+  const std::size_t n =
+      wanted > static_cast<double>(o.max_frames) ? o.max_frames : static_cast<std::size_t>(wanted);
   plan.capped = wanted > static_cast<double>(o.max_frames);
   for (std::size_t k = 0; k < n; ++k) plan.times.push_back(from + static_cast<double>(k) * step);
   return plan;
@@ -303,8 +302,9 @@ AnimationSource findAnimationSource(const std::string& dir) {
     const nlohmann::json summary = readJson(summary_file);
     const std::string name = scenarioName(summary, summary_file);
     if (summary.contains("sweep"))
-      throw std::invalid_argument(summary_file.string() +
-                                  ": a sweep has no trajectory to animate; animate a run of one of its points");
+      throw std::invalid_argument(
+          summary_file.string() +
+          ": a sweep has no trajectory to animate; animate a run of one of its points");
     if (summary.contains("variants")) {
       const auto& variants = summary["variants"];
       if (!variants.is_array() || variants.empty() || !variants[0].is_object() ||
@@ -350,8 +350,7 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   const bool has_vpp = !std::isnan(source.body.r_vpp);
   std::ostringstream g;
   g << "# vppsim animate: " << frames.size() << " frames of " << gpString(source.trajectory_path) << "\n"
-    << "set terminal gif animate delay " << plan.delay_centiseconds
-    << " size 640,480 noenhanced font ',10'\n"
+    << "set terminal gif animate delay " << plan.delay_centiseconds << " size 640,480 noenhanced font ',10'\n"
     << "set output " << gpString(output_name) << "\n"
     << "# t, trunk tail x y, trunk head x y, hip x y, foot x y, CoM x y, VPP x y, GRF tip x y (m)\n"
     << "$frames << EOD\n";
@@ -367,8 +366,8 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   for (std::size_t k = 0; k < frames.size(); ++k)
     g << "frame_time[" << k + 1 << "] = " << text(frames[k].t) << "; view_centre[" << k + 1
       << "] = " << text(frames[k].com.x) << "\n";
-  const std::string speed = options.speed == 1 ? std::string("real time")
-                                               : text(options.speed) + " x real time";
+  const std::string speed =
+      options.speed == 1 ? std::string("real time") : text(options.speed) + " x real time";
   g << "set title " << gpString(source.title + " (" + speed + ")") << "\n"
     << "set size ratio -1\n"
     << "set yrange [" << text(y_bottom) << ":" << text(y_top) << "]\n"
@@ -379,14 +378,17 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
     << "  set xrange [view_centre[i+1] - " << text(width / 2) << ":view_centre[i+1] + " << text(width / 2)
     << "]\n"
     << "  set label 1 sprintf('t = %.3f s', frame_time[i+1]) at graph 0.03, graph 0.93 front\n"
-    << "  plot $frames every ::i::i using 2:3:($4-$2):($5-$3) with vectors nohead lw 8 lc rgb '#606060' title 'trunk', \\\n"
-    << "       $frames every ::i::i using 6:7:($8-$6):($9-$7) with vectors nohead lw 3 lc rgb '#1f5fbf' title 'leg', \\\n"
+    << "  plot $frames every ::i::i using 2:3:($4-$2):($5-$3) with vectors nohead lw 8 lc rgb '#606060' "
+       "title 'trunk', \\\n"
+    << "       $frames every ::i::i using 6:7:($8-$6):($9-$7) with vectors nohead lw 3 lc rgb '#1f5fbf' "
+       "title 'leg', \\\n"
     << "       $frames every ::i::i using 6:7 with points pt 7 ps 0.8 lc rgb '#1f5fbf' notitle, \\\n"
     << "       $frames every ::i::i using 8:9 with points pt 7 ps 1.2 lc rgb 'black' title 'foot', \\\n"
     << "       $frames every ::i::i using 10:11 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'CoM', \\\n";
   if (has_vpp)
     g << "       $frames every ::i::i using 12:13 with points pt 7 ps 1.5 lc rgb '#d62728' title 'VPP', \\\n";
-  g << "       $frames every ::i::i using 8:9:($14-$8):($15-$9) with vectors head filled lw 2 lc rgb '#2ca02c' title "
+  g << "       $frames every ::i::i using 8:9:($14-$8):($15-$9) with vectors head filled lw 2 lc rgb "
+       "'#2ca02c' title "
     << gpString("GRF (" + text(options.grf_scale) + " m per body weight)") << "\n"
     << "}\n"
     << "set output\n";
@@ -399,7 +401,8 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   const FramePlan plan = planFrames(samples.front().t, samples.back().t, options);
   std::vector<AnimationFrame> frames;
   frames.reserve(plan.times.size());
-  for (double t : plan.times) frames.push_back(frameGeometry(sampleAt(samples, t), source.body, options.grf_scale));
+  for (double t : plan.times)
+    frames.push_back(frameGeometry(sampleAt(samples, t), source.body, options.grf_scale));
 
   // Checked before anything is written, so a missing gnuplot leaves DIR as it was.
   if (!gnuplotAvailable())
@@ -421,8 +424,9 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   report.from = plan.times.front();
   report.to = plan.times.back();
   if (plan.capped)
-    report.note = "stopped at the limit of " + std::to_string(options.max_frames) + " frames, t = " +
-                  text(report.to) + " s of " + text(std::isnan(options.to) ? samples.back().t : options.to) +
+    report.note = "stopped at the limit of " + std::to_string(options.max_frames) +
+                  " frames, t = " + text(report.to) + " s of " +
+                  text(std::isnan(options.to) ? samples.back().t : options.to) +
                   " s; choose a part with --from/--to, or a higher --speed or lower --fps";
   return report;
 }

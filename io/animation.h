@@ -83,8 +83,7 @@ struct AnimationFrame {
 };
 
 // The geometry above for one row; grf_scale in metres per body weight.
-AnimationFrame frameGeometry(const AnimationSample& sample, const AnimationBody& body,
-                             double grf_scale);
+AnimationFrame frameGeometry(const AnimationSample& sample, const AnimationBody& body, double grf_scale);
 
 // The trajectory at time t by linear interpolation between the samples
 // around it (exactly the sample at a sample's time); the phase is the one
@@ -99,18 +98,18 @@ AnimationSample sampleAt(const std::vector<AnimationSample>& samples, double t);
 std::vector<AnimationSample> readTrajectoryCsv(const std::string& path);
 
 struct AnimationOptions {
-  double speed = 1;       // 1 real time, 0.25 four times slower; (0, 100]
-  double fps = 25;        // frames per second of playback; [1, 50]
+  double speed = 1;                                        // 1 real time, 0.25 four times slower; (0, 100]
+  double fps = 25;                                         // frames per second of playback; [1, 50]
   double from = std::numeric_limits<double>::quiet_NaN();  // start (s); NaN: the first sample
   double to = std::numeric_limits<double>::quiet_NaN();    // end (s); NaN: the last sample
-  double grf_scale = 0.5; // arrow length per body weight (m); [0, 10]
+  double grf_scale = 0.5;                                  // arrow length per body weight (m); [0, 10]
   std::size_t max_frames = 3000;
 };
 
 struct FramePlan {
-  std::vector<double> times;  // simulated time of each frame (s)
-  int delay_centiseconds = 4; // GIF delay between frames
-  bool capped = false;        // max_frames reached before `to`
+  std::vector<double> times;   // simulated time of each frame (s)
+  int delay_centiseconds = 4;  // GIF delay between frames
+  bool capped = false;         // max_frames reached before `to`
 };
 
 // Frame times over [from, to] of a trajectory spanning [t_first, t_last].

@@ -17,8 +17,8 @@ namespace {
 
 // One element and its attributes: a law, or a model or analysis element.
 struct ElementTable {
-  std::string element;   // "vbla", "trunk"
-  std::string summary;   // one line; empty for model elements
+  std::string element;  // "vbla", "trunk"
+  std::string summary;  // one line; empty for model elements
   bool is_law = false;
   std::vector<std::string> sensors;  // laws only
   std::vector<ParamSpec> attributes;
@@ -145,7 +145,8 @@ std::string catalogueText() {
         const auto cells = attributeCells(p, "-");
         for (std::size_t c = 0; c < width.size(); ++c) width[c] = std::max(width[c], cells[c].size());
       }
-    os << "\n" << s.title << "  " << (s.default_law.empty() ? s.note : "(default: " + s.default_law + ")") << "\n";
+    os << "\n"
+       << s.title << "  " << (s.default_law.empty() ? s.note : "(default: " + s.default_law + ")") << "\n";
     for (const ElementTable& t : s.tables) {
       os << "  <" << t.element << ">" << (t.summary.empty() ? "" : "  " + t.summary) << "\n";
       if (t.is_law) {

@@ -35,10 +35,10 @@ constexpr std::size_t kWriteBuffer = 1 << 20;
 
 // The fixed names vppsim writes at the top of an output folder.
 const char* const kResultEntries[] = {
-    "summary.json",         "apex.csv",       "events.csv",   "trajectory.csv", "compare.csv",
-    "sweep.csv",            "variants",       "plots.gp",     "animation.gif",  "animation.gp",
-    "time_response.png",    "apex_sequence.png", "hip_torque_angle.png", "gait_cycle.png",
-    "grf_vpp.png",          "gnuplot.log"};
+    "summary.json",         "apex.csv",       "events.csv",        "trajectory.csv",
+    "compare.csv",          "sweep.csv",      "variants",          "plots.gp",
+    "animation.gif",        "animation.gp",   "time_response.png", "apex_sequence.png",
+    "hip_torque_angle.png", "gait_cycle.png", "grf_vpp.png",       "gnuplot.log"};
 
 // The staging folders of this process, removed on SIGINT / SIGTERM, and
 // the mutex held while an entry is created in a staging folder or a
@@ -127,7 +127,9 @@ OutputFolder::OutputFolder(std::string target, int fd, Kind kind)
     : target_(std::move(target)), fd_(fd), kind_(kind) {}
 
 OutputFolder::OutputFolder(OutputFolder&& other) noexcept
-    : target_(std::move(other.target_)), staging_(std::move(other.staging_)), fd_(other.fd_),
+    : target_(std::move(other.target_)),
+      staging_(std::move(other.staging_)),
+      fd_(other.fd_),
       kind_(other.kind_) {
   other.staging_.clear();
   other.fd_ = -1;
@@ -154,8 +156,9 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
   OutputFolder folder(target, fd, kind);  // closes fd if anything below throws
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EWOULDBLOCK)
-      throw ScenarioError(target + ": in use by another vppsim (pid unknown); wait for it to finish, "
-                                   "or choose another --out");
+      throw ScenarioError(target +
+                          ": in use by another vppsim (pid unknown); wait for it to finish, "
+                          "or choose another --out");
     throw systemFailure("lock", target, errno);
   }
   // Staging folders of a killed run: vppsim's own, and no run is using them
@@ -170,8 +173,9 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
   // A typo in --out must not destroy an earlier study; a sweep goes on in
   // its journal's folder (the journal refuses another scenario's).
   if (kind != Kind::Addition && holds_files && !force && !(kind == Kind::Sweep && has_journal))
-    throw ScenarioError(target + ": the output folder already holds files; pass --force to replace "
-                                 "its results, or choose another --out");
+    throw ScenarioError(target +
+                        ": the output folder already holds files; pass --force to replace "
+                        "its results, or choose another --out");
   // A results folder the run will write (variants/) is replaced whole, so it
   // must be one a vppsim listed: refused here, before the run, rather than
   // after it in commit() (which checks again).

@@ -36,7 +36,10 @@ std::string formatDuration(double seconds) {
 }
 
 Progress::Progress(std::string label, std::size_t total, Mode mode, std::FILE* out, Clock clock)
-    : label_(std::move(label)), total_(total), mode_(mode), out_(out),
+    : label_(std::move(label)),
+      total_(total),
+      mode_(mode),
+      out_(out),
       clock_(clock ? std::move(clock) : Clock(steadySeconds)) {
   if (mode_ != Mode::Quiet && out_ == nullptr)
     throw std::invalid_argument("Progress '" + label_ + "': no output stream");
@@ -58,14 +61,13 @@ Progress::~Progress() {
 
 std::string Progress::counts() const {
   const std::size_t percent = total_ == 0 ? 100 : done_ * 100 / total_;
-  return std::to_string(done_) + "/" + std::to_string(total_) + " (" + std::to_string(percent) +
-         " %)";
+  return std::to_string(done_) + "/" + std::to_string(total_) + " (" + std::to_string(percent) + " %)";
 }
 
 void Progress::drawBar(const std::string& tail) {
   const std::size_t filled = total_ == 0 ? kBarWidth : done_ * kBarWidth / total_;
-  std::string line = label_ + " [" + std::string(filled, '#') +
-                     std::string(kBarWidth - filled, ' ') + "] " + counts() + tail;
+  std::string line = label_ + " [" + std::string(filled, '#') + std::string(kBarWidth - filled, ' ') + "] " +
+                     counts() + tail;
   const std::size_t length = line.size();
   if (length < bar_length_) line.append(bar_length_ - length, ' ');
   bar_length_ = length;
@@ -75,18 +77,18 @@ void Progress::drawBar(const std::string& tail) {
 
 void Progress::update(std::size_t done) {
   if (done > total_)
-    throw std::invalid_argument("Progress '" + label_ + "': done " + std::to_string(done) +
-                                " > total " + std::to_string(total_));
+    throw std::invalid_argument("Progress '" + label_ + "': done " + std::to_string(done) + " > total " +
+                                std::to_string(total_));
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || done < done_) return;
   done_ = done;
   if (mode_ == Mode::Quiet) return;
   const double now = clock_();
   const double elapsed = now - start_;
-  const std::string eta =
-      done_ == 0 ? std::string("unknown")
-                 : formatDuration(std::max(0.0, elapsed) * static_cast<double>(total_ - done_) /
-                                  static_cast<double>(done_));
+  const std::string eta = done_ == 0
+                              ? std::string("unknown")
+                              : formatDuration(std::max(0.0, elapsed) * static_cast<double>(total_ - done_) /
+                                               static_cast<double>(done_));
   if (mode_ == Mode::Bar) {
     if (now - last_draw_ < kBarInterval && done_ < total_) return;
     last_draw_ = now;

@@ -59,12 +59,11 @@ const char* const kTrajectoryHeader =
     "foot_x,rest_length,vpp_angle,energy\n";
 
 void trajectoryRow(std::ostream& os, const TrajectorySample& s) {
-    os << num(s.t) << ',' << phaseName(s.phase) << ',' << num(s.x) << ',' << num(s.y) << ','
-       << num(s.phi) << ',' << num(s.vx) << ',' << num(s.vy) << ',' << num(s.phidot) << ','
-       << num(s.leg_length) << ',' << num(s.leg_angle) << ',' << num(s.leg_force) << ','
-       << num(s.hip_torque) << ',' << num(s.grf_x) << ',' << num(s.grf_y) << ','
-       << num(s.foot_x) << ',' << num(s.rest_length) << ',' << num(s.vpp_angle) << ','
-       << num(s.energy) << '\n';
+  os << num(s.t) << ',' << phaseName(s.phase) << ',' << num(s.x) << ',' << num(s.y) << ',' << num(s.phi)
+     << ',' << num(s.vx) << ',' << num(s.vy) << ',' << num(s.phidot) << ',' << num(s.leg_length) << ','
+     << num(s.leg_angle) << ',' << num(s.leg_force) << ',' << num(s.hip_torque) << ',' << num(s.grf_x) << ','
+     << num(s.grf_y) << ',' << num(s.foot_x) << ',' << num(s.rest_length) << ',' << num(s.vpp_angle) << ','
+     << num(s.energy) << '\n';
 }
 
 std::string trajectoryCsv(const RunResult& r) {
@@ -172,33 +171,37 @@ nlohmann::json robustnessJson(const RobustnessResult& r) {
   j["dphi_max"] = jsonNumber(r.dphi.limit);
   j["dphidot_max"] = jsonNumber(r.dphidot.limit);
   j["units"] = "dvx_max m/s, dphi_max rad, dphidot_max rad/s";
-  j["searches"] = {{"vx", searchJson(r.dvx)}, {"phi", searchJson(r.dphi)},
-                   {"phidot", searchJson(r.dphidot)}};
+  j["searches"] = {{"vx", searchJson(r.dvx)}, {"phi", searchJson(r.dphi)}, {"phidot", searchJson(r.dphidot)}};
   return j;
 }
 
 nlohmann::json configJson(const Scenario& sc) {
   nlohmann::json j;
   const ModelParams& p = sc.model;
-  j["model"] = {{"type", modelTypeName(p.type)},
-                {"trunk", {{"mass", p.trunk.mass}, {"inertia", p.trunk.inertia},
-                           {"hip_to_com", p.trunk.hip_to_com}}},
-                {"leg", {{"rest_length", p.leg.rest_length}, {"stiffness", p.leg.stiffness},
-                         {"relative_stiffness", p.relativeStiffness()},
-                         {"damping_ratio", p.leg.damping_ratio}, {"mass", p.leg.mass},
-                         {"inertia", p.leg.inertia}, {"hip_to_com", p.leg.hip_to_com}}},
-                {"leg_mass_ratio", p.leg_mass_ratio},
-                {"gravity", p.gravity}};
+  j["model"] = {
+      {"type", modelTypeName(p.type)},
+      {"trunk", {{"mass", p.trunk.mass}, {"inertia", p.trunk.inertia}, {"hip_to_com", p.trunk.hip_to_com}}},
+      {"leg",
+       {{"rest_length", p.leg.rest_length},
+        {"stiffness", p.leg.stiffness},
+        {"relative_stiffness", p.relativeStiffness()},
+        {"damping_ratio", p.leg.damping_ratio},
+        {"mass", p.leg.mass},
+        {"inertia", p.leg.inertia},
+        {"hip_to_com", p.leg.hip_to_com}}},
+      {"leg_mass_ratio", p.leg_mass_ratio},
+      {"gravity", p.gravity}};
   nlohmann::json control = nlohmann::json::object();
   for (const auto& [slot, law] : sc.control) control[slotName(slot)] = lawJson(law);
   j["control"] = control;
-  j["initial_apex"] = {{"y", sc.initial.y}, {"phi", sc.initial.phi}, {"vx", sc.initial.vx},
-                       {"phidot", sc.initial.phidot}};
+  j["initial_apex"] = {
+      {"y", sc.initial.y}, {"phi", sc.initial.phi}, {"vx", sc.initial.vx}, {"phidot", sc.initial.phidot}};
   if (p.type == ModelType::Xtslip) {
     j["initial_apex"]["phi_leg"] = sc.initial.phi_leg;
     j["initial_apex"]["phi_leg_rate"] = sc.initial.phi_leg_rate;
   }
-  j["simulate"] = {{"hops", sc.simulate.hops}, {"max_time", sc.simulate.max_time},
+  j["simulate"] = {{"hops", sc.simulate.hops},
+                   {"max_time", sc.simulate.max_time},
                    {"accuracy", sc.simulate.accuracy},
                    {"integrator", integratorName(sc.simulate.integrator)}};
   return j;
@@ -213,7 +216,8 @@ nlohmann::json runJson(const StudyRun& run) {
   for (const auto& [name, value] : run.metrics) m[name] = jsonNumber(value);
   j["metrics"] = m;
   if (run.simulated)
-    j["integration"] = {{"steps", run.run.stats.steps}, {"rejected_steps", run.run.stats.rejected},
+    j["integration"] = {{"steps", run.run.stats.steps},
+                        {"rejected_steps", run.run.stats.rejected},
                         {"realizations", run.run.stats.realizations}};
   if (run.lqr) j["lqr"] = lqrJson(*run.lqr);
   if (run.stability) j["stability"] = stabilityJson(*run.stability);
@@ -228,8 +232,9 @@ nlohmann::json runJson(const StudyRun& run) {
                          {"rms_miss", jsonNumber(v.rms_miss)},
                          {"max_miss", jsonNumber(v.max_miss)},
                          {"samples", v.samples},
-                         {"frame", "CoM-centred trunk frame: along the trunk axis (hip -> CoM), "
-                                   "across it counter-clockwise; m, rad"}};
+                         {"frame",
+                          "CoM-centred trunk frame: along the trunk axis (hip -> CoM), "
+                          "across it counter-clockwise; m, rad"}};
     if (!v.ok) j["vpp_estimate"]["failure"] = v.failure;
   }
   return j;
@@ -317,7 +322,8 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     height_panel("2:3", "linespoints pt 7 ps 0.3");
     if (xtslip) {
       panel("trajectory.csv", "1:($10*d)", "lines", "leg angle {/Symbol f}_l (deg)");
-      panel("trajectory.csv", "1:(($10-$5)*d)", "lines", "hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)");
+      panel("trajectory.csv", "1:(($10-$5)*d)", "lines",
+            "hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)");
     }
     g << "unset multiplot\n";
   }
@@ -336,8 +342,11 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
   if (have_trajectory) {
     // [P2] Fig. 4: hip torque against the hip angle psi = phi_l - phi, stance only.
     g << "stance(c) = strcol(2)[1:6] eq 'stance' ? c : NaN\n"
-      << output("hip_torque_angle.png") << "unset multiplot\nset key top left\n"
-         "set title " << gpString(title + " — hip torque against hip angle, stance") << "\n"
+      << output("hip_torque_angle.png")
+      << "unset multiplot\nset key top left\n"
+         "set title "
+      << gpString(title + " — hip torque against hip angle, stance")
+      << "\n"
          "set xlabel 'hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)'\n";
     g << "set ylabel 'hip torque (N m)'\nplot ";
     for (std::size_t k = 0; k < sources.size(); ++k)
@@ -357,9 +366,8 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
         if (apexes.size() < 2) continue;
         const double t0 = apexes[apexes.size() - 2].t, t1 = apexes.back().t;
         g << (first ? "" : ", ") << gpString(sources[k].first + "trajectory.csv") << " using "
-          << "(($1 >= " << num(t0) << " && $1 <= " << num(t1) << ") ? ($1 - " << num(t0)
-          << ") / " << num(t1 - t0) << " : NaN):" << column << " with lines title "
-          << gpString(sources[k].second);
+          << "(($1 >= " << num(t0) << " && $1 <= " << num(t1) << ") ? ($1 - " << num(t0) << ") / "
+          << num(t1 - t0) << " : NaN):" << column << " with lines title " << gpString(sources[k].second);
         first = false;
       }
       if (first) g << "NaN notitle";
@@ -371,8 +379,11 @@ std::string apexPlotScript(const Scenario& sc, const std::vector<StudyRun>& runs
     // [P2] Fig. 5: GRF vectors from the centre of pressure in the CoM-centred
     // trunk frame (forward = -across, up = along), 1 kN drawn as 0.4 m, and
     // the estimated VPP.
-    g << output("grf_vpp.png") << "set size ratio -1\nset key top right\n"
-         "set title " << gpString(title + " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)") << "\n"
+    g << output("grf_vpp.png")
+      << "set size ratio -1\nset key top right\n"
+         "set title "
+      << gpString(title + " — GRF in the CoM-centred trunk frame (1 kN = 0.4 m)")
+      << "\n"
          "set xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nsc = 0.4 / 1000\n"
          // centre of pressure relative to the CoM, and the trunk angle's sine and cosine
          "cx(u) = column(15) - column(3)\ncy(u) = -column(4)\n"
@@ -447,8 +458,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc,
-                                                    const std::vector<StudyRun>& runs) {
+std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const std::vector<StudyRun>& runs) {
   std::vector<ExpectationResult> results;
   for (const Expectation& e : sc.expects) {
     const StudyRun& run = runFor(e, runs);
@@ -468,8 +478,8 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc,
     } else if (e.kind == "settling_time") {
       const double t = settlingTime(run.run.apexes, settlingSignalFromName(e.signal), e.fraction);
       out.passed = std::isfinite(t) && t <= e.below && t >= e.above;
-      d << "settling_time(" << e.signal << ", " << e.fraction << ") = "
-        << (std::isfinite(t) ? num(t) + " s" : std::string("not settled by the end of the run"))
+      d << "settling_time(" << e.signal << ", " << e.fraction
+        << ") = " << (std::isfinite(t) ? num(t) + " s" : std::string("not settled by the end of the run"))
         << ", expected in [" << e.above << ", " << e.below << "] s";
     } else {
       // The reader admits only names from allMetricNames(); a metric of an
@@ -482,8 +492,7 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc,
   return results;
 }
 
-std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc,
-                                                         const SweepResult& sweep) {
+std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc, const SweepResult& sweep) {
   std::vector<ExpectationResult> results;
   for (const Expectation& e : sc.expects) {
     ExpectationResult out;
@@ -523,8 +532,10 @@ std::string variantFolder(std::size_t k, const std::string& name) {
   std::string slug;
   for (char c : name) {
     const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u)) slug += static_cast<char>(std::tolower(u));
-    else if (!slug.empty() && slug.back() != '-') slug += '-';
+    if (std::isalnum(u))
+      slug += static_cast<char>(std::tolower(u));
+    else if (!slug.empty() && slug.back() != '-')
+      slug += '-';
   }
   while (!slug.empty() && slug.back() == '-') slug.pop_back();
   return "variants/" + std::to_string(k + 1) + (slug.empty() ? "" : "-" + slug);
@@ -659,8 +670,7 @@ std::string runGnuplot(const std::string& dir, const std::string& name, const st
   namespace fs = std::filesystem;
   const fs::path d(dir), shown(shown_dir.empty() ? dir : shown_dir);
   writeFileAtomically((d / name).string(), script);
-  if (!gnuplotAvailable())
-    return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
+  if (!gnuplotAvailable()) return "gnuplot not found: no plots (tools/install-deps.sh installs it)";
   const auto removeTemporaries = [&] {
     for (const std::string& f : outputs) fs::remove(d / plotTemporary(f));
   };
@@ -700,7 +710,10 @@ std::string apexText(const std::vector<std::string>& names, const Eigen::VectorX
     const double v = x[static_cast<Eigen::Index>(i)] * (angle || rate ? 180 / kPi : 1.0);
     char part[80];
     std::snprintf(part, sizeof part, "%s%s %.6g %s", i ? ", " : "", n.c_str(), v,
-                  angle ? "deg" : rate ? "deg/s" : n == "y" ? "m" : "m/s");
+                  angle      ? "deg"
+                  : rate     ? "deg/s"
+                  : n == "y" ? "m"
+                             : "m/s");
     os << part;
   }
   return os.str();
@@ -738,16 +751,15 @@ void runText(std::ostringstream& os, const StudyRun& run) {
       const ApexState& f = r.apexes.back().state;
       os << "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
       char line[160];
-      std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y,
-                    a.phi * 180 / kPi, a.vx, a.phidot * 180 / kPi);
+      std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y, a.phi * 180 / kPi,
+                    a.vx, a.phidot * 180 / kPi);
       os << line;
-      std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y,
-                    f.phi * 180 / kPi, f.vx, f.phidot * 180 / kPi);
+      std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y, f.phi * 180 / kPi,
+                    f.vx, f.phidot * 180 / kPi);
       os << line;
     }
-    os << "settling  (5 % of the initial deviation, at apexes) trunk angle "
-       << settleText(m, "trunk_angle") << ", vx " << settleText(m, "vx") << ", trunk rate "
-       << settleText(m, "trunk_rate") << "\n";
+    os << "settling  (5 % of the initial deviation, at apexes) trunk angle " << settleText(m, "trunk_angle")
+       << ", vx " << settleText(m, "vx") << ", trunk rate " << settleText(m, "trunk_rate") << "\n";
   }
   if (run.stability) {
     if (run.stability->ok)
@@ -773,11 +785,10 @@ void runText(std::ostringstream& os, const StudyRun& run) {
   if (run.robustness) {
     const RobustnessResult& r = *run.robustness;
     char line[200];
-    std::snprintf(line, sizeof line,
-                  "robust    dvx_max %.3g m/s%s, dphi_max %.3g deg%s, dphidot_max %.3g deg/s%s\n",
-                  r.dvx.limit, r.dvx.capped ? " (cap)" : "", r.dphi.limit * 180 / kPi,
-                  r.dphi.capped ? " (cap)" : "", r.dphidot.limit * 180 / kPi,
-                  r.dphidot.capped ? " (cap)" : "");
+    std::snprintf(
+        line, sizeof line, "robust    dvx_max %.3g m/s%s, dphi_max %.3g deg%s, dphidot_max %.3g deg/s%s\n",
+        r.dvx.limit, r.dvx.capped ? " (cap)" : "", r.dphi.limit * 180 / kPi, r.dphi.capped ? " (cap)" : "",
+        r.dphidot.limit * 180 / kPi, r.dphidot.capped ? " (cap)" : "");
     os << line;
   }
 }

@@ -28,14 +28,12 @@ struct ExpectationResult {
 std::vector<ExpectationResult> evaluateExpectations(const Scenario& scenario,
                                                     const std::vector<StudyRun>& runs);
 // Checks every <expect> of a <sweep> scenario against the grid points it names.
-std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& scenario,
-                                                         const SweepResult& sweep);
+std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& scenario, const SweepResult& sweep);
 
 // summary.json, apex.csv, events.csv, trajectory.csv for a plain scenario;
 // for a comparison, summary.json and compare.csv in dir and each variant's
 // CSV files in dir/variants/<k>-<name>/ (see docs/conventions.md).
-void writeStudyOutputs(const std::string& dir, const Scenario& scenario,
-                       const std::vector<StudyRun>& runs,
+void writeStudyOutputs(const std::string& dir, const Scenario& scenario, const std::vector<StudyRun>& runs,
                        const std::vector<ExpectationResult>& expectations);
 // summary.json of a sweep (sweep.csv is written by io/sweep_output.h).
 void writeSweepSummary(const std::string& dir, const Scenario& scenario, const SweepResult& sweep,
@@ -52,8 +50,8 @@ std::string variantFolder(std::size_t k, const std::string& name);
 // possible.
 // shown_dir is the folder named in messages (the output folder, when dir is
 // its staging folder: io/output_folder.h); "" for dir.
-std::string writePlots(const std::string& dir, const Scenario& scenario,
-                       const std::vector<StudyRun>& runs, const std::string& shown_dir = "");
+std::string writePlots(const std::string& dir, const Scenario& scenario, const std::vector<StudyRun>& runs,
+                       const std::string& shown_dir = "");
 
 // A few lines for a person: outcome, hops, final apex, settling times and
 // the analyses; a table for a comparison.

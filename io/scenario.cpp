@@ -85,15 +85,14 @@ const std::vector<ParamSpec>& apexSpecs(ModelType type) {
       {"vx", Unit::MeterPerSecond, 0.0, -50.0, 50.0, true, true, "forward CoM speed at apex"},
       {"trunk_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
        "trunk angle phi from +x, 90deg upright"},
-      {"trunk_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true,
-       "trunk angular rate at apex"},
+      {"trunk_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "trunk angular rate at apex"},
   };
   static const std::vector<ParamSpec> xtslip = [] {
     std::vector<ParamSpec> specs = tslip;
     specs.push_back({"leg_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
                      "leg angle phi_l (foot to hip) from +x, 90deg vertical"});
-    specs.push_back({"leg_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true,
-                     "leg angular rate at apex"});
+    specs.push_back(
+        {"leg_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "leg angular rate at apex"});
     return specs;
   }();
   return type == ModelType::Xtslip ? xtslip : tslip;
@@ -140,8 +139,14 @@ std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
   std::vector<ParamSpec> specs(layout.size());
   const auto put = [&](int index, Unit unit, double lo, double hi, bool closed) {
     if (index >= 0)
-      specs[static_cast<std::size_t>(index)] = {"fixed_point", unit, kNoDefault, lo, hi, closed,
-                                                closed, layout.names[static_cast<std::size_t>(index)]};
+      specs[static_cast<std::size_t>(index)] = {"fixed_point",
+                                                unit,
+                                                kNoDefault,
+                                                lo,
+                                                hi,
+                                                closed,
+                                                closed,
+                                                layout.names[static_cast<std::size_t>(index)]};
   };
   put(layout.y, Unit::Meter, 0.0, 100.0, true);
   put(layout.phi, Unit::Radian, 0.0, kPi, false);
@@ -176,8 +181,8 @@ struct ExpectSchema {
 
 const std::vector<ExpectSchema>& expectSchemas() {
   static const TextSpec metric{"metric", true, "", allMetricNames()};
-  static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf, kInf, false, false,
-                              "bound on the metric"};
+  static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf,
+                              kInf,   false,      false,      "bound on the metric"};
   static const TextSpec variant{"variant", false, "", {}};
   static const TextSpec at{"at", false, "", {}};
   static const std::vector<ExpectSchema> schemas = {
@@ -208,9 +213,7 @@ std::string join(const std::vector<std::string>& names) {
   return text;
 }
 
-std::string componentList(ModelType type) {
-  return "[" + join(apexLayoutOf(type).names) + "]";
-}
+std::string componentList(ModelType type) { return "[" + join(apexLayoutOf(type).names) + "]"; }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -236,8 +239,7 @@ std::string representationProblem(const std::string& text) {
 }
 
 std::optional<double> parsePlain(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos)
-    return std::nullopt;
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
@@ -246,20 +248,23 @@ std::optional<double> parsePlain(const std::string& text) {
 
 std::string expectedForm(Unit unit) {
   switch (unit) {
-    case Unit::Radian: return "a number in rad, or in degrees with suffix deg (e.g. 110deg)";
+    case Unit::Radian:
+      return "a number in rad, or in degrees with suffix deg (e.g. 110deg)";
     case Unit::RadianPerSecond:
       return "a number in rad/s, or in degrees with suffix deg/s (e.g. 50deg/s)";
-    case Unit::None: return "a plain number";
-    case Unit::Count: return "an integer";
-    default: return std::string("a plain number in SI units (") + unitSymbol(unit) + ")";
+    case Unit::None:
+      return "a plain number";
+    case Unit::Count:
+      return "an integer";
+    default:
+      return std::string("a plain number in SI units (") + unitSymbol(unit) + ")";
   }
 }
 
 bool isXmlName(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
   return true;
 }
 
@@ -338,9 +343,8 @@ class Reader {
     checkAttributes(root, {"name"});
     s.name = text(root, {"name", true, "", {}});
     if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
-    const Children c =
-        children(root, {"description", "model", "control", "initial", "simulate", "output",
-                        "analysis", "compare", "sweep", "expect"});
+    const Children c = children(root, {"description", "model", "control", "initial", "simulate", "output",
+                                       "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
     s.control = control(find(c, "control"), s.model.type);
@@ -352,8 +356,7 @@ class Reader {
     std::vector<std::string> variant_names;
     if (const XMLElement* compare = find(c, "compare")) {
       if (find(c, "sweep"))
-        failElem(root, "has both <compare> and <sweep>; a scenario is a comparison or a map",
-                 compare);
+        failElem(root, "has both <compare> and <sweep>; a scenario is a comparison or a map", compare);
       for (const XMLElement* v : variants(compare)) variant_names.push_back(v->Attribute("name"));
     }
     if (const XMLElement* sw = find(c, "sweep")) s.sweep = sweep(sw);
@@ -433,8 +436,7 @@ class Reader {
       if (std::strcmp(p->Name(), "parameter") != 0)
         failElem(e, "unknown element <" + quotedForMessage(p->Name()) + ">; allowed: parameter", p);
       o.parameters.push_back(sweepParameter(p));
-      if (!paths.insert(o.parameters.back().path).second)
-        failAttr(p, "path", "this path is already swept");
+      if (!paths.insert(o.parameters.back().path).second) failAttr(p, "path", "this path is already swept");
     }
     if (o.parameters.empty()) failElem(e, "needs at least one <parameter>");
     return o;
@@ -463,13 +465,15 @@ class Reader {
       return;
     }
     if (x.kind == "settling_time")
-      failElem(e, "a sweep checks metrics at grid points; use <near>, <less> or <greater> with "
-                  "metric=\"settling_time.*\" and at=\"...\"");
+      failElem(e,
+               "a sweep checks metrics at grid points; use <near>, <less> or <greater> with "
+               "metric=\"settling_time.*\" and at=\"...\"");
     bool swept = false;
     for (const auto& m : o.metrics) swept = swept || m == x.metric;
     if (!swept)
       failAttr(e, "metric", inQuotes(x.metric) + " is not among the sweep's metrics: " + join(o.metrics));
-    if (x.at.empty()) failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
+    if (x.at.empty())
+      failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
     if (x.at == "all") {
       x.at_all = true;
       return;
@@ -478,7 +482,9 @@ class Reader {
     for (const std::string& word : words(x.at)) {
       const std::size_t eq = word.rfind('=');
       std::size_t a = 0;
-      while (a < o.parameters.size() && (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq))) ++a;
+      while (a < o.parameters.size() &&
+             (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq)))
+        ++a;
       if (a == o.parameters.size())
         failAttr(
             e, "at",
@@ -495,7 +501,9 @@ class Reader {
       const std::vector<double>& values = o.parameters[a].values;
       if (std::isnan(wanted[a])) failAttr(e, "at", "gives no value for " + o.parameters[a].path);
       std::size_t k = 0;
-      while (k < values.size() && std::fabs(values[k] - wanted[a]) > 1e-9 * std::max(1.0, std::fabs(values[k]))) ++k;
+      while (k < values.size() &&
+             std::fabs(values[k] - wanted[a]) > 1e-9 * std::max(1.0, std::fabs(values[k])))
+        ++k;
       if (k == values.size()) return;
       point = point * values.size() + k;
     }
@@ -600,8 +608,7 @@ class Reader {
   }
 
   // "<where>: <element> attr: what"
-  [[noreturn]] void failAttr(const XMLElement* e, const std::string& attr,
-                             const std::string& what) const {
+  [[noreturn]] void failAttr(const XMLElement* e, const std::string& attr, const std::string& what) const {
     throw ScenarioError(where(e, attr) + ": <" + quotedForMessage(e->Name()) + "> " + quotedForMessage(attr) +
                         ": " + what);
   }
@@ -616,8 +623,7 @@ class Reader {
     for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
       bool known = false;
       for (const auto& name : allowed) known = known || name == a->Name();
-      if (!known)
-        failAttr(e, a->Name(), std::string("unknown attribute; allowed: ") + join(allowed));
+      if (!known) failAttr(e, a->Name(), std::string("unknown attribute; allowed: ") + join(allowed));
     }
   }
 
@@ -677,8 +683,10 @@ class Reader {
         failAttr(e, spec.name, got + "; an angular rate in degrees is written with suffix deg/s");
       if (spec.unit != Unit::Radian && spec.unit != Unit::RadianPerSecond)
         failAttr(e, spec.name,
-                 got + ", but \"deg\" is allowed only on angles and angular rates; this value "
-                       "is in " + unitSymbol(spec.unit) + ", write " + expectedForm(spec.unit));
+                 got +
+                     ", but \"deg\" is allowed only on angles and angular rates; this value "
+                     "is in " +
+                     unitSymbol(spec.unit) + ", write " + expectedForm(spec.unit));
       text.resize(text.size() - (deg_s ? 5 : 3));
       scale = kPi / 180.0;
     }
@@ -686,14 +694,16 @@ class Reader {
       failAttr(e, spec.name, got + ": " + problem);
     const std::optional<double> plain = parsePlain(text);
     if (!plain)
-      failAttr(e, spec.name, "malformed number, " + got + "; expected " + expectedForm(spec.unit) +
-                                 (spec.list ? ", or a list of them separated by blanks" : ""));
+      failAttr(e, spec.name,
+               "malformed number, " + got + "; expected " + expectedForm(spec.unit) +
+                   (spec.list ? ", or a list of them separated by blanks" : ""));
     const double value = *plain * scale;
     if (spec.unit == Unit::Count && value != std::floor(value))
       failAttr(e, spec.name, "must be an integer, " + got);
     if (!spec.inRange(value))
-      failAttr(e, spec.name, std::string(spec.list ? "each element " : "") + "must be in " +
-                                 spec.rangeText() + ", got " + formatValue(spec, value));
+      failAttr(e, spec.name,
+               std::string(spec.list ? "each element " : "") + "must be in " + spec.rangeText() + ", got " +
+                   formatValue(spec, value));
     return value;
   }
 
@@ -775,10 +785,9 @@ class Reader {
     }
     const Children c = children(e, {"trunk", "leg", "gravity"});
     const ParamValues trunk =
-        read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type),
-                                            {{"mass", p.trunk.mass},
-                                             {"inertia", p.trunk.inertia},
-                                             {"hip_to_com", p.trunk.hip_to_com}}))
+        read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type), {{"mass", p.trunk.mass},
+                                                                      {"inertia", p.trunk.inertia},
+                                                                      {"hip_to_com", p.trunk.hip_to_com}}))
             .numbers;
     p.trunk = {trunk.at("mass"), trunk.at("inertia"), trunk.at("hip_to_com")};
     p.gravity = read(find(c, "gravity"), gravityParamSpecs()).numbers.at("g");
@@ -816,8 +825,7 @@ class Reader {
     if (e) {
       if (p.type == ModelType::Tslip)
         for (const char* name : {"mass", "inertia", "hip_to_com"})
-          if (e->Attribute(name))
-            failAttr(e, name, "the TSLIP leg is massless; use <model type=\"xtslip\">");
+          if (e->Attribute(name)) failAttr(e, name, "the TSLIP leg is massless; use <model type=\"xtslip\">");
       std::vector<std::string> allowed;
       for (const auto& s : specs) allowed.push_back(s.name);
       checkAttributes(e, allowed);
@@ -863,13 +871,12 @@ class Reader {
           bound = "above the leg's hip_to_com";
           value = p.leg.rest_length;
         }
-        failAttr(e, attr, "must be in " + range.rangeText() + " (" + bound + "), got " +
-                              formatValue(range, value));
+        failAttr(e, attr,
+                 "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
       }
     }
-    p.leg.stiffness = given.count("stiffness")
-                          ? v.at("stiffness")
-                          : stiffnessFromRelative(v.at("relative_stiffness"), p);
+    p.leg.stiffness =
+        given.count("stiffness") ? v.at("stiffness") : stiffnessFromRelative(v.at("relative_stiffness"), p);
   }
 
   std::map<Slot, LawChoice> control(const XMLElement* e, ModelType type) const {
@@ -881,8 +888,9 @@ class Reader {
       c = children(e, names);
     }
     if (const XMLElement* flight = find(c, slotName(Slot::FlightHip)); flight && type == ModelType::Tslip)
-      failElem(flight, "the TSLIP leg is massless and placed without a hip torque in flight; "
-                       "flight_hip applies to <model type=\"xtslip\">");
+      failElem(flight,
+               "the TSLIP leg is massless and placed without a hip torque in flight; "
+               "flight_hip applies to <model type=\"xtslip\">");
     std::map<Slot, LawChoice> laws;
     for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)), type);
     return laws;
@@ -891,7 +899,8 @@ class Reader {
   LawChoice law(Slot slot, const XMLElement* e, ModelType type) const {
     if (!e) {
       const LawEntry* entry = findLaw(slot, defaultLawName(slot));
-      if (!entry) throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
+      if (!entry)
+        throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
       return {entry->name, read(nullptr, entry->params).numbers};
     }
     checkAttributes(e, {});
@@ -919,9 +928,10 @@ class Reader {
     for (const char* name : {"weights", "gain", "reference"}) {
       const std::vector<double>& list = law.params.list(name);
       if (!list.empty() && list.size() != n)
-        failAttr(e, name, "needs " + std::to_string(n) + " values, one per state [" +
-                              LqrVpp::controlledStates(layout) + "] of the " +
-                              modelTypeName(type) + " model, got " + std::to_string(list.size()));
+        failAttr(e, name,
+                 "needs " + std::to_string(n) + " values, one per state [" +
+                     LqrVpp::controlledStates(layout) + "] of the " + modelTypeName(type) + " model, got " +
+                     std::to_string(list.size()));
     }
   }
 
@@ -932,8 +942,7 @@ class Reader {
   // points where the scenario's leg placement law puts it at this apex (it
   // reads only the CoM velocity); the XTSLIP leg has its own angle in the
   // apex state. Geometry: apexFootHeight, bodies/parameters.h.
-  void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element,
-                        const Scenario& s) const {
+  void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element, const Scenario& s) const {
     const ParamSpec angle{"", Unit::Radian, 0, 0, 0, true, true, ""};
     double dir_y = -1;
     std::string leg;
@@ -950,8 +959,7 @@ class Reader {
       const auto law = entry->make_leg_placement(choice.params, LawContext{s.model});
       const Direction2 d = law->footDirection(SignalView(apex, law->sensors()));
       dir_y = d.y;
-      leg = "placed by <" + choice.name + "> at leg angle " +
-            formatValue(angle, std::atan2(-d.y, -d.x));
+      leg = "placed by <" + choice.name + "> at leg angle " + formatValue(angle, std::atan2(-d.y, -d.x));
     } else {
       leg = "at leg_angle " + formatValue(angle, s.initial.phi_leg);
     }
@@ -963,15 +971,15 @@ class Reader {
     const std::string range =
         "must be in " + height.rangeText() + ", got " + formatValue(height, s.initial.y);
     const std::string reason = "the foot of the leg (rest length " +
-                               formatValue(height, s.model.leg.rest_length) + " m, " + leg +
-                               ") would be " + formatValue(height, -clearance) +
+                               formatValue(height, s.model.leg.rest_length) + " m, " + leg + ") would be " +
+                               formatValue(height, -clearance) +
                                " m below the ground at this apex, and the hopper could not start";
     const XMLElement* apex = initial_element ? initial_element->FirstChildElement("apex") : nullptr;
     if (apex) failAttr(apex, "height", range + ": " + reason);
     const XMLElement* at = initial_element ? initial_element : root;
     throw ScenarioError(where(at) + ": <" + at->Name() +
-                        "> initial apex height (the default, no <apex height> given): " + range +
-                        ": " + reason);
+                        "> initial apex height (the default, no <apex height> given): " + range + ": " +
+                        reason);
   }
 
   // The apex state of the model type: XTSLIP adds the leg angle and rate
@@ -1019,8 +1027,9 @@ class Reader {
     checkNoText(e);
     const std::string outcome = text(e, {"outcome", false, "", finalOutcomeNames()});
     if (!outcome.empty() && !sweep_options.parameters.empty())
-      failAttr(e, "outcome", "not for a sweep: each grid point's outcome is in sweep.csv, and a "
-                             "check at a failed point fails");
+      failAttr(e, "outcome",
+               "not for a sweep: each grid point's outcome is in sweep.csv, and a "
+               "check at a failed point fails");
     if (!outcome.empty()) {
       Expectation x;
       x.kind = "outcome";
@@ -1064,8 +1073,9 @@ class Reader {
     if (const char* raw = e->Attribute("fixed_point")) {
       const std::vector<std::string> parts = words(raw);
       if (parts.size() != specs.size())
-        failAttr(e, "fixed_point", "needs " + std::to_string(specs.size()) + " values " +
-                                       componentList(type) + ", got " + std::to_string(parts.size()));
+        failAttr(e, "fixed_point",
+                 "needs " + std::to_string(specs.size()) + " values " + componentList(type) + ", got " +
+                     std::to_string(parts.size()));
       for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
     }
     const Children c = children(e, {"stability", "robustness", "vpp_estimate"});
@@ -1073,22 +1083,21 @@ class Reader {
       o.stability = true;
       std::vector<std::string> holdable = {""};
       for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
-      const Values v = read(st, stabilitySpecs(),
-                            {{"hold", false, "", holdable},
-                             {"exclude_neutral", false, "false", {"true", "false"}}});
+      const Values v =
+          read(st, stabilitySpecs(),
+               {{"hold", false, "", holdable}, {"exclude_neutral", false, "false", {"true", "false"}}});
       o.steps = v.numbers.list("steps");
       o.hold = v.texts.at("hold");
       o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
       if (!o.steps.empty() && o.steps.size() != specs.size())
-        failAttr(st, "steps", "needs " + std::to_string(specs.size()) +
-                                  " values, one per apex component " + componentList(type));
+        failAttr(st, "steps",
+                 "needs " + std::to_string(specs.size()) + " values, one per apex component " +
+                     componentList(type));
     }
     if (const XMLElement* ve = find(c, "vpp_estimate")) {
       static const std::vector<ParamSpec> specs = {
-          {"min_force", Unit::Newton, 50.0, 0.0, 1e6, true, true,
-           "GRFs weaker than this are left out"},
-          {"skip_hops", Unit::Count, 1, 0, 1e6, true, true,
-           "stances of the first hops left out"},
+          {"min_force", Unit::Newton, 50.0, 0.0, 1e6, true, true, "GRFs weaker than this are left out"},
+          {"skip_hops", Unit::Count, 1, 0, 1e6, true, true, "stances of the first hops left out"},
       };
       const ParamValues v = read(ve, specs).numbers;
       o.vpp_estimate = true;
@@ -1121,11 +1130,14 @@ class Reader {
       }
     }
     // maxSearchProbes stops counting a scan at 1e15 points.
-    const auto count = [](long long n) { return n >= 1000000000000000LL ? "1e15 or more" : std::to_string(n); };
+    const auto count = [](long long n) {
+      return n >= 1000000000000000LL ? "1e15 or more" : std::to_string(n);
+    };
     if (total > kMaxRobustnessProbes)
-      failAttr(e, attribute, "the three searches could need " + count(total) + " probes, more than the budget of " +
-                                 std::to_string(kMaxRobustnessProbes) + " (" + attribute + " asks for " +
-                                 count(worst) + "); use a larger step or tolerance");
+      failAttr(e, attribute,
+               "the three searches could need " + count(total) + " probes, more than the budget of " +
+                   std::to_string(kMaxRobustnessProbes) + " (" + attribute + " asks for " + count(worst) +
+                   "); use a larger step or tolerance");
   }
 
   // A <parameter> of a <sweep>: path@attr and either from/to/steps or values.
@@ -1211,8 +1223,9 @@ class Reader {
       // A window [above, below) that is empty can never be met.
       const ParamSpec& above = schema.numbers.back();
       if (x.above >= x.below)
-        failAttr(e, "above", "must be less than below (" + formatValue(above, x.below) +
-                                 " s), got " + formatValue(above, x.above));
+        failAttr(e, "above",
+                 "must be less than below (" + formatValue(above, x.below) + " s), got " +
+                     formatValue(above, x.above));
     } else {
       x.value = n.at("than");
     }
@@ -1319,7 +1332,8 @@ XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::strin
   for (const tinyxml2::XMLNode* n = doc.FirstChild(); n; n = n->NextSibling())
     if (const tinyxml2::XMLText* stray = n->ToText())
       throw ScenarioError(name_for_messages + ":" + std::to_string(stray->GetLineNum()) + ": text \"" +
-                          quotedForMessage(stray->Value()) + "\" outside <scenario>; a file holds one element");
+                          quotedForMessage(stray->Value()) +
+                          "\" outside <scenario>; a file holds one element");
   return root;
 }
 
@@ -1453,8 +1467,10 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
     std::string shape;
     for (const SweepParameter& p : sweep.parameters) {
       shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
-      if (total > kMaxSweepPoints / p.values.size()) total = kMaxSweepPoints + 1;
-      else total *= p.values.size();
+      if (total > kMaxSweepPoints / p.values.size())
+        total = kMaxSweepPoints + 1;
+      else
+        total *= p.values.size();
     }
     if (total > kMaxSweepPoints)
       throw ScenarioError(name_for_messages + ":" +
@@ -1469,7 +1485,8 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
         rest /= sweep.parameters[a].values.size();
       }
       SweepGridPoint point;
-      for (std::size_t a = 0; a < index.size(); ++a) point.values.push_back(sweep.parameters[a].values[index[a]]);
+      for (std::size_t a = 0; a < index.size(); ++a)
+        point.values.push_back(sweep.parameters[a].values[index[a]]);
       point.scenario = readSweepPoint(reader, root, sweep, index, name_for_messages);
       sweep.points.push_back(std::move(point));
     }

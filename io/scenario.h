@@ -31,9 +31,9 @@ using IntegratorKind = Integrator;
 const char* integratorName(IntegratorKind k);
 
 struct SimulateOptions {
-  int hops = 20;            // stop after this many apex-to-apex hops
-  double max_time = 60.0;   // s, stop at this time at the latest
-  double accuracy = 1e-8;   // relative accuracy of the integration
+  int hops = 20;           // stop after this many apex-to-apex hops
+  double max_time = 60.0;  // s, stop at this time at the latest
+  double accuracy = 1e-8;  // relative accuracy of the integration
   IntegratorKind integrator = IntegratorKind::Dop853;
 };
 
@@ -46,21 +46,21 @@ struct OutputOptions {
 // "settling_time".
 struct Expectation {
   std::string kind;
-  std::string variant;      // <compare>: the variant it checks
+  std::string variant;  // <compare>: the variant it checks
   // <sweep>: the grid point it checks (index into sweep.points), or every
   // point when at_all.
-  std::string at;           // as written: "all" or "path@attr=value ..."
+  std::string at;  // as written: "all" or "path@attr=value ..."
   int at_point = -1;
   bool at_all = false;
-  std::string metric;       // metric name (near / less / greater)
-  std::string outcome;      // expected outcome name (outcome)
-  std::string signal;       // settling_time: trunk_angle, vx or trunk_rate
-  double value = 0;         // near: expected value; less/greater: bound
-  double tolerance = 0;     // near
-  double fraction = 0.05;   // settling_time
-  double below = 0;         // settling_time: upper bound (s)
-  double above = 0;         // settling_time: lower bound (s), 0: none
-  int line = 0;             // where it was written, for messages
+  std::string metric;      // metric name (near / less / greater)
+  std::string outcome;     // expected outcome name (outcome)
+  std::string signal;      // settling_time: trunk_angle, vx or trunk_rate
+  double value = 0;        // near: expected value; less/greater: bound
+  double tolerance = 0;    // near
+  double fraction = 0.05;  // settling_time
+  double below = 0;        // settling_time: upper bound (s)
+  double above = 0;        // settling_time: lower bound (s), 0: none
+  int line = 0;            // where it was written, for messages
 };
 
 // <analysis>: studies of the apex return map ([P1] 2.2.2, 2.5).
@@ -70,16 +70,16 @@ struct AnalysisOptions {
   // height, or the initial apex height without one.
   std::vector<double> fixed_point;
   bool refine = true;
-  double accuracy = 1e-10;      // integration accuracy of the map
-  bool stability = false;       // <stability/>
-  std::vector<double> steps;    // finite-difference steps; empty: defaults
-  std::string hold;             // apex component held in the fixed-point search; "": none
-  bool exclude_neutral = false; // the eigenvalue nearest 1 is the gait family's, not in lambda_max
-  bool vpp_estimate = false;    // <vpp_estimate/>
-  double vpp_min_force = 50.0;  // N: weaker GRFs have no reliable line
-  int vpp_skip_hops = 1;        // stances of the first hops left out (transients)
-  bool robustness = false;      // <robustness/>
-  ParamValues robustness_params;// <robustness> attributes, SI (see robustnessSpecs)
+  double accuracy = 1e-10;        // integration accuracy of the map
+  bool stability = false;         // <stability/>
+  std::vector<double> steps;      // finite-difference steps; empty: defaults
+  std::string hold;               // apex component held in the fixed-point search; "": none
+  bool exclude_neutral = false;   // the eigenvalue nearest 1 is the gait family's, not in lambda_max
+  bool vpp_estimate = false;      // <vpp_estimate/>
+  double vpp_min_force = 50.0;    // N: weaker GRFs have no reliable line
+  int vpp_skip_hops = 1;          // stances of the first hops left out (transients)
+  bool robustness = false;        // <robustness/>
+  ParamValues robustness_params;  // <robustness> attributes, SI (see robustnessSpecs)
 };
 
 struct Variant;
@@ -87,13 +87,13 @@ struct SweepGridPoint;
 
 // <sweep>: one axis per <parameter>.
 struct SweepParameter {
-  std::string path;             // "control/leg_placement/vbla@mu"
-  std::vector<double> values;   // SI
+  std::string path;            // "control/leg_placement/vbla@mu"
+  std::vector<double> values;  // SI
   // Each value as the grid point's reader sees it: a word of values= as
   // written ("10deg"), so that the attribute's own unit rules apply to it;
   // from/to/steps: from as written for the first value, the others in SI.
   std::vector<std::string> texts;
-  bool angle = false;           // written in degrees
+  bool angle = false;  // written in degrees
   int line = 0;
 };
 
@@ -119,21 +119,21 @@ constexpr std::size_t kMaxAttributesPerElement = 64;
 struct SweepOptions {
   std::vector<SweepParameter> parameters;  // empty: no sweep
   std::vector<std::string> metrics;
-  unsigned threads = 0;                    // 0: every core
-  std::vector<SweepGridPoint> points;      // grid order, first parameter slowest
+  unsigned threads = 0;                // 0: every core
+  std::vector<SweepGridPoint> points;  // grid order, first parameter slowest
 };
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::string file;                  // path it was read from ("" for built-ins)
+  std::string file;  // path it was read from ("" for built-ins)
   ModelParams model;
-  std::map<Slot, LawChoice> control; // every slot present (default "none"/"fixed")
-  ApexState initial;                 // SI, radians
+  std::map<Slot, LawChoice> control;  // every slot present (default "none"/"fixed")
+  ApexState initial;                  // SI, radians
   SimulateOptions simulate;
   OutputOptions output;
   AnalysisOptions analysis;
-  std::vector<Variant> variants;     // <compare>: empty when there is none
+  std::vector<Variant> variants;  // <compare>: empty when there is none
   SweepOptions sweep;
   std::vector<Expectation> expects;
 };

@@ -126,7 +126,8 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
   if (!sc.analysis.hold.empty()) {
     const Eigen::VectorXd initial = apexVector(sc.initial, layout);
     for (std::size_t i = 0; i < layout.names.size(); ++i)
-      if (layout.names[i] == sc.analysis.hold) nominal[static_cast<Eigen::Index>(i)] = initial[static_cast<Eigen::Index>(i)];
+      if (layout.names[i] == sc.analysis.hold)
+        nominal[static_cast<Eigen::Index>(i)] = initial[static_cast<Eigen::Index>(i)];
   }
   return nominal;
 }

@@ -63,9 +63,9 @@ struct StudyOptions {
 StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress = Progress::Mode::Quiet);
 
 struct StudyRun {
-  std::string name;              // the variant's name; the scenario's name without <compare>
-  Scenario scenario;             // the configuration studied
-  std::string setup_failure;     // the LQR design failed: nothing was simulated or analysed
+  std::string name;           // the variant's name; the scenario's name without <compare>
+  Scenario scenario;          // the configuration studied
+  std::string setup_failure;  // the LQR design failed: nothing was simulated or analysed
   std::optional<LqrDesign> lqr;
   bool simulated = false;
   RunResult run;

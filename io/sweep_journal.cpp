@@ -55,11 +55,16 @@ bool parseNumber(const std::string& text, double& v) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '\\') out += "\\\\";
-    else if (c == '\t') out += "\\t";
-    else if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else out += c;
+    if (c == '\\')
+      out += "\\\\";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else
+      out += c;
   }
   return out;
 }
@@ -73,11 +78,20 @@ bool unescape(const std::string& s, std::string& out) {
     }
     if (++i == s.size()) return false;
     switch (s[i]) {
-      case '\\': out += '\\'; break;
-      case 't': out += '\t'; break;
-      case 'n': out += '\n'; break;
-      case 'r': out += '\r'; break;
-      default: return false;
+      case '\\':
+        out += '\\';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      default:
+        return false;
     }
   }
   return true;
@@ -155,9 +169,14 @@ std::string recordProblem(const JournalRecord& r) {
   // Every ok run has these (analysis/metrics.cpp; lambda_max only when the
   // stability analysis succeeded, else the point is no_stability); the
   // others, a settling time or a robustness limit, may be undefined (NaN).
-  static const std::vector<std::string> always_finite = {
-      "hops", "t_end", "final_apex.y", "final_apex.phi", "final_apex.vx", "final_apex.phidot",
-      "max_trunk_deviation", "lambda_max"};
+  static const std::vector<std::string> always_finite = {"hops",
+                                                         "t_end",
+                                                         "final_apex.y",
+                                                         "final_apex.phi",
+                                                         "final_apex.vx",
+                                                         "final_apex.phidot",
+                                                         "max_trunk_deviation",
+                                                         "lambda_max"};
   const auto& p = r.point;
   bool known = false;
   for (const std::string& o : outcomes) known = known || o == p.outcome;
@@ -187,8 +206,7 @@ void syncDirectory(const std::string& dir) {
 }  // namespace
 
 std::string sweepFingerprint(const Scenario& sc, const std::vector<std::string>& overrides) {
-  if (sc.file.empty())
-    throw std::invalid_argument("a sweep journal needs a scenario read from a file");
+  if (sc.file.empty()) throw std::invalid_argument("a sweep journal needs a scenario read from a file");
   // Read with the scenario reader's own bounds: the file may have been
   // replaced (by a FIFO, a device) since it was read.
   const std::string bytes = readScenarioBytes(sc.file);
@@ -214,7 +232,8 @@ std::string journalLine(const JournalRecord& r) {
   std::string values;
   for (double v : r.point.values) values += (values.empty() ? "" : ",") + number(v);
   std::string metrics;
-  for (const auto& [name, v] : r.point.metrics) metrics += (metrics.empty() ? "" : ",") + name + "=" + number(v);
+  for (const auto& [name, v] : r.point.metrics)
+    metrics += (metrics.empty() ? "" : ",") + name + "=" + number(v);
   return sealed(std::to_string(r.index) + '\t' + values + '\t' + r.point.outcome + '\t' + metrics + '\t' +
                 escape(r.point.reason));
 }
@@ -272,7 +291,8 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
       throw ScenarioError(path_ + ": is not a regular file; remove it or use another --out");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno == EWOULDBLOCK)
-        throw ScenarioError(path_ + ": in use by another vppsim sweep (it holds the file's lock); "
+        throw ScenarioError(path_ +
+                            ": in use by another vppsim sweep (it holds the file's lock); "
                             "let it finish or stop it first");
       // Some cluster filesystems have no locks (Lustre without -o flock):
       // the sweep still works, the guard against a second writer does not.
@@ -302,10 +322,11 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
       throw ScenarioError(path_ + ":1: is not a vppsim sweep journal of this version (" + kFormat +
                           "); move it away or use another --out");
     if (fields[1] != fingerprint || fields[2] != std::to_string(points))
-      throw ScenarioError(path_ + ": belongs to another sweep (fingerprint " + fields[1] + " with " + fields[2] +
-                          " points; this one is " + fingerprint + " with " + std::to_string(points) +
-                          "): the scenario file, the --set overrides or the grid differ. Rerun the same "
-                          "command to resume it, or delete the journal (or use another --out) to start again");
+      throw ScenarioError(
+          path_ + ": belongs to another sweep (fingerprint " + fields[1] + " with " + fields[2] +
+          " points; this one is " + fingerprint + " with " + std::to_string(points) +
+          "): the scenario file, the --set overrides or the grid differ. Rerun the same "
+          "command to resume it, or delete the journal (or use another --out) to start again");
 
     // Records, one per line. A damaged line may only be the start of the
     // tail the last kill left behind: nothing valid may follow it.
@@ -339,8 +360,9 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
         throw ScenarioError(where + "grid index " + std::to_string(record.index) + " outside the " +
                             std::to_string(points) + " points of the sweep");
       } else if (!line_of_index.emplace(record.index, line_number).second) {
-        throw ScenarioError(where + "repeats grid point " + std::to_string(record.index) + " (first on line " +
-                            std::to_string(line_of_index[record.index]) + "); delete the journal to start again");
+        throw ScenarioError(where + "repeats grid point " + std::to_string(record.index) +
+                            " (first on line " + std::to_string(line_of_index[record.index]) +
+                            "); delete the journal to start again");
       } else {
         records_.push_back(std::move(record));
       }

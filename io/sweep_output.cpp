@@ -32,7 +32,6 @@ std::string csvField(const std::string& s) {
   return q + '"';
 }
 
-
 void validate(const SweepResult& r) {
   if (r.axes.empty()) throw std::invalid_argument("sweep result: no axis");
   std::size_t count = 1;
@@ -47,8 +46,8 @@ void validate(const SweepResult& r) {
     const SweepPoint& p = r.points[i];
     const std::string where = "sweep result: point " + std::to_string(i);
     if (p.values.size() != r.axes.size())
-      throw std::invalid_argument(where + " has " + std::to_string(p.values.size()) +
-                                  " values for " + std::to_string(r.axes.size()) + " axes");
+      throw std::invalid_argument(where + " has " + std::to_string(p.values.size()) + " values for " +
+                                  std::to_string(r.axes.size()) + " axes");
     // Grid order, first axis slowest: the last axis is the fastest digit.
     std::size_t rest = i;
     for (std::size_t a = r.axes.size(); a-- > 0;) {
@@ -62,7 +61,8 @@ void validate(const SweepResult& r) {
     if (p.outcome.empty()) throw std::invalid_argument(where + " has no outcome");
     if (p.outcome != "ok") continue;
     for (const std::string& m : r.metrics)
-      if (p.metrics.count(m) == 0) throw std::invalid_argument(where + " is ok but has no metric '" + m + "'");
+      if (p.metrics.count(m) == 0)
+        throw std::invalid_argument(where + " is ok but has no metric '" + m + "'");
   }
 }
 
@@ -89,8 +89,8 @@ std::string fileStem(const std::string& m) {
   if (m.empty()) throw std::invalid_argument("sweep result: empty metric name");
   std::string s;
   for (char c : m) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
     if (!ok)
       throw std::invalid_argument("sweep result: metric name '" + m +
                                   "' is not made of letters, digits, '_' and '.'");
@@ -137,15 +137,15 @@ std::string heatMapScript(const SweepResult& r, const std::string& m, const std:
        "set output "
     << gpString(png) << "\nset view map\nset pm3d at b\nunset surface\nunset key\n"
     << "set autoscale xfix\nset autoscale yfix\n"
-    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel "
-    << gpString(axisLabel(r.axes[1])) << "\n";
+    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(axisLabel(r.axes[1]))
+    << "\n";
   if (m == "lambda_max") {
     // The contour is drawn on |lambda_max| so that it is the unit-circle
     // boundary whatever the sign of the dominant eigenvalue.
     g << "set title " << gpString(metricTitle(m) + ", black line: |lambda_max| = 1") << "\n"
       << "set contour base\nset cntrparam levels discrete 1\nset cntrlabel onecolor\n"
-      << "splot " << gpString(data) << " using 1:2:3 with pm3d nocontour, \\\n      "
-      << gpString(data) << " using 1:2:(abs($3)) with lines lw 2 lc rgb 'black' nosurface\n";
+      << "splot " << gpString(data) << " using 1:2:3 with pm3d nocontour, \\\n      " << gpString(data)
+      << " using 1:2:(abs($3)) with lines lw 2 lc rgb 'black' nosurface\n";
   } else {
     g << "set title " << gpString(metricTitle(m)) << "\n"
       << "splot " << gpString(data) << " using 1:2:3 with pm3d\n";
@@ -160,8 +160,8 @@ std::string lineScript(const SweepResult& r, const std::string& m, const std::st
        "set terminal pngcairo size 900,600 noenhanced font ',10'\n"
        "set output "
     << gpString(png) << "\nset grid\nunset key\n"
-    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel "
-    << gpString(metricTitle(m)) << "\nset title " << gpString(metricTitle(m)) << "\n"
+    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(metricTitle(m))
+    << "\nset title " << gpString(metricTitle(m)) << "\n"
     << "plot " << gpString(data) << " using 1:2 with linespoints pt 7\n";
   return g.str();
 }
@@ -219,7 +219,8 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const 
     const std::string png = "sweep_" + stems[k] + ".png";
     writeFileAtomically((d / data).string(), heat ? gridData(r, m) : lineData(r, m));
     outputs.push_back(png);
-    script += heat ? heatMapScript(r, m, data, plotTemporary(png)) : lineScript(r, m, data, plotTemporary(png));
+    script +=
+        heat ? heatMapScript(r, m, data, plotTemporary(png)) : lineScript(r, m, data, plotTemporary(png));
   }
   const std::string note = skipped.empty() ? "" : "no plot for " + skipped + ": no point has a value";
   if (script.empty()) return note;

@@ -68,7 +68,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const std::string& where) {
   const std::string at = where + ": grid point " + std::to_string(r.index);
   if (r.index >= sweep.points.size())
-    throw ScenarioError(at + " is outside the " + std::to_string(sweep.points.size()) + " points of the sweep");
+    throw ScenarioError(at + " is outside the " + std::to_string(sweep.points.size()) +
+                        " points of the sweep");
   if (r.point.values != sweep.points[r.index].values)
     throw ScenarioError(at + " has other parameter values than the grid");
   if (r.point.outcome != "ok") return;
@@ -107,7 +108,8 @@ class SweepState {
     // The display counts only what this run computes, so that its ETA is
     // not skewed by the points taken from the journal.
     const std::size_t left = sweep_.points.size() - resumed;
-    progress_ = std::make_unique<Progress>("sweep", left, left > 0 ? options.progress : Progress::Mode::Quiet);
+    progress_ =
+        std::make_unique<Progress>("sweep", left, left > 0 ? options.progress : Progress::Mode::Quiet);
   }
 
   // Grid indices still to compute, increasing.
@@ -193,7 +195,8 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
   // The coordinator computes too: its main thread only answers messages.
   std::thread local([&] {
     try {
-      while (const auto i = queue.take()) state->record(*i, studyPoint(sc.sweep.points[*i], sc.sweep.metrics));
+      while (const auto i = queue.take())
+        state->record(*i, studyPoint(sc.sweep.points[*i], sc.sweep.metrics));
     } catch (...) {
       queue.fail(std::current_exception());
     }
@@ -209,7 +212,8 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
           const std::string theirs = m.text.substr(std::string(kGreeting).size());
           if (!fingerprint.empty() && theirs != fingerprint)
             throw ScenarioError(who + " read another scenario (fingerprint " + theirs + ", rank 0 has " +
-                                fingerprint + "): every process needs the same scenario file and --set options");
+                                fingerprint +
+                                "): every process needs the same scenario file and --set options");
         } else {
           JournalRecord r;
           if (!parseJournalLine(m.text, r)) throw std::runtime_error(who + " sent a damaged result");
@@ -280,7 +284,8 @@ std::optional<SweepResult> runSweepJob(const Scenario& sc, const SweepRunOptions
   const std::unique_ptr<SweepTransport> transport = startMpiTransport();
   if (transport->size() == 1) return runSweep(sc, options);
   if (transport->rank() == 0 && options.threads > 1 && options.progress != Progress::Mode::Quiet)
-    std::fprintf(stderr, "vppsim: --threads is not used under MPI: every process computes one point at a time\n");
+    std::fprintf(stderr,
+                 "vppsim: --threads is not used under MPI: every process computes one point at a time\n");
   return runDistributedSweep(sc, options, *transport);
 }
 

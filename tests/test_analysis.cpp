@@ -184,9 +184,9 @@ TEST(AnalysisLqr, DesignedClosedLoopMatchesTheClosedLoopHopper) {
       for (const auto& w : r.eigen.values) nearest = std::min(nearest, std::abs(z - w));
       worst = std::max(worst, nearest);
     }
-    std::printf("[AnalysisLqr] mu %.2f: K = [%.6f %.6f %.6f], lambda_max %.9f vs %.9f, worst |dlambda| %.3g\n",
-                mu, d.lqr.K(0, 0), d.lqr.K(0, 1), d.lqr.K(0, 2), d.lqr.closed_loop.lambda_max,
-                r.eigen.lambda_max, worst);
+    std::printf(
+        "[AnalysisLqr] mu %.2f: K = [%.6f %.6f %.6f], lambda_max %.9f vs %.9f, worst |dlambda| %.3g\n", mu,
+        d.lqr.K(0, 0), d.lqr.K(0, 1), d.lqr.K(0, 2), d.lqr.closed_loop.lambda_max, r.eigen.lambda_max, worst);
     EXPECT_LT(worst, 1e-6);
   }
 }
@@ -224,12 +224,11 @@ TEST(AnalysisLqr, ExplicitGainReproducesTheDesignedRun) {
   options.trajectory = false;
   const StudyRun designed = runStudy(readScenarioText(xml, "lqr.xml"), options);
   ASSERT_TRUE(designed.lqr && designed.lqr->ok);
-  const std::vector<double>& gain =
-      designed.scenario.control.at(Slot::VppAdaptation).params.list("gain");
+  const std::vector<double>& gain = designed.scenario.control.at(Slot::VppAdaptation).params.list("gain");
   ASSERT_EQ(gain.size(), 3u);
   char text[200];
-  std::snprintf(text, sizeof text, "control/vpp_adaptation/lqr@gain=%.17g %.17g %.17g", gain[0],
-                gain[1], gain[2]);
+  std::snprintf(text, sizeof text, "control/vpp_adaptation/lqr@gain=%.17g %.17g %.17g", gain[0], gain[1],
+                gain[2]);
   const StudyRun given = runStudy(readScenarioText(xml, "lqr.xml", {parseOverride(text)}), options);
   EXPECT_FALSE(given.lqr);
   ASSERT_EQ(given.run.apexes.size(), designed.run.apexes.size());
@@ -261,9 +260,11 @@ TEST(AnalysisRunning, GaitFinderHoldsTheSpeedAndSetsTheNeutralEigenvalueAside) {
   s.exclude_neutral = true;
   const StabilityResult r = analyseStability(map, apex(1.1, kPi / 2, 3.0, 0.0), s);
   ASSERT_TRUE(r.ok) << r.failure;
-  std::printf("[AnalysisRunning] S* = [%.9f, %.9f, %.9f, %.9f], residual %.3g, neutral %.12f, "
-              "lambda_max %.6f\n", r.fixed_point[0], r.fixed_point[1], r.fixed_point[2],
-              r.fixed_point[3], r.residual, r.neutral.real(), r.eigen.lambda_max);
+  std::printf(
+      "[AnalysisRunning] S* = [%.9f, %.9f, %.9f, %.9f], residual %.3g, neutral %.12f, "
+      "lambda_max %.6f\n",
+      r.fixed_point[0], r.fixed_point[1], r.fixed_point[2], r.fixed_point[3], r.residual, r.neutral.real(),
+      r.eigen.lambda_max);
   EXPECT_EQ(r.fixed_point[tslip().vx], 3.0);
   EXPECT_LE(r.residual, 1e-9);
   EXPECT_NEAR(r.neutral.real(), 1.0, 1e-6);
@@ -273,11 +274,9 @@ TEST(AnalysisRunning, GaitFinderHoldsTheSpeedAndSetsTheNeutralEigenvalueAside) {
   // y* is the one at 3 m/s.
   StabilitySettings by_height = s;
   by_height.hold = tslip().y;
-  const StabilityResult h =
-      analyseStability(map, apex(r.fixed_point[0], kPi / 2, 2.9, 0.0), by_height);
+  const StabilityResult h = analyseStability(map, apex(r.fixed_point[0], kPi / 2, 2.9, 0.0), by_height);
   ASSERT_TRUE(h.ok) << h.failure;
-  std::printf("[AnalysisRunning] holding y* = %.9f gives vx = %.9f\n", h.fixed_point[0],
-              h.fixed_point[2]);
+  std::printf("[AnalysisRunning] holding y* = %.9f gives vx = %.9f\n", h.fixed_point[0], h.fixed_point[2]);
   EXPECT_NEAR(h.fixed_point[tslip().vx], 3.0, 1e-6);
   EXPECT_LE(h.residual, 1e-9);
   // Without the exclusion lambda_max is the neutral 1.
@@ -322,10 +321,9 @@ TEST(AnalysisSweep, SameNumbersOnOneAndTwoThreads) {
   // equals a single study of the scenario with those --set values.
   std::string plain = kSweepXml;
   plain.erase(plain.find("<sweep"), plain.find("</sweep>") + 8 - plain.find("<sweep"));
-  const Scenario single =
-      readScenarioText(plain, "plain.xml",
-                       {parseOverride("control/leg_placement/vbla@mu=0.36"),
-                        parseOverride("control/hip_torque/vppc@r_vpp=0.05")});
+  const Scenario single = readScenarioText(plain, "plain.xml",
+                                           {parseOverride("control/leg_placement/vbla@mu=0.36"),
+                                            parseOverride("control/hip_torque/vppc@r_vpp=0.05")});
   StudyOptions options = studyOptionsOf(single);
   options.trajectory = false;
   const StudyRun run = runStudy(single, options);

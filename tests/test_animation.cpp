@@ -228,26 +228,30 @@ TEST(AnimationInput, TrajectoryErrorsNameFileLineAndColumn) {
   const fs::path dir = scratchDir("animation-csv");
   const fs::path missing_column = dir / "missing_column.csv";
   std::ofstream(missing_column) << "t,phase,x,y,phi,leg_length,leg_angle,grf_x,grf_y,foot_x\n";
-  EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(missing_column.string()); })
-                .find("missing_column.csv:1: no column 'vpp_angle'"),
+  EXPECT_NE(invalidArgumentMessage([&] {
+              readTrajectoryCsv(missing_column.string());
+            }).find("missing_column.csv:1: no column 'vpp_angle'"),
             std::string::npos);
   const fs::path bad_number = dir / "bad_number.csv";
   std::ofstream(bad_number) << kTrajectoryHeader
                             << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
                             << "0.005,flight_descent,0,1.1x,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";
-  EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(bad_number.string()); })
-                .find("bad_number.csv:3: y: not a number: '1.1x'"),
+  EXPECT_NE(invalidArgumentMessage([&] {
+              readTrajectoryCsv(bad_number.string());
+            }).find("bad_number.csv:3: y: not a number: '1.1x'"),
             std::string::npos);
   // strtod reads "nan" and "inf": a results folder read back may hold them, the drawing cannot.
   const fs::path not_finite = dir / "not_finite.csv";
   std::ofstream(not_finite) << kTrajectoryHeader
                             << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
                             << "0.005,flight_descent,inf,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";
-  EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv(not_finite.string()); })
-                .find("not_finite.csv:3: x: not a finite number: 'inf'"),
+  EXPECT_NE(invalidArgumentMessage([&] {
+              readTrajectoryCsv(not_finite.string());
+            }).find("not_finite.csv:3: x: not a finite number: 'inf'"),
             std::string::npos);
-  EXPECT_NE(invalidArgumentMessage([&] { readTrajectoryCsv((dir / "none.csv").string()); })
-                .find("none.csv: not found"),
+  EXPECT_NE(invalidArgumentMessage([&] {
+              readTrajectoryCsv((dir / "none.csv").string());
+            }).find("none.csv: not found"),
             std::string::npos);
 }
 
@@ -283,8 +287,9 @@ TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
 TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
   const fs::path dir = scratchDir("animation-sweep");
   std::ofstream(dir / "summary.json") << "{\"scenario\": {\"name\": \"s\"}, \"sweep\": {}}";
-  EXPECT_NE(invalidArgumentMessage([&] { findAnimationSource(dir.string()); }).find("a sweep has no trajectory"),
-            std::string::npos);
+  EXPECT_NE(
+      invalidArgumentMessage([&] { findAnimationSource(dir.string()); }).find("a sweep has no trajectory"),
+      std::string::npos);
   std::ofstream(dir / "summary.json") << "{\"model\": {\"gravity\": 9.81}}";
   EXPECT_NE(invalidArgumentMessage([&] { findAnimationSource(dir.string()); }).find("no entry model/trunk"),
             std::string::npos);
@@ -292,9 +297,9 @@ TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
 
 TEST(AnimationCli, RunAndAnimateWriteGifs) {
   const fs::path out = scratchDir("animation-cli") / "out";
-  const CommandResult run = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
-                                      "/tslip-hop-in-place.xml --no-plots --animate --set simulate@hops=1 --out " +
-                                      out.string());
+  const CommandResult run =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                "/tslip-hop-in-place.xml --no-plots --animate --set simulate@hops=1 --out " + out.string());
   ASSERT_EQ(run.status, 0) << run.output;
   const fs::path gif = out / "animation.gif";
   ASSERT_TRUE(fs::exists(gif)) << run.output;
@@ -327,9 +332,9 @@ TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
 TEST(AnimationCli, WithoutGnuplotExitsFourAndWritesNothing) {
   const fs::path dir = scratchDir("animation-no-gnuplot");
   std::ofstream(dir / "summary.json") << runJson(80, "{\"r_vpp\": 0.08}");
-  std::ofstream(dir / "trajectory.csv") << kTrajectoryHeader
-                                        << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
-                                        << "0.1,flight_descent,0,1.05,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";
+  std::ofstream(dir / "trajectory.csv")
+      << kTrajectoryHeader << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
+      << "0.1,flight_descent,0,1.05,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";
   const CommandResult r = runVppsim("animate " + dir.string(), "PATH=/nonexistent");
   EXPECT_EQ(r.status, 4) << r.output;
   EXPECT_NE(r.output.find("gnuplot not found"), std::string::npos) << r.output;

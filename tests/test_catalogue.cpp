@@ -36,7 +36,8 @@ TEST(Catalogue, EveryLawWithItsSensorsAndAttributes) {
   const std::string text = catalogueText();
   const std::string md = catalogueMarkdown();
   for (Slot slot : allSlots()) {
-    EXPECT_TRUE(contains(text, std::string("<") + slotName(slot) + ">  (default: " + defaultLawName(slot) + ")"))
+    EXPECT_TRUE(
+        contains(text, std::string("<") + slotName(slot) + ">  (default: " + defaultLawName(slot) + ")"))
         << slotName(slot);
     EXPECT_TRUE(contains(md, std::string("### `<") + slotName(slot) + ">`")) << slotName(slot);
     for (const LawEntry& law : lawsOf(slot)) {
@@ -47,7 +48,8 @@ TEST(Catalogue, EveryLawWithItsSensorsAndAttributes) {
         sensors += (sensors.empty() ? "" : ", ") + s;
         md_sensors += (md_sensors.empty() ? "" : ", ") + ("`" + s + "`");
       }
-      EXPECT_TRUE(contains(text, "senses: " + (sensors.empty() ? std::string("nothing") : sensors))) << law.name;
+      EXPECT_TRUE(contains(text, "senses: " + (sensors.empty() ? std::string("nothing") : sensors)))
+          << law.name;
       EXPECT_TRUE(contains(md, "Senses: " + (sensors.empty() ? std::string("nothing") : md_sensors) + "."))
           << law.name;
       for (const ParamSpec& p : law.params) {
@@ -91,9 +93,8 @@ TEST(Catalogue, ScenarioReferenceIsCurrent) {
   doc << in.rdbuf();
   const std::string generated = commandOutput("list --markdown");
   EXPECT_EQ(generated, catalogueMarkdown());
-  EXPECT_TRUE(doc.str() == generated)
-      << "docs/scenario-reference.md is stale: regenerate it with "
-         "`./build/app/vppsim list --markdown > docs/scenario-reference.md`";
+  EXPECT_TRUE(doc.str() == generated) << "docs/scenario-reference.md is stale: regenerate it with "
+                                         "`./build/app/vppsim list --markdown > docs/scenario-reference.md`";
 }
 
 }  // namespace

@@ -27,14 +27,14 @@ TEST(Cli, BadScenarioExitsTwoWithLineAndWritesNothing) {
   const fs::path out = dir / "out";
   const CommandResult r = runVppsim("run " + file.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("bad.xml:3: <vbla> mu: must be in [0, 1], got 1.7"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("bad.xml:3: <vbla> mu: must be in [0, 1], got 1.7"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Cli, BadOverrideExitsTwoNamingTheOverride) {
-  const CommandResult r = runVppsim(std::string("validate ") + VPPSIM_SCENARIO_DIR +
-                                    "/tslip-hop-in-place.xml --set control/height/rest_length_at_mlc@apex_height=-1");
+  const CommandResult r =
+      runVppsim(std::string("validate ") + VPPSIM_SCENARIO_DIR +
+                "/tslip-hop-in-place.xml --set control/height/rest_length_at_mlc@apex_height=-1");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--set control/height/rest_length_at_mlc@apex_height=-1"), std::string::npos)
       << r.output;
@@ -42,9 +42,9 @@ TEST(Cli, BadOverrideExitsTwoNamingTheOverride) {
 
 TEST(Cli, RunWritesResultFilesWithDocumentedColumns) {
   const fs::path out = scratchDir("cli-run") / "out";
-  const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
-                                    "/tslip-hop-in-place.xml --no-plots --out " + out.string() +
-                                    " --set simulate@hops=3");
+  const CommandResult r =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR + "/tslip-hop-in-place.xml --no-plots --out " +
+                out.string() + " --set simulate@hops=3");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string apex = readFile(out / "apex.csv");
   EXPECT_EQ(apex.substr(0, apex.find('\n')), "hop,t,y,phi,vx,phidot,gamma,rest_length");
@@ -84,9 +84,9 @@ TEST(Cli, CheckFailsWithExpectedAndMeasured) {
 
 TEST(Cli, ComparisonWritesOneTableAndEachVariantsFiles) {
   const fs::path out = scratchDir("cli-compare") / "out";
-  const CommandResult r = runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
-                                    "/tslip-fig8-lqr-vs-hzd.xml --no-plots --out " + out.string() +
-                                    " --set simulate@max_time=3");
+  const CommandResult r =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR + "/tslip-fig8-lqr-vs-hzd.xml --no-plots --out " +
+                out.string() + " --set simulate@max_time=3");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string table = readFile(out / "compare.csv");
   EXPECT_EQ(table.substr(0, table.find(',', table.find(',') + 1)), "variant,outcome");
@@ -107,9 +107,9 @@ TEST(Cli, SweepGivesIdenticalFilesOnOneAndTwoThreads) {
   const fs::path base = scratchDir("cli-sweep");
   const std::string map = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
   for (const char* threads : {"1", "2"}) {
-    const CommandResult r = runVppsim("sweep " + map + " --threads " + threads + " --out " +
-                                      (base / threads).string() +
-                                      " --quiet --no-plots --set sweep/parameter@steps=4");
+    const CommandResult r =
+        runVppsim("sweep " + map + " --threads " + threads + " --out " + (base / threads).string() +
+                  " --quiet --no-plots --set sweep/parameter@steps=4");
     ASSERT_EQ(r.status, 0) << r.output;
   }
   const std::string one = readFile(base / "1" / "sweep.csv");
@@ -122,9 +122,9 @@ TEST(Cli, SweepGivesIdenticalFilesOnOneAndTwoThreads) {
 }
 
 TEST(Cli, SweepOfAScenarioWithoutSweepIsBadInput) {
-  const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
-                                    "/tslip-hop-in-place.xml --out " +
-                                    (scratchDir("cli-nosweep") / "out").string());
+  const CommandResult r =
+      runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR + "/tslip-hop-in-place.xml --out " +
+                (scratchDir("cli-nosweep") / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("has no <sweep>"), std::string::npos) << r.output;
 }
@@ -132,12 +132,11 @@ TEST(Cli, SweepOfAScenarioWithoutSweepIsBadInput) {
 TEST(Cli, BadGridValueExitsTwoBeforeAnythingRuns) {
   const fs::path dir = scratchDir("cli-badgrid");
   const fs::path out = dir / "out";
-  const CommandResult r = runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR +
-                                    "/tslip-fig4-fp-map.xml --out " + out.string() +
-                                    " --set sweep/parameter@to=1.5");
+  const CommandResult r =
+      runVppsim(std::string("sweep ") + VPPSIM_SCENARIO_DIR + "/tslip-fig4-fp-map.xml --out " + out.string() +
+                " --set sweep/parameter@to=1.5");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("<parameter path=\"control/leg_placement/vbla@mu\"> value"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("<parameter path=\"control/leg_placement/vbla@mu\"> value"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -159,7 +158,8 @@ TEST(Cli, ExistingResultsAreNotOverwrittenWithoutForce) {
   const CommandResult refused = runVppsim("run " + hop + " --out " + out.string() + quick);
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find(out.string() + ": the output folder already holds files; pass --force"),
-            std::string::npos) << refused.output;
+            std::string::npos)
+      << refused.output;
   EXPECT_EQ(readFile(out / "summary.json"), summary);
 
   const CommandResult forced = runVppsim("run " + hop + " --out " + out.string() + quick + " --force");

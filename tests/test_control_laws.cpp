@@ -220,7 +220,8 @@ TEST(ControlLawFlightPd, TorqueSaturatesWhereTheKinkMarginChangesSign) {
   EXPECT_NEAR(law.kinkMargin(view, 1.2), 400.0 - 1700.0, 1e-9);
   // A smooth law has no kink: a constant margin.
   const NoFlightHipTorque none;
-  EXPECT_EQ(none.kinkMargin(SignalView(s, none.sensors()), 0.9), none.kinkMargin(SignalView(s, none.sensors()), 1.2));
+  EXPECT_EQ(none.kinkMargin(SignalView(s, none.sensors()), 0.9),
+            none.kinkMargin(SignalView(s, none.sensors()), 1.2));
 }
 
 TEST(ControlLawSignals, UndeclaredReadThrowsLogicError) {
@@ -249,9 +250,19 @@ TEST(ControlLawSignals, UndeclaredReadThrowsLogicError) {
   // The full state declares everything.
   const SignalView all(s, kFullState);
   EXPECT_NO_THROW({
-    all.legForce(); all.legLength(); all.legRate(); all.hipAngle(); all.hipRate();
-    all.trunkAngle(); all.trunkRate(); all.legAngle(); all.comVx(); all.comVy();
-    all.comX(); all.comY(); all.footX();
+    all.legForce();
+    all.legLength();
+    all.legRate();
+    all.hipAngle();
+    all.hipRate();
+    all.trunkAngle();
+    all.trunkRate();
+    all.legAngle();
+    all.comVx();
+    all.comVy();
+    all.comX();
+    all.comY();
+    all.footX();
   });
 }
 
@@ -314,8 +325,7 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         defaults[spec.name] = spec.default_value;
       }
       const int factories = bool(e.make_leg_placement) + bool(e.make_hip_torque) +
-                            bool(e.make_vpp_adaptation) + bool(e.make_height) +
-                            bool(e.make_flight_hip);
+                            bool(e.make_vpp_adaptation) + bool(e.make_height) + bool(e.make_flight_hip);
       EXPECT_EQ(factories, 1) << e.name;
       switch (slot) {
         case Slot::LegPlacement:

@@ -37,8 +37,8 @@ void expectIdenticalRuns(const std::string& test, const std::string& scenario_an
                          std::initializer_list<const char*> expected_files) {
   const fs::path base = scratchDir(test);
   for (const char* name : {"a", "b"}) {
-    const CommandResult r = runVppsim("run " + scenario_and_sets + " --no-plots --quiet --out " +
-                                      (base / name).string());
+    const CommandResult r =
+        runVppsim("run " + scenario_and_sets + " --no-plots --quiet --out " + (base / name).string());
     ASSERT_EQ(r.status, 0) << r.output;
   }
   const auto a = csvFiles(base / "a");
@@ -55,15 +55,11 @@ void expectIdenticalRuns(const std::string& test, const std::string& scenario_an
 }
 
 TEST(Determinism, XtslipComparisonWithDesignedLqrRunsIdentically) {
-  expectIdenticalRuns("xtslip",
-                      std::string(VPPSIM_SCENARIO_DIR) +
-                          "/xtslip-fig11-compare.xml --set simulate@max_time=2",
-                      {"compare.csv", "variants/1-vppc-fp-mu-0-27/apex.csv",
-                       "variants/1-vppc-fp-mu-0-27/trajectory.csv",
-                       "variants/1-vppc-fp-mu-0-27/events.csv",
-                       "variants/2-vppc-lqr-mu-0-29/apex.csv",
-                       "variants/2-vppc-lqr-mu-0-29/trajectory.csv",
-                       "variants/2-vppc-lqr-mu-0-29/events.csv"});
+  expectIdenticalRuns(
+      "xtslip", std::string(VPPSIM_SCENARIO_DIR) + "/xtslip-fig11-compare.xml --set simulate@max_time=2",
+      {"compare.csv", "variants/1-vppc-fp-mu-0-27/apex.csv", "variants/1-vppc-fp-mu-0-27/trajectory.csv",
+       "variants/1-vppc-fp-mu-0-27/events.csv", "variants/2-vppc-lqr-mu-0-29/apex.csv",
+       "variants/2-vppc-lqr-mu-0-29/trajectory.csv", "variants/2-vppc-lqr-mu-0-29/events.csv"});
 }
 
 TEST(Determinism, TslipRunningOnSimbodysStepperRunsIdentically) {
@@ -77,8 +73,8 @@ TEST(Determinism, TslipRunningOnSimbodysStepperRunsIdentically) {
 // sweep.csv of `vppsim sweep FILE` on one and on two threads.
 std::string sweepOnThreads(const fs::path& base, const std::string& file, const char* threads) {
   const fs::path out = base / (std::string("threads-") + threads);
-  const CommandResult r = runVppsim("sweep " + file + " --threads " + threads +
-                                    " --quiet --no-plots --out " + out.string());
+  const CommandResult r =
+      runVppsim("sweep " + file + " --threads " + threads + " --quiet --no-plots --out " + out.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return readFile(out / "sweep.csv");
 }

@@ -85,8 +85,8 @@ TEST(EventStepper, BothMethodsFollowTheClosedFormAndConverge) {
     for (double acc : {1e-6, 1e-8, 1e-10}) {
       const Outcome r = integrate(method, acc, 4.0, false);
       std::printf("[EventStepper] %s acc %.0e: %ld steps, %ld rejected, %ld realizations, error %.2e\n",
-                  method == RkMethod::Dop853 ? "DOP853" : "DOPRI5", acc, r.stats.steps,
-                  r.stats.rejected, r.stats.realizations, r.error);
+                  method == RkMethod::Dop853 ? "DOP853" : "DOPRI5", acc, r.stats.steps, r.stats.rejected,
+                  r.stats.realizations, r.error);
       EXPECT_NEAR(r.t, 4.0, 1e-12);
       EXPECT_LT(r.error, 100 * acc);
     }
@@ -160,8 +160,9 @@ TEST(EventStepper, TooManyStepsInAPhaseStopTheRun) {
     settings.t_end = 10.0;
     settings.max_steps_per_phase = limit;
     const StepperStop stop = stepper.run(o.state, settings);
-    std::printf("[EventStepper] limit %ld: %ld steps, %ld rejected, %ld events, stopped at t = %.3f s\n", limit,
-                stepper.stats().steps, stepper.stats().rejected, stepper.stats().events, o.state.getTime());
+    std::printf("[EventStepper] limit %ld: %ld steps, %ld rejected, %ld events, stopped at t = %.3f s\n",
+                limit, stepper.stats().steps, stepper.stats().rejected, stepper.stats().events,
+                o.state.getTime());
     if (limit == 5) {
       EXPECT_EQ(stop, StepperStop::TooManySteps);
       EXPECT_EQ(stepper.stats().steps + stepper.stats().rejected, 5);
@@ -206,9 +207,10 @@ TEST(EventStepper, LocatesTheFirstCrossingInFewEvaluations) {
   settings.t_end = 10.0;
   stepper.run(o.state, settings);
   const double t_star = kPi / (2 * kOmega);
-  std::printf("[EventStepper] first crossing at %.12f s (t* %.12f s) after %ld steps and %ld witness "
-              "evaluations\n", o.state.getTime(), t_star, stepper.stats().steps,
-              stepper.stats().witness_evaluations);
+  std::printf(
+      "[EventStepper] first crossing at %.12f s (t* %.12f s) after %ld steps and %ld witness "
+      "evaluations\n",
+      o.state.getTime(), t_star, stepper.stats().steps, stepper.stats().witness_evaluations);
   EXPECT_FALSE(later->fired);
   EXPECT_EQ(stepper.stats().events, 1);
   EXPECT_NEAR(o.state.getTime(), t_star, 1e-4);
@@ -253,8 +255,8 @@ const double kKinkSpeed = -kMaxForce * kKinkTime / kMass;                       
 class SaturatedSpring : public SimTK::Force::Custom::Implementation {
  public:
   explicit SaturatedSpring(const SimTK::MobilizedBody::Slider& slider) : slider_(slider) {}
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility_forces) const override {
     const double f = -std::clamp(kStiffness * s.getQ()[0], -kMaxForce, kMaxForce);
     slider_.applyOneMobilityForce(s, 0, f, mobility_forces);
   }
@@ -319,11 +321,11 @@ TEST(EventStepper, KinkIsLocatedAndCostsFewRejectedSteps) {
   EventStepper without_kink(unmarked.system, {});
   without_kink.run(unmarked.state, settings);
 
-  std::printf("[EventStepper] kink at %.15f s (t_s %.15f s); rejected steps %ld with the kink "
-              "marked, %ld without; errors %.2e and %.2e\n",
-              marked.kink->fired_at, kKinkTime, with_kink.stats().rejected,
-              without_kink.stats().rejected, closedFormError(marked.state),
-              closedFormError(unmarked.state));
+  std::printf(
+      "[EventStepper] kink at %.15f s (t_s %.15f s); rejected steps %ld with the kink "
+      "marked, %ld without; errors %.2e and %.2e\n",
+      marked.kink->fired_at, kKinkTime, with_kink.stats().rejected, without_kink.stats().rejected,
+      closedFormError(marked.state), closedFormError(unmarked.state));
   EXPECT_NEAR(marked.kink->fired_at, kKinkTime, 1e-9);
   EXPECT_EQ(with_kink.stats().events, 1);
   EXPECT_LT(closedFormError(marked.state), 100 * kAccuracy);

@@ -81,28 +81,50 @@ double newtonEulerNormalForce(const XtslipStance& s, double tau) {
   Eigen::Matrix<double, 9, 1> rhs = Eigen::Matrix<double, 9, 1>::Zero();
   enum { atx, aty, alt, alx, aly, all, px, py, fn };
   // Trunk: m_t a_t = P - m_t g y^.
-  A(0, atx) = s.m_t;  A(0, px) = -1;
-  A(1, aty) = s.m_t;  A(1, py) = -1;  rhs(1) = -s.m_t * s.g;
+  A(0, atx) = s.m_t;
+  A(0, px) = -1;
+  A(1, aty) = s.m_t;
+  A(1, py) = -1;
+  rhs(1) = -s.m_t * s.g;
   // Trunk: J_t alpha_t = tau + rt x P.
-  A(2, alt) = s.J_t;  A(2, px) = rt.y;  A(2, py) = -rt.x;  rhs(2) = tau;
+  A(2, alt) = s.J_t;
+  A(2, px) = rt.y;
+  A(2, py) = -rt.x;
+  rhs(2) = tau;
   // Leg: m_l a_l = F_leg u + F_N n - P - m_l g y^.
-  A(3, alx) = s.m_l;  A(3, px) = 1;  A(3, fn) = -p.normal.x;  rhs(3) = s.leg_force * p.axis_leg.x;
-  A(4, aly) = s.m_l;  A(4, py) = 1;  A(4, fn) = -p.normal.y;
+  A(3, alx) = s.m_l;
+  A(3, px) = 1;
+  A(3, fn) = -p.normal.x;
+  rhs(3) = s.leg_force * p.axis_leg.x;
+  A(4, aly) = s.m_l;
+  A(4, py) = 1;
+  A(4, fn) = -p.normal.y;
   rhs(4) = s.leg_force * p.axis_leg.y - s.m_l * s.g;
   // Leg: J_l alpha_l = -tau + rf x GRF + rl x (-P).
-  A(5, all) = s.J_l;  A(5, fn) = -cross(rf, p.normal);  A(5, px) = -rl.y;  A(5, py) = rl.x;
+  A(5, all) = s.J_l;
+  A(5, fn) = -cross(rf, p.normal);
+  A(5, px) = -rl.y;
+  A(5, py) = rl.x;
   rhs(5) = -tau + cross(rf, s.leg_force * p.axis_leg);
   // The hip's acceleration as a point of the trunk equals that as a point of
   // the leg: a + alpha k x r - omega^2 r.
   const Vec kt = perp(rt), kl = perp(rl);
-  A(6, atx) = 1;  A(6, alt) = kt.x;  A(6, alx) = -1;  A(6, all) = -kl.x;
-  A(7, aty) = 1;  A(7, alt) = kt.y;  A(7, aly) = -1;  A(7, all) = -kl.y;
+  A(6, atx) = 1;
+  A(6, alt) = kt.x;
+  A(6, alx) = -1;
+  A(6, all) = -kl.x;
+  A(7, aty) = 1;
+  A(7, alt) = kt.y;
+  A(7, aly) = -1;
+  A(7, all) = -kl.y;
   rhs(6) = wt * wt * rt.x - wl * wl * rl.x;
   rhs(7) = wt * wt * rt.y - wl * wl * rl.y;
   // (foot - p_l) x u = 0 differentiated twice, u' = omega k x u:
   // -a_l x u + alpha rf x (k x u) = 2 omega v_l x (k x u) + omega^2 rf x u.
   const Vec ku = perp(p.axis_leg);
-  A(8, alx) = -p.axis_leg.y;  A(8, aly) = p.axis_leg.x;  A(8, all) = cross(rf, ku);
+  A(8, alx) = -p.axis_leg.y;
+  A(8, aly) = p.axis_leg.x;
+  A(8, all) = cross(rf, ku);
   rhs(8) = 2 * wl * cross(p.vel_com_leg, ku) + wl * wl * cross(rf, p.axis_leg);
   const Eigen::Matrix<double, 9, 1> z = A.fullPivLu().solve(rhs);
   return z(fn);
@@ -152,8 +174,7 @@ TEST(EvppcConstraintForce, MatchesNewtonEulerOnRandomStates) {
       ASSERT_LE(err, 1e-9) << "state " << i << ", tau " << tau;
     }
   }
-  std::printf("[EvppcConstraintForce] max relative |f0 + f1 tau - F_N(Newton-Euler)| = %.3g\n",
-              worst);
+  std::printf("[EvppcConstraintForce] max relative |f0 + f1 tau - F_N(Newton-Euler)| = %.3g\n", worst);
 }
 
 TEST(EvppcConstraintForce, MasslessLegGivesTauOverLength) {
@@ -213,8 +234,7 @@ TEST(EvppcTorque, ApproachesMasslessVppcAsLegMassVanishes) {
   for (int i = 0; i < 1000; ++i) {
     XtslipStance s = randomStance(rng);
     const double rv = r_vpp(rng), gv = gamma(rng);
-    const double eq2 = vppcTorque(s.leg_force, s.leg_length, s.leg_angle - s.trunk_angle, s.r_t,
-                                  rv, gv);
+    const double eq2 = vppcTorque(s.leg_force, s.leg_length, s.leg_angle - s.trunk_angle, s.r_t, rv, gv);
     const double scale = s.leg_force * s.leg_length;
     s.m_l = 1e-9;
     s.J_l = 1e-9;
@@ -227,8 +247,8 @@ TEST(EvppcTorque, ApproachesMasslessVppcAsLegMassVanishes) {
     ASSERT_LE(small, 1e-7) << "state " << i;
     ASSERT_LE(zero, 1e-12) << "state " << i;
   }
-  std::printf("[EvppcTorque] |tau - eq.2| / (F_leg l): m_l = J_l = 1e-9: %.3g, = 0: %.3g\n",
-              worst_small, worst_zero);
+  std::printf("[EvppcTorque] |tau - eq.2| / (F_leg l): m_l = J_l = 1e-9: %.3g, = 0: %.3g\n", worst_small,
+              worst_zero);
 }
 
 TEST(EvppcTorque, DiffersFromEq2WithTheXtslipLeg) {
@@ -236,11 +256,10 @@ TEST(EvppcTorque, DiffersFromEq2WithTheXtslipLeg) {
   // is not eq. 2: on a non-symmetric pose the leg's inertia needs extra
   // torque of order m_l |a| l ~ 10..100 N m. This guards against the exact
   // law degenerating to eq. 2 (which would pass the limit test above).
-  XtslipStance s{54, 10.6, 0.33, 26, 2.76, 0.45, 9.81, 0.0,
-                 0.9, -0.5, 100 * kDeg, -1.5, 85 * kDeg, 0.8, 1500};
+  XtslipStance s{54,  10.6, 0.33,       26,   2.76,      0.45, 9.81, 0.0,
+                 0.9, -0.5, 100 * kDeg, -1.5, 85 * kDeg, 0.8,  1500};
   const double exact = evppcTorque(s, 0.05, 0.0);
-  const double eq2 = vppcTorque(s.leg_force, s.leg_length, s.leg_angle - s.trunk_angle, s.r_t,
-                                0.05, 0.0);
+  const double eq2 = vppcTorque(s.leg_force, s.leg_length, s.leg_angle - s.trunk_angle, s.r_t, 0.05, 0.0);
   std::printf("[EvppcTorque] Table 1 XTSLIP pose: eVPPC %.6g N m, eq. 2 %.6g N m\n", exact, eq2);
   EXPECT_GT(std::abs(exact - eq2), 1.0);
 }
@@ -249,14 +268,12 @@ TEST(EvppcTorque, SymmetricStanceNeedsNoTorque) {
   // Vertical leg, upright trunk, no rotation, VPP straight above (gamma = 0):
   // the VPP is on the leg axis (b = 0, so F_N* = 0) and by mirror symmetry
   // the torque-free F_N0 is 0, so tau = 0 up to cos(pi/2) ~ 6e-17 rounding.
-  XtslipStance s{54, 10.6, 0.33, 26, 2.76, 0.45, 9.81, 0.3,
-                 0.95, -1.0, kPi / 2, 0.0, kPi / 2, 0.0, 1200};
+  XtslipStance s{54, 10.6, 0.33, 26, 2.76, 0.45, 9.81, 0.3, 0.95, -1.0, kPi / 2, 0.0, kPi / 2, 0.0, 1200};
   EXPECT_NEAR(evppcTorque(s, 0.1, 0.0), 0.0, 1e-10);
 }
 
 TEST(EvppcTorque, GuardsAndInputChecks) {
-  XtslipStance s{54, 10.6, 0.33, 26, 2.76, 0.45, 9.81, 0.0,
-                 1.0, 0.0, kPi / 2, 0.0, kPi / 2, 0.0, 1000};
+  XtslipStance s{54, 10.6, 0.33, 26, 2.76, 0.45, 9.81, 0.0, 1.0, 0.0, kPi / 2, 0.0, kPi / 2, 0.0, 1000};
   // Upright trunk, vertical leg, foot at the origin: hip (0, 1), trunk CoM
   // (0, 1.33). A VPP at (0.5, 0) is on the ground line, perpendicular to the
   // leg through the foot (a = 0 up to rounding): no GRF with F_leg > 0 along
@@ -289,8 +306,8 @@ TEST(EvppcTorque, ThrowsWhereTheTorqueCannotSteerTheGrf) {
   // trunk reverses its sign: F_N1 > 0 at r_l = 0, < 0 at r_l = 0.96 m. The
   // root between them (by bisection on r_l) is a state where tau does not
   // change F_N; there the law must throw.
-  XtslipStance s{79.88, 0.1425, 0.2878, 53.45, 0.1676, 0.0, 9.81, 0.0,
-                 1.1725, 0.3, 0.12847, 1.0, 3.02907, -0.5, 1000};
+  XtslipStance s{79.88,  0.1425, 0.2878,  53.45, 0.1676,  0.0,  9.81, 0.0,
+                 1.1725, 0.3,    0.12847, 1.0,   3.02907, -0.5, 1000};
   auto f1 = [&s](double r_l) {
     XtslipStance t = s;
     t.r_l = r_l;
@@ -305,14 +322,12 @@ TEST(EvppcTorque, ThrowsWhereTheTorqueCannotSteerTheGrf) {
     (f1(mid) > 0 ? lo : hi) = mid;
   }
   s.r_l = std::abs(f1(lo)) < std::abs(f1(hi)) ? lo : hi;
-  std::printf("[EvppcTorque] F_N1 = 0 at r_l = %.17g m: F_N1 l = %.3g\n", s.r_l,
-              f1(s.r_l) * s.leg_length);
+  std::printf("[EvppcTorque] F_N1 = 0 at r_l = %.17g m: F_N1 l = %.3g\n", s.r_l, f1(s.r_l) * s.leg_length);
   EXPECT_THROW(evppcTorque(s, 0.05, 0.0), std::domain_error);
   // The Newton-Euler system agrees that tau does not move F_N there:
   // 100 N m would move it by 100 / l ~ 85 N with a massless leg; here by
   // rounding only (1e-9 of the forces, as above).
-  EXPECT_NEAR(newtonEulerNormalForce(s, 100.0), newtonEulerNormalForce(s, 0.0),
-              1e-9 * s.leg_force);
+  EXPECT_NEAR(newtonEulerNormalForce(s, 100.0), newtonEulerNormalForce(s, 0.0), 1e-9 * s.leg_force);
 }
 
 // --- Registry declaration and the signal mapping ----------------------------
@@ -363,10 +378,22 @@ TEST(EvppcRegistry, DeclaresVppParametersAndFullState) {
   sig.leg_angle = sig.trunk_angle + sig.hip_angle;
   sig.leg_force = 1700;
   sig.vpp_angle = 3 * kDeg;
-  const XtslipStance expected{54, 10.6, 0.33, 26, 2.76, 0.45, model.gravity, 0.7,
-                              0.92, -0.4, sig.leg_angle, 0.6 - 1.9, sig.trunk_angle, 0.6, 1700};
-  EXPECT_DOUBLE_EQ(law->stanceTorque(SignalView(sig, law->sensors())),
-                   evppcTorque(expected, 0.05, 3 * kDeg));
+  const XtslipStance expected{54,
+                              10.6,
+                              0.33,
+                              26,
+                              2.76,
+                              0.45,
+                              model.gravity,
+                              0.7,
+                              0.92,
+                              -0.4,
+                              sig.leg_angle,
+                              0.6 - 1.9,
+                              sig.trunk_angle,
+                              0.6,
+                              1700};
+  EXPECT_DOUBLE_EQ(law->stanceTorque(SignalView(sig, law->sensors())), evppcTorque(expected, 0.05, 3 * kDeg));
 }
 
 }  // namespace

@@ -26,10 +26,11 @@ namespace fs = std::filesystem;
 std::string scenario(const std::string& leg, const std::string& gravity, const std::string& hip,
                      const std::string& height, const std::string& apex, const std::string& simulate) {
   return "<scenario name=\"outcome\"><model type=\"tslip\"><trunk mass=\"80\" inertia=\"10.5\" "
-         "hip_to_com=\"0.075\"/><leg rest_length=\"1\" relative_stiffness=\"20\" " + leg + "/>" +
-         gravity + "</model><control><leg_placement><vbla mu=\"0.36\"/></leg_placement><hip_torque>" +
-         hip + "</hip_torque><height>" + height + "</height></control><initial><apex height=\"1.125\" " +
-         apex + "/></initial><simulate " + simulate + "/></scenario>";
+         "hip_to_com=\"0.075\"/><leg rest_length=\"1\" relative_stiffness=\"20\" " +
+         leg + "/>" + gravity +
+         "</model><control><leg_placement><vbla mu=\"0.36\"/></leg_placement><hip_torque>" + hip +
+         "</hip_torque><height>" + height + "</height></control><initial><apex height=\"1.125\" " + apex +
+         "/></initial><simulate " + simulate + "/></scenario>";
 }
 
 struct Case {
@@ -41,7 +42,8 @@ struct Case {
 };
 
 TEST(FailureOutcomes, EachEndingHasItsOutcomeReasonAndExitStatus) {
-  const std::string vppc = "<vppc r_vpp=\"0.08\"/>", dead_beat = "<rest_length_at_mlc apex_height=\"1.125\"/>";
+  const std::string vppc = "<vppc r_vpp=\"0.08\"/>",
+                    dead_beat = "<rest_length_at_mlc apex_height=\"1.125\"/>";
   const Case cases[] = {
       {"completed", scenario("", "", vppc, dead_beat, "vx=\"0\"", "hops=\"3\""), 0, "completed", ""},
       // 1 s of simulated time is two hops.
@@ -62,7 +64,8 @@ TEST(FailureOutcomes, EachEndingHasItsOutcomeReasonAndExitStatus) {
     SCOPED_TRACE(c.name);
     const fs::path file = dir / (std::string(c.name) + ".xml"), out = dir / c.name;
     std::ofstream(file) << c.xml;
-    const CommandResult r = runVppsim("run " + file.string() + " --out " + out.string() + " --no-plots --quiet");
+    const CommandResult r =
+        runVppsim("run " + file.string() + " --out " + out.string() + " --no-plots --quiet");
     EXPECT_EQ(r.status, c.status) << r.output;
     const std::string summary = readFile(out / "summary.json");
     EXPECT_NE(summary.find(std::string("\"outcome\": \"") + c.outcome + "\""), std::string::npos) << summary;
@@ -121,7 +124,8 @@ TEST(FailureOutcomes, ATooStiffModelEndsAsIntegratorFailureNamingTheHop) {
   const RunResult r = hopper.run(ApexState{1.125, 1.5707963267948966, 0.0, 0.0}, rs);
   EXPECT_EQ(r.outcome, Outcome::IntegratorFailure) << outcomeName(r.outcome) << ": " << r.reason;
   EXPECT_NE(r.reason.find("more than 1000 integration steps in the stance_compression of hop 1"),
-            std::string::npos) << r.reason;
+            std::string::npos)
+      << r.reason;
   EXPECT_NE(r.reason.find("too stiff for accuracy 1e-08"), std::string::npos) << r.reason;
   EXPECT_EQ(r.stats.steps + r.stats.rejected, 1000 + 2);  // the flight took 2
 }
@@ -141,7 +145,8 @@ TEST(FailureOutcomes, AccuraciesBelowTheResolutionOfTimeStillEnd) {
     rs.hops = 2;
     rs.accuracy = accuracy;
     const RunResult r = hopper.run(ApexState{1.125, 1.5707963267948966, 0.0, 0.0}, rs);
-    EXPECT_EQ(r.outcome, Outcome::Completed) << accuracy << ": " << outcomeName(r.outcome) << ": " << r.reason;
+    EXPECT_EQ(r.outcome, Outcome::Completed)
+        << accuracy << ": " << outcomeName(r.outcome) << ": " << r.reason;
   }
 }
 

@@ -75,8 +75,8 @@ double legForce(const DeadBeatProblem& p, double rest_length, Point x) {
 // Integrates from (y_c, 0) until the leg force first reaches zero; the zero
 // is located by bisecting the last RK4 step's length. Then the ballistic apex.
 Shot shoot(const DeadBeatProblem& p, double rest_length) {
-  constexpr double kStep = 1e-4;   // omega h ~ 1.4e-3: RK4 error far below 1e-9 m
-  constexpr double kHorizon = 2.0; // several stance periods: no lift-off by then means none
+  constexpr double kStep = 1e-4;    // omega h ~ 1.4e-3: RK4 error far below 1e-9 m
+  constexpr double kHorizon = 2.0;  // several stance periods: no lift-off by then means none
   Shot shot;
   Point x{p.compressed_length, 0.0};
   if (legForce(p, rest_length, x) <= 0) {
@@ -152,9 +152,8 @@ TEST(DeadBeatHeight, MatchesShootingForDampingRatios) {
   // UnreachableTargetsReturnNothing), so those use a higher target. 0.4 at
   // 1.15 m and 0.8 take off with a = (m g - d v_to)/k < 0.
   const Case cases[] = {
-      {0.0, 0.93, 1.05}, {0.05, 0.93, 1.05}, {0.1, 0.93, 1.05}, {0.0, 0.93, 1.15},
-      {0.05, 0.90, 1.10}, {0.2, 0.93, 1.10}, {0.2, 0.93, 1.15}, {0.4, 0.93, 1.15},
-      {0.4, 0.85, 1.05}, {0.8, 0.80, 1.20},
+      {0.0, 0.93, 1.05}, {0.05, 0.93, 1.05}, {0.1, 0.93, 1.05}, {0.0, 0.93, 1.15}, {0.05, 0.90, 1.10},
+      {0.2, 0.93, 1.10}, {0.2, 0.93, 1.15},  {0.4, 0.93, 1.15}, {0.4, 0.85, 1.05}, {0.8, 0.80, 1.20},
   };
   double max_dl = 0, max_dt = 0, max_dv = 0;
   bool saw_negative_a = false;
@@ -225,10 +224,10 @@ TEST(DeadBeatHeight, PrintedEquation16IsInconsistent) {
       const double v = s + std::sqrt(s * s + 2 * p.gravity * (p.target_height - l));
       const double a = (p.mass * p.gravity - p.damping * v) / p.stiffness;
       const double P = beta + v / (a * omega);
-      return Printed{p.compressed_length + p.mass * p.gravity / p.stiffness -
-                         a * std::sqrt((1 + P * P) / (1 + beta * beta)) *
-                             std::exp(beta * (gamma - std::atan(P))),
-                     (gamma - std::atan(P)) / omega, a};
+      return Printed{
+          p.compressed_length + p.mass * p.gravity / p.stiffness -
+              a * std::sqrt((1 + P * P) / (1 + beta * beta)) * std::exp(beta * (gamma - std::atan(P))),
+          (gamma - std::atan(P)) / omega, a};
     };
     double lo = kCompressed - 0.2, hi = kTarget;
     ASSERT_LT(lo - printed(lo).rest_length, 0);

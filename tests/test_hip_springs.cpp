@@ -164,8 +164,7 @@ TEST(HipSpringForceModulated, StiffnessGrowsWithLegForce) {
   // psi1 = -5deg, psi2 = 5deg, d = 0.5, F = 500 N, F_n = 1000 N, psi = 2deg,
   // psi' = 1 rad/s: 0.5 (250 * 7deg - 250 * 3deg) + 0.5 * 1
   //   = 500deg + 0.5 = 25 pi / 9 + 0.5 N m.
-  const ForceModulatedHip overlap(HipSpringSet{250.0, 250.0, -5.0 * kDeg, 5.0 * kDeg, 0.5},
-                                  1000.0);
+  const ForceModulatedHip overlap(HipSpringSet{250.0, 250.0, -5.0 * kDeg, 5.0 * kDeg, 0.5}, 1000.0);
   EXPECT_NEAR(stance(overlap, 500.0, 2.0 * kDeg, 1.0), 25.0 * kPi / 9.0 + 0.5, kRel * 10.0);
   // Dead zone (psi1 = 2deg, psi2 = -2deg), psi = 1deg: no spring torque at
   // any leg force.
@@ -185,8 +184,7 @@ TEST(HipSpringForceModulated, Eq14StiffnessAndDefaultNorm) {
   EXPECT_NEAR(forceModulatedStiffnessForVpp(0.08, 0.1, 1.0, kDefaultHipForceNorm), 250.0, 1e-12);
   // Inverse: k^0 / F_n = 0.18 / 1.18, r = l c / (l - c) = 0.18 m, so with
   // r_CoM = 0.075 m the default is a VPP 0.105 m above the CoM.
-  EXPECT_NEAR(vppDistanceForForceModulatedStiffness(250.0, 0.075, 1.0, kDefaultHipForceNorm),
-              0.105, 1e-14);
+  EXPECT_NEAR(vppDistanceForForceModulatedStiffness(250.0, 0.075, 1.0, kDefaultHipForceNorm), 0.105, 1e-14);
   // Round trip at another pose: r_VPP = 0.2 m, r_CoM = 0.05 m, l = 0.9 m.
   const double k0 = forceModulatedStiffnessForVpp(0.2, 0.05, 0.9, 784.8);
   EXPECT_NEAR(vppDistanceForForceModulatedStiffness(k0, 0.05, 0.9, 784.8), 0.2, 1e-14);
@@ -196,12 +194,9 @@ TEST(HipSpringForceModulated, Eq14StiffnessAndDefaultNorm) {
   EXPECT_THROW(forceModulatedStiffnessForVpp(0.08, 0.1, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(forceModulatedStiffnessForVpp(kNaN, 0.1, 1.0, 1000.0), std::invalid_argument);
   // k^0 / F_n >= l: the VPP would be at infinity or beyond.
-  EXPECT_THROW(vppDistanceForForceModulatedStiffness(1000.0, 0.1, 1.0, 1000.0),
-               std::invalid_argument);
-  EXPECT_THROW(vppDistanceForForceModulatedStiffness(-1.0, 0.1, 1.0, 1000.0),
-               std::invalid_argument);
-  EXPECT_THROW(ForceModulatedHip(HipSpringSet{250.0, 250.0, 0.0, 0.0, 0.0}, 0.0),
-               std::invalid_argument);
+  EXPECT_THROW(vppDistanceForForceModulatedStiffness(1000.0, 0.1, 1.0, 1000.0), std::invalid_argument);
+  EXPECT_THROW(vppDistanceForForceModulatedStiffness(-1.0, 0.1, 1.0, 1000.0), std::invalid_argument);
+  EXPECT_THROW(ForceModulatedHip(HipSpringSet{250.0, 250.0, 0.0, 0.0, 0.0}, 0.0), std::invalid_argument);
   EXPECT_THROW(CompliantHip(HipSpringSet{-1.0, 300.0, 0.0, 0.0, 0.5}), std::invalid_argument);
   EXPECT_THROW(CompliantHip(HipSpringSet{300.0, 300.0, 0.0, 0.0, -0.5}), std::invalid_argument);
   EXPECT_THROW(CompliantHip(HipSpringSet{300.0, 300.0, kNaN, 0.0, 0.5}), std::invalid_argument);
@@ -219,7 +214,9 @@ TEST(HipSpringForceModulated, ApproximatesVppcWithinAppendixABound) {
   // worst point is the grid end. Both torques are computed to ~1e-15
   // relative, hence 1e-12 on the ratio.
   const double F = 1500.0, F_n = kDefaultHipForceNorm;
-  struct Case { double r_vpp, r_com, l, expected_worst; };
+  struct Case {
+    double r_vpp, r_com, l, expected_worst;
+  };
   // expected_worst = R(30deg) - 1, e.g. r = 0.155, l = 1:
   //   (pi/3)(1 + 0.155 cos 30deg)/1.155 - 1 = 0.02838...
   const double c30 = std::cos(30.0 * kDeg);
@@ -245,8 +242,10 @@ TEST(HipSpringForceModulated, ApproximatesVppcWithinAppendixABound) {
       worst = std::max(worst, std::abs(tau_h / tau_vpp - 1.0));
     }
     const double bound = std::max(kPi / 3.0 - 1.0, r * (1.0 - c30) / (c.l + r));
-    std::printf("[ HipSpring ] r = %.3f m, l = %.2f m: worst |tau_h/tau_VPP - 1| = %.5f "
-                "(bound %.5f)\n", r, c.l, worst, bound);
+    std::printf(
+        "[ HipSpring ] r = %.3f m, l = %.2f m: worst |tau_h/tau_VPP - 1| = %.5f "
+        "(bound %.5f)\n",
+        r, c.l, worst, bound);
     EXPECT_LE(worst, bound + 1e-12) << "r = " << r;
     EXPECT_NEAR(worst, c.expected_worst, 1e-12) << "r = " << r;
   }
@@ -304,9 +303,10 @@ TEST(HipSpringForceModulated, WholeRunStaysWithinTheAppendixABound) {
     psi_max = std::max(psi_max, std::abs(psi));
     ++checked;
   }
-  std::printf("[ HipSpring ] run: %d stance samples, |psi| <= %.2f deg, l >= %.4f m: "
-              "worst |tau_h/tau_VPP - 1| = %.5f (bound [%.5f, %.5f]), identity %.1e\n",
-              checked, psi_max / kDeg, l_min, worst_ratio, lower - 1.0, upper - 1.0, worst_identity);
+  std::printf(
+      "[ HipSpring ] run: %d stance samples, |psi| <= %.2f deg, l >= %.4f m: "
+      "worst |tau_h/tau_VPP - 1| = %.5f (bound [%.5f, %.5f]), identity %.1e\n",
+      checked, psi_max / kDeg, l_min, worst_ratio, lower - 1.0, upper - 1.0, worst_identity);
   EXPECT_GT(checked, 500);
   EXPECT_LT(worst_identity, 1e-12);
 }
@@ -316,8 +316,7 @@ TEST(HipSpringForceModulated, ZeroAtTouchdownAndTakeoffUnlikePassiveSprings) {
   // (d = 0, as in [P2]) and VPPC then give no torque at any hip angle, so
   // the torque is continuous with the zero of flight; the passive type-1
   // springs with psi outside their rest band jump to k1 (psi - psi1).
-  const ForceModulatedHip modulated(HipSpringSet{250.0, 250.0, 0.0, 0.0, 0.0},
-                                    kDefaultHipForceNorm);
+  const ForceModulatedHip modulated(HipSpringSet{250.0, 250.0, 0.0, 0.0, 0.0}, kDefaultHipForceNorm);
   const CompliantHip passive(kType1);
   for (double deg : {-20.0, -8.0, 8.0, 20.0}) {
     const double psi = deg * kDeg;

@@ -65,8 +65,7 @@ TEST(HzdTorque, MatchesHandComputedValue) {
   s.trunk_rate = 0.5;
   s.leg_angle = s.trunk_angle + s.hip_angle;
   // A few roundings in sin/cos and products of O(1e3) terms: relative 1e-14.
-  EXPECT_NEAR(law.stanceTorque(SignalView(s, law.sensors())), expected,
-              1e-14 * std::fabs(expected));
+  EXPECT_NEAR(law.stanceTorque(SignalView(s, law.sensors())), expected, 1e-14 * std::fabs(expected));
 
   // Upright, at rest, leg along the trunk axis: the spring force passes
   // through the CoM and nothing is commanded, so tau = 0 exactly
@@ -115,10 +114,8 @@ TEST(HzdTorque, ProducesTheCommandedTrunkAccelerationOnRandomPoses) {
 TEST(HzdTorque, GuardsAndInputChecks) {
   // l <= r_CoM: l + r_CoM cos psi can vanish (psi = pi, l = r_CoM), so the
   // law refuses such a state.
-  EXPECT_THROW(hzdTorque(1000.0, 0.1, kPi, kPi / 2, 0.0, 10.0, 0.1, 400.0, 40.0, kPi / 2),
-               std::logic_error);
-  EXPECT_THROW(hzdTorque(1000.0, 0.05, 0.0, kPi / 2, 0.0, 10.0, 0.1, 400.0, 40.0, kPi / 2),
-               std::logic_error);
+  EXPECT_THROW(hzdTorque(1000.0, 0.1, kPi, kPi / 2, 0.0, 10.0, 0.1, 400.0, 40.0, kPi / 2), std::logic_error);
+  EXPECT_THROW(hzdTorque(1000.0, 0.05, 0.0, kPi / 2, 0.0, 10.0, 0.1, 400.0, 40.0, kPi / 2), std::logic_error);
   EXPECT_NO_THROW(hzdTorque(1000.0, 0.11, 0.0, kPi / 2, 0.0, 10.0, 0.1, 400.0, 40.0, kPi / 2));
 
   TrunkParams trunk;
@@ -149,8 +146,7 @@ TEST(HzdRegistry, DeclaresGainsReferenceAndFullState) {
   EXPECT_EQ(e->params[2].unit, Unit::Radian);
   EXPECT_EQ(e->params[2].default_value, kPi / 2);
   // The defaults are critically damped: kd^2 = 4 kp.
-  EXPECT_EQ(e->params[1].default_value * e->params[1].default_value,
-            4 * e->params[0].default_value);
+  EXPECT_EQ(e->params[1].default_value * e->params[1].default_value, 4 * e->params[0].default_value);
 
   ASSERT_TRUE(e->make_hip_torque);
   const ModelParams model = defaultTslipParams();
@@ -218,9 +214,10 @@ TEST(HzdPhysics, StanceTrunkAngleFollowsTheClosedForm) {
     ++stances;
     i = j;
   }
-  std::printf("[HzdPhysics] %d stances, %d samples: max |phi - closed form| %.3e rad, "
-              "max |phi' - closed form| %.3e rad/s; max |phi - 90deg| %.2f deg, max |tau| %.0f N m\n",
-              stances, samples, worst_phi, worst_rate, max_error / kDeg, max_torque);
+  std::printf(
+      "[HzdPhysics] %d stances, %d samples: max |phi - closed form| %.3e rad, "
+      "max |phi' - closed form| %.3e rad/s; max |phi - 90deg| %.2f deg, max |tau| %.0f N m\n",
+      stances, samples, worst_phi, worst_rate, max_error / kDeg, max_torque);
   EXPECT_EQ(stances, 10);
   EXPECT_GT(samples, 10 * 150);  // stances of ~0.25 s at 1 ms
   // Non-trivial: the first stance starts ~20 deg off and needs real torque.
@@ -242,8 +239,8 @@ TEST(HzdPhysics, ApexTrunkAngleApproachesUpright) {
   ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
   ASSERT_EQ(r.apexes.size(), 11u);
   for (const auto& a : r.apexes)
-    std::printf("[HzdPhysics] apex %d: |phi - 90deg| = %.3e deg, phi' = %.3e deg/s, vx = %.4f m/s\n",
-                a.hop, std::fabs(a.state.phi - kPhiRef) / kDeg, a.state.phidot / kDeg, a.state.vx);
+    std::printf("[HzdPhysics] apex %d: |phi - 90deg| = %.3e deg, phi' = %.3e deg/s, vx = %.4f m/s\n", a.hop,
+                std::fabs(a.state.phi - kPhiRef) / kDeg, a.state.phidot / kDeg, a.state.vx);
   // One stance of T ~ 0.25 s maps the error e0 (rate 0) to
   // (1 + w T) e^{-w T} e0 ~ 0.04 e0, and the flight carries the small rate
   // left over; measured ~0.045 per hop. 0.2 per hop is a loose bound: it

@@ -25,8 +25,7 @@ double apexErrorAfterTenHops(const char* file) {
   settings.hops = 1;
   settings.repetitions = 1;
   const HopBenchmarkRow row = benchmarkHops(c, settings).front();
-  std::printf("[IntegrationAccuracy] %s: apex error after 10 hops at 1e-8: %.2e\n", file,
-              row.apex_error);
+  std::printf("[IntegrationAccuracy] %s: apex error after 10 hops at 1e-8: %.2e\n", file, row.apex_error);
   return row.apex_error;
 }
 

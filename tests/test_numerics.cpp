@@ -156,7 +156,8 @@ TEST(NumericsFixedPoint, NonlinearMapConverges) {
   M << 1.3, 0.2, 0.0, -0.1, 0.6, 0.3, 0.2, 0.0, 0.8;
   const VectorMap f = [&](const Eigen::VectorXd& x) -> std::optional<Eigen::VectorXd> {
     const Eigen::VectorXd d = x - star;
-    const Eigen::Vector3d n(0.3 * d[1] * d[1], 0.2 * std::sin(d[0]) * d[2], 0.1 * d[0] * d[1] + 0.05 * std::pow(d[2], 3));
+    const Eigen::Vector3d n(0.3 * d[1] * d[1], 0.2 * std::sin(d[0]) * d[2],
+                            0.1 * d[0] * d[1] + 0.05 * std::pow(d[2], 3));
     return Eigen::VectorXd(star + M * d + n);
   };
   NewtonSettings settings;
@@ -167,8 +168,8 @@ TEST(NumericsFixedPoint, NonlinearMapConverges) {
   EXPECT_LE(r.residual, 1e-12);
   EXPECT_LE(r.iterations, 6);  // quadratic convergence from a 0.2 offset: ~5 steps
   // Near x*, G is linear to O(d^2) ~ 1e-24, so |x - x*| <= |(M - I)^{-1}|_inf (|G| + rounding of G ~ 1e-15).
-  const double bound =
-      (M - Eigen::Matrix3d::Identity()).inverse().cwiseAbs().rowwise().sum().maxCoeff() * (r.residual + 1e-15);
+  const double bound = (M - Eigen::Matrix3d::Identity()).inverse().cwiseAbs().rowwise().sum().maxCoeff() *
+                       (r.residual + 1e-15);
   const double error = (r.x - star).cwiseAbs().maxCoeff();
   std::printf("[NumericsFixedPoint] nonlinear: %d iterations, residual %.3e, |x - x*| %.3e (bound %.3e)\n",
               r.iterations, r.residual, error, bound);
@@ -193,7 +194,8 @@ TEST(NumericsFixedPoint, NeutralDirectionOfLinearMapIsLeftAlone) {
   ASSERT_TRUE(r.converged) << r.failure;
   const Eigen::Vector3d expected = star + v * v.dot(x0 - star) / v.squaredNorm();
   const double error = (r.x - expected).cwiseAbs().maxCoeff();
-  std::printf("[NumericsFixedPoint] neutral linear: %d iteration(s), |x - projection| %.3e\n", r.iterations, error);
+  std::printf("[NumericsFixedPoint] neutral linear: %d iteration(s), |x - projection| %.3e\n", r.iterations,
+              error);
   EXPECT_EQ(r.iterations, 1);
   // Rounding: the dropped singular value of (J - I) is ~eps/h ~ 1e-13 against
   // ~0.5 for the others, tilting the computed null space by ~1e-13 rad.
@@ -230,9 +232,10 @@ TEST(NumericsFixedPoint, NeutralDirectionOfNonlinearMapConverges) {
   const double v2 = (0.2 * x0[1] + 0.2 * x0[0] * v1) / 0.7;
   const double moved_neutral = std::fabs(r.x[0] - x0[0]);
   const double moved_rest = (r.x - x0).tail(2).norm();
-  std::printf("[NumericsFixedPoint] neutral nonlinear: %d iterations, x_0 %.6f -> %.6f, |dx_0| %.4f "
-              "<= %.4f (|v| |(dx_1, dx_2)|)\n",
-              r.iterations, x0[0], r.x[0], moved_neutral, std::hypot(v1, v2) * moved_rest);
+  std::printf(
+      "[NumericsFixedPoint] neutral nonlinear: %d iterations, x_0 %.6f -> %.6f, |dx_0| %.4f "
+      "<= %.4f (|v| |(dx_1, dx_2)|)\n",
+      r.iterations, x0[0], r.x[0], moved_neutral, std::hypot(v1, v2) * moved_rest);
   EXPECT_LE(moved_neutral, std::hypot(v1, v2) * moved_rest);
   EXPECT_LE(r.iterations, 6);
 }
@@ -255,7 +258,9 @@ TEST(NumericsFixedPoint, BacktrackingOverFailuresAndOvershoot) {
 }
 
 TEST(NumericsFixedPoint, ReportsFailures) {
-  const VectorMap never = [](const Eigen::VectorXd&) -> std::optional<Eigen::VectorXd> { return std::nullopt; };
+  const VectorMap never = [](const Eigen::VectorXd&) -> std::optional<Eigen::VectorXd> {
+    return std::nullopt;
+  };
   const FixedPointResult none = findFixedPoint(never, vec({1.0, 2.0}), vec({1e-4, 1e-4}), NewtonSettings{});
   EXPECT_FALSE(none.converged);
   EXPECT_EQ(none.iterations, 0);
@@ -267,7 +272,8 @@ TEST(NumericsFixedPoint, ReportsFailures) {
     if (x != vec({1.0, 2.0})) return std::nullopt;
     return vec({0.0, 0.0});
   };
-  const FixedPointResult isolated = findFixedPoint(only_here, vec({1.0, 2.0}), vec({1e-4, 1e-4}), NewtonSettings{});
+  const FixedPointResult isolated =
+      findFixedPoint(only_here, vec({1.0, 2.0}), vec({1e-4, 1e-4}), NewtonSettings{});
   EXPECT_FALSE(isolated.converged);
   EXPECT_NE(isolated.failure.find("Jacobian at iteration 0: column 0, side +h"), std::string::npos)
       << isolated.failure;
@@ -292,7 +298,8 @@ TEST(NumericsFixedPoint, ReportsFailures) {
   const FixedPointResult short_run = findFixedPoint(cubic, vec({2.0}), vec({1e-5}), one);
   EXPECT_FALSE(short_run.converged);
   EXPECT_GT(short_run.residual, one.tolerance);
-  EXPECT_NE(short_run.failure.find("not converged after 1 iterations"), std::string::npos) << short_run.failure;
+  EXPECT_NE(short_run.failure.find("not converged after 1 iterations"), std::string::npos)
+      << short_run.failure;
 
   NewtonSettings bad;
   bad.rank_threshold = 1.0;
@@ -315,8 +322,7 @@ TEST(NumericsEigen, RotationScalingPair) {
   T << 1.0, 0.2, -0.3, 0.1, 0.0, 1.0, 0.4, -0.2, 0.3, -0.1, 1.0, 0.2, 0.1, 0.2, 0.0, 1.0;
   const EigenSummary s = eigenvaluesOf(T * D * T.inverse());
   ASSERT_EQ(s.values.size(), 4u);
-  const std::complex<double> expected[4] = {
-      {-0.95, 0.0}, std::polar(r, th), std::polar(r, -th), {0.5, 0.0}};
+  const std::complex<double> expected[4] = {{-0.95, 0.0}, std::polar(r, th), std::polar(r, -th), {0.5, 0.0}};
   for (int i = 0; i < 4; ++i) EXPECT_LE(std::abs(s.values[i] - expected[i]), 1e-13) << "eigenvalue " << i;
   EXPECT_NEAR(s.lambda_max, 0.95, 1e-13);
 }
@@ -354,8 +360,9 @@ TEST(NumericsLqr, ScalarMatchesClosedForm) {
   const double beta = r * (1 - a * a) - q * b * b;
   const double p = (-beta + std::sqrt(beta * beta + 4 * b * b * q * r)) / (2 * b * b);
   const double k = a * b * p / (r + b * b * p);
-  const LqrResult lqr = solveDiscreteLqr(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
-                                         Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, r));
+  const LqrResult lqr =
+      solveDiscreteLqr(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                       Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, r));
   ASSERT_TRUE(lqr.converged) << lqr.failure;
   // The closed loop a - b k ~ 0.32 contracts the error by ~0.1 per iteration:
   // stopping at a relative change of 1e-13 leaves ~1e-14; the closed form
@@ -371,8 +378,9 @@ TEST(NumericsLqr, ScalarMatchesClosedForm) {
 // closed-loop pole at 0 (dead-beat). From P = Q the first update already gives q.
 TEST(NumericsLqr, ScalarZeroR) {
   const double a = 1.2, b = 0.5, q = 2.0;
-  const LqrResult lqr = solveDiscreteLqr(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
-                                         Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Zero(1, 1));
+  const LqrResult lqr =
+      solveDiscreteLqr(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                       Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Zero(1, 1));
   ASSERT_TRUE(lqr.converged) << lqr.failure;
   EXPECT_NEAR(lqr.P(0, 0), q, 4 * kEps * q);
   EXPECT_NEAR(lqr.K(0, 0), a / b, 4 * kEps * a / b);
@@ -400,7 +408,8 @@ Plant hoppingLikePlant() {
 // sum_{k >= 0} x_k^T Q x_k + u_k^T R u_k along x_{k+1} = (A - B K) x_k,
 // u_k = -K x_k, until the state has decayed by 1e-13 (the remaining tail is
 // below 1e-26 of the first term). The closed loop must be stable.
-double closedLoopCost(const Plant& p, const Eigen::MatrixXd& K, const Eigen::MatrixXd& R, const Eigen::Vector3d& x0) {
+double closedLoopCost(const Plant& p, const Eigen::MatrixXd& K, const Eigen::MatrixXd& R,
+                      const Eigen::Vector3d& x0) {
   const Eigen::Matrix3d Acl = p.A - p.B * K;
   Eigen::Vector3d x = x0;
   double cost = 0;
@@ -446,10 +455,11 @@ void checkThreeByThree(const Plant& p, const Eigen::MatrixXd& R, const char* lab
       EXPECT_GT(increase, 1e-9) << "K(0," << j << ") scaled by " << 1 + sign * 0.01;
     }
   }
-  std::printf("[NumericsLqr] 3x3 %s: %d iterations, residual %.3e (test's %.3e), lambda_max %.4f, "
-              "|cost - x0'Px0|/cost %.3e, smallest relative cost increase for 1%% K changes %.3e\n",
-              label, lqr.iterations, lqr.residual, residual, lqr.closed_loop.lambda_max,
-              std::fabs(cost - value) / value, smallest_increase);
+  std::printf(
+      "[NumericsLqr] 3x3 %s: %d iterations, residual %.3e (test's %.3e), lambda_max %.4f, "
+      "|cost - x0'Px0|/cost %.3e, smallest relative cost increase for 1%% K changes %.3e\n",
+      label, lqr.iterations, lqr.residual, residual, lqr.closed_loop.lambda_max,
+      std::fabs(cost - value) / value, smallest_increase);
 }
 
 TEST(NumericsLqr, ThreeByThreeZeroR) {
@@ -470,7 +480,8 @@ TEST(NumericsLqr, ReportsFailures) {
   // The unstable mode 2 is not reachable by B: P grows like 4^k until it overflows.
   const Eigen::Matrix2d A = Eigen::Vector2d(2.0, 0.5).asDiagonal();
   const Eigen::Vector2d B(0.0, 1.0);
-  const LqrResult unstabilisable = solveDiscreteLqr(A, B, Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Ones(1, 1));
+  const LqrResult unstabilisable =
+      solveDiscreteLqr(A, B, Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Ones(1, 1));
   EXPECT_FALSE(unstabilisable.converged);
   EXPECT_NE(unstabilisable.failure.find("diverged"), std::string::npos) << unstabilisable.failure;
   // R = 0 and B = 0: R + B^T P B = 0.

@@ -83,8 +83,9 @@ bool waitForStaging(const fs::path& dir) {
 }
 
 // A scenario that runs for many seconds (a million hops), for kill tests.
-const std::vector<std::string> kLongRun = {"run", kHop, "--set", "simulate@hops=1000000",
-                                           "--set", "simulate@max_time=100000", "--quiet", "--no-plots"};
+const std::vector<std::string> kLongRun = {
+    "run",     kHop,        "--set", "simulate@hops=1000000", "--set", "simulate@max_time=100000",
+    "--quiet", "--no-plots"};
 
 // `vppsim run` of the in-place hopping scenario for a few hops into out, without plots.
 test_support::CommandResult shortRun(const fs::path& out, int hops, const std::string& more = "") {
@@ -185,9 +186,12 @@ TEST(OutputFolderSymlinks, PlantedSymlinksAreNeverFollowed) {
   const fs::path out = dir / "out";
   fs::create_directories(out);
   writeText(dir / "victim", "victim\n");
-  const char* const planted[] = {"apex.csv.tmp", "summary.json.tmp", "trajectory.csv.tmp", "events.csv.tmp",
-                                 "plots.gp.tmp", "time_response.png.tmp", "apex_sequence.png.tmp",
-                                 "gnuplot.log", "summary.json", "apex.csv", ".vppsim-manifest.tmp"};
+  const char* const planted[] = {"apex.csv.tmp",          "summary.json.tmp",
+                                 "trajectory.csv.tmp",    "events.csv.tmp",
+                                 "plots.gp.tmp",          "time_response.png.tmp",
+                                 "apex_sequence.png.tmp", "gnuplot.log",
+                                 "summary.json",          "apex.csv",
+                                 ".vppsim-manifest.tmp"};
   for (const char* name : planted) fs::create_symlink(dir / "victim", out / name);
   fs::create_symlink(dir / "dangling", out / "events.csv");  // a symlink to where nothing is yet
   const auto r = runVppsim("run " + kHop + " --set simulate@hops=3 --quiet --force --out " + quoted(out));
@@ -261,9 +265,8 @@ TEST(OutputFolderForce, AManifestThatIsNotAFileListsNothingAndNeverBlocks) {
   fs::remove(out / ".vppsim-manifest");
   // A FIFO without a writer blocked the reader of the manifest forever.
   ASSERT_EQ(mkfifo((out / ".vppsim-manifest").c_str(), 0600), 0);
-  const auto r = runVppsim("run " + kHop + " --set simulate@hops=2 --no-plots --quiet --force --out " +
-                               quoted(out),
-                           "timeout 30");
+  const auto r = runVppsim(
+      "run " + kHop + " --set simulate@hops=2 --no-plots --quiet --force --out " + quoted(out), "timeout 30");
   EXPECT_EQ(r.status, 0) << r.output;  // 124: timed out
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / ".vppsim-manifest")));
 }
@@ -274,8 +277,8 @@ TEST(OutputFolderForce, RemovesTheOldResultsItListsAndNothingElse) {
   writeText(dir / "victim", "victim\n");
   ASSERT_EQ(shortRun(out, 2).status, 0);
   // An edited manifest: paths out of the folder and names vppsim never writes.
-  std::ofstream(out / ".vppsim-manifest", std::ios::app)
-      << "../victim\n/etc/passwd\n.\n..\nnotes.txt\n" << (dir / "victim").string() << "\n";
+  std::ofstream(out / ".vppsim-manifest", std::ios::app) << "../victim\n/etc/passwd\n.\n..\nnotes.txt\n"
+                                                         << (dir / "victim").string() << "\n";
   writeText(out / "notes.txt", "mine\n");
   fs::create_symlink(dir / "victim", out / "compare.csv");
   std::ofstream(out / ".vppsim-manifest", std::ios::app) << "compare.csv\n";
@@ -410,9 +413,9 @@ TEST(TrajectoryStreaming, PeakMemoryDoesNotGrowWithTheTrajectory) {
   // 100 000 rows (24 MB of CSV): vppsim 0.x held them as samples and as one
   // string, about 90 MB; streamed, the run stays near its base size (18 MB).
   const fs::path out = scratchDir("trajectory-memory") / "out";
-  const pid_t pid = spawnVppsim({"run", kHop, "--set", "simulate@hops=2", "--set",
-                                 "output@trajectory_interval=1e-5", "--no-plots", "--quiet",
-                                 "--out", out.string()});
+  const pid_t pid =
+      spawnVppsim({"run", kHop, "--set", "simulate@hops=2", "--set", "output@trajectory_interval=1e-5",
+                   "--no-plots", "--quiet", "--out", out.string()});
   int status = 0;
   struct rusage usage {};
   ASSERT_EQ(wait4(pid, &status, 0, &usage), pid);

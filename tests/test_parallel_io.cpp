@@ -120,8 +120,7 @@ TEST(Parallel, RethrowsLowestThrowingIndexAndStopsTakingNewOnes) {
       EXPECT_EQ(visited, 6u);  // serial: nothing after index 5 is taken
     else
       EXPECT_LT(visited, n / 2) << threads << " threads";
-    std::printf("[Parallel] %u threads: %zu of %zu indices visited before stopping\n", threads,
-                visited, n);
+    std::printf("[Parallel] %u threads: %zu of %zu indices visited before stopping\n", threads, visited, n);
   }
 }
 
@@ -168,12 +167,12 @@ TEST(Progress, FormatDuration) {
   EXPECT_EQ(formatDuration(0), "0s");
   EXPECT_EQ(formatDuration(44.6), "45s");
   EXPECT_EQ(formatDuration(59.4), "59s");
-  EXPECT_EQ(formatDuration(59.6), "1m00s");   // rounds up into the next unit
+  EXPECT_EQ(formatDuration(59.6), "1m00s");  // rounds up into the next unit
   EXPECT_EQ(formatDuration(192), "3m12s");
   EXPECT_EQ(formatDuration(3599.4), "59m59s");
   EXPECT_EQ(formatDuration(3720), "1h02m");
-  EXPECT_EQ(formatDuration(3629), "1h00m");   // 60.48 min
-  EXPECT_EQ(formatDuration(3631), "1h01m");   // 60.52 min
+  EXPECT_EQ(formatDuration(3629), "1h00m");  // 60.48 min
+  EXPECT_EQ(formatDuration(3631), "1h01m");  // 60.52 min
   EXPECT_EQ(formatDuration(90000), "25h00m");
   EXPECT_THROW(formatDuration(-1), std::invalid_argument);
   EXPECT_THROW(formatDuration(std::nan("")), std::invalid_argument);
@@ -200,7 +199,7 @@ TEST(Progress, PlainLinesEveryTenSecondsWithEta) {
     p.finish();     // 192 s in all
     p.finish();     // idempotent
     p.update(225);
-  }                 // the destructor adds nothing
+  }  // the destructor adds nothing
   EXPECT_EQ(contents(f),
             "sweep: 40/225 (17 %), ETA 1m14s\n"
             "sweep: 100/225 (44 %), ETA 35s\n"
@@ -377,8 +376,8 @@ TEST(PlotOutput, ImagesAppearOnlyWhenGnuplotSucceeds) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto draw = [](const std::string& file, const std::string& data) {
-    return "set terminal pngcairo size 200,150\nset output " + gpString(plotTemporary(file)) +
-           "\nplot " + data + "\n";
+    return "set terminal pngcairo size 200,150\nset output " + gpString(plotTemporary(file)) + "\nplot " +
+           data + "\n";
   };
   EXPECT_EQ(runGnuplot(dir.string(), "ok.gp", draw("a.png", "sin(x)") + draw("b.png", "cos(x)"),
                        {"a.png", "b.png"}),
@@ -390,8 +389,9 @@ TEST(PlotOutput, ImagesAppearOnlyWhenGnuplotSucceeds) {
 
   const auto old_size = fs::file_size(dir / "a.png");
   std::ofstream(dir / "a.png", std::ios::app) << "old";  // marks the old image
-  const std::string failed = runGnuplot(
-      dir.string(), "bad.gp", draw("a.png", "cos(x)") + draw("b.png", "'no-such-file.dat'"), {"a.png", "b.png"});
+  const std::string failed =
+      runGnuplot(dir.string(), "bad.gp", draw("a.png", "cos(x)") + draw("b.png", "'no-such-file.dat'"),
+                 {"a.png", "b.png"});
   EXPECT_NE(failed.find("gnuplot failed"), std::string::npos) << failed;
   EXPECT_EQ(fs::file_size(dir / "a.png"), old_size + 3);
   EXPECT_FALSE(fs::exists(dir / "a.png.tmp"));
@@ -457,7 +457,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   double x, y;
   ASSERT_EQ(std::sscanf(data[0].c_str(), "%lf %lf", &x, &y), 2);
   EXPECT_NEAR(x, -0.2 * 180 / kPi, 1e-13);  // one rounding apart at most
-  EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);  // %.17g reads back exactly
+  EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);       // %.17g reads back exactly
 
   SweepResult three;
   three.axes = {{"a@x", {1}, false}, {"b@y", {2}, false}, {"c@z", {3}, false}};

@@ -176,16 +176,15 @@ TEST(ParametersFamily, RatioOutsideRangeRejected) {
     xtslipFamily(0.6);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "xtslipFamily: leg mass ratio p = m_l / m must be in [0, 0.5], got 0.6");
+    EXPECT_EQ(std::string(e.what()), "xtslipFamily: leg mass ratio p = m_l / m must be in [0, 0.5], got 0.6");
   }
 }
 
 TEST(ParametersValidate, OverdampedLegRejected) {
   const auto overdamped = [](const ModelParams& p, const std::string& ratio) {
     return "leg damping ratio must be below 1: with mass m = " + number(p.totalMass()) +
-           " kg, stiffness k = " + number(p.leg.stiffness) + " N/m and d~ = " + ratio + ", the damping d = " +
-           number(p.legDamping()) + " N s/m gives d / (2 sqrt(m k)) = ";
+           " kg, stiffness k = " + number(p.leg.stiffness) + " N/m and d~ = " + ratio +
+           ", the damping d = " + number(p.legDamping()) + " N s/m gives d / (2 sqrt(m k)) = ";
   };
   for (const ModelParams& base : {defaultTslipParams(), defaultXtslipParams()}) {
     ModelParams p = base;

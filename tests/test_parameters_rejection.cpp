@@ -26,11 +26,11 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 using test_support::errorOf;
 using test_support::scenarioWith;
 
-#define EXPECT_REJECTED(xml, expected)                                          \
-  do {                                                                          \
-    const std::string message = errorOf(xml);                                   \
-    EXPECT_NE(message.find(expected), std::string::npos)                        \
-        << "expected: " << (expected) << "\n     got: " << message;             \
+#define EXPECT_REJECTED(xml, expected)                              \
+  do {                                                              \
+    const std::string message = errorOf(xml);                       \
+    EXPECT_NE(message.find(expected), std::string::npos)            \
+        << "expected: " << (expected) << "\n     got: " << message; \
   } while (0)
 
 TEST(ParametersRejection, NonPositiveMassOrInertia) {
@@ -58,9 +58,8 @@ TEST(ParametersRejection, NonPositiveStiffnessOrRestLength) {
 TEST(ParametersRejection, DampingRatioOfOneOrMore) {
   EXPECT_REJECTED(scenarioWith({"<model>", "<leg damping_ratio=\"1\"/>", "</model>"}),
                   "t.xml:3: <leg> damping_ratio: must be in [0, 1), got 1");
-  EXPECT_REJECTED(
-      scenarioWith({"<model type=\"xtslip\">", "<leg damping_ratio=\"1.5\"/>", "</model>"}),
-      "t.xml:3: <leg> damping_ratio: must be in [0, 1), got 1.5");
+  EXPECT_REJECTED(scenarioWith({"<model type=\"xtslip\">", "<leg damping_ratio=\"1.5\"/>", "</model>"}),
+                  "t.xml:3: <leg> damping_ratio: must be in [0, 1), got 1.5");
   EXPECT_EQ(errorOf(scenarioWith({"<model>", "<leg damping_ratio=\"0.99\"/>", "</model>"})), "");
   // The check behind the range, on d itself, for parameters set in code.
   ModelParams p = defaultTslipParams();
@@ -70,35 +69,32 @@ TEST(ParametersRejection, DampingRatioOfOneOrMore) {
 
 TEST(ParametersRejection, MuOutsideZeroToOne) {
   for (const char* mu : {"1.01", "-0.1"})
-    EXPECT_REJECTED(scenarioWith({"<control>",
-                                  std::string("<leg_placement><vbla mu=\"") + mu +
-                                      "\"/></leg_placement>",
-                                  "</control>"}),
-                    std::string("t.xml:3: <vbla> mu: must be in [0, 1], got ") + mu);
-  EXPECT_EQ(errorOf(scenarioWith({"<control>", "<leg_placement><vbla mu=\"1\"/></leg_placement>",
-                                  "</control>"})),
-            "");
+    EXPECT_REJECTED(
+        scenarioWith({"<control>", std::string("<leg_placement><vbla mu=\"") + mu + "\"/></leg_placement>",
+                      "</control>"}),
+        std::string("t.xml:3: <vbla> mu: must be in [0, 1], got ") + mu);
+  EXPECT_EQ(
+      errorOf(scenarioWith({"<control>", "<leg_placement><vbla mu=\"1\"/></leg_placement>", "</control>"})),
+      "");
 }
 
 TEST(ParametersRejection, VppAngleOutsideQuarterTurns) {
   for (const char* gamma : {"90deg", "-90deg", "1.5708"})
-    EXPECT_REJECTED(scenarioWith({"<control>",
-                                  std::string("<hip_torque><vppc gamma=\"") + gamma +
-                                      "\"/></hip_torque>",
-                                  "</control>"}),
-                    "t.xml:3: <vppc> gamma: must be in (-90deg, 90deg), got ");
+    EXPECT_REJECTED(
+        scenarioWith({"<control>", std::string("<hip_torque><vppc gamma=\"") + gamma + "\"/></hip_torque>",
+                      "</control>"}),
+        "t.xml:3: <vppc> gamma: must be in (-90deg, 90deg), got ");
   EXPECT_REJECTED(scenarioWith({"<model type=\"xtslip\"/>", "<control>",
                                 "<hip_torque><evppc gamma=\"-100deg\"/></hip_torque>", "</control>"}),
                   "t.xml:4: <evppc> gamma: must be in (-90deg, 90deg), got -100deg");
-  EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque><vppc gamma=\"89deg\"/></hip_torque>",
-                                  "</control>"})),
-            "");
+  EXPECT_EQ(
+      errorOf(scenarioWith({"<control>", "<hip_torque><vppc gamma=\"89deg\"/></hip_torque>", "</control>"})),
+      "");
 }
 
 std::string lqr(const std::string& attributes, const char* model = "tslip") {
-  return scenarioWith({std::string("<model type=\"") + model + "\"/>", "<control>",
-                       "<vpp_adaptation>", "<lqr " + attributes + "/>", "</vpp_adaptation>",
-                       "</control>"});
+  return scenarioWith({std::string("<model type=\"") + model + "\"/>", "<control>", "<vpp_adaptation>",
+                       "<lqr " + attributes + "/>", "</vpp_adaptation>", "</control>"});
 }
 
 // One value per state X of [P1] eq. 8: TSLIP [phi, vx, phidot], XTSLIP
@@ -122,8 +118,7 @@ TEST(ParametersRejection, LqrListsOfTheWrongLength) {
 // A variant's or a grid point's list is checked like the scenario's, and the
 // error names where the list came from.
 TEST(ParametersRejection, LqrListLengthOfAnOverride) {
-  const std::string message =
-      errorOf(lqr("weights=\"8 1 1\""), {"control/vpp_adaptation/lqr@weights=1 1"});
+  const std::string message = errorOf(lqr("weights=\"8 1 1\""), {"control/vpp_adaptation/lqr@weights=1 1"});
   EXPECT_NE(message.find("--set control/vpp_adaptation/lqr@weights=1 1: <lqr> weights: needs 3 "
                          "values"),
             std::string::npos)
@@ -145,12 +140,11 @@ TEST(ParametersRejection, InitialFootBelowTheGroundTslip) {
   // 1.2 sin 60deg = 1.039 m below the hip.
   const std::string slanted =
       scenarioWith({"<model>", "<leg rest_length=\"1.2\"/>", "</model>", "<control>",
-                    "<leg_placement><fixed_angle angle_of_attack=\"60deg\"/></leg_placement>",
-                    "</control>", "<initial><apex height=\"1.2\" vx=\"1\"/></initial>"});
+                    "<leg_placement><fixed_angle angle_of_attack=\"60deg\"/></leg_placement>", "</control>",
+                    "<initial><apex height=\"1.2\" vx=\"1\"/></initial>"});
   EXPECT_EQ(errorOf(slanted), "");
   const std::string low = errorOf(slanted, {"initial/apex@height=1.0"});
-  EXPECT_NE(low.find("--set initial/apex@height=1.0: <apex> height: must be in (1.11423"),
-            std::string::npos)
+  EXPECT_NE(low.find("--set initial/apex@height=1.0: <apex> height: must be in (1.11423"), std::string::npos)
       << low;
   // The leg angle runs foot to hip from +x: 180deg - 60deg with the foot ahead.
   EXPECT_NE(low.find("placed by <fixed_angle> at leg angle 120deg"), std::string::npos) << low;
@@ -171,12 +165,12 @@ TEST(ParametersRejection, InitialFootBelowTheGroundDefaultApex) {
 // law; the hip is below the whole-body CoM by (m_t r_CoM sin phi -
 // m_l r_leg sin phi_l) / m.
 TEST(ParametersRejection, InitialFootBelowTheGroundXtslip) {
-  const std::string xml =
-      scenarioWith({"<model type=\"xtslip\"/>",
-                    "<initial><apex height=\"1.0\" leg_angle=\"90deg\"/></initial>"});
+  const std::string xml = scenarioWith(
+      {"<model type=\"xtslip\"/>", "<initial><apex height=\"1.0\" leg_angle=\"90deg\"/></initial>"});
   // Table 1: (54 * 0.33 - 26 * 0.45) / 80 = 0.0765 m, plus l_0 = 1 m.
-  EXPECT_REJECTED(xml, "t.xml:3: <apex> height: must be in (1.0765, 100] m, got 1: the foot of the "
-                       "leg (rest length 1 m, at leg_angle 90deg) would be 0.0765 m below");
+  EXPECT_REJECTED(xml,
+                  "t.xml:3: <apex> height: must be in (1.0765, 100] m, got 1: the foot of the "
+                  "leg (rest length 1 m, at leg_angle 90deg) would be 0.0765 m below");
   EXPECT_EQ(errorOf(xml, {"initial/apex@leg_angle=60deg"}), "");
 }
 
@@ -184,12 +178,11 @@ TEST(ParametersRejection, InitialFootBelowTheGroundXtslip) {
 // <parameter> and value, before any point runs.
 TEST(ParametersRejection, InitialFootBelowTheGroundAtAGridPoint) {
   const std::string xml =
-      scenarioWith({"<initial><apex height=\"1.125\" vx=\"0\"/></initial>",
-                    "<sweep metrics=\"hops\">",
-                    "<parameter path=\"initial/apex@height\" values=\"1.2 1.05 1.1\"/>",
-                    "</sweep>"});
-  EXPECT_REJECTED(xml, "t.xml:4: <parameter path=\"initial/apex@height\"> value 1.05: <apex> "
-                       "height: must be in (1.075, 100] m, got 1.05");
+      scenarioWith({"<initial><apex height=\"1.125\" vx=\"0\"/></initial>", "<sweep metrics=\"hops\">",
+                    "<parameter path=\"initial/apex@height\" values=\"1.2 1.05 1.1\"/>", "</sweep>"});
+  EXPECT_REJECTED(xml,
+                  "t.xml:4: <parameter path=\"initial/apex@height\"> value 1.05: <apex> "
+                  "height: must be in (1.075, 100] m, got 1.05");
 }
 
 // The reader's bound is the hopper's: just above it the run starts, just
@@ -224,9 +217,9 @@ TEST(ParametersRejection, InitialFootBoundIsTheHoppersTslip) {
 }
 
 TEST(ParametersRejection, InitialFootBoundIsTheHoppersXtslip) {
-  const std::string xml = scenarioWith(
-      {"<model type=\"xtslip\"/>",
-       "<initial><apex height=\"1.2\" trunk_angle=\"80deg\" leg_angle=\"70deg\"/></initial>"});
+  const std::string xml =
+      scenarioWith({"<model type=\"xtslip\"/>",
+                    "<initial><apex height=\"1.2\" trunk_angle=\"80deg\" leg_angle=\"70deg\"/></initial>"});
   const ModelParams p = readScenarioText(xml, "t.xml").model;
   const double m = p.totalMass();
   const double hip_below_com = (p.trunk.mass * p.trunk.hip_to_com * std::sin(80 * kDeg) -

@@ -103,7 +103,8 @@ TEST(ProgressHooks, RobustnessReportsEveryProbeWithIncreasingCounts) {
   settings.on_probe = [&](const RobustnessProgress& p) { reports.push_back(p); };
   const RobustnessResult hooked = analyseRobustness(map, fixed, idx, settings);
 
-  const std::size_t probes = hooked.dvx.probes.size() + hooked.dphi.probes.size() + hooked.dphidot.probes.size();
+  const std::size_t probes =
+      hooked.dvx.probes.size() + hooked.dphi.probes.size() + hooked.dphidot.probes.size();
   ASSERT_EQ(reports.size(), probes);
   const long long most = maxRobustnessProbes(settings);
   // The [P1] defaults: 24 + 5 (vx, 0.25 m/s to 6 m/s, 0.01), 18 + 4 (phi, 5
@@ -113,11 +114,14 @@ TEST(ProgressHooks, RobustnessReportsEveryProbeWithIncreasingCounts) {
   for (std::size_t i = 0; i < reports.size(); ++i) {
     const RobustnessProgress& r = reports[i];
     EXPECT_EQ(r.probes, static_cast<int>(i + 1)) << i;
-    const int search = i < hooked.dvx.probes.size() ? 0 : i < hooked.dvx.probes.size() + hooked.dphi.probes.size() ? 1 : 2;
+    const int search = i < hooked.dvx.probes.size()                               ? 0
+                       : i < hooked.dvx.probes.size() + hooked.dphi.probes.size() ? 1
+                                                                                  : 2;
     EXPECT_EQ(r.search, search) << i;
     const SearchResult& s = search == 0 ? hooked.dvx : search == 1 ? hooked.dphi : hooked.dphidot;
-    const std::size_t first = search == 0 ? 0 : search == 1 ? hooked.dvx.probes.size()
-                                                            : hooked.dvx.probes.size() + hooked.dphi.probes.size();
+    const std::size_t first = search == 0   ? 0
+                              : search == 1 ? hooked.dvx.probes.size()
+                                            : hooked.dvx.probes.size() + hooked.dphi.probes.size();
     hops += s.probes[i - first].hops;
     EXPECT_EQ(r.hops, hops) << i;
     EXPECT_LE(r.probes + r.probes_left, most) << i;
@@ -130,11 +134,13 @@ TEST(ProgressHooks, RobustnessReportsEveryProbeWithIncreasingCounts) {
 
   // The hook changes nothing.
   for (const auto& [a, b] : {std::pair<const SearchResult&, const SearchResult&>{plain.dvx, hooked.dvx},
-                             {plain.dphi, hooked.dphi}, {plain.dphidot, hooked.dphidot}}) {
+                             {plain.dphi, hooked.dphi},
+                             {plain.dphidot, hooked.dphidot}}) {
     EXPECT_EQ(a.limit, b.limit);
     EXPECT_EQ(a.hops, b.hops);
     ASSERT_EQ(a.probes.size(), b.probes.size());
-    for (std::size_t i = 0; i < a.probes.size(); ++i) EXPECT_EQ(a.probes[i].perturbation, b.probes[i].perturbation);
+    for (std::size_t i = 0; i < a.probes.size(); ++i)
+      EXPECT_EQ(a.probes[i].perturbation, b.probes[i].perturbation);
   }
 }
 
@@ -172,7 +178,11 @@ void expectSameApexes(const RunResult& a, const RunResult& b) {
 
 TEST(ProgressHooks, HopperReportsEveryHopOnceAndRunsTheSame) {
   const ApexState perturbed{1.125, 100 * kDeg, 0.5, 0.3};
-  struct Case { double trajectory_interval; Integrator integrator; const char* name; };
+  struct Case {
+    double trajectory_interval;
+    Integrator integrator;
+    const char* name;
+  };
   for (const Case& c : {Case{0.0, Integrator::Dop853, "dop853, no trajectory"},
                         Case{0.005, Integrator::Dop853, "dop853, trajectory"},
                         Case{0.0, Integrator::Dopri5, "dopri5, no trajectory"},

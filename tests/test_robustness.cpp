@@ -307,8 +307,8 @@ TEST(RobustnessSearch, FindsLinearContractionLimitWithExpectedProbes) {
   // Scan 1..8 converge (< L = 8.2253), 9 does not. Bisection of [8, 9]:
   // 8.5 no, 8.25 no, 8.125 yes, 8.1875 yes, 8.21875 yes, 8.234375 no,
   // 8.2265625 no; width 1/128 <= 0.01 after 7 = ceil(log2(100)) steps.
-  const std::vector<double> expected = {1, 2, 3, 4, 5, 6, 7, 8, 9, 8.5, 8.25, 8.125, 8.1875,
-                                        8.21875, 8.234375, 8.2265625};
+  const std::vector<double> expected = {1, 2,   3,    4,     5,      6,       7,        8,
+                                        9, 8.5, 8.25, 8.125, 8.1875, 8.21875, 8.234375, 8.2265625};
   ASSERT_EQ(s.probes.size(), expected.size());
   EXPECT_EQ(static_cast<int>(s.probes.size()), 9 + bisections(1.0, 0.01));
   long long hops = 0;
@@ -415,7 +415,8 @@ TEST(RobustnessSearch, CapOffTheScanGridBisectsTheLastInterval) {
   ASSERT_EQ(s.probes.size(), expected.size());
   EXPECT_EQ(static_cast<int>(s.probes.size()), 4 + bisections(0.1, 0.01));
   // 3 * 0.3 is 0.8999999999999999 in binary; the sequence agrees to rounding.
-  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(s.probes[i].perturbation, expected[i], 1e-15) << i;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_NEAR(s.probes[i].perturbation, expected[i], 1e-15) << i;
   EXPECT_EQ(s.probes[3].perturbation, 1.0);
   EXPECT_FALSE(s.capped);
   EXPECT_NEAR(s.limit, 0.9375, 1e-15);
@@ -528,10 +529,15 @@ TEST(RobustnessAnalysis, DecoupledLinearMapGivesClosedFormLimits) {
   EXPECT_NEAR(L_phidot / kDeg, 37.701830369331105, 1e-10);
 
   const RobustnessResult r = analyseRobustness(linearMap(kFixed, lambda), kFixed, kIdx, settings);
-  struct Case { const SearchResult& s; double L; const SearchSettings& search; const char* name; };
-  for (const Case& c : {Case{r.dvx, L_vx, settings.vx_search, "vx"},
-                        Case{r.dphi, L_phi, settings.phi_search, "phi"},
-                        Case{r.dphidot, L_phidot, settings.phidot_search, "phidot"}}) {
+  struct Case {
+    const SearchResult& s;
+    double L;
+    const SearchSettings& search;
+    const char* name;
+  };
+  for (const Case& c :
+       {Case{r.dvx, L_vx, settings.vx_search, "vx"}, Case{r.dphi, L_phi, settings.phi_search, "phi"},
+        Case{r.dphidot, L_phidot, settings.phidot_search, "phidot"}}) {
     EXPECT_FALSE(c.s.capped) << c.name;
     EXPECT_LT(c.s.limit, c.L) << c.name;
     EXPECT_GE(c.s.limit, c.L - c.search.tolerance) << c.name;

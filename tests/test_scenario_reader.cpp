@@ -134,8 +134,8 @@ TEST(ScenarioReader, DefaultsForEverythingAbsent) {
 }
 
 TEST(ScenarioReader, LawDefaultsFilledIn) {
-  const Scenario s = readScenarioText(
-      scenarioWith({"<control><hip_torque><vppc/></hip_torque></control>"}), "t.xml");
+  const Scenario s =
+      readScenarioText(scenarioWith({"<control><hip_torque><vppc/></hip_torque></control>"}), "t.xml");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.08);
   EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("gamma"), 0.0);
 }
@@ -148,10 +148,10 @@ TEST(ScenarioReader, StiffnessGivenDirectly) {
 
 TEST(ScenarioReader, RelativeStiffnessUsesMassGravityAndRestLength) {
   // The order of the elements must not matter: k needs all three.
-  const Scenario s = readScenarioText(
-      scenarioWith({"<model><leg rest_length=\"0.9\" relative_stiffness=\"10\"/>"
-                    "<gravity g=\"9\"/><trunk mass=\"60\"/></model>"}),
-      "t.xml");
+  const Scenario s =
+      readScenarioText(scenarioWith({"<model><leg rest_length=\"0.9\" relative_stiffness=\"10\"/>"
+                                     "<gravity g=\"9\"/><trunk mass=\"60\"/></model>"}),
+                       "t.xml");
   EXPECT_NEAR(s.model.leg.stiffness, 10 * 60 * 9 / 0.9, 1e-9);
 }
 
@@ -160,8 +160,7 @@ TEST(ScenarioReader, IntegratorNames) {
   EXPECT_STREQ(integratorName(IntegratorKind::Dopri5), "dopri5");
   EXPECT_STREQ(integratorName(IntegratorKind::SimbodyMerson), "simbody_merson");
   EXPECT_STREQ(integratorName(IntegratorKind::SimbodyCpodes), "simbody_cpodes");
-  const Scenario s = readScenarioText(
-      scenarioWith({"<simulate integrator=\"simbody_cpodes\"/>"}), "t.xml");
+  const Scenario s = readScenarioText(scenarioWith({"<simulate integrator=\"simbody_cpodes\"/>"}), "t.xml");
   EXPECT_EQ(s.simulate.integrator, IntegratorKind::SimbodyCpodes);
 }
 
@@ -184,14 +183,11 @@ TEST(ScenarioReaderErrors, UnreadableFile) {
 }
 
 TEST(ScenarioReaderErrors, UnknownElement) {
-  const std::string m = errorOf(scenarioWith({
-      "<control>",
-      "  <leg_placement><vbla/></leg_placement>",
-      "",
-      "  <foo/>",
-      "</control>"}));
-  EXPECT_EQ(m, "t.xml:5: <control> unknown element <foo>; allowed: leg_placement, hip_torque, "
-               "vpp_adaptation, height, flight_hip");
+  const std::string m = errorOf(
+      scenarioWith({"<control>", "  <leg_placement><vbla/></leg_placement>", "", "  <foo/>", "</control>"}));
+  EXPECT_EQ(m,
+            "t.xml:5: <control> unknown element <foo>; allowed: leg_placement, hip_torque, "
+            "vpp_adaptation, height, flight_hip");
 }
 
 TEST(ScenarioReaderErrors, UnknownElementAtTopLevel) {
@@ -205,17 +201,15 @@ TEST(ScenarioReaderErrors, DuplicateElement) {
 }
 
 TEST(ScenarioReaderErrors, UnknownAttribute) {
-  const std::string m = errorOf(scenarioWith({
-      "<model>", "  <trunk mass=\"80\"/>", "  <leg/>", "  <gravity g=\"9.81\" h=\"1\"/>",
-      "</model>"}));
+  const std::string m = errorOf(scenarioWith(
+      {"<model>", "  <trunk mass=\"80\"/>", "  <leg/>", "  <gravity g=\"9.81\" h=\"1\"/>", "</model>"}));
   EXPECT_EQ(m, "t.xml:5: <gravity> h: unknown attribute; allowed: g");
 }
 
 TEST(ScenarioReaderErrors, UnknownLawAttributeListsParameters) {
-  expectContains(
-      errorOf(scenarioWith({"<control>", "<hip_torque>", "", "<vppc r_vpp=\"0.1\" rvpp=\"1\"/>",
-                            "</hip_torque>", "</control>"})),
-      {"t.xml:5: <vppc> rvpp: unknown attribute; allowed: r_vpp, gamma"});
+  expectContains(errorOf(scenarioWith({"<control>", "<hip_torque>", "", "<vppc r_vpp=\"0.1\" rvpp=\"1\"/>",
+                                       "</hip_torque>", "</control>"})),
+                 {"t.xml:5: <vppc> rvpp: unknown attribute; allowed: r_vpp, gamma"});
 }
 
 TEST(ScenarioReaderErrors, MissingScenarioName) {
@@ -224,24 +218,22 @@ TEST(ScenarioReaderErrors, MissingScenarioName) {
 }
 
 TEST(ScenarioReaderErrors, MissingRequiredExpectValue) {
-  expectContains(
-      errorOf(scenarioWith({"<expect>", "", "", "  <settling_time signal=\"vx\"/>", "</expect>"})),
-      {"t.xml:5: <settling_time> below: required"});
+  expectContains(errorOf(scenarioWith({"<expect>", "", "", "  <settling_time signal=\"vx\"/>", "</expect>"})),
+                 {"t.xml:5: <settling_time> below: required"});
 }
 
 TEST(ScenarioReaderErrors, MalformedNumbers) {
   for (const char* bad : {"1.2.3", "abc", "", "nan", "inf", " 1", "1 ", "0x10", "1e", "2m"}) {
-    const std::string m = errorOf(scenarioWith({
-        "<model>", "", "", "  <trunk mass=\"" + std::string(bad) + "\"/>", "</model>"}));
+    const std::string m = errorOf(
+        scenarioWith({"<model>", "", "", "  <trunk mass=\"" + std::string(bad) + "\"/>", "</model>"}));
     expectContains(m, {"t.xml:5: <trunk> mass: malformed number", "kg"});
     EXPECT_NE(m.find("\"" + std::string(bad) + "\""), std::string::npos) << m;
   }
 }
 
 TEST(ScenarioReaderErrors, OutOfRange) {
-  EXPECT_EQ(errorOf(scenarioWith({"<control>", "", "",
-                                  "<leg_placement><vbla mu=\"1.7\"/></leg_placement>",
-                                  "</control>"})),
+  EXPECT_EQ(errorOf(scenarioWith(
+                {"<control>", "", "", "<leg_placement><vbla mu=\"1.7\"/></leg_placement>", "</control>"})),
             "t.xml:5: <vbla> mu: must be in [0, 1], got 1.7");
 }
 
@@ -251,35 +243,32 @@ TEST(ScenarioReaderErrors, AngleOutOfRangeInDegrees) {
 }
 
 TEST(ScenarioReaderErrors, UnknownLaw) {
-  EXPECT_EQ(errorOf(scenarioWith({"<control>", "<hip_torque>", "",
-                                  "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
+  EXPECT_EQ(errorOf(scenarioWith(
+                {"<control>", "<hip_torque>", "", "  <vpc r_vpp=\"0.1\"/>", "</hip_torque>", "</control>"})),
             "t.xml:5: <hip_torque> unknown law <vpc>; registered: " + lawNames(Slot::HipTorque));
 }
 
 TEST(ScenarioReaderErrors, SlotWithoutOrWithTwoLaws) {
   expectContains(errorOf(scenarioWith({"<control><height/></control>"})),
                  {"t.xml:2: <height> needs one law element; registered: none, rest_length_at_mlc"});
-  expectContains(errorOf(scenarioWith({"<control><height>", "<none/>", "<none/>",
-                                       "</height></control>"})),
+  expectContains(errorOf(scenarioWith({"<control><height>", "<none/>", "<none/>", "</height></control>"})),
                  {"t.xml:4: <height> second law element <none>"});
 }
 
 TEST(ScenarioReaderErrors, StiffnessTogetherWithRelativeStiffness) {
-  expectContains(errorOf(scenarioWith({"<model>", "", "",
-                                       "  <leg stiffness=\"20000\" relative_stiffness=\"20\"/>",
-                                       "</model>"})),
-                 {"t.xml:5: <leg> stiffness:", "relative_stiffness"});
+  expectContains(
+      errorOf(scenarioWith(
+          {"<model>", "", "", "  <leg stiffness=\"20000\" relative_stiffness=\"20\"/>", "</model>"})),
+      {"t.xml:5: <leg> stiffness:", "relative_stiffness"});
 }
 
 TEST(ScenarioReaderErrors, DampingRatioOne) {
-  EXPECT_EQ(errorOf(scenarioWith({"<model>", "", "", "  <leg damping_ratio=\"1.0\"/>",
-                                  "</model>"})),
+  EXPECT_EQ(errorOf(scenarioWith({"<model>", "", "", "  <leg damping_ratio=\"1.0\"/>", "</model>"})),
             "t.xml:5: <leg> damping_ratio: must be in [0, 1), got 1");
 }
 
 TEST(ScenarioReaderErrors, XmlSyntaxError) {
-  const std::string m = errorOf(scenarioWith({"<model>", "", "", "  <trunk mass=\"80\">",
-                                              "</model>"}));
+  const std::string m = errorOf(scenarioWith({"<model>", "", "", "  <trunk mass=\"80\">", "</model>"}));
   expectContains(m, {"t.xml:5: XML syntax error: XML_ERROR_MISMATCHED_ELEMENT"});
 }
 
@@ -289,8 +278,7 @@ TEST(ScenarioReaderErrors, WrongRootElement) {
 }
 
 TEST(ScenarioReaderErrors, DegreesOnALength) {
-  expectContains(errorOf(scenarioWith({"<model>", "", "", "  <leg rest_length=\"1deg\"/>",
-                                       "</model>"})),
+  expectContains(errorOf(scenarioWith({"<model>", "", "", "  <leg rest_length=\"1deg\"/>", "</model>"})),
                  {"t.xml:5: <leg> rest_length:", "deg", "\"1deg\"", "m"});
 }
 
@@ -343,9 +331,9 @@ TEST(ScenarioOverrides, ParseOverride) {
 }
 
 TEST(ScenarioOverrides, MalformedOverrideText) {
-  for (const char* bad : {"control/leg_placement/vbla", "control/leg_placement/vbla@mu",
-                          "control/leg_placement/vbla=0.3", "control//vbla@mu=1",
-                          "control/leg_placement/vbla@=1", "/control@x=1", "a b@c=1"}) {
+  for (const char* bad :
+       {"control/leg_placement/vbla", "control/leg_placement/vbla@mu", "control/leg_placement/vbla=0.3",
+        "control//vbla@mu=1", "control/leg_placement/vbla@=1", "/control@x=1", "a b@c=1"}) {
     try {
       parseOverride(bad);
       ADD_FAILURE() << "accepted " << bad;
@@ -360,8 +348,7 @@ TEST(ScenarioOverrides, ChangesValues) {
   const Scenario s = readScenarioText(
       kFull, "full.xml",
       {parseOverride("control/leg_placement/vbla@mu=0.3"), parseOverride("@name=renamed"),
-       parseOverride("initial/apex@trunk_angle=100deg"),
-       parseOverride("model/leg@relative_stiffness=10")});
+       parseOverride("initial/apex@trunk_angle=100deg"), parseOverride("model/leg@relative_stiffness=10")});
   EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.3);
   EXPECT_EQ(s.name, "renamed");
   EXPECT_NEAR(s.initial.phi, 100 * kDeg, 1e-15);
@@ -370,16 +357,15 @@ TEST(ScenarioOverrides, ChangesValues) {
 }
 
 TEST(ScenarioOverrides, CreatesMissingElements) {
-  const Scenario s = readScenarioText("<scenario name=\"min\"/>", "min.xml",
-                                      {parseOverride("initial/apex@vx=2"),
-                                       parseOverride("model/leg@stiffness=1e4")});
+  const Scenario s =
+      readScenarioText("<scenario name=\"min\"/>", "min.xml",
+                       {parseOverride("initial/apex@vx=2"), parseOverride("model/leg@stiffness=1e4")});
   EXPECT_DOUBLE_EQ(s.initial.vx, 2.0);
   EXPECT_DOUBLE_EQ(s.model.leg.stiffness, 1e4);
 }
 
 TEST(ScenarioOverrides, SwitchesLaw) {
-  const std::string xml =
-      scenarioWith({"<control><hip_torque><none/></hip_torque></control>"});
+  const std::string xml = scenarioWith({"<control><hip_torque><none/></hip_torque></control>"});
   const Scenario s = readScenarioText(xml, "t.xml", {parseOverride("control/hip_torque/vppc@r_vpp=0.1")});
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.1);
@@ -408,9 +394,9 @@ TEST(ScenarioOverrides, FileErrorsStillNameTheFileLine) {
 
 // <expect> names are checked when the file is read, not after the run.
 TEST(ScenarioReaderErrors, UnknownMetricInExpect) {
-  expectContains(errorOf(scenarioWith({"<expect>", "  <less metric=\"lambda_maks\" than=\"1\"/>",
-                                       "</expect>"})),
-                 {"t.xml:3: <less> metric: got \"lambda_maks\", allowed: hops, t_end"});
+  expectContains(
+      errorOf(scenarioWith({"<expect>", "  <less metric=\"lambda_maks\" than=\"1\"/>", "</expect>"})),
+      {"t.xml:3: <less> metric: got \"lambda_maks\", allowed: hops, t_end"});
 }
 
 TEST(ScenarioReaderErrors, UnknownOutcomeInExpect) {
@@ -418,13 +404,11 @@ TEST(ScenarioReaderErrors, UnknownOutcomeInExpect) {
                  {"t.xml:2: <expect> outcome: got \"complete\", allowed: completed, time_limit, fell"});
 }
 
-
 // --- list parameters, <analysis>, <compare>, <sweep> ----------------------
 
 TEST(ScenarioLists, LqrWeightsAndGainAreLists) {
   const Scenario s = readScenarioText(
-      scenarioWith({"<control><vpp_adaptation>",
-                    "<lqr weights=\"8 1  1\" gain=\"0.1 -0.2 3e-1\"/>",
+      scenarioWith({"<control><vpp_adaptation>", "<lqr weights=\"8 1  1\" gain=\"0.1 -0.2 3e-1\"/>",
                     "</vpp_adaptation></control>"}),
       "t.xml");
   const LawChoice& lqr = s.control.at(Slot::VppAdaptation);
@@ -437,8 +421,8 @@ TEST(ScenarioLists, LqrWeightsAndGainAreLists) {
 
 TEST(ScenarioLists, BadElementNamesTheAttribute) {
   const auto with = [](const std::string& weights) {
-    return errorOf(scenarioWith({"<control><vpp_adaptation>", "<lqr weights=\"" + weights + "\"/>",
-                                 "</vpp_adaptation></control>"}));
+    return errorOf(scenarioWith(
+        {"<control><vpp_adaptation>", "<lqr weights=\"" + weights + "\"/>", "</vpp_adaptation></control>"}));
   };
   expectContains(with("8 x 1"), {"t.xml:3: <lqr> weights: malformed number, got \"x\"",
                                  "or a list of them separated by blanks"});
@@ -537,8 +521,7 @@ TEST(ScenarioCompare, ErrorsNameTheVariantsLines) {
   EXPECT_EQ(replaced("value=\"0.25\"", "value=\"1.5\""),
             "t.xml:10: <set path=\"control/leg_placement/vbla@mu\" value=\"1.5\">: <vbla> mu: must be "
             "in [0, 1], got 1.5");
-  EXPECT_EQ(replaced("kp=\"100\"", "kp=\"-1\""),
-            "t.xml:13: <hzd> kp: must be in [0, 1000000], got -1");
+  EXPECT_EQ(replaced("kp=\"100\"", "kp=\"-1\""), "t.xml:13: <hzd> kp: must be in [0, 1000000], got -1");
   EXPECT_EQ(replaced("path=\"control/leg_placement/vbla@mu\"", "path=\"control/leg_placement/vbla\""),
             "t.xml:10: <set> path: got \"control/leg_placement/vbla\"; expected path@attribute, e.g. "
             "control/leg_placement/vbla@mu");
@@ -548,8 +531,7 @@ TEST(ScenarioCompare, ErrorsNameTheVariantsLines) {
             "t.xml:17: <less> variant: unknown variant \"LQR\"; variants: base, lqr, hzd");
   EXPECT_EQ(replaced("variant=\"lqr\" ", ""),
             "t.xml:17: <less> variant: required in a comparison; variants: base, lqr, hzd");
-  EXPECT_EQ(replaced("<set ", "<sett "),
-            "t.xml:10: <variant> unknown element <sett>; allowed: set, control");
+  EXPECT_EQ(replaced("<set ", "<sett "), "t.xml:10: <variant> unknown element <sett>; allowed: set, control");
 }
 
 const char* const kSweep = R"(<scenario name="m">
@@ -608,9 +590,9 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss");
   // A point the grid does not have is not a reading error (a --set may have
   // changed the grid); the expectation fails when checked.
-  EXPECT_EQ(readScenarioText(replacedText(kSweep, "gamma=5deg\"", "gamma=7deg\""), "t.xml")
-                .expects[0].at_point,
-            -1);
+  EXPECT_EQ(
+      readScenarioText(replacedText(kSweep, "gamma=5deg\"", "gamma=7deg\""), "t.xml").expects[0].at_point,
+      -1);
   EXPECT_EQ(replaced("gamma=5deg\"", "gama=5deg\""),
             "t.xml:12: <less> at: \"control/hip_torque/vppc@gama=5deg\" names no swept parameter; "
             "write path@attr=value with a path of the <sweep>");
@@ -647,8 +629,7 @@ TEST(ScenarioXtslip, TypeGivesTable1Defaults) {
 
 TEST(ScenarioXtslip, EveryAttribute) {
   const Scenario s = readScenarioText(
-      scenarioWith({"<model type=\"xtslip\">",
-                    "  <trunk mass=\"50\" inertia=\"9\" hip_to_com=\"0.3\"/>",
+      scenarioWith({"<model type=\"xtslip\">", "  <trunk mass=\"50\" inertia=\"9\" hip_to_com=\"0.3\"/>",
                     "  <leg mass=\"30\" inertia=\"2.5\" hip_to_com=\"0.4\" rest_length=\"0.95\" "
                     "relative_stiffness=\"10\" damping_ratio=\"0.2\"/>",
                     "  <gravity g=\"9.8\"/>", "</model>",
@@ -682,8 +663,8 @@ TEST(ScenarioXtslip, AbsentAttributesKeepXtslipDefaults) {
 }
 
 TEST(ScenarioXtslip, LegMassRatioSelectsTheFamilyMember) {
-  const Scenario s = readScenarioText(
-      scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"/>"}), "t.xml");
+  const Scenario s =
+      readScenarioText(scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"/>"}), "t.xml");
   // m_l = 8, m_t = 72, r_t = (0.075 + 0.1 * 0.45) / 0.9 = 0.12 / 0.9,
   // J_l = (0.1 / 0.325) 2.76, J_t = 10.5 + (0.1 / 0.325) 0.1.
   EXPECT_NEAR(s.model.leg.mass, 8.0, 1e-12);
@@ -696,10 +677,10 @@ TEST(ScenarioXtslip, LegMassRatioSelectsTheFamilyMember) {
   EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
 
   // Explicit attributes override the family; the reported ratio follows.
-  const Scenario o = readScenarioText(
-      scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"><leg mass=\"10\"/>"
-                    "<trunk hip_to_com=\"0.2\"/></model>"}),
-      "t.xml");
+  const Scenario o =
+      readScenarioText(scenarioWith({"<model type=\"xtslip\" leg_mass_ratio=\"0.1\"><leg mass=\"10\"/>"
+                                     "<trunk hip_to_com=\"0.2\"/></model>"}),
+                       "t.xml");
   EXPECT_EQ(o.model.leg.mass, 10.0);
   EXPECT_NEAR(o.model.trunk.mass, 72.0, 1e-12);
   EXPECT_EQ(o.model.trunk.hip_to_com, 0.2);
@@ -709,9 +690,9 @@ TEST(ScenarioXtslip, LegMassRatioSelectsTheFamilyMember) {
 }
 
 TEST(ScenarioXtslip, TypeAndLegStateBySet) {
-  const Scenario s = readScenarioText(scenarioWith({}), "t.xml",
-                                      {parseOverride("model@type=xtslip"),
-                                       parseOverride("initial/apex@leg_angle=80deg")});
+  const Scenario s =
+      readScenarioText(scenarioWith({}), "t.xml",
+                       {parseOverride("model@type=xtslip"), parseOverride("initial/apex@leg_angle=80deg")});
   EXPECT_EQ(s.model.type, ModelType::Xtslip);
   EXPECT_NEAR(s.initial.phi_leg, 80 * kDeg, 1e-15);
 }
@@ -736,10 +717,9 @@ TEST(ScenarioXtslipErrors, LegMassRatio) {
 
 TEST(ScenarioXtslipErrors, TslipLegIsMassless) {
   for (const char* attr : {"mass", "inertia", "hip_to_com"})
-    EXPECT_EQ(errorOf(scenarioWith({"<model>", "", "",
-                                    std::string("  <leg ") + attr + "=\"0.3\"/>", "</model>"})),
-              std::string("t.xml:5: <leg> ") + attr +
-                  ": the TSLIP leg is massless; use <model type=\"xtslip\">");
+    EXPECT_EQ(
+        errorOf(scenarioWith({"<model>", "", "", std::string("  <leg ") + attr + "=\"0.3\"/>", "</model>"})),
+        std::string("t.xml:5: <leg> ") + attr + ": the TSLIP leg is massless; use <model type=\"xtslip\">");
   EXPECT_EQ(errorOf(kFull, {"model/leg@mass=26"}),
             "--set model/leg@mass=26: <leg> mass: the TSLIP leg is massless; use <model "
             "type=\"xtslip\">");
@@ -747,8 +727,7 @@ TEST(ScenarioXtslipErrors, TslipLegIsMassless) {
 
 TEST(ScenarioXtslipErrors, LegAttributes) {
   const auto leg = [](const std::string& attrs) {
-    return errorOf(scenarioWith({"<model type=\"xtslip\">", "", "", "  <leg " + attrs + "/>",
-                                 "</model>"}));
+    return errorOf(scenarioWith({"<model type=\"xtslip\">", "", "", "  <leg " + attrs + "/>", "</model>"}));
   };
   EXPECT_EQ(leg("mass=\"0\""), "t.xml:5: <leg> mass: must be in (0, 10000] kg, got 0");
   EXPECT_EQ(leg("inertia=\"-1\""), "t.xml:5: <leg> inertia: must be in (0, 10000] kg m^2, got -1");
@@ -773,11 +752,9 @@ TEST(ScenarioXtslipErrors, TslipHasNoLegStateInFlight) {
 
 TEST(ScenarioXtslipErrors, ApexLegState) {
   const auto apex = [](const std::string& attrs) {
-    return errorOf(scenarioWith({"<model type=\"xtslip\"/>",
-                                 "<initial><apex " + attrs + "/></initial>"}));
+    return errorOf(scenarioWith({"<model type=\"xtslip\"/>", "<initial><apex " + attrs + "/></initial>"}));
   };
-  EXPECT_EQ(apex("leg_angle=\"180deg\""),
-            "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 180deg");
+  EXPECT_EQ(apex("leg_angle=\"180deg\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 180deg");
   EXPECT_EQ(apex("leg_angle=\"0\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 0deg");
   EXPECT_EQ(apex("leg_rate=\"20deg\""),
             "t.xml:3: <apex> leg_rate: got \"20deg\"; an angular rate in degrees is written with "

@@ -52,8 +52,7 @@ TEST(ScenarioReaderFuzzRegressions, GridJustOverTheLimitIsRejected) {
 </sweep>
 </scenario>
 )";
-  EXPECT_NE(errorOf(xml).find("<sweep> grid of 317 x 316 points: more than 100000"),
-            std::string::npos)
+  EXPECT_NE(errorOf(xml).find("<sweep> grid of 317 x 316 points: more than 100000"), std::string::npos)
       << errorOf(xml);
 }
 }  // namespace

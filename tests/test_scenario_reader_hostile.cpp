@@ -107,8 +107,9 @@ TEST(ScenarioReaderHostile, NumbersADoubleCannotHoldAreRefusedNotRounded) {
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e-400"}),
                 "--set model/trunk@mass=1e-400: <trunk> mass: got \"1e-400\": too small for a double: it "
                 "would be read as 0");
-  expectMessage(errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=-1e-400deg"}),
-                "--set control/hip_torque/vppc@gamma=-1e-400deg: <vppc> gamma: got \"-1e-400deg\": too small");
+  expectMessage(
+      errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=-1e-400deg"}),
+      "--set control/hip_torque/vppc@gamma=-1e-400deg: <vppc> gamma: got \"-1e-400deg\": too small");
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e400"}),
                 "--set model/trunk@mass=1e400: <trunk> mass: got \"1e400\": too large for a double");
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=2e-308"}), "--set model/trunk@mass=2e-308",

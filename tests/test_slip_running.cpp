@@ -142,9 +142,7 @@ RunSettings slipSettings(int hops, double trajectory_interval = 0) {
 
 ApexState apexAt(double y, double vx) { return {y, kPi / 2, vx, 0.0}; }
 
-std::string describe(const RunResult& r) {
-  return std::string(outcomeName(r.outcome)) + ": " + r.reason;
-}
+std::string describe(const RunResult& r) { return std::string(outcomeName(r.outcome)) + ": " + r.reason; }
 
 // --- The law -----------------------------------------------------------------
 
@@ -207,8 +205,8 @@ TEST(SlipReference, StepHalvingBoundsTheRk4Error) {
   const SlipApex b = slipApexMap(p, 1.0, 5.0, kStep / 2);
   ASSERT_TRUE(std::isfinite(a.y));
   const double dy = std::fabs(a.y - b.y), dvx = std::fabs(a.vx - b.vx), dt = std::fabs(a.t - b.t);
-  std::printf("[SlipReference] h %.0e vs h/2: |dy| %.2e m, |dvx| %.2e m/s, |dt| %.2e s\n", kStep,
-              dy, dvx, dt);
+  std::printf("[SlipReference] h %.0e vs h/2: |dy| %.2e m, |dvx| %.2e m/s, |dt| %.2e s\n", kStep, dy, dvx,
+              dt);
   EXPECT_LT(dy, 1e-10);
   EXPECT_LT(dvx, 1e-10);
   EXPECT_LT(dt, 1e-10);
@@ -226,9 +224,11 @@ struct RunningState {
 
 // Seyfarth et al. 2002's self-stable region for k = 20 kN/m, 80 kg, 1 m
 // lies around alpha 67-72deg at 4-6 m/s.
-const RunningState kStates[] = {
-    {68 * kDeg, 1.0, 5.0}, {69 * kDeg, 0.98, 5.0}, {70 * kDeg, 1.02, 4.0},
-    {67 * kDeg, 0.97, 6.0}, {72 * kDeg, 1.05, 3.0}};
+const RunningState kStates[] = {{68 * kDeg, 1.0, 5.0},
+                                {69 * kDeg, 0.98, 5.0},
+                                {70 * kDeg, 1.02, 4.0},
+                                {67 * kDeg, 0.97, 6.0},
+                                {72 * kDeg, 1.05, 3.0}};
 
 // The hopper integrates with relative accuracy 1e-10 per step over ~10^2
 // steps per hop (measured: <= 4e-10); the reference is good to 1e-13 (step
@@ -249,9 +249,10 @@ TEST(SlipHopper, ApexMapMatchesPointMassSlip) {
     const ApexState& got = r.apexes[1].state;
     const double dy = std::fabs(got.y - ref.y), dvx = std::fabs(got.vx - ref.vx);
     const double dt = std::fabs(r.apexes[1].t - r.apexes[0].t - ref.t);
-    std::printf("[SlipHopper] alpha %.0fdeg y %.2f vx %.1f -> y %.9f vx %.9f: |dy| %.2e m, "
-                "|dvx| %.2e m/s, |dt| %.2e s\n",
-                st.alpha / kDeg, st.y, st.vx, ref.y, ref.vx, dy, dvx, dt);
+    std::printf(
+        "[SlipHopper] alpha %.0fdeg y %.2f vx %.1f -> y %.9f vx %.9f: |dy| %.2e m, "
+        "|dvx| %.2e m/s, |dt| %.2e s\n",
+        st.alpha / kDeg, st.y, st.vx, ref.y, ref.vx, dy, dvx, dt);
     EXPECT_LT(dy, kMapTolerance);
     EXPECT_LT(dvx, kMapTolerance);
     EXPECT_LT(dt, kMapTolerance);
@@ -305,11 +306,12 @@ TEST(SlipHopper, EnergyIsConservedOverSeveralHops) {
     worst = std::max(worst, std::fabs(e - e0));
   }
   for (const ApexRecord& a : r.apexes)
-    worst_apex = std::max(worst_apex, std::fabs(0.5 * p.m * a.state.vx * a.state.vx +
-                                                p.m * p.g * a.state.y - e0));
-  std::printf("[SlipHopper] %d hops, E0 %.3f J: max |E - E0| %.2e J along the trajectory, "
-              "%.2e J at apexes; max spring energy %.1f J\n",
-              hops, e0, worst, worst_apex, max_spring);
+    worst_apex =
+        std::max(worst_apex, std::fabs(0.5 * p.m * a.state.vx * a.state.vx + p.m * p.g * a.state.y - e0));
+  std::printf(
+      "[SlipHopper] %d hops, E0 %.3f J: max |E - E0| %.2e J along the trajectory, "
+      "%.2e J at apexes; max spring energy %.1f J\n",
+      hops, e0, worst, worst_apex, max_spring);
   // Non-trivial: energy moves through the spring.
   EXPECT_GT(max_spring, 100.0);
   EXPECT_GT(r.trajectory.size(), 1000u);
@@ -347,7 +349,9 @@ std::string slipScenario(double g) {
          "  <model type=\"tslip\">\n"
          "    <trunk mass=\"80\" inertia=\"10.5\" hip_to_com=\"0\"/>\n"
          "    <leg rest_length=\"1\" stiffness=\"20000\"/>\n"
-         "    <gravity g=\"" + std::to_string(g) + "\"/>\n"
+         "    <gravity g=\"" +
+         std::to_string(g) +
+         "\"/>\n"
          "  </model>\n"
          "  <control>\n"
          "    <leg_placement><fixed_angle angle_of_attack=\"68deg\"/></leg_placement>\n"
@@ -374,9 +378,10 @@ TEST(SlipHopper, ScenarioGravityChangesTheMapAsTheReference) {
     ASSERT_TRUE(std::isfinite(ref.y));
     const ApexState& got = r.apexes[1].state;
     const double dy = std::fabs(got.y - ref.y), dvx = std::fabs(got.vx - ref.vx);
-    std::printf("[SlipHopper] scenario g %.2f: y %.9f vx %.9f, |dy| %.2e m, |dvx| %.2e m/s; "
-                "shift from g 9.81: %.3e m, %.3e m/s\n",
-                g, ref.y, ref.vx, dy, dvx, ref.y - earth.y, ref.vx - earth.vx);
+    std::printf(
+        "[SlipHopper] scenario g %.2f: y %.9f vx %.9f, |dy| %.2e m, |dvx| %.2e m/s; "
+        "shift from g 9.81: %.3e m, %.3e m/s\n",
+        g, ref.y, ref.vx, dy, dvx, ref.y - earth.y, ref.vx - earth.vx);
     EXPECT_LT(dy, kMapTolerance);
     EXPECT_LT(dvx, kMapTolerance);
     // The lower gravity changes the apex by far more than the tolerance.

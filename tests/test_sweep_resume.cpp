@@ -65,8 +65,8 @@ class ScratchDir {
 
 // Starts `vppsim sweep <map> --out out ...` with its output in out.log.
 pid_t startSweep(const fs::path& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {VPPSIM_BINARY, "sweep", kMap, "--set", kCut, "--out", out.string(),
-                                   "--no-plots", "--quiet"};
+  std::vector<std::string> args = {VPPSIM_BINARY, "sweep",      kMap,         "--set",  kCut,
+                                   "--out",       out.string(), "--no-plots", "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -162,7 +162,8 @@ TEST(SweepResume, KilledTwiceWithSigkillGivesTheUninterruptedFiles) {
   ASSERT_EQ(runSweepToEnd(out, {"--threads", "2"}), 0) << readFile(out.string() + ".log");
 
   EXPECT_EQ(readFile(out / "sweep.csv"), reference);
-  EXPECT_EQ(summaryWithoutSeconds(out / "summary.json"), summaryWithoutSeconds(dir / "reference" / "summary.json"));
+  EXPECT_EQ(summaryWithoutSeconds(out / "summary.json"),
+            summaryWithoutSeconds(dir / "reference" / "summary.json"));
   expectEachIndexOnce(out / SweepJournal::kFileName);
   EXPECT_NE(readFile(out.string() + ".log").find("sweep: resuming from"), std::string::npos);
 
@@ -202,7 +203,8 @@ TEST(SweepResume, JournalOfAnotherSweepIsRefusedWithExitTwo) {
   const std::string before = readFile(out / SweepJournal::kFileName);
   EXPECT_EQ(runSweepToEnd(out), 2);
   const std::string log = readFile(out.string() + ".log");
-  EXPECT_NE(log.find("sweep.journal: belongs to another sweep (fingerprint 0123456789abcdef"), std::string::npos)
+  EXPECT_NE(log.find("sweep.journal: belongs to another sweep (fingerprint 0123456789abcdef"),
+            std::string::npos)
       << log;
   EXPECT_EQ(readFile(out / SweepJournal::kFileName), before);
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));

@@ -34,14 +34,14 @@ TEST(TextRules, FreeTextMayHoldNewlinesAndTabsButNoOtherControls) {
 
 TEST(TextRules, Utf8RejectsOverlongSurrogatesAndTruncatedSequences) {
   EXPECT_TRUE(isValidUtf8("plain ascii"));
-  EXPECT_TRUE(isValidUtf8("\xF0\x9F\x98\x80"));     // U+1F600
-  EXPECT_TRUE(isValidUtf8("\xF4\x8F\xBF\xBF"));     // U+10FFFF, the last code point
-  EXPECT_FALSE(isValidUtf8("\xC0\xAF"));            // overlong '/'
-  EXPECT_FALSE(isValidUtf8("\xE0\x80\xAF"));        // overlong '/', three bytes
-  EXPECT_FALSE(isValidUtf8("\xED\xA0\x80"));        // U+D800, a surrogate
-  EXPECT_FALSE(isValidUtf8("\xF4\x90\x80\x80"));    // above U+10FFFF
-  EXPECT_FALSE(isValidUtf8("\xE2\x82"));            // cut short
-  EXPECT_FALSE(isValidUtf8("\x80"));                // a lone continuation byte
+  EXPECT_TRUE(isValidUtf8("\xF0\x9F\x98\x80"));   // U+1F600
+  EXPECT_TRUE(isValidUtf8("\xF4\x8F\xBF\xBF"));   // U+10FFFF, the last code point
+  EXPECT_FALSE(isValidUtf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(isValidUtf8("\xE0\x80\xAF"));      // overlong '/', three bytes
+  EXPECT_FALSE(isValidUtf8("\xED\xA0\x80"));      // U+D800, a surrogate
+  EXPECT_FALSE(isValidUtf8("\xF4\x90\x80\x80"));  // above U+10FFFF
+  EXPECT_FALSE(isValidUtf8("\xE2\x82"));          // cut short
+  EXPECT_FALSE(isValidUtf8("\x80"));              // a lone continuation byte
 }
 
 TEST(TextRules, MessagesQuoteAtMostEightyBytesWithControlsVisible) {

@@ -45,8 +45,7 @@ ControlSelection passiveControl() {
   return c;
 }
 
-RunSettings settings(int hops, double trajectory_interval,
-                     Integrator integrator = Integrator::Dop853) {
+RunSettings settings(int hops, double trajectory_interval, Integrator integrator = Integrator::Dop853) {
   RunSettings rs;
   rs.hops = hops;
   rs.max_time = 100;
@@ -61,9 +60,7 @@ const ApexState kUpright{kApexHeight, kPi / 2, 0.0, 0.0};
 // moving forward and rotating.
 const ApexState kPerturbed{kApexHeight, 100 * kDeg, 0.5, 0.3};
 
-std::string describe(const RunResult& r) {
-  return std::string(outcomeName(r.outcome)) + ": " + r.reason;
-}
+std::string describe(const RunResult& r) { return std::string(outcomeName(r.outcome)) + ": " + r.reason; }
 
 // --- 6. The GRF line passes through the VPP during every stance ------------
 
@@ -83,8 +80,7 @@ TEST(TslipVppc, GrfLinePassesThroughVpp) {
       const double vpp_y = s.y + kRvpp * std::sin(s.phi + s.vpp_angle);
       // Distance from the VPP to the line through (foot_x, 0) along the GRF.
       const double dx = vpp_x - s.foot_x, dy = vpp_y;
-      const double distance =
-          std::fabs(dx * s.grf_y - dy * s.grf_x) / std::hypot(s.grf_x, s.grf_y);
+      const double distance = std::fabs(dx * s.grf_y - dy * s.grf_x) / std::hypot(s.grf_x, s.grf_y);
       worst = std::max(worst, distance);
       max_torque = std::max(max_torque, std::fabs(s.hip_torque));
       ++samples;
@@ -94,8 +90,10 @@ TEST(TslipVppc, GrfLinePassesThroughVpp) {
       EXPECT_NEAR(std::hypot(hip_x - s.foot_x, hip_y), s.leg_length, 1e-12);
       EXPECT_NEAR(std::atan2(hip_y, hip_x - s.foot_x), s.leg_angle, 1e-12);
     }
-    std::printf("[TslipVppc] gamma %.2f: %d stance samples, max VPP-to-GRF-line distance %.3e m, "
-                "max |tau| %.1f N m\n", gamma, samples, worst, max_torque);
+    std::printf(
+        "[TslipVppc] gamma %.2f: %d stance samples, max VPP-to-GRF-line distance %.3e m, "
+        "max |tau| %.1f N m\n",
+        gamma, samples, worst, max_torque);
     // Five stances of ~0.3 s at 1 ms.
     EXPECT_GT(samples, 5 * 150);
     // Points O(1) m apart, forces O(1e3) N: rounding gives ~1e-16 m; 1e-9 m
@@ -124,8 +122,8 @@ TEST(TslipVppc, RecordedGrfDrivesTheTrunk) {
     const auto &a = tr[i - 1], &b = tr[i], &c = tr[i + 1];
     // Central differences need one smooth piece: same phase and rest length
     // (the rest length jumps at MLC, the force with it).
-    if (!inStance(b.phase) || a.phase != b.phase || c.phase != b.phase ||
-        a.rest_length != b.rest_length || c.rest_length != b.rest_length)
+    if (!inStance(b.phase) || a.phase != b.phase || c.phase != b.phase || a.rest_length != b.rest_length ||
+        c.rest_length != b.rest_length)
       continue;
     const double span = c.t - a.t;
     ASSERT_NEAR(span, 2 * dt, 1e-12);
@@ -148,9 +146,10 @@ TEST(TslipVppc, RecordedGrfDrivesTheTrunk) {
   const double omega2 = p.leg.stiffness / m;
   const double bound_lin = max_grf * omega2 * dt * dt / 6;
   const double bound_ang = max_moment * omega2 * dt * dt / 6;
-  std::printf("[TslipVppc] Newton-Euler over %d samples: max |m a - F| %.3e N (bound %.3e N, "
-              "max |GRF| %.0f N), max |J alpha - M| %.3e N m (bound %.3e N m, max |M| %.1f N m)\n",
-              checked, worst_lin, bound_lin, max_grf, worst_ang, bound_ang, max_moment);
+  std::printf(
+      "[TslipVppc] Newton-Euler over %d samples: max |m a - F| %.3e N (bound %.3e N, "
+      "max |GRF| %.0f N), max |J alpha - M| %.3e N m (bound %.3e N m, max |M| %.1f N m)\n",
+      checked, worst_lin, bound_lin, max_grf, worst_ang, bound_ang, max_moment);
   EXPECT_GT(checked, 5 * 150);
   EXPECT_GT(max_moment, 10.0);  // the trunk really is being turned
   EXPECT_LT(worst_lin, 2 * bound_lin);
@@ -174,8 +173,7 @@ EnergyCheck energyOf(const RunResult& r, const ModelParams& p) {
   for (const TrajectorySample& s : r.trajectory) {
     double e = 0.5 * m * (s.vx * s.vx + s.vy * s.vy) + 0.5 * J * s.phidot * s.phidot + m * g * s.y;
     if (inStance(s.phase)) {
-      const double l = std::hypot(s.x - r_com * std::cos(s.phi) - s.foot_x,
-                                  s.y - r_com * std::sin(s.phi));
+      const double l = std::hypot(s.x - r_com * std::cos(s.phi) - s.foot_x, s.y - r_com * std::sin(s.phi));
       out.leg_error = std::max(out.leg_error, std::fabs(l - s.leg_length));
       e += 0.5 * k * (s.rest_length - s.leg_length) * (s.rest_length - s.leg_length);
     }
@@ -217,11 +215,12 @@ TEST(TslipEnergy, ConservedWithoutTorqueOrHeightControl) {
     const double e0 = 0.5 * p.trunk.mass * start.vx * start.vx +
                       0.5 * p.trunk.inertia * start.phidot * start.phidot +
                       p.trunk.mass * p.gravity * start.y;
-    std::printf("[TslipEnergy] start vx=%.0e phidot=%.0e: %s after %zu hops, %zu samples, "
-                "relative drift %.3e, recorded vs independent energy %.3e, leg length %.3e m, "
-                "max tilt %.1f deg\n",
-                start.vx, start.phidot, outcomeName(r.outcome), r.apexes.size() - 1, e.samples,
-                e.drift, e.formula_error, e.leg_error, max_tilt / kDeg);
+    std::printf(
+        "[TslipEnergy] start vx=%.0e phidot=%.0e: %s after %zu hops, %zu samples, "
+        "relative drift %.3e, recorded vs independent energy %.3e, leg length %.3e m, "
+        "max tilt %.1f deg\n",
+        start.vx, start.phidot, outcomeName(r.outcome), r.apexes.size() - 1, e.samples, e.drift,
+        e.formula_error, e.leg_error, max_tilt / kDeg);
     EXPECT_NEAR(r.trajectory.front().energy, e0, 1e-12 * e0);
     // Integration at accuracy 1e-10 over ~5 s, sampled on the 4th-order
     // interpolant: measured ~2e-9; 1e-7 is the requested bound. A missing
@@ -255,9 +254,10 @@ TEST(TslipHeight, DeadBeatVerticalHop) {
     double worst = 0;
     for (std::size_t k = 1; k < r.apexes.size(); ++k)
       worst = std::max(worst, std::fabs(r.apexes[k].state.y - kApexHeight));
-    std::printf("[TslipHeight] damping ratio %.1f: apex 1 error %.3e m, worst of 3 %.3e m, "
-                "rest length at MLC %.9f m\n",
-                damping_ratio, r.apexes[1].state.y - kApexHeight, worst, r.apexes[1].rest_length);
+    std::printf(
+        "[TslipHeight] damping ratio %.1f: apex 1 error %.3e m, worst of 3 %.3e m, "
+        "rest length at MLC %.9f m\n",
+        damping_ratio, r.apexes[1].state.y - kApexHeight, worst, r.apexes[1].rest_length);
     // Required: 1 mm. Vertical hopping with an upright trunk is exactly the
     // 1-D problem the law solves (root-found to 1e-13 m), integrated at
     // 1e-10 with event times located to 1e-13 s: measured < 1e-10 m (printed).
@@ -284,8 +284,10 @@ TEST(TslipFixedPoint, UprightApexMapsToItself) {
       dvx = std::max(dvx, std::fabs(a.state.vx));
       dphidot = std::max(dphidot, std::fabs(a.state.phidot));
     }
-    std::printf("[TslipFixedPoint] %d hop(s): max |dy| %.3e m, |dphi| %.3e, |vx| %.3e, "
-                "|phidot| %.3e\n", hops, dy, dphi, dvx, dphidot);
+    std::printf(
+        "[TslipFixedPoint] %d hop(s): max |dy| %.3e m, |dphi| %.3e, |vx| %.3e, "
+        "|phidot| %.3e\n",
+        hops, dy, dphi, dvx, dphidot);
     // y: dead-beat control, as in DeadBeatVerticalHop.
     EXPECT_LT(dy, 1e-8);
     // Mirror symmetry: only the rounding of cos(pi/2) = 6e-17 breaks it.
@@ -308,14 +310,14 @@ TEST(TslipIntegrators, BothVppsimMethodsAgreeWithSimbodyMerson) {
     double worst = 0, worst_t = 0;
     for (std::size_t k = 0; k < a.apexes.size(); ++k) {
       const ApexState &x = a.apexes[k].state, &y = b.apexes[k].state;
-      worst = std::max({worst, std::fabs(x.y - y.y), std::fabs(x.phi - y.phi),
-                        std::fabs(x.vx - y.vx), std::fabs(x.phidot - y.phidot)});
+      worst = std::max({worst, std::fabs(x.y - y.y), std::fabs(x.phi - y.phi), std::fabs(x.vx - y.vx),
+                        std::fabs(x.phidot - y.phidot)});
       worst_t = std::max(worst_t, std::fabs(a.apexes[k].t - b.apexes[k].t));
     }
-    std::printf("[TslipIntegrators] %s vs Merson at 1e-10, 5 hops: max apex-state difference "
-                "%.3e, apex time %.3e s (%ld steps, Merson %ld steps)\n",
-                own == Integrator::Dop853 ? "DOP853" : "DOPRI5", worst, worst_t, a.stats.steps,
-                b.stats.steps);
+    std::printf(
+        "[TslipIntegrators] %s vs Merson at 1e-10, 5 hops: max apex-state difference "
+        "%.3e, apex time %.3e s (%ld steps, Merson %ld steps)\n",
+        own == Integrator::Dop853 ? "DOP853" : "DOPRI5", worst, worst_t, a.stats.steps, b.stats.steps);
     // Two integrators, two event locators (Illinois on the interpolant vs.
     // Simbody's localisation window): measured 2.0e-9 in the state and
     // 1.1e-9 s in the apex times for DOPRI5 (printed line); 2e-8 is ~10x
@@ -325,8 +327,7 @@ TEST(TslipIntegrators, BothVppsimMethodsAgreeWithSimbodyMerson) {
     EXPECT_LT(worst_t, 2e-8);
     // Same hybrid sequence.
     ASSERT_EQ(a.events.size(), b.events.size());
-    for (std::size_t i = 0; i < a.events.size(); ++i)
-      EXPECT_STREQ(a.events[i].event, b.events[i].event) << i;
+    for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_STREQ(a.events[i].event, b.events[i].event) << i;
   }
 }
 

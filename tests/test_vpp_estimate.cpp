@@ -156,8 +156,8 @@ TEST(VppEstimate, MomentWeightingMatchesAHandSolvedCase) {
   EXPECT_NEAR(e.rms_miss, std::sqrt(0.0272 / 3.0), 1e-12);
   EXPECT_NEAR(e.max_miss, 0.16, 1e-12);
   EXPECT_EQ(e.samples, 3u);
-  std::printf("[VppEstimate hand] P = (%.17g, %.17g), rms %.17g, max %.17g\n", e.along, e.across,
-              e.rms_miss, e.max_miss);
+  std::printf("[VppEstimate hand] P = (%.17g, %.17g), rms %.17g, max %.17g\n", e.along, e.across, e.rms_miss,
+              e.max_miss);
 }
 
 // Centre-of-pressure noise delta_i (sigma 5 mm, along x) changes only the
@@ -207,10 +207,11 @@ TEST(VppEstimate, CopNoiseGivesAnUnbiasedEstimateWithThePredictedScatter) {
   const double mean1 = sum1 / trials, mean2 = sum2 / trials;
   const double sd1 = std::sqrt((sq1 - trials * mean1 * mean1) / (trials - 1));
   const double sd2 = std::sqrt((sq2 - trials * mean2 * mean2) / (trials - 1));
-  std::printf("[VppEstimate noise] bias (%.3g, %.3g) m, standard error (%.3g, %.3g) m; "
-              "scatter (%.4g, %.4g) m, predicted (%.4g, %.4g) m\n",
-              mean1, mean2, std::sqrt(c11 / trials), std::sqrt(c22 / trials), sd1, sd2, std::sqrt(c11),
-              std::sqrt(c22));
+  std::printf(
+      "[VppEstimate noise] bias (%.3g, %.3g) m, standard error (%.3g, %.3g) m; "
+      "scatter (%.4g, %.4g) m, predicted (%.4g, %.4g) m\n",
+      mean1, mean2, std::sqrt(c11 / trials), std::sqrt(c22 / trials), sd1, sd2, std::sqrt(c11),
+      std::sqrt(c22));
   EXPECT_LT(std::abs(mean1), 4.0 * std::sqrt(c11 / trials));
   EXPECT_LT(std::abs(mean2), 4.0 * std::sqrt(c22 / trials));
   EXPECT_NEAR(sd1 / std::sqrt(c11), 1.0, 0.10);
@@ -261,10 +262,11 @@ TEST(VppEstimate, AgreesWithABruteForceGridSearchOfTheSameObjective) {
   }
   const double spacing = width / half;
   const double objective = groundObjective(samples, e.along, e.across);
-  std::printf("[VppEstimate grid] estimate (%.12f, %.12f), grid (%.12f, %.12f), spacing %.3g m, "
-              "distance %.3g m; objective %.15g vs grid %.15g; rms miss %.4g m, max %.4g m\n",
-              e.along, e.across, cx, cy, spacing, std::hypot(e.along - cx, e.across - cy), objective,
-              best, e.rms_miss, e.max_miss);
+  std::printf(
+      "[VppEstimate grid] estimate (%.12f, %.12f), grid (%.12f, %.12f), spacing %.3g m, "
+      "distance %.3g m; objective %.15g vs grid %.15g; rms miss %.4g m, max %.4g m\n",
+      e.along, e.across, cx, cy, spacing, std::hypot(e.along - cx, e.across - cy), objective, best,
+      e.rms_miss, e.max_miss);
   EXPECT_NEAR(e.along, cx, 5.0 * spacing);
   EXPECT_NEAR(e.across, cy, 5.0 * spacing);
   EXPECT_LE(objective, best * (1.0 + 1e-12));

@@ -84,8 +84,8 @@ TEST(XtslipImpact, ConservesAngularMomentumAboutTheFootAndStopsItsNormalVelocity
   const StanceLeg leg = model.stanceLeg(s);
   const SimTK::Vec3 v = model.leg().findStationVelocityInGround(s, SimTK::Vec3(-leg.length, 0, 0));
   const double normal = v[0] * leg.ey - v[1] * leg.ex;
-  std::printf("[XtslipImpact] L %.12g -> %.12g (rel %.2e), normal foot speed %.2e m/s, lost %.6g J\n",
-              before, after, std::abs(after - before) / std::abs(before), normal, lost);
+  std::printf("[XtslipImpact] L %.12g -> %.12g (rel %.2e), normal foot speed %.2e m/s, lost %.6g J\n", before,
+              after, std::abs(after - before) / std::abs(before), normal, lost);
   // The impulse acts at the foot: no moment about it.
   EXPECT_LE(std::abs(after - before), 1e-10 * std::abs(before));
   EXPECT_LT(std::abs(normal), 1e-12);
@@ -97,8 +97,8 @@ TEST(XtslipImpact, ConservesAngularMomentumAboutTheFootAndStopsItsNormalVelocity
   const double m = model.params().totalMass();
   const double px = m * (model.comVx(s) - vx0), py = m * (model.comVy(s) - vy0);
   const double axial = px * ex + py * ey, impulse = px * ey - py * ex;
-  std::printf("[XtslipImpact] impulse normal %.6g N s, axial %.2e; P v / 2 = %.9g J, lost %.9g J\n",
-              impulse, axial, -0.5 * impulse * normal_before, lost);
+  std::printf("[XtslipImpact] impulse normal %.6g N s, axial %.2e; P v / 2 = %.9g J, lost %.9g J\n", impulse,
+              axial, -0.5 * impulse * normal_before, lost);
   EXPECT_LT(std::abs(axial), 1e-10 * std::abs(impulse));
   EXPECT_GT(lost, 0.0);
   EXPECT_NEAR(lost, -0.5 * impulse * normal_before, 1e-9 * lost);
@@ -132,8 +132,10 @@ TEST(XtslipStance, ConstraintHoldsAlongARun) {
     };
     const RunResult r = hopper.run(perturbed(), rs);
     ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
-    std::printf("[XtslipStance] accuracy %.0e: %ld stance samples, worst foot distance from the leg "
-                "axis %.3g m\n", acc, samples, worst);
+    std::printf(
+        "[XtslipStance] accuracy %.0e: %ld stance samples, worst foot distance from the leg "
+        "axis %.3g m\n",
+        acc, samples, worst);
     EXPECT_GT(samples, 500);
     EXPECT_LE(worst, 10 * acc);
     if (acc == 1e-8) {
@@ -180,7 +182,10 @@ TEST(XtslipEnergy, BalanceClosesWithDampingHipWorkAndImpacts) {
   Hopper hopper(params, c);
   const auto& model = static_cast<const XtslipModel&>(hopper.model());
   const double d = params.legDamping();
-  struct Point { double t, e, power; Phase phase; };
+  struct Point {
+    double t, e, power;
+    Phase phase;
+  };
   std::vector<Point> points;
   RunSettings rs;
   rs.hops = 3;
@@ -216,8 +221,10 @@ TEST(XtslipEnergy, BalanceClosesWithDampingHipWorkAndImpacts) {
   }
   double impacts = 0;
   for (std::size_t k = 1; k < r.apexes.size(); ++k) impacts += r.apexes[k].impact_loss;
-  std::printf("[XtslipEnergy] %d phases, worst |dE - W| = %.3g J (%.2e of E), stance work %.4g J, "
-              "impacts %.4g J\n", segments, worst, worst / e0, damping, impacts);
+  std::printf(
+      "[XtslipEnergy] %d phases, worst |dE - W| = %.3g J (%.2e of E), stance work %.4g J, "
+      "impacts %.4g J\n",
+      segments, worst, worst / e0, damping, impacts);
   EXPECT_GE(segments, 12);
   EXPECT_LE(worst, 1e-6 * e0);
   EXPECT_GT(impacts, 0.0);
@@ -276,8 +283,8 @@ TEST(XtslipFamily, ApexMapApproachesTslipAsLegMassVanishes) {
     const RunResult r = x.run(xs, oneHop());
     ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
     const ApexState a = r.apexes.back().state;
-    const double diff = std::max({std::abs(a.y - t.y), std::abs(a.phi - t.phi),
-                                  std::abs(a.vx - t.vx), std::abs(a.phidot - t.phidot)});
+    const double diff = std::max(
+        {std::abs(a.y - t.y), std::abs(a.phi - t.phi), std::abs(a.vx - t.vx), std::abs(a.phidot - t.phidot)});
     std::printf("[XtslipFamily] p %.3f: max |S_xtslip - S_tslip| after one hop = %.3g\n", p, diff);
     if (previous > 0) {
       EXPECT_LT(diff, 0.75 * previous);
@@ -330,8 +337,10 @@ TEST(XtslipVppc, ExactVppcPointsTheWholeGrfAtTheVpp) {
   double mean_exact = 0, mean_approx = 0;
   const double exact = worstVppMiss("evppc", &mean_exact);
   const double approx = worstVppMiss("vppc", &mean_approx);
-  std::printf("[XtslipVppc] GRF line misses the VPP by: eVPPC worst %.3g m (mean %.3g), "
-              "aVPPC worst %.3g m (mean %.3g)\n", exact, mean_exact, approx, mean_approx);
+  std::printf(
+      "[XtslipVppc] GRF line misses the VPP by: eVPPC worst %.3g m (mean %.3g), "
+      "aVPPC worst %.3g m (mean %.3g)\n",
+      exact, mean_exact, approx, mean_approx);
   EXPECT_LE(exact, 1e-8);
   // aVPPC ignores the leg's inertia: a clear miss, reported above (the worst
   // samples are just after touchdown, while the hip accelerates the leg).
