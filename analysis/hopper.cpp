@@ -13,6 +13,15 @@
 
 namespace vppsim {
 namespace {
+// The outcome of a run whose control law threw LawFailure in state s:
+// non_finite when the state itself is no longer finite (the law only saw it
+// first), law_failure with the law's message otherwise.
+void endByLawFailure(RunResult& result, const SimTK::State& s, const std::string& message) {
+  bool finite = true;
+  for (int i = 0; i < s.getNY(); ++i) finite = finite && std::isfinite(s.getY()[i]);
+  result.outcome = finite ? Outcome::LawFailure : Outcome::NonFinite;
+  result.reason = message + " (near t = " + std::to_string(s.getTime()) + " s)";
+}
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A number for a reason, as short as it prints ("1e-08").
@@ -192,9 +201,14 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
         if (settings.observer) settings.observer(st);
       };
     StepperStop stop;
-    std::string simbody_error;
+    std::string simbody_error, law_error;
     try {
       stop = stepper_->run(s, ss, sampler);
+    } catch (const LawFailure& e) {
+      // A law that cannot compute its output here ends this run as an
+      // outcome (a non-finite state is named as such), like Simbody below.
+      law_error = e.what();
+      stop = StepperStop::Terminated;
     } catch (const SimTK::Exception::Base& e) {
       // Simbody refuses states it cannot evaluate (a NaN in an inertia, a
       // singular configuration): that ends this run, never the program or
@@ -232,8 +246,15 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
         break;
     }
     if (!simbody_error.empty()) result.reason += "; Simbody: " + simbody_error;
+    if (!law_error.empty()) endByLawFailure(result, s, law_error);
   } else {
-    const RunResult stepped = runWithTimeStepper(s, settings, report_apexes);
+    RunResult stepped;
+    try {
+      stepped = runWithTimeStepper(s, settings, report_apexes);
+    } catch (const LawFailure& e) {
+      stepped.t_end = s.getTime();
+      endByLawFailure(stepped, s, e.what());
+    }
     result.outcome = stepped.outcome;
     result.reason = stepped.reason;
     result.trajectory = stepped.trajectory;

@@ -16,7 +16,7 @@
 // failed; 2 bad input (nothing is written); 4 an internal error or a
 // missing tool; a failed simulation, reported with its reason, has one
 // status per outcome: 3 fell, 5 no_touchdown, 6 no_takeoff,
-// 7 integrator_failure, 8 non_finite, and 9 when the study could not be set
+// 7 integrator_failure, 8 non_finite, 10 law_failure, and 9 when the study could not be set
 // up (the LQR design failed), of a comparison: its first failed variant's.
 #include <chrono>
 #include <cmath>
@@ -61,6 +61,8 @@ int exitStatusOf(Outcome o) {
       return 7;
     case Outcome::NonFinite:
       return 8;
+    case Outcome::LawFailure:
+      return 10;
     case Outcome::Running:
     case Outcome::Completed:
     case Outcome::TimeLimit:

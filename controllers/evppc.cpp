@@ -30,9 +30,9 @@ void checkStance(const XtslipStance& s) {
   const double state[] = {s.foot_x,         s.leg_length,  s.leg_rate,   s.leg_angle,
                           s.leg_angle_rate, s.trunk_angle, s.trunk_rate, s.leg_force};
   for (double v : state)
-    if (!std::isfinite(v)) throw std::invalid_argument("evppc: non-finite XTSLIP stance state");
+    if (!std::isfinite(v)) throw LawFailure("evppc: non-finite XTSLIP stance state");
   if (!(s.leg_length > 0))
-    throw std::invalid_argument("evppc: leg length must be > 0, got " + std::to_string(s.leg_length) + " m");
+    throw LawFailure("evppc: leg length must be > 0, got " + std::to_string(s.leg_length) + " m");
 }
 
 }  // namespace
@@ -70,17 +70,17 @@ ConstraintForceLaw xtslipConstraintForce(const XtslipStance& s) {
 
 double evppcTorque(const XtslipStance& s, double r_vpp, double gamma) {
   if (!std::isfinite(r_vpp) || !std::isfinite(gamma))
-    throw std::invalid_argument("evppc: r_vpp and gamma must be finite");
+    throw LawFailure("evppc: r_vpp and gamma must be finite");
   const ConstraintForceLaw law = xtslipConstraintForce(s);
   const double l = s.leg_length;
   if (std::abs(law.f1) * l < 1e-12)
-    throw std::domain_error(
+    throw LawFailure(
         "evppc: the hip torque cannot steer the GRF here (dF_N/dtau = " + std::to_string(law.f1) + " 1/m)");
   const double psi = s.leg_angle - s.trunk_angle;
   const double a = l + s.r_t * std::cos(psi) + r_vpp * std::cos(psi - gamma);
   const double b = s.r_t * std::sin(psi) + r_vpp * std::sin(psi - gamma);
   if (std::abs(a) < 1e-12 * (l + s.r_t + std::abs(r_vpp)))
-    throw std::domain_error(
+    throw LawFailure(
         "evppc: the VPP lies on the line through the foot perpendicular to the leg; no GRF "
         "with the leg force along the leg points at it");
   const double wanted_normal_force = s.leg_force * b / a;

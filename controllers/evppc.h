@@ -91,16 +91,17 @@ struct ConstraintForceLaw {
   double f0, f1;
 };
 
-// F_N0 and F_N1 above. Throws std::invalid_argument for non-finite values,
-// m_t <= 0, J_t <= 0, l <= 0 or a negative m_l, J_l, r_t or r_l.
+// F_N0 and F_N1 above. Throws std::invalid_argument for bodies the reader
+// never accepts (m_t <= 0, J_t <= 0, a negative m_l, J_l, r_t or r_l,
+// non-finite values), LawFailure for a state it cannot use (non-finite, l <= 0).
 ConstraintForceLaw xtslipConstraintForce(const XtslipStance& s);
 
 // The eVPPC hip torque (N m), eq. B.2 with the geometry above; r_vpp in m,
-// gamma in rad. Throws std::domain_error when tau cannot steer the GRF
-// (|F_N1| l < 1e-12; F_N1 l = 1 for a massless leg) or the VPP lies on the
-// line through the foot perpendicular to the leg
-// (|a| < 1e-12 (l + r_t + |r_vpp|)), and std::invalid_argument as
-// xtslipConstraintForce or for a non-finite r_vpp, gamma.
+// gamma in rad. Throws LawFailure (the run ends as law_failure) when tau
+// cannot steer the GRF (|F_N1| l < 1e-12; F_N1 l = 1 for a massless leg),
+// when the VPP lies on the line through the foot perpendicular to the leg
+// (|a| < 1e-12 (l + r_t + |r_vpp|)) or for a non-finite r_vpp, gamma; and
+// as xtslipConstraintForce.
 double evppcTorque(const XtslipStance& s, double r_vpp, double gamma);
 
 class Evppc : public HipTorqueLaw {

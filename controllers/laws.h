@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "bodies/parameters.h"
@@ -19,6 +20,15 @@ namespace vppsim {
 // Unit vector in the ground frame, x forward, y up.
 struct Direction2 {
   double x = 0, y = -1;
+};
+
+// Thrown by a law that cannot compute its output in the state the run has
+// reached (eVPPC where the hip torque cannot steer the ground force): the
+// hopper ends the run as the outcome law_failure with this message as its
+// reason. Never for parameters, which the reader checks before anything runs.
+class LawFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class ControlLaw {

@@ -215,6 +215,8 @@ const char* outcomeName(Outcome o) {
       return "integrator_failure";
     case Outcome::NonFinite:
       return "non_finite";
+    case Outcome::LawFailure:
+      return "law_failure";
   }
   return "?";
 }
@@ -222,8 +224,9 @@ const char* outcomeName(Outcome o) {
 const std::vector<std::string>& finalOutcomeNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (Outcome o : {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown,
-                      Outcome::NoTakeoff, Outcome::IntegratorFailure, Outcome::NonFinite})
+    for (Outcome o :
+         {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown, Outcome::NoTakeoff,
+          Outcome::IntegratorFailure, Outcome::NonFinite, Outcome::LawFailure})
       out.emplace_back(outcomeName(o));
     return out;
   }();

@@ -46,7 +46,8 @@ enum class Outcome {
   NoTouchdown,        // the leg cannot be placed above the ground at apex, or never reaches it
   NoTakeoff,          // a stance that never ends (the leg came to rest loaded)
   IntegratorFailure,  // the integrator could not continue
-  NonFinite           // NaN or infinite state
+  NonFinite,          // NaN or infinite state
+  LawFailure          // a control law could not compute its output in the state reached
 };
 const char* outcomeName(Outcome o);
 

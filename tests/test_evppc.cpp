@@ -283,7 +283,7 @@ TEST(EvppcTorque, GuardsAndInputChecks) {
     return std::make_pair(std::hypot(d.x, d.y), std::atan2(d.y, d.x) - kPi / 2);
   };
   const auto on_line = vppAt(0.5, 0.0), above = vppAt(0.5, 0.01);
-  EXPECT_THROW(evppcTorque(s, on_line.first, on_line.second), std::domain_error);
+  EXPECT_THROW(evppcTorque(s, on_line.first, on_line.second), LawFailure);
   EXPECT_NO_THROW(evppcTorque(s, above.first, above.second));
   XtslipStance bad = s;
   bad.m_t = 0;
@@ -293,11 +293,11 @@ TEST(EvppcTorque, GuardsAndInputChecks) {
   EXPECT_THROW(xtslipConstraintForce(bad), std::invalid_argument);
   bad = s;
   bad.leg_length = 0;
-  EXPECT_THROW(xtslipConstraintForce(bad), std::invalid_argument);
+  EXPECT_THROW(xtslipConstraintForce(bad), LawFailure);
   bad = s;
   bad.trunk_rate = std::nan("");
-  EXPECT_THROW(xtslipConstraintForce(bad), std::invalid_argument);
-  EXPECT_THROW(evppcTorque(s, std::nan(""), 0.0), std::invalid_argument);
+  EXPECT_THROW(xtslipConstraintForce(bad), LawFailure);
+  EXPECT_THROW(evppcTorque(s, std::nan(""), 0.0), LawFailure);
 }
 
 TEST(EvppcTorque, ThrowsWhereTheTorqueCannotSteerTheGrf) {
@@ -323,7 +323,7 @@ TEST(EvppcTorque, ThrowsWhereTheTorqueCannotSteerTheGrf) {
   }
   s.r_l = std::abs(f1(lo)) < std::abs(f1(hi)) ? lo : hi;
   std::printf("[EvppcTorque] F_N1 = 0 at r_l = %.17g m: F_N1 l = %.3g\n", s.r_l, f1(s.r_l) * s.leg_length);
-  EXPECT_THROW(evppcTorque(s, 0.05, 0.0), std::domain_error);
+  EXPECT_THROW(evppcTorque(s, 0.05, 0.0), LawFailure);
   // The Newton-Euler system agrees that tau does not move F_N there:
   // 100 N m would move it by 100 / l ~ 85 N with a massless leg; here by
   // rounding only (1e-9 of the forces, as above).

@@ -107,6 +107,28 @@ TEST(FailureOutcomes, NonFiniteStateEndsTheRunWithItsReason) {
   EXPECT_NE(r.reason.find("NaN or infinite"), std::string::npos) << r.reason;
 }
 
+TEST(FailureOutcomes, ALawThatCannotComputeItsOutputEndsTheRunAsLawFailure) {
+  // eVPPC cannot aim the ground force at a VPP at an infinite angle (only the
+  // API lets one in): the law throws LawFailure in the first stance, from a
+  // finite state. It reached main as "bad input" before; now the run ends as
+  // law_failure with the law's message, on both integrator families.
+  ControlSelection control;
+  control[Slot::LegPlacement] = {"vbla", {{"mu", 0.27}}};
+  control[Slot::HipTorque] = {"evppc", {{"r_vpp", 0.05}, {"gamma", 0.0}}};
+  control[Slot::FlightHip] = {"pd", {}};
+  for (Integrator integrator : {Integrator::Dop853, Integrator::SimbodyMerson}) {
+    Hopper hopper(defaultXtslipParams(), control);
+    RunSettings rs;
+    rs.hops = 3;
+    rs.integrator = integrator;
+    rs.initial_vpp_angle = HUGE_VAL;
+    const RunResult r = hopper.run(ApexState{1.125, 1.5707963267948966, 0.0, 0.0}, rs);
+    EXPECT_EQ(r.outcome, Outcome::LawFailure) << outcomeName(r.outcome) << ": " << r.reason;
+    EXPECT_NE(r.reason.find("evppc: r_vpp and gamma must be finite"), std::string::npos) << r.reason;
+    EXPECT_STREQ(outcomeName(r.outcome), "law_failure");
+  }
+}
+
 TEST(FailureOutcomes, ATooStiffModelEndsAsIntegratorFailureNamingTheHop) {
   // A trunk inertia of 1e-12 kg m^2 makes the stance too stiff for an
   // explicit method: it ran for minutes with no event and no progress.
