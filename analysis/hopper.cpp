@@ -13,13 +13,18 @@
 
 namespace vppsim {
 namespace {
+// Whether every coordinate and speed of s is finite.
+bool stateIsFinite(const SimTK::State& s) {
+  for (int i = 0; i < s.getNY(); ++i)
+    if (!std::isfinite(s.getY()[i])) return false;
+  return true;
+}
+
 // The outcome of a run whose control law threw LawFailure in state s:
 // non_finite when the state itself is no longer finite (the law only saw it
 // first), law_failure with the law's message otherwise.
 void endByLawFailure(RunResult& result, const SimTK::State& s, const std::string& message) {
-  bool finite = true;
-  for (int i = 0; i < s.getNY(); ++i) finite = finite && std::isfinite(s.getY()[i]);
-  result.outcome = finite ? Outcome::LawFailure : Outcome::NonFinite;
+  result.outcome = stateIsFinite(s) ? Outcome::LawFailure : Outcome::NonFinite;
   result.reason = message + " (near t = " + std::to_string(s.getTime()) + " s)";
 }
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -214,9 +219,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
       // singular configuration): that ends this run, never the program or
       // the sweep around it. Our own logic errors are not caught here.
       simbody_error = e.getMessageText();
-      bool finite = true;
-      for (int i = 0; i < s.getNY(); ++i) finite = finite && std::isfinite(s.getY()[i]);
-      stop = finite ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
+      stop = stateIsFinite(s) ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
     }
     result.stats = stepper_->stats();
     result.t_end = s.getTime();
