@@ -1,9 +1,10 @@
 cmake_minimum_required(VERSION 3.18)
 project(vppsim VERSION 0.1 LANGUAGES CXX)
 
-# Planar legged locomotion (TSLIP / XTSLIP) on Simbody. One library per layer;
-# a layer links only the layers below it in DESIGN.md's table, so an upward
-# include fails to link.
+# Planar legged locomotion (TSLIP / XTSLIP) on Simbody. One library per
+# folder, in layers (docs/architecture.md): each links only the one below it,
+# so an upward call fails to link, and tools/check_layers.sh (a test) refuses
+# an upward include.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,7 +14,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # Debian's libSimTK is built without NDEBUG; inline StateImpl code compiled
-# with NDEBUG disagrees with the library and crashes (DESIGN.md pitfalls).
+# with NDEBUG disagrees with the library and crashes (docs/architecture.md,
+# Simbody pitfalls).
 foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
 endforeach()
@@ -23,7 +25,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# Distributed sweeps over MPI (io/sweep_mpi.h) when an MPI C library is
+# Distributed sweeps over MPI (study/sweep_mpi.h) when an MPI C library is
 # found; FindMPI's C component needs the C language. Without it vppsim
 # builds and sweeps on one machine.
 include(CheckLanguage)
@@ -46,8 +48,11 @@ add_subdirectory(bodies)
 add_subdirectory(controllers)
 add_subdirectory(forces)
 add_subdirectory(events)
+add_subdirectory(sim)
 add_subdirectory(analysis)
-add_subdirectory(io)
+add_subdirectory(scenario)
+add_subdirectory(study)
+add_subdirectory(output)
 add_subdirectory(app)
 
 option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)

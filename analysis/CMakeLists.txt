@@ -1,2 +1,1 @@
-find_package(Threads REQUIRED)
-vppsim_layer(vppsim_analysis vppsim_events Threads::Threads)
+vppsim_layer(vppsim_analysis vppsim_sim)

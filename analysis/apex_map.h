@@ -17,7 +17,7 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 
 namespace vppsim {
 

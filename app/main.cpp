@@ -29,18 +29,18 @@
 
 #include <CLI/CLI.hpp>
 
-#include "analysis/hop_benchmark.h"
-#include "analysis/hopper.h"
+#include "sim/hop_benchmark.h"
+#include "sim/hopper.h"
 #include "analysis/metrics.h"
-#include "io/animation.h"
-#include "io/catalogue.h"
-#include "io/output_folder.h"
-#include "io/results.h"
-#include "io/scenario.h"
-#include "io/study.h"
-#include "io/sweep_output.h"
-#include "io/sweep_mpi.h"
-#include "io/sweep_run.h"
+#include "output/animation.h"
+#include "scenario/catalogue.h"
+#include "output/output_folder.h"
+#include "output/results.h"
+#include "scenario/scenario.h"
+#include "study/study.h"
+#include "output/sweep_output.h"
+#include "study/sweep_mpi.h"
+#include "study/sweep_run.h"
 
 namespace {
 using namespace vppsim;
@@ -133,7 +133,7 @@ int runCommand(const std::string& file, const std::string& out_dir, const std::v
       sc.variants.empty() ? std::vector<std::string>{} : std::vector<std::string>{"variants"};
   OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run, folders_written);
   StudyOptions options = studyOptionsOf(sc, opt.progress);
-  options.trajectory_folder = folder.staging();  // streamed there while the run goes
+  options.trajectory_sinks = trajectoryCsvSinks(folder.staging());  // streamed there while the run goes
   const std::vector<StudyRun> runs = runScenario(sc, options);
   const auto expectations = evaluateExpectations(sc, runs);
   writeStudyOutputs(folder.staging(), sc, runs, expectations);

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "analysis/hopper.h"
-#include "io/scenario.h"
+#include "sim/hopper.h"
+#include "scenario/scenario.h"
 
 namespace {
 using namespace vppsim;

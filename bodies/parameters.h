@@ -170,7 +170,7 @@ void validate(const ModelParams& params);
 // angle phi_l (foot -> hip) in the apex state and placement_dir_y is not
 // used; the whole-body CoM is y, so the hip is at
 // y - ((m_t r_CoM sin phi - m_l r_leg sin phi_l) / m). Zero or negative:
-// the foot is on or below the ground, where analysis/hopper.cpp ends the
+// the foot is on or below the ground, where sim/hopper.cpp ends the
 // run at once as no_touchdown.
 double apexFootHeight(const ModelParams& params, const ApexState& apex, double placement_dir_y);
 

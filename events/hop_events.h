@@ -23,7 +23,7 @@
 // Each witness is active only in its phase (a constant 1 elsewhere), so an
 // event can only follow the one before it. The handlers are driven either by
 // Simbody's TimeStepper or by vppsim's own event-locating integrator
-// (analysis/event_stepper.h); the first reads getValue(), the second
+// (sim/event_stepper.h); the first reads getValue(), the second
 // witness() (events/witnessed_event.h), and both call handleEvent().
 #pragma once
 

@@ -3,7 +3,7 @@
 //
 // Simbody's System::realize evaluates the witness of every triggered event
 // handler at the handler's stage, on every call, and caches the values for
-// its TimeStepper. vppsim's own integrator (analysis/event_stepper.h) reads
+// its TimeStepper. vppsim's own integrator (sim/event_stepper.h) reads
 // the witnesses itself, at step ends and while locating an event, and never
 // the cached values; evaluated by Simbody they were 10 % of a TSLIP hop
 // (callgrind, the takeoff witness computing the GRF at all seven stages of
@@ -28,7 +28,7 @@ class WitnessedEvent : public SimTK::TriggeredEventHandler {
   void readBySimbody(bool on) { read_by_simbody_ = on; }
   // True for a handler that marks a kink of the dynamics (a torque that
   // saturates) rather than a change of phase: the integrator aims a step
-  // that failed across it at the kink (analysis/event_stepper.h).
+  // that failed across it at the kink (sim/event_stepper.h).
   virtual bool marksKink() const { return false; }
 
  private:

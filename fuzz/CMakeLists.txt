@@ -10,7 +10,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_executable(fuzz_scenario fuzz_scenario.cpp)
-target_link_libraries(fuzz_scenario PRIVATE vppsim_io)
+target_link_libraries(fuzz_scenario PRIVATE vppsim_output)
 target_compile_options(fuzz_scenario PRIVATE -fsanitize=fuzzer,address,undefined
                                              -fno-sanitize-recover=all)
 target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -3,7 +3,7 @@
 // XML, every element and attribute, the laws, each <compare> variant and
 // each <sweep> grid point). Leading lines "--set path@attr=value" are the
 // command-line overrides of `vppsim validate --set`, parsed and applied
-// the same way. The reader's contract (io/scenario.h) is that bad input
+// the same way. The reader's contract (scenario/scenario.h) is that bad input
 // throws ScenarioError and nothing else, with a message that starts with
 // the file name and, where the input has one, its line, or with the
 // override it came from. Any other exception, a message without that
@@ -24,7 +24,7 @@
 
 #include <tinyxml2.h>
 
-#include "io/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 const char* const kFileName = "fuzz.xml";

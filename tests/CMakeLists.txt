@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(vppsim_tests ${test_sources})
-target_link_libraries(vppsim_tests PRIVATE vppsim_io GTest::gtest GTest::gtest_main)
+target_link_libraries(vppsim_tests PRIVATE vppsim_output GTest::gtest GTest::gtest_main)
 target_compile_definitions(vppsim_tests PRIVATE
   VPPSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   VPPSIM_BINARY="$<TARGET_FILE:vppsim>")
@@ -41,3 +41,10 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   set_tests_properties(sweep.mpi_two_processes PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+
+# Every include points down the layers (docs/architecture.md); the check
+# refuses a fixture tree whose study/ includes from output/.
+add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.refuses_upward_include
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_upward)
+set_tests_properties(layers.refuses_upward_include PROPERTIES WILL_FAIL TRUE)

@@ -16,10 +16,10 @@
 #include "analysis/apex_map.h"
 #include "analysis/lqr_design.h"
 #include "analysis/stability.h"
-#include "io/scenario.h"
-#include "io/study.h"
-#include "io/sweep_output.h"
-#include "io/sweep_run.h"
+#include "scenario/scenario.h"
+#include "study/study.h"
+#include "output/sweep_output.h"
+#include "study/sweep_run.h"
 
 namespace vppsim {
 namespace {

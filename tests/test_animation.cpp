@@ -1,4 +1,4 @@
-// The animation of a run (io/animation.h): the frame geometry against
+// The animation of a run (output/animation.h): the frame geometry against
 // hand-computed poses, the resampling of the trajectory, the frame plan,
 // how DIR is resolved, and the `vppsim animate` command end to end (a GIF,
 // exit status 2 naming the missing file, 4 without gnuplot).
@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/animation.h"
+#include "output/animation.h"
 
 namespace vppsim {
 namespace {

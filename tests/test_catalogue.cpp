@@ -1,4 +1,4 @@
-// The controller catalogue and the scenario reference (io/catalogue.h): every
+// The controller catalogue and the scenario reference (scenario/catalogue.h): every
 // registered law with its sensors and every declared attribute appear, ranges
 // keep their open and closed ends, Markdown cells are escaped, and
 // docs/scenario-reference.md is exactly what `vppsim list --markdown` prints.
@@ -12,7 +12,7 @@
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 #include "controllers/registry.h"
-#include "io/catalogue.h"
+#include "scenario/catalogue.h"
 
 namespace vppsim {
 namespace {

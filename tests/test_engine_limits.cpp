@@ -10,7 +10,7 @@
 #include <string>
 
 #include "analysis/finite_difference.h"
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "analysis/robustness.h"
 #include "analysis/stability.h"
 #include "cli_support.h"

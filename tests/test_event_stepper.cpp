@@ -1,4 +1,4 @@
-// Tests of the integration seam (analysis/event_stepper.h) on a system with
+// Tests of the integration seam (sim/event_stepper.h) on a system with
 // a closed-form solution, and of the DOP853 tableau it uses.
 //
 // The system: a 2 kg body on a Slider joint with a 50 N/m linear spring,
@@ -15,8 +15,8 @@
 
 #include <Simbody.h>
 
-#include "analysis/dop853_tableau.h"
-#include "analysis/event_stepper.h"
+#include "sim/dop853_tableau.h"
+#include "sim/event_stepper.h"
 
 namespace vppsim {
 namespace {

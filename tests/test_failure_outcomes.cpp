@@ -14,8 +14,8 @@
 
 #include <Simbody.h>
 
-#include "analysis/event_stepper.h"
-#include "analysis/hopper.h"
+#include "sim/event_stepper.h"
+#include "sim/hopper.h"
 
 namespace vppsim {
 namespace {

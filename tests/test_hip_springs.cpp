@@ -17,14 +17,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 #include "controllers/hip_springs.h"
 #include "controllers/registry.h"
 #include "controllers/vppc.h"
-#include "io/scenario.h"
-#include "io/study.h"
+#include "scenario/scenario.h"
+#include "study/study.h"
 
 namespace vppsim {
 namespace {

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 #include "controllers/hzd.h"

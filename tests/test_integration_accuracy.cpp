@@ -10,8 +10,8 @@
 
 #include <cstdio>
 
-#include "analysis/hop_benchmark.h"
-#include "io/scenario.h"
+#include "sim/hop_benchmark.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "cli_support.h"
-#include "io/output_folder.h"
-#include "io/results.h"
-#include "io/scenario.h"
+#include "output/output_folder.h"
+#include "output/results.h"
+#include "scenario/scenario.h"
 
 extern char** environ;
 

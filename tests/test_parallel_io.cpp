@@ -1,8 +1,8 @@
 // Tests of the sweep machinery around the simulations: parallelFor
-// (analysis/parallel.h: every index exactly once, results independent of the
+// (study/parallel.h: every index exactly once, results independent of the
 // thread count, the lowest-index exception rule), Progress and
-// formatDuration (io/progress.h: line format, throttling and ETA under an
-// injected clock), and the sweep writers (io/sweep_output.h: exact sweep.csv
+// formatDuration (study/progress.h: line format, throttling and ETA under an
+// injected clock), and the sweep writers (output/sweep_output.h: exact sweep.csv
 // text of a hand-made result, grid validation, gnuplot data and PNGs).
 //
 // Expectations are hand-computed (ETA = elapsed * (total - done) / done,
@@ -24,10 +24,10 @@
 #include <thread>
 #include <vector>
 
-#include "analysis/parallel.h"
-#include "io/progress.h"
-#include "io/results.h"
-#include "io/sweep_output.h"
+#include "study/parallel.h"
+#include "study/progress.h"
+#include "output/results.h"
+#include "output/sweep_output.h"
 
 namespace vppsim {
 namespace {

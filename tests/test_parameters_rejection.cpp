@@ -5,7 +5,7 @@
 // VPP angle outside (-90deg, 90deg); LQR lists of the wrong length. Each
 // message names file, line, element, attribute and the allowed range or
 // count. The foot rule is checked against the hopper's own decision at the
-// start of a run (analysis/hopper.cpp), on both sides of the bound.
+// start of a run (sim/hopper.cpp), on both sides of the bound.
 #include <gtest/gtest.h>
 
 #include "reader_support.h"
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/hopper.h"
-#include "io/scenario.h"
+#include "sim/hopper.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

@@ -1,8 +1,8 @@
 // The hooks that progress displays hang on (issue 7, item 4): the
 // robustness analysis reports after every probe (analysis/robustness.h,
 // RobustnessSettings::on_probe and searchLimit's after_probe), the hopper
-// after every hop (analysis/hopper.h, RunSettings::on_apex), and a study
-// passes them a Progress only when asked (io/study.h). Each hook is called
+// after every hop (sim/hopper.h, RunSettings::on_apex), and a study
+// passes them a Progress only when asked (study/study.h). Each hook is called
 // exactly once per unit, in order, with counts that add up; results are the
 // same bits with or without it. The synthetic maps are those of
 // tests/test_robustness.cpp, so probe counts are exact (dyadic scan grids).
@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "analysis/robustness.h"
 #include "map_support.h"
-#include "io/scenario.h"
-#include "io/study.h"
+#include "scenario/scenario.h"
+#include "study/study.h"
 
 namespace vppsim {
 namespace {

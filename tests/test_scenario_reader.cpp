@@ -11,7 +11,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "io/scenario.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "io/scenario.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

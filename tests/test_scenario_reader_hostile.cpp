@@ -1,6 +1,6 @@
 // The scenario reader against hostile files (issue 14, docs/hardening.md):
 // a shared scenario must not carry a command into a gnuplot script or the
-// terminal (names and free text by io/text_rules.h), nor bytes the JSON
+// terminal (names and free text by scenario/text_rules.h), nor bytes the JSON
 // writer refuses (UTF-8), nor make the reader block, grow without bound or
 // take quadratic time (FIFOs, devices, size, attribute and variant counts),
 // nor echo a huge value in a message; sweep values obey the attribute's unit
@@ -18,7 +18,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "io/scenario.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

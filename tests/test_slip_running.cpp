@@ -24,9 +24,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "controllers/fixed_angle.h"
-#include "io/scenario.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {

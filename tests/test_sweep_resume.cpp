@@ -1,4 +1,4 @@
-// Checkpoint and resume of sweeps (io/sweep_journal.h, io/sweep_run.h,
+// Checkpoint and resume of sweeps (study/sweep_journal.h, study/sweep_run.h,
 // docs/distributed-sweeps.md): the real vppsim binary is killed with
 // SIGKILL in the middle of a map and started again with the same command;
 // the final sweep.csv must be byte-identical to an uninterrupted run, and
@@ -33,10 +33,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/scenario.h"
-#include "io/sweep_journal.h"
-#include "io/sweep_output.h"
-#include "io/sweep_run.h"
+#include "scenario/scenario.h"
+#include "study/sweep_journal.h"
+#include "output/sweep_output.h"
+#include "study/sweep_run.h"
 
 namespace vppsim {
 namespace {

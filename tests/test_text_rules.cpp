@@ -1,11 +1,11 @@
-// Name and free-text rules and message quoting (io/text_rules.h): what a
+// Name and free-text rules and message quoting (scenario/text_rules.h): what a
 // hostile file may not smuggle into a plot script, a JSON writer or a
 // terminal, checked against hand-built byte strings.
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "io/text_rules.h"
+#include "scenario/text_rules.h"
 
 namespace vppsim {
 namespace {

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 
 namespace vppsim {
 namespace {

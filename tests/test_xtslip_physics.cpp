@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "analysis/apex_map.h"
-#include "analysis/hopper.h"
+#include "sim/hopper.h"
 #include "bodies/xtslip_model.h"
 #include "forces/hip_torque.h"
 #include "forces/xtslip_forces.h"

@@ -1,0 +1,106 @@
+// Result files of a run (DESIGN.md, "Outputs"; columns in
+// docs/conventions.md): summary.json, apex.csv, events.csv, trajectory.csv
+// and PNG plots. vppsim writes them into the staging folder of the output
+// folder (output/output_folder.h), each created new and never through a
+// symlink; the trajectory is streamed to its file while the run goes.
+// Numbers are written with 17 significant digits: the same run gives the
+// same bytes.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "study/sweep_types.h"
+#include "output/output_folder.h"
+#include "scenario/scenario.h"
+#include "study/study.h"
+
+namespace vppsim {
+
+struct ExpectationResult {
+  bool passed = false;
+  std::string description;  // "final_apex.y = 1.1250003 near 1.125 +- 0.001"
+};
+
+// Checks every <expect> of the scenario against its runs (one, or one per
+// <compare> variant, chosen by the expectation's variant attribute).
+std::vector<ExpectationResult> evaluateExpectations(const Scenario& scenario,
+                                                    const std::vector<StudyRun>& runs);
+// Checks every <expect> of a <sweep> scenario against the grid points it names.
+std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& scenario, const SweepResult& sweep);
+
+// summary.json, apex.csv, events.csv, trajectory.csv for a plain scenario;
+// for a comparison, summary.json and compare.csv in dir and each variant's
+// CSV files in dir/variants/<k>-<name>/ (see docs/conventions.md).
+void writeStudyOutputs(const std::string& dir, const Scenario& scenario, const std::vector<StudyRun>& runs,
+                       const std::vector<ExpectationResult>& expectations);
+// summary.json of a sweep (sweep.csv is written by output/sweep_output.h).
+void writeSweepSummary(const std::string& dir, const Scenario& scenario, const SweepResult& sweep,
+                       const std::vector<ExpectationResult>& expectations);
+
+// The folder of variant k (0-based) below a comparison's output folder.
+std::string variantFolder(std::size_t k, const std::string& name);
+
+// Renders the PNG plots with gnuplot from the CSV files in dir, overlaid
+// over the variants of a comparison (the key names them): time response and
+// apex sequence (XTSLIP adds the leg angle, and the hip angle or leg rate),
+// hip torque against hip angle, the last gait cycle, GRF vectors with the
+// VPP. Angles in degrees. Returns an explanation when plotting was not
+// possible.
+// shown_dir is the folder named in messages (the output folder, when dir is
+// its staging folder: output/output_folder.h); "" for dir.
+std::string writePlots(const std::string& dir, const Scenario& scenario, const std::vector<StudyRun>& runs,
+                       const std::string& shown_dir = "");
+
+// A few lines for a person: outcome, hops, final apex, settling times and
+// the analyses; a table for a comparison.
+std::string summaryText(const Scenario& scenario, const std::vector<StudyRun>& runs);
+
+// A number as the result files write it: 17 significant digits (the same
+// run gives the same bytes), "nan", "inf", "-inf".
+std::string formatNumber(double v);
+
+// trajectory.csv written row by row while the run goes, through a bounded
+// buffer (NewFileWriter, output/output_folder.h): the file is created new at the
+// first sample, and none without samples. Destroyed without close(), it
+// removes the partial file. Throws std::runtime_error when a write fails.
+class TrajectoryCsvWriter : public TrajectorySink {
+ public:
+  explicit TrajectoryCsvWriter(std::string path);
+  ~TrajectoryCsvWriter() override;
+  void add(const TrajectorySample& sample) override;
+  void close() override;
+
+ private:
+  std::string path_;
+  std::unique_ptr<NewFileWriter> out_;
+};
+
+// The trajectory sinks of a study writing into folder: trajectory.csv there,
+// or in variantFolder(k, name) below it for variant k of a comparison (the
+// folder is created as the run starts).
+TrajectorySinks trajectoryCsvSinks(const std::string& folder);
+
+// Writes text to path atomically: to path.tmp, created new and never through
+// a symlink (writeNewFile, output/output_folder.h), then renamed.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// Whether a gnuplot executable is on PATH (looked up directly, no shell).
+bool gnuplotAvailable();
+// The name a plot file is drawn to until gnuplot has succeeded (FILE.tmp).
+std::string plotTemporary(const std::string& file);
+// Runs gnuplot on script (written to dir/name) inside dir. The script draws
+// each of `outputs` (file names in dir) to its plotTemporary name; only when
+// gnuplot succeeds and has drawn every one are they renamed into place, so
+// a failed or interrupted run leaves no half-drawn file under a final name.
+// "" on success, else why not, naming shown_dir (default: dir) as the folder.
+std::string runGnuplot(const std::string& dir, const std::string& name, const std::string& script,
+                       const std::vector<std::string>& outputs, const std::string& shown_dir = "");
+// A gnuplot single-quoted string literal of s (a quote is written twice):
+// the one way text enters a gnuplot script. Control characters and bytes
+// that are not UTF-8 become '?', since a line break would end the string and
+// start a command of the text's choosing (system("...")).
+std::string gpString(const std::string& s);
+
+}  // namespace vppsim

@@ -1,0 +1,1532 @@
+// Scenario XML reader (DESIGN.md "Scenario files"). tinyxml2 parses the file,
+// the --set overrides are applied to the document, and only then is every
+// element and attribute checked against its declaration: the ParamSpec lists
+// of the model and the registered laws, and the tables below for the rest.
+// Each error names where it came from: "file:line" for text from the file,
+// "--set path@attr=value" for text an override put into the document.
+#include "scenario/scenario.h"
+
+#include "analysis/metrics.h"
+#include "analysis/robustness.h"
+#include "scenario/text_rules.h"
+#include "bodies/legged_model.h"
+#include "controllers/vpp_adaptation.h"
+
+#include <tinyxml2.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <set>
+#include <utility>
+
+namespace vppsim {
+namespace {
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
+
+// The finest integration accuracy the event stepper can honour. Steps and
+// event times are doubles near t <= max_time (1e5 s): their spacing is
+// about t * 2.2e-16, and DOP853's error estimate and the event bracket
+// (accuracy * 1e-3) need headroom above it, or the stepper cannot resolve a
+// step and never ends. 1e-12 is about 4500 machine epsilons.
+constexpr double kFinestAccuracy = 1e-12;
+// The smallest central-difference step of the stability analysis: x +- h
+// must differ from x by many units in the last place for apex states up to
+// 100 (spacing 1.4e-14), or the difference quotient is 0/0.
+constexpr double kFinestJacobianStep = 1e-10;
+// Robustness searches: a bisection stops once its interval is below the
+// tolerance, which must stay far above the spacing of doubles at the caps
+// (<= 100) or the interval never shrinks; a coarse scan makes cap / step
+// probes, so the step bounds the work to at most 1e5 probes per limit.
+constexpr double kFinestRobustnessTolerance = 1e-6;
+constexpr double kFinestRobustnessStep = 1e-3;
+
+// A non-numeric attribute: any non-empty text when choices is empty, else
+// one of choices. Absent and not required: default_value.
+struct TextSpec {
+  std::string name;
+  bool required;
+  std::string default_value;
+  std::vector<std::string> choices;
+};
+
+struct IntegratorEntry {
+  IntegratorKind kind;
+  const char* name;
+};
+constexpr IntegratorEntry kIntegrators[] = {
+    {IntegratorKind::Dop853, "dop853"},
+    {IntegratorKind::Dopri5, "dopri5"},
+    {IntegratorKind::SimbodyMerson, "simbody_merson"},
+    {IntegratorKind::SimbodyCpodes, "simbody_cpodes"},
+};
+
+// The <apex> attributes: TSLIP [y, phi, xdot, phidot], XTSLIP adds the leg
+// angle and rate ([P1] eq. 1).
+const std::vector<ParamSpec>& apexSpecs(ModelType type) {
+  static const std::vector<ParamSpec> tslip = {
+      {"height", Unit::Meter, 1.125, 0.0, 100.0, false, true, "CoM height y at apex"},
+      {"vx", Unit::MeterPerSecond, 0.0, -50.0, 50.0, true, true, "forward CoM speed at apex"},
+      {"trunk_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+       "trunk angle phi from +x, 90deg upright"},
+      {"trunk_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "trunk angular rate at apex"},
+  };
+  static const std::vector<ParamSpec> xtslip = [] {
+    std::vector<ParamSpec> specs = tslip;
+    specs.push_back({"leg_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+                     "leg angle phi_l (foot to hip) from +x, 90deg vertical"});
+    specs.push_back(
+        {"leg_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "leg angular rate at apex"});
+    return specs;
+  }();
+  return type == ModelType::Xtslip ? xtslip : tslip;
+}
+
+const std::vector<ParamSpec>& simulateSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"hops", Unit::Count, 20, 1, 1e6, true, true, "apex-to-apex hops to simulate"},
+      {"max_time", Unit::Second, 60.0, 0.0, 1e5, false, true, "simulated time limit"},
+      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-2, true, true, "relative integration accuracy"},
+  };
+  return specs;
+}
+
+const TextSpec& integratorSpec() {
+  static const TextSpec spec = [] {
+    TextSpec s{"integrator", false, integratorName(IntegratorKind::Dop853), {}};
+    for (const IntegratorEntry& i : kIntegrators) s.choices.push_back(i.name);
+    return s;
+  }();
+  return spec;
+}
+
+const std::vector<ParamSpec>& outputSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"trajectory_interval", Unit::Second, 0.005, 0.0, 10.0, true, true,
+       "time between trajectory.csv rows; 0: no trajectory"},
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& analysisSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"accuracy", Unit::None, 1e-10, kFinestAccuracy, 1e-4, true, true,
+       "integration accuracy of the apex map in the analyses"},
+  };
+  return specs;
+}
+
+// The apex-state components of <analysis fixed_point>, in the model's
+// vector order ([P1] eq. 1; bodies/legged_model.h).
+std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
+  const ApexLayout& layout = apexLayoutOf(type);
+  std::vector<ParamSpec> specs(layout.size());
+  const auto put = [&](int index, Unit unit, double lo, double hi, bool closed) {
+    if (index >= 0)
+      specs[static_cast<std::size_t>(index)] = {"fixed_point",
+                                                unit,
+                                                kNoDefault,
+                                                lo,
+                                                hi,
+                                                closed,
+                                                closed,
+                                                layout.names[static_cast<std::size_t>(index)]};
+  };
+  put(layout.y, Unit::Meter, 0.0, 100.0, true);
+  put(layout.phi, Unit::Radian, 0.0, kPi, false);
+  put(layout.vx, Unit::MeterPerSecond, -50.0, 50.0, true);
+  put(layout.phidot, Unit::RadianPerSecond, -50.0, 50.0, true);
+  put(layout.phi_leg, Unit::Radian, 0.0, kPi, false);
+  put(layout.phi_leg_rate, Unit::RadianPerSecond, -50.0, 50.0, true);
+  return specs;
+}
+
+const std::vector<ParamSpec>& stabilitySpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"steps", Unit::None, kNoDefault, kFinestJacobianStep, 1.0, true, true,
+       "central-difference steps, one per apex component (SI, rad); default 1e-4 each", true},
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& sweepSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"threads", Unit::Count, 0, 0, 1024, true, true, "worker threads; 0: every core"},
+  };
+  return specs;
+}
+
+// One <expect> child: its numeric and text attributes.
+struct ExpectSchema {
+  std::string element;
+  std::vector<ParamSpec> numbers;
+  std::vector<TextSpec> texts;
+};
+
+const std::vector<ExpectSchema>& expectSchemas() {
+  static const TextSpec metric{"metric", true, "", allMetricNames()};
+  static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf,
+                              kInf,   false,      false,      "bound on the metric"};
+  static const TextSpec variant{"variant", false, "", {}};
+  static const TextSpec at{"at", false, "", {}};
+  static const std::vector<ExpectSchema> schemas = {
+      {"near",
+       {{"value", Unit::None, kNoDefault, -kInf, kInf, false, false, "expected value"},
+        {"tolerance", Unit::None, kNoDefault, 0.0, kInf, true, false, "allowed |error|"}},
+       {metric, variant, at}},
+      {"less", {than}, {metric, variant, at}},
+      {"greater", {than}, {metric, variant, at}},
+      {"settling_time",
+       {{"fraction", Unit::None, 0.05, 0.0, 1.0, false, false,
+         "settled: within this fraction of the initial deviation"},
+        {"below", Unit::Second, kNoDefault, 0.0, kInf, false, false, "upper bound"},
+        {"above", Unit::Second, 0.0, 0.0, kInf, true, false, "lower bound, 0: none"}},
+       {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}, variant}},
+  };
+  return schemas;
+}
+
+// Input text for a message, in double quotes: at most kMaxQuotedLength
+// bytes, control characters and bytes that are not UTF-8 escaped.
+std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(text) + "\""; }
+
+std::string join(const std::vector<std::string>& names) {
+  if (names.empty()) return "none";
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+std::string componentList(ModelType type) { return "[" + join(apexLayoutOf(type).names) + "]"; }
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A plain decimal number and nothing else: strtod alone would also accept
+// leading blanks, hex, "nan" and "inf".
+// Why a well-formed number cannot be read as a double, or "": strtod
+// turns 1e-400 into 0 and 1e400 into infinity, and a value below the
+// smallest normal double has lost digits; each would be a silently
+// different number.
+std::string representationProblem(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return "";
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return "";  // malformed: said by the caller
+  if (std::isinf(v)) return "too large for a double (at most 1.8e308)";
+  if (errno == ERANGE && std::fabs(v) < std::numeric_limits<double>::min())
+    return std::string("too small for a double: it would be read as ") + (v == 0 ? "0" : "a denormal") +
+           " (the smallest normal magnitude is 2.2e-308; write 0 for zero)";
+  return "";
+}
+
+std::optional<double> parsePlain(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string expectedForm(Unit unit) {
+  switch (unit) {
+    case Unit::Radian:
+      return "a number in rad, or in degrees with suffix deg (e.g. 110deg)";
+    case Unit::RadianPerSecond:
+      return "a number in rad/s, or in degrees with suffix deg/s (e.g. 50deg/s)";
+    case Unit::None:
+      return "a plain number";
+    case Unit::Count:
+      return "an integer";
+    default:
+      return std::string("a plain number in SI units (") + unitSymbol(unit) + ")";
+  }
+}
+
+bool isXmlName(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+
+std::vector<std::string> splitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  if (path.empty()) return parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t slash = path.find('/', begin);
+    parts.push_back(path.substr(begin, slash - begin));
+    if (slash == std::string::npos) return parts;
+    begin = slash + 1;
+  }
+}
+
+std::string overrideText(const Override& o) {
+  if (!o.origin.empty()) return o.origin;
+  return "--set " + quotedForMessage(o.text.empty() ? o.path + "@" + o.attribute + "=" + o.value : o.text);
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> list;
+  std::size_t begin = text.find_first_not_of(" \t\r\n");
+  while (begin != std::string::npos) {
+    const std::size_t end = text.find_first_of(" \t\r\n", begin);
+    list.push_back(text.substr(begin, end - begin));
+    begin = end == std::string::npos ? end : text.find_first_not_of(" \t\r\n", end);
+  }
+  return list;
+}
+
+// A swept value: a plain number, or degrees with suffix deg or deg/s
+// (converted to radians); the scenario read at each grid point checks it
+// against the attribute it sets.
+std::optional<double> sweepValue(const std::string& text) {
+  std::string t = text;
+  double scale = 1;
+  if (endsWith(t, "deg/s") || endsWith(t, "deg")) {
+    t.resize(t.size() - (endsWith(t, "deg/s") ? 5 : 3));
+    scale = kPi / 180.0;
+  }
+  const std::optional<double> v = parsePlain(t);
+  if (!v) return std::nullopt;
+  return *v * scale;
+}
+
+struct Values {
+  ParamValues numbers;
+  std::map<std::string, std::string> texts;
+};
+
+using Children = std::map<std::string, const XMLElement*>;
+
+const XMLElement* find(const Children& c, const std::string& name) {
+  const auto it = c.find(name);
+  return it == c.end() ? nullptr : it->second;
+}
+
+// Validates one document. Remembers which nodes and attributes the overrides
+// created, so that an error in them names the override, not a file line.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  void applyOverrides(XMLElement* root, const std::vector<Override>& overrides) {
+    for (const Override& o : overrides) {
+      XMLElement* e = root;
+      for (const std::string& name : splitPath(o.path)) e = childFor(e, name, overrideText(o));
+      e->SetAttribute(o.attribute.c_str(), o.value.c_str());
+      set_by_[{e, o.attribute}] = overrideText(o);
+    }
+  }
+
+  Scenario read(const XMLElement* root) const {
+    Scenario s;
+    checkAttributes(root, {"name"});
+    s.name = text(root, {"name", true, "", {}});
+    if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
+    const Children c = children(root, {"description", "model", "control", "initial", "simulate", "output",
+                                       "analysis", "compare", "sweep", "expect"});
+    s.description = description(find(c, "description"));
+    s.model = model(find(c, "model"));
+    s.control = control(find(c, "control"), s.model.type);
+    s.initial = initial(find(c, "initial"), s.model.type);
+    checkInitialFoot(root, find(c, "initial"), s);
+    s.simulate = simulate(find(c, "simulate"));
+    s.output = output(find(c, "output"));
+    s.analysis = analysis(find(c, "analysis"), s.model.type);
+    std::vector<std::string> variant_names;
+    if (const XMLElement* compare = find(c, "compare")) {
+      if (find(c, "sweep"))
+        failElem(root, "has both <compare> and <sweep>; a scenario is a comparison or a map", compare);
+      for (const XMLElement* v : variants(compare)) variant_names.push_back(v->Attribute("name"));
+    }
+    if (const XMLElement* sw = find(c, "sweep")) s.sweep = sweep(sw);
+    s.expects = expects(find(c, "expect"), variant_names, s.sweep);
+    return s;
+  }
+
+  // A <set path="a/b@attr" value="v"/> of a <variant>, as an override that
+  // names the <set> element in messages.
+  Override setOverride(const XMLElement* e) const {
+    checkAttributes(e, {"path", "value"});
+    children(e, {});
+    const std::string path = text(e, {"path", true, "", {}});
+    const std::string value = text(e, {"value", true, "", {}});
+    Override o;
+    try {
+      o = parseOverride(path + "=" + value);
+    } catch (const ScenarioError&) {
+      failAttr(e, "path",
+               "got " + inQuotes(path) +
+                   "; expected path@attribute, e.g. "
+                   "control/leg_placement/vbla@mu");
+    }
+    o.origin = where(e) + ": <set path=" + inQuotes(path) + " value=" + inQuotes(value) + ">";
+    return o;
+  }
+
+  // The <variant> elements of a <compare>, checked; their names are unique.
+  std::vector<const XMLElement*> variants(const XMLElement* e) const {
+    checkAttributes(e, {});
+    checkNoText(e);
+    std::vector<const XMLElement*> list;
+    std::set<std::string> names;
+    for (const XMLElement* v = e->FirstChildElement(); v; v = v->NextSiblingElement()) {
+      if (std::strcmp(v->Name(), "variant") != 0)
+        failElem(e, "unknown element <" + quotedForMessage(v->Name()) + ">; allowed: variant", v);
+      if (list.size() == kMaxVariants)
+        failElem(
+            e,
+            "has more than " + std::to_string(kMaxVariants) + " <variant>s, the most a comparison may have",
+            v);
+      checkAttributes(v, {"name"});
+      checkNoText(v);
+      const std::string name = text(v, {"name", true, "", {}});
+      if (const std::string problem = nameProblem(name); !problem.empty()) failAttr(v, "name", problem);
+      if (!names.insert(name).second)
+        failAttr(v, "name", "duplicate variant name " + inQuotes(name) + "; names must be unique");
+      for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (std::strcmp(c->Name(), "set") == 0)
+          setOverride(c);
+        else if (std::strcmp(c->Name(), "control") != 0)
+          failElem(v, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: set, control", c);
+      }
+      list.push_back(v);
+    }
+    if (list.empty()) failElem(e, "needs at least one <variant>");
+    return list;
+  }
+
+  // A <sweep>'s attributes and parameters; the grid points are read later.
+  SweepOptions sweep(const XMLElement* e) const {
+    checkAttributes(e, {"metrics", "threads"});
+    checkNoText(e);
+    SweepOptions o;
+    o.threads = static_cast<unsigned>(number(e, sweepSpecs()[0]).value_or(0.0));
+    const std::string metrics = text(e, {"metrics", true, "", {}});
+    for (const std::string& m : words(metrics)) {
+      bool known = false;
+      for (const auto& name : allMetricNames()) known = known || name == m;
+      if (!known)
+        failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
+      o.metrics.push_back(m);
+    }
+    if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
+    std::set<std::string> paths;
+    for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
+      if (std::strcmp(p->Name(), "parameter") != 0)
+        failElem(e, "unknown element <" + quotedForMessage(p->Name()) + ">; allowed: parameter", p);
+      o.parameters.push_back(sweepParameter(p));
+      if (!paths.insert(o.parameters.back().path).second) failAttr(p, "path", "this path is already swept");
+    }
+    if (o.parameters.empty()) failElem(e, "needs at least one <parameter>");
+    return o;
+  }
+
+  // One grid point's overrides, named after the <parameter> in messages.
+  std::vector<Override> pointOverrides(const XMLElement* sweep_element, const SweepOptions& o,
+                                       const std::vector<std::size_t>& index) const {
+    std::vector<Override> list;
+    const XMLElement* p = sweep_element->FirstChildElement("parameter");
+    for (std::size_t a = 0; a < o.parameters.size(); ++a, p = p->NextSiblingElement("parameter")) {
+      const SweepParameter& axis = o.parameters[a];
+      const std::string& value = axis.texts[index[a]];
+      Override ov = parseOverride(axis.path + "=" + value);
+      ov.origin =
+          where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
+      list.push_back(ov);
+    }
+    return list;
+  }
+
+  // An expectation's at="..." resolved to a grid point, or at="all".
+  void resolveAt(const XMLElement* e, Expectation& x, const SweepOptions& o) const {
+    if (o.parameters.empty()) {
+      if (!x.at.empty()) failAttr(e, "at", "only a scenario with a <sweep> has grid points");
+      return;
+    }
+    if (x.kind == "settling_time")
+      failElem(e,
+               "a sweep checks metrics at grid points; use <near>, <less> or <greater> with "
+               "metric=\"settling_time.*\" and at=\"...\"");
+    bool swept = false;
+    for (const auto& m : o.metrics) swept = swept || m == x.metric;
+    if (!swept)
+      failAttr(e, "metric", inQuotes(x.metric) + " is not among the sweep's metrics: " + join(o.metrics));
+    if (x.at.empty())
+      failAttr(e, "at", "required in a sweep: \"all\" or path@attr=value for every parameter");
+    if (x.at == "all") {
+      x.at_all = true;
+      return;
+    }
+    std::vector<double> wanted(o.parameters.size(), kNoDefault);
+    for (const std::string& word : words(x.at)) {
+      const std::size_t eq = word.rfind('=');
+      std::size_t a = 0;
+      while (a < o.parameters.size() &&
+             (eq == std::string::npos || o.parameters[a].path != word.substr(0, eq)))
+        ++a;
+      if (a == o.parameters.size())
+        failAttr(
+            e, "at",
+            inQuotes(word) + " names no swept parameter; write path@attr=value with a path of the <sweep>");
+      const std::optional<double> v = sweepValue(word.substr(eq + 1));
+      if (!v) failAttr(e, "at", "malformed value in " + inQuotes(word));
+      wanted[a] = *v;
+    }
+    // A grid changed by --set may no longer hold the point: then the
+    // expectation fails when checked (at_point stays -1), it does not stop
+    // the map from running.
+    std::size_t point = 0;
+    for (std::size_t a = 0; a < o.parameters.size(); ++a) {
+      const std::vector<double>& values = o.parameters[a].values;
+      if (std::isnan(wanted[a])) failAttr(e, "at", "gives no value for " + o.parameters[a].path);
+      std::size_t k = 0;
+      while (k < values.size() &&
+             std::fabs(values[k] - wanted[a]) > 1e-9 * std::max(1.0, std::fabs(values[k])))
+        ++k;
+      if (k == values.size()) return;
+      point = point * values.size() + k;
+    }
+    x.at_point = static_cast<int>(point);
+  }
+
+  // A copy of base's <scenario> root in doc, without the parts a variant or a
+  // grid point does not read (<compare>, <sweep>, <expect>, <description>):
+  // copying only what is read keeps the work per variant and per point
+  // independent of how many there are.
+  XMLElement* adoptBase(const Reader& base, const XMLElement* root, XMLDocument& doc) {
+    XMLElement* copy = remember(base, root, root->ShallowClone(&doc))->ToElement();
+    for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (std::strcmp(c->Name(), "compare") != 0 && std::strcmp(c->Name(), "sweep") != 0 &&
+          std::strcmp(c->Name(), "expect") != 0 && std::strcmp(c->Name(), "description") != 0)
+        copy->InsertEndChild(adopt(base, c, doc));
+    doc.InsertEndChild(copy);
+    return copy;
+  }
+
+  // A deep copy of base's node src in doc. tinyxml2's copies have no line
+  // numbers, so the copy remembers its original, and what base knew of it
+  // (made or set by an override), for messages.
+  XMLNode* adopt(const Reader& base, const XMLNode* src, XMLDocument& doc) {
+    XMLNode* copy = remember(base, src, src->ShallowClone(&doc));
+    for (const XMLNode* c = src->FirstChild(); c; c = c->NextSibling())
+      copy->InsertEndChild(adopt(base, c, doc));
+    return copy;
+  }
+
+  // Deletes a node of this reader's document, and the records of it.
+  void remove(XMLNode* n) {
+    forgetChildren(n);
+    forget(n);
+    n->Parent()->DeleteChild(n);
+  }
+
+ private:
+  XMLNode* remember(const Reader& base, const XMLNode* src, XMLNode* copy) {
+    const auto original = base.original_.find(src);
+    original_[copy] = original == base.original_.end() ? src : original->second;
+    if (const auto it = base.created_by_.find(src); it != base.created_by_.end())
+      created_by_.emplace(copy, it->second);
+    if (const XMLElement* e = src->ToElement())
+      for (const auto* a = e->FirstAttribute(); a; a = a->Next())
+        if (const auto it = base.set_by_.find({src, a->Name()}); it != base.set_by_.end())
+          set_by_.emplace(std::make_pair(copy, std::string(a->Name())), it->second);
+    return copy;
+  }
+
+  void forget(const XMLNode* n) {
+    created_by_.erase(n);
+    original_.erase(n);
+    for (auto it = set_by_.begin(); it != set_by_.end();)
+      it = it->first.first == n ? set_by_.erase(it) : std::next(it);
+  }
+
+  // The named child of an override's path, created if missing. A law slot
+  // holds one law, so naming another law replaces it.
+  XMLElement* childFor(XMLElement* parent, const std::string& name, const std::string& origin) {
+    if (XMLElement* c = parent->FirstChildElement(name.c_str())) return c;
+    if (isLawSlot(parent)) {
+      forgetChildren(parent);
+      parent->DeleteChildren();
+    }
+    XMLElement* c = parent->GetDocument()->NewElement(name.c_str());
+    parent->InsertEndChild(c);
+    created_by_.emplace(c, origin);
+    return c;
+  }
+
+  static bool isLawSlot(const XMLElement* e) {
+    const XMLElement* parent = e->Parent() ? e->Parent()->ToElement() : nullptr;
+    if (!parent || std::strcmp(parent->Name(), "control") != 0) return false;
+    for (Slot slot : allSlots())
+      if (std::strcmp(e->Name(), slotName(slot)) == 0) return true;
+    return false;
+  }
+
+  // Drops the records of the nodes below n before they are deleted:
+  // tinyxml2 reuses their memory for the nodes created next.
+  void forgetChildren(const XMLNode* n) {
+    for (const XMLNode* c = n->FirstChild(); c; c = c->NextSibling()) {
+      forget(c);
+      forgetChildren(c);
+    }
+  }
+
+  std::string where(const XMLNode* n, const std::string& attr = "") const {
+    if (!attr.empty()) {
+      const auto it = set_by_.find({n, attr});
+      if (it != set_by_.end()) return it->second;
+    }
+    const auto it = created_by_.find(n);
+    if (it != created_by_.end()) return it->second;
+    if (const auto original = original_.find(n); original != original_.end()) n = original->second;
+    int line = n->GetLineNum();
+    if (const XMLElement* e = n->ToElement(); e && !attr.empty())
+      for (const auto* a = e->FirstAttribute(); a; a = a->Next())
+        if (attr == a->Name()) line = a->GetLineNum();
+    return file_ + ":" + std::to_string(line);
+  }
+
+  // "<where>: <element> attr: what"
+  [[noreturn]] void failAttr(const XMLElement* e, const std::string& attr, const std::string& what) const {
+    throw ScenarioError(where(e, attr) + ": <" + quotedForMessage(e->Name()) + "> " + quotedForMessage(attr) +
+                        ": " + what);
+  }
+
+  // "<where of at>: <element> what"
+  [[noreturn]] void failElem(const XMLElement* e, const std::string& what,
+                             const XMLNode* at = nullptr) const {
+    throw ScenarioError(where(at ? at : e) + ": <" + quotedForMessage(e->Name()) + "> " + what);
+  }
+
+  void checkAttributes(const XMLElement* e, const std::vector<std::string>& allowed) const {
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+      bool known = false;
+      for (const auto& name : allowed) known = known || name == a->Name();
+      if (!known) failAttr(e, a->Name(), std::string("unknown attribute; allowed: ") + join(allowed));
+    }
+  }
+
+  void checkNoText(const XMLElement* e) const {
+    for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling())
+      if (n->ToText())
+        failElem(e,
+                 "unexpected text " + inQuotes(n->Value()) +
+                     "; only child elements and attributes are allowed here",
+                 n);
+  }
+
+  // The child elements of e by name: known and at most one of each.
+  Children children(const XMLElement* e, const std::vector<std::string>& allowed) const {
+    checkNoText(e);
+    Children found;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      bool known = false;
+      for (const auto& name : allowed) known = known || name == c->Name();
+      if (!known)
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
+      if (!found.emplace(c->Name(), c).second)
+        failElem(e, std::string("duplicate element <") + c->Name() + ">; it may appear once", c);
+    }
+    return found;
+  }
+
+  // The attribute as SI value (degrees converted for angles), nothing if
+  // absent; malformed or out-of-range text is an error.
+  std::optional<double> number(const XMLElement* e, const ParamSpec& spec) const {
+    const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
+    if (!raw) return std::nullopt;
+    return convert(e, spec, raw);
+  }
+
+  // A list attribute: numbers separated by blanks, each converted and
+  // range-checked like a scalar; empty when absent.
+  std::vector<double> numberList(const XMLElement* e, const ParamSpec& spec) const {
+    std::vector<double> values;
+    const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
+    if (!raw) return values;
+    for (const std::string& word : words(raw)) values.push_back(convert(e, spec, word));
+    if (values.empty()) failAttr(e, spec.name, "empty list; expected numbers separated by blanks");
+    return values;
+  }
+
+  // One number in the parameter's unit, degrees converted for angles.
+  double convert(const XMLElement* e, const ParamSpec& spec, const std::string& raw) const {
+    std::string text = raw;
+    const std::string got = "got " + inQuotes(raw);
+    double scale = 1.0;
+    const bool deg_s = endsWith(text, "deg/s");
+    if (deg_s || endsWith(text, "deg")) {
+      if (spec.unit == Unit::Radian && deg_s)
+        failAttr(e, spec.name, got + "; an angle in degrees is written with suffix deg");
+      if (spec.unit == Unit::RadianPerSecond && !deg_s)
+        failAttr(e, spec.name, got + "; an angular rate in degrees is written with suffix deg/s");
+      if (spec.unit != Unit::Radian && spec.unit != Unit::RadianPerSecond)
+        failAttr(e, spec.name,
+                 got +
+                     ", but \"deg\" is allowed only on angles and angular rates; this value "
+                     "is in " +
+                     unitSymbol(spec.unit) + ", write " + expectedForm(spec.unit));
+      text.resize(text.size() - (deg_s ? 5 : 3));
+      scale = kPi / 180.0;
+    }
+    if (const std::string problem = representationProblem(text); !problem.empty())
+      failAttr(e, spec.name, got + ": " + problem);
+    const std::optional<double> plain = parsePlain(text);
+    if (!plain)
+      failAttr(e, spec.name,
+               "malformed number, " + got + "; expected " + expectedForm(spec.unit) +
+                   (spec.list ? ", or a list of them separated by blanks" : ""));
+    const double value = *plain * scale;
+    if (spec.unit == Unit::Count && value != std::floor(value))
+      failAttr(e, spec.name, "must be an integer, " + got);
+    if (!spec.inRange(value))
+      failAttr(e, spec.name,
+               std::string(spec.list ? "each element " : "") + "must be in " + spec.rangeText() + ", got " +
+                   formatValue(spec, value));
+    return value;
+  }
+
+  std::string text(const XMLElement* e, const TextSpec& spec) const {
+    const std::string allowed = spec.choices.empty() ? "any non-empty text" : join(spec.choices);
+    const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
+    if (!raw) {
+      if (spec.required) failAttr(e, spec.name, "required, allowed: " + allowed);
+      return spec.default_value;
+    }
+    bool ok = *raw != '\0';
+    if (!spec.choices.empty()) {
+      ok = false;
+      for (const auto& c : spec.choices) ok = ok || c == raw;
+    }
+    if (!ok) failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed);
+    return raw;
+  }
+
+  // A leaf element's attributes, defaults filled in. e may be null (element
+  // absent) only when nothing is required.
+  Values read(const XMLElement* e, const std::vector<ParamSpec>& numbers,
+              const std::vector<TextSpec>& texts = {}) const {
+    if (e) {
+      std::vector<std::string> allowed;
+      for (const auto& s : numbers) allowed.push_back(s.name);
+      for (const auto& s : texts) allowed.push_back(s.name);
+      checkAttributes(e, allowed);
+      children(e, {});
+    }
+    Values v;
+    for (const ParamSpec& spec : numbers) {
+      if (spec.list) {
+        v.numbers.lists[spec.name] = numberList(e, spec);
+        continue;
+      }
+      const std::optional<double> x = number(e, spec);
+      if (!x && spec.required()) {
+        if (!e) throw std::logic_error("no default for required parameter " + spec.name);
+        failAttr(e, spec.name, "required, allowed: " + spec.rangeText());
+      }
+      v.numbers[spec.name] = x ? *x : spec.default_value;
+    }
+    for (const TextSpec& spec : texts) v.texts[spec.name] = text(e, spec);
+    return v;
+  }
+
+  std::string description(const XMLElement* e) const {
+    if (!e) return "";
+    checkAttributes(e, {});
+    std::string text;
+    for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
+      if (n->ToElement())
+        failElem(e, "unexpected element <" + quotedForMessage(n->Value()) + ">; only text is allowed", n);
+      if (n->ToText()) text += n->Value();
+    }
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos) return "";
+    text = text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+    if (const std::string problem = freeTextProblem(text); !problem.empty()) failElem(e, "text: " + problem);
+    return text;
+  }
+
+  // The model type's defaults ([P1] Table 1), or with leg_mass_ratio the
+  // XTSLIP of the leg-mass family ([P1] 3.2.1); explicit <trunk>, <leg> and
+  // <gravity> attributes override either.
+  ModelParams model(const XMLElement* e) const {
+    ModelParams p = defaultTslipParams();
+    if (!e) return p;
+    checkAttributes(e, {"type", "leg_mass_ratio"});
+    const char* xtslip = modelTypeName(ModelType::Xtslip);
+    const std::string type =
+        text(e, {"type", false, modelTypeName(ModelType::Tslip), {modelTypeName(ModelType::Tslip), xtslip}});
+    p = defaultParams(type == xtslip ? ModelType::Xtslip : ModelType::Tslip);
+    if (e->Attribute("leg_mass_ratio")) {
+      if (p.type != ModelType::Xtslip)
+        failAttr(e, "leg_mass_ratio", "only for <model type=\"xtslip\">; the TSLIP leg is massless");
+      p = xtslipFamily(*number(e, legMassRatioSpec()));
+    }
+    const Children c = children(e, {"trunk", "leg", "gravity"});
+    const ParamValues trunk =
+        read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type), {{"mass", p.trunk.mass},
+                                                                      {"inertia", p.trunk.inertia},
+                                                                      {"hip_to_com", p.trunk.hip_to_com}}))
+            .numbers;
+    p.trunk = {trunk.at("mass"), trunk.at("inertia"), trunk.at("hip_to_com")};
+    p.gravity = read(find(c, "gravity"), gravityParamSpecs()).numbers.at("g");
+    readLeg(find(c, "leg"), p);
+    p.leg_mass_ratio = p.leg.mass / p.totalMass();
+    try {
+      validate(p);
+    } catch (const std::invalid_argument& x) {
+      failElem(e, std::string("invalid model: ") + x.what());
+    }
+    return p;
+  }
+
+  // specs with the defaults replaced by the values of the model being read.
+  static std::vector<ParamSpec> withDefaults(std::vector<ParamSpec> specs,
+                                             const std::map<std::string, double>& defaults) {
+    for (ParamSpec& spec : specs) {
+      const auto it = defaults.find(spec.name);
+      if (it != defaults.end()) spec.default_value = it->second;
+    }
+    return specs;
+  }
+
+  // Leg stiffness is given either directly or relative to m g / l_0 with m
+  // the total mass ([P1] 2.1.2); the relative form needs trunk mass and
+  // gravity, read before, and the leg mass, read here first. Absent
+  // attributes keep the values of p (the model type's defaults).
+  void readLeg(const XMLElement* e, ModelParams& p) const {
+    const std::vector<ParamSpec> specs =
+        withDefaults(legParamSpecs(p.type), {{"rest_length", p.leg.rest_length},
+                                             {"damping_ratio", p.leg.damping_ratio},
+                                             {"mass", p.leg.mass},
+                                             {"inertia", p.leg.inertia},
+                                             {"hip_to_com", p.leg.hip_to_com}});
+    if (e) {
+      if (p.type == ModelType::Tslip)
+        for (const char* name : {"mass", "inertia", "hip_to_com"})
+          if (e->Attribute(name)) failAttr(e, name, "the TSLIP leg is massless; use <model type=\"xtslip\">");
+      std::vector<std::string> allowed;
+      for (const auto& s : specs) allowed.push_back(s.name);
+      checkAttributes(e, allowed);
+      children(e, {});
+    }
+    ParamValues v;
+    std::set<std::string> given;
+    for (const ParamSpec& spec : specs) {
+      const std::optional<double> x = number(e, spec);
+      if (x) given.insert(spec.name);
+      v[spec.name] = x.value_or(spec.default_value);
+    }
+    if (given.count("stiffness") && given.count("relative_stiffness")) {
+      const bool relative_overridden = set_by_.count({e, "relative_stiffness"}) > 0;
+      throw ScenarioError(where(e, relative_overridden ? "relative_stiffness" : "stiffness") +
+                          ": <leg> stiffness: not allowed together with relative_stiffness; "
+                          "give one of them");
+    }
+    p.leg.rest_length = v.at("rest_length");
+    p.leg.damping_ratio = v.at("damping_ratio");
+    if (p.type == ModelType::Xtslip) {
+      p.leg.mass = v.at("mass");
+      p.leg.inertia = v.at("inertia");
+      p.leg.hip_to_com = v.at("hip_to_com");
+      // The leg CoM lies on the leg, between hip and foot of the uncompressed
+      // leg: each of the two bounds the other's range.
+      if (!(p.leg.hip_to_com < p.leg.rest_length)) {
+        const auto spec = [&](const std::string& name) {
+          return *std::find_if(specs.begin(), specs.end(),
+                               [&](const ParamSpec& s) { return s.name == name; });
+        };
+        ParamSpec range = spec("hip_to_com");
+        std::string attr = "hip_to_com", bound = "below rest_length";
+        double value = p.leg.hip_to_com;
+        if (given.count("hip_to_com")) {
+          range.max = p.leg.rest_length;
+          range.max_inclusive = false;
+        } else {
+          range = spec("rest_length");
+          range.min = p.leg.hip_to_com;
+          range.min_inclusive = false;
+          attr = "rest_length";
+          bound = "above the leg's hip_to_com";
+          value = p.leg.rest_length;
+        }
+        failAttr(e, attr,
+                 "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
+      }
+    }
+    p.leg.stiffness =
+        given.count("stiffness") ? v.at("stiffness") : stiffnessFromRelative(v.at("relative_stiffness"), p);
+  }
+
+  std::map<Slot, LawChoice> control(const XMLElement* e, ModelType type) const {
+    Children c;
+    if (e) {
+      checkAttributes(e, {});
+      std::vector<std::string> names;
+      for (Slot slot : allSlots()) names.push_back(slotName(slot));
+      c = children(e, names);
+    }
+    if (const XMLElement* flight = find(c, slotName(Slot::FlightHip)); flight && type == ModelType::Tslip)
+      failElem(flight,
+               "the TSLIP leg is massless and placed without a hip torque in flight; "
+               "flight_hip applies to <model type=\"xtslip\">");
+    std::map<Slot, LawChoice> laws;
+    for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)), type);
+    return laws;
+  }
+
+  LawChoice law(Slot slot, const XMLElement* e, ModelType type) const {
+    if (!e) {
+      const LawEntry* entry = findLaw(slot, defaultLawName(slot));
+      if (!entry)
+        throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
+      return {entry->name, read(nullptr, entry->params).numbers};
+    }
+    checkAttributes(e, {});
+    checkNoText(e);
+    const XMLElement* l = e->FirstChildElement();
+    if (!l) failElem(e, "needs one law element; registered: " + lawNames(slot));
+    if (const XMLElement* extra = l->NextSiblingElement())
+      failElem(e, "second law element <" + quotedForMessage(extra->Name()) + ">; give exactly one", extra);
+    const LawEntry* entry = findLaw(slot, l->Name());
+    if (!entry)
+      failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
+    const LawChoice choice{entry->name, read(l, entry->params).numbers};
+    checkListLengths(l, choice, type);
+    return choice;
+  }
+
+  // The lists of the lqr law (weights of W, an explicit gain K, the
+  // reference X*) have one value per state X of [P1] eq. 8: every apex
+  // component but the height (controllers/vpp_adaptation.h). A wrong length
+  // would otherwise surface only when the design or the hopper is built.
+  void checkListLengths(const XMLElement* e, const LawChoice& law, ModelType type) const {
+    if (law.name != "lqr") return;
+    const ApexLayout& layout = apexLayoutOf(type);
+    const std::size_t n = layout.size() - 1;
+    for (const char* name : {"weights", "gain", "reference"}) {
+      const std::vector<double>& list = law.params.list(name);
+      if (!list.empty() && list.size() != n)
+        failAttr(e, name,
+                 "needs " + std::to_string(n) + " values, one per state [" +
+                     LqrVpp::controlledStates(layout) + "] of the " + modelTypeName(type) + " model, got " +
+                     std::to_string(list.size()));
+    }
+  }
+
+  // The hopper cannot start from an apex at which the leg, at its rest
+  // length and placed as in flight, already reaches the ground: the run
+  // would end at once as no_touchdown (sim/hopper.cpp). That is bad
+  // input, rejected here with the lowest height that works. The TSLIP leg
+  // points where the scenario's leg placement law puts it at this apex (it
+  // reads only the CoM velocity); the XTSLIP leg has its own angle in the
+  // apex state. Geometry: apexFootHeight, bodies/parameters.h.
+  void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element, const Scenario& s) const {
+    const ParamSpec angle{"", Unit::Radian, 0, 0, 0, true, true, ""};
+    double dir_y = -1;
+    std::string leg;
+    if (s.model.type == ModelType::Tslip) {
+      const LawChoice& choice = s.control.at(Slot::LegPlacement);
+      const LawEntry* entry = findLaw(Slot::LegPlacement, choice.name);
+      Signals apex;
+      apex.phase = Phase::FlightDescent;
+      apex.trunk_angle = s.initial.phi;
+      apex.trunk_rate = s.initial.phidot;
+      apex.com_y = s.initial.y;
+      apex.com_vx = s.initial.vx;
+      apex.rest_length = apex.leg_length = s.model.leg.rest_length;
+      const auto law = entry->make_leg_placement(choice.params, LawContext{s.model});
+      const Direction2 d = law->footDirection(SignalView(apex, law->sensors()));
+      dir_y = d.y;
+      leg = "placed by <" + choice.name + "> at leg angle " + formatValue(angle, std::atan2(-d.y, -d.x));
+    } else {
+      leg = "at leg_angle " + formatValue(angle, s.initial.phi_leg);
+    }
+    const double clearance = apexFootHeight(s.model, s.initial, dir_y);
+    if (clearance > 0) return;
+    ParamSpec height = apexSpecs(s.model.type)[0];
+    height.min = s.initial.y - clearance;
+    height.min_inclusive = false;
+    const std::string range =
+        "must be in " + height.rangeText() + ", got " + formatValue(height, s.initial.y);
+    const std::string reason = "the foot of the leg (rest length " +
+                               formatValue(height, s.model.leg.rest_length) + " m, " + leg + ") would be " +
+                               formatValue(height, -clearance) +
+                               " m below the ground at this apex, and the hopper could not start";
+    const XMLElement* apex = initial_element ? initial_element->FirstChildElement("apex") : nullptr;
+    if (apex) failAttr(apex, "height", range + ": " + reason);
+    const XMLElement* at = initial_element ? initial_element : root;
+    throw ScenarioError(where(at) + ": <" + at->Name() +
+                        "> initial apex height (the default, no <apex height> given): " + range + ": " +
+                        reason);
+  }
+
+  // The apex state of the model type: XTSLIP adds the leg angle and rate
+  // ([P1] eq. 1).
+  ApexState initial(const XMLElement* e, ModelType type) const {
+    const XMLElement* apex = nullptr;
+    if (e) {
+      checkAttributes(e, {});
+      apex = find(children(e, {"apex"}), "apex");
+    }
+    if (apex && type == ModelType::Tslip)
+      for (const char* name : {"leg_angle", "leg_rate"})
+        if (apex->Attribute(name))
+          failAttr(apex, name, "TSLIP has no leg state in flight; use <model type=\"xtslip\">");
+    const ParamValues v = read(apex, apexSpecs(type)).numbers;
+    ApexState a{v.at("height"), v.at("trunk_angle"), v.at("vx"), v.at("trunk_rate")};
+    if (type == ModelType::Xtslip) {
+      a.phi_leg = v.at("leg_angle");
+      a.phi_leg_rate = v.at("leg_rate");
+    }
+    return a;
+  }
+
+  SimulateOptions simulate(const XMLElement* e) const {
+    const Values v = read(e, simulateSpecs(), {integratorSpec()});
+    SimulateOptions o;
+    o.hops = static_cast<int>(v.numbers.at("hops"));
+    o.max_time = v.numbers.at("max_time");
+    o.accuracy = v.numbers.at("accuracy");
+    for (const IntegratorEntry& i : kIntegrators)
+      if (v.texts.at("integrator") == i.name) o.integrator = i.kind;
+    return o;
+  }
+
+  OutputOptions output(const XMLElement* e) const {
+    const Values v = read(e, outputSpecs(), {{"plots", false, "true", {"true", "false"}}});
+    return {v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true"};
+  }
+
+  std::vector<Expectation> expects(const XMLElement* e, const std::vector<std::string>& variant_names,
+                                   const SweepOptions& sweep_options) const {
+    std::vector<Expectation> list;
+    if (!e) return list;
+    checkAttributes(e, {"outcome"});
+    checkNoText(e);
+    const std::string outcome = text(e, {"outcome", false, "", finalOutcomeNames()});
+    if (!outcome.empty() && !sweep_options.parameters.empty())
+      failAttr(e, "outcome",
+               "not for a sweep: each grid point's outcome is in sweep.csv, and a "
+               "check at a failed point fails");
+    if (!outcome.empty()) {
+      Expectation x;
+      x.kind = "outcome";
+      x.outcome = outcome;
+      x.line = e->GetLineNum();
+      list.push_back(x);
+    }
+    std::vector<std::string> allowed;
+    for (const auto& s : expectSchemas()) allowed.push_back(s.element);
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const ExpectSchema* schema = nullptr;
+      for (const auto& s : expectSchemas())
+        if (s.element == c->Name()) schema = &s;
+      if (!schema)
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
+      Expectation x = expectation(c, *schema);
+      resolveAt(c, x, sweep_options);
+      if (variant_names.empty() && !x.variant.empty())
+        failAttr(c, "variant", "only a scenario with a <compare> has variants");
+      if (!variant_names.empty()) {
+        bool known = false;
+        for (const auto& n : variant_names) known = known || n == x.variant;
+        if (!known)
+          failAttr(c, "variant",
+                   (x.variant.empty() ? std::string("required in a comparison")
+                                      : "unknown variant " + inQuotes(x.variant)) +
+                       "; variants: " + join(variant_names));
+      }
+      list.push_back(x);
+    }
+    return list;
+  }
+
+  AnalysisOptions analysis(const XMLElement* e, ModelType type) const {
+    AnalysisOptions o;
+    if (!e) return o;
+    checkAttributes(e, {"accuracy", "fixed_point", "refine"});
+    o.accuracy = number(e, analysisSpecs()[0]).value_or(o.accuracy);
+    o.refine = text(e, {"refine", false, "true", {"true", "false"}}) == "true";
+    const std::vector<ParamSpec> specs = apexComponentSpecs(type);
+    if (const char* raw = e->Attribute("fixed_point")) {
+      const std::vector<std::string> parts = words(raw);
+      if (parts.size() != specs.size())
+        failAttr(e, "fixed_point",
+                 "needs " + std::to_string(specs.size()) + " values " + componentList(type) + ", got " +
+                     std::to_string(parts.size()));
+      for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
+    }
+    const Children c = children(e, {"stability", "robustness", "vpp_estimate"});
+    if (const XMLElement* st = find(c, "stability")) {
+      o.stability = true;
+      std::vector<std::string> holdable = {""};
+      for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
+      const Values v =
+          read(st, stabilitySpecs(),
+               {{"hold", false, "", holdable}, {"exclude_neutral", false, "false", {"true", "false"}}});
+      o.steps = v.numbers.list("steps");
+      o.hold = v.texts.at("hold");
+      o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
+      if (!o.steps.empty() && o.steps.size() != specs.size())
+        failAttr(st, "steps",
+                 "needs " + std::to_string(specs.size()) + " values, one per apex component " +
+                     componentList(type));
+    }
+    if (const XMLElement* ve = find(c, "vpp_estimate")) {
+      static const std::vector<ParamSpec> specs = {
+          {"min_force", Unit::Newton, 50.0, 0.0, 1e6, true, true, "GRFs weaker than this are left out"},
+          {"skip_hops", Unit::Count, 1, 0, 1e6, true, true, "stances of the first hops left out"},
+      };
+      const ParamValues v = read(ve, specs).numbers;
+      o.vpp_estimate = true;
+      o.vpp_min_force = v.at("min_force");
+      o.vpp_skip_hops = static_cast<int>(v.at("skip_hops"));
+    }
+    if (const XMLElement* ro = find(c, "robustness")) {
+      o.robustness = true;
+      o.robustness_params = read(ro, robustnessSpecs()).numbers;
+      checkProbeBudget(ro, o.robustness_params);
+    }
+    return o;
+  }
+
+  // The most probes the three searches can need, against the budget that
+  // analyseRobustness enforces too (analysis/robustness.h): a tiny step or
+  // tolerance is refused here, naming the attribute that asks for the most.
+  void checkProbeBudget(const XMLElement* e, const ParamValues& p) const {
+    long long total = 0, worst = -1;
+    std::string attribute;
+    for (const char* kind : {"vx", "phi", "phidot"}) {
+      const std::string k = kind;
+      const double cap = p.at(k + "_cap"), step = p.at(k + "_step"), tolerance = p.at(k + "_tolerance");
+      const long long scan = maxSearchProbes({cap, step, step});
+      const long long bisection = maxSearchProbes({cap, step, tolerance}) - scan;
+      total += scan + bisection;
+      if (std::max(scan, bisection) > worst) {
+        worst = std::max(scan, bisection);
+        attribute = k + (scan >= bisection ? "_step" : "_tolerance");
+      }
+    }
+    // maxSearchProbes stops counting a scan at 1e15 points.
+    const auto count = [](long long n) {
+      return n >= 1000000000000000LL ? "1e15 or more" : std::to_string(n);
+    };
+    if (total > kMaxRobustnessProbes)
+      failAttr(e, attribute,
+               "the three searches could need " + count(total) + " probes, more than the budget of " +
+                   std::to_string(kMaxRobustnessProbes) + " (" + attribute + " asks for " + count(worst) +
+                   "); use a larger step or tolerance");
+  }
+
+  // A <parameter> of a <sweep>: path@attr and either from/to/steps or values.
+  SweepParameter sweepParameter(const XMLElement* e) const {
+    checkAttributes(e, {"path", "from", "to", "steps", "values"});
+    children(e, {});
+    SweepParameter p;
+    p.line = e->GetLineNum();
+    p.path = text(e, {"path", true, "", {}});
+    try {
+      parseOverride(p.path + "=0");
+    } catch (const ScenarioError&) {
+      failAttr(e, "path",
+               "got " + inQuotes(p.path) +
+                   "; expected path@attribute as for --set, e.g. "
+                   "control/leg_placement/vbla@mu");
+    }
+    const auto value = [&](const char* attr) {
+      const char* raw = e->Attribute(attr);
+      if (!raw) failAttr(e, attr, "required with from/to/steps");
+      const std::optional<double> v = sweepValue(raw);
+      if (!v)
+        failAttr(e, attr,
+                 "malformed number, got " + inQuotes(raw) +
+                     "; expected a plain number, or degrees with suffix deg or deg/s");
+      if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
+      return *v;
+    };
+    if (const char* list = e->Attribute("values")) {
+      if (e->Attribute("from") || e->Attribute("to") || e->Attribute("steps"))
+        failAttr(e, "values", "give either values or from/to/steps, not both");
+      for (const std::string& word : words(list)) {
+        const std::optional<double> v = sweepValue(word);
+        if (!v) failAttr(e, "values", "malformed number " + inQuotes(word));
+        if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
+        p.values.push_back(*v);
+        p.texts.push_back(word);
+      }
+      if (p.values.empty()) failAttr(e, "values", "empty list");
+      return p;
+    }
+    const double from = value("from");
+    const double to = value("to");
+    // Only the first point sees from as written (the others are computed, in
+    // SI), so both ends must be in the same unit for its rules to cover all.
+    const auto suffix = [&](const char* attr) {
+      const std::string raw = e->Attribute(attr);
+      return endsWith(raw, "deg/s") ? "deg/s" : endsWith(raw, "deg") ? "deg" : "";
+    };
+    if (std::strcmp(suffix("from"), suffix("to")) != 0)
+      failAttr(e, "to", "written in another unit than from; give both in the same unit");
+    const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, 1, 10000, true, true, "grid points"};
+    const std::optional<double> steps = number(e, steps_spec);
+    if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
+    const int n = static_cast<int>(*steps);
+    if (n == 1 && from != to) failAttr(e, "steps", "1 step needs from = to");
+    for (int k = 0; k < n; ++k) {
+      p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", p.values.back());
+      p.texts.push_back(k == 0 ? e->Attribute("from") : text);
+    }
+    return p;
+  }
+
+  Expectation expectation(const XMLElement* e, const ExpectSchema& schema) const {
+    const Values v = read(e, schema.numbers, schema.texts);
+    const ParamValues& n = v.numbers;
+    Expectation x;
+    x.kind = schema.element;
+    x.line = e->GetLineNum();
+    if (v.texts.count("metric")) x.metric = v.texts.at("metric");
+    if (v.texts.count("variant")) x.variant = v.texts.at("variant");
+    if (v.texts.count("at")) x.at = v.texts.at("at");
+    if (x.kind == "near") {
+      x.value = n.at("value");
+      x.tolerance = n.at("tolerance");
+    } else if (x.kind == "settling_time") {
+      x.signal = v.texts.at("signal");
+      x.fraction = n.at("fraction");
+      x.below = n.at("below");
+      x.above = n.at("above");
+      // A window [above, below) that is empty can never be met.
+      const ParamSpec& above = schema.numbers.back();
+      if (x.above >= x.below)
+        failAttr(e, "above",
+                 "must be less than below (" + formatValue(above, x.below) + " s), got " +
+                     formatValue(above, x.above));
+    } else {
+      x.value = n.at("than");
+    }
+    return x;
+  }
+
+  std::string file_;
+  std::map<const XMLNode*, std::string> created_by_;
+  std::map<std::pair<const XMLNode*, std::string>, std::string> set_by_;
+  // A copied node's original in the document that was parsed (adopt).
+  std::map<const XMLNode*, const XMLNode*> original_;
+};
+}  // namespace
+
+const std::vector<ParamSpec>& robustnessSpecs() {
+  constexpr double deg = kPi / 180.0;
+  static const std::vector<ParamSpec> specs = {
+      {"horizon", Unit::Count, 100, 1, 1e5, true, true,
+       "hops within which the state must enter the neighbourhood ([P1] Definition 1)"},
+      {"hold", Unit::Count, 20, 0, 1e5, true, true,
+       "further hops it must stay there, unless settled earlier"},
+      {"settled_fraction", Unit::None, 0.01, 0.0, 1.0, false, true,
+       "inside this fraction of the neighbourhood a probe counts as settled"},
+      {"linear_margin", Unit::None, 0.5, 0.0, 1.0, true, true,
+       "settled also when it and its continuation by the Jacobian stay inside this fraction "
+       "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
+      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-4, true, true, "integration accuracy of the probes"},
+      {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, 0.0, 10.0, false, true, "A_n: |vx| below"},
+      {"neighbourhood_y", Unit::Meter, 0.005, 0.0, 10.0, false, true, "A_n: |y - y*| below"},
+      {"neighbourhood_phi", Unit::Radian, 2 * deg, 0.0, kPi, false, true, "A_n: |phi - phi*| below"},
+      {"neighbourhood_phidot", Unit::RadianPerSecond, 10 * deg, 0.0, 100.0, false, true,
+       "A_n: |phidot| below"},
+      {"phi_reduction", Unit::None, 0.1, 0.0, 1.0, false, true,
+       "dphi_max: reduce the trunk deviation below this fraction of the initial one"},
+      {"phidot_final", Unit::RadianPerSecond, 5 * deg, 0.0, 100.0, false, true,
+       "dphidot_max: reduce the trunk rate below this"},
+      {"vx_cap", Unit::MeterPerSecond, 6.0, 0.0, 100.0, false, true, "largest vx perturbation tried"},
+      {"phi_cap", Unit::Radian, 90 * deg, 0.0, kPi / 2, false, true,
+       "largest trunk-angle perturbation tried"},
+      {"phidot_cap", Unit::RadianPerSecond, 230 * deg, 0.0, 100.0, false, true,
+       "largest trunk-rate perturbation tried"},
+      {"vx_step", Unit::MeterPerSecond, 0.25, kFinestRobustnessStep, 100.0, true, true,
+       "coarse scan step of vx"},
+      {"phi_step", Unit::Radian, 5 * deg, kFinestRobustnessStep, kPi / 2, true, true,
+       "coarse scan step of phi"},
+      {"phidot_step", Unit::RadianPerSecond, 10 * deg, kFinestRobustnessStep, 100.0, true, true,
+       "coarse scan step of phidot"},
+      {"vx_tolerance", Unit::MeterPerSecond, 0.01, kFinestRobustnessTolerance, 100.0, true, true,
+       "bisection resolution of vx"},
+      {"phi_tolerance", Unit::Radian, 0.5 * deg, kFinestRobustnessTolerance, kPi / 2, true, true,
+       "bisection resolution of phi"},
+      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, kFinestRobustnessTolerance, 100.0, true, true,
+       "bisection resolution of phidot"},
+  };
+  return specs;
+}
+
+const char* integratorName(IntegratorKind k) {
+  for (const IntegratorEntry& i : kIntegrators)
+    if (i.kind == k) return i.name;
+  return "?";
+}
+
+Override parseOverride(const std::string& text) {
+  const std::size_t at = text.find('@');
+  const std::size_t eq = at == std::string::npos ? std::string::npos : text.find('=', at);
+  bool ok = eq != std::string::npos;
+  Override o;
+  if (ok) {
+    o = {text.substr(0, at), text.substr(at + 1, eq - at - 1), text.substr(eq + 1), text, ""};
+    ok = isXmlName(o.attribute);
+    for (const std::string& part : splitPath(o.path)) ok = ok && isXmlName(part);
+  }
+  if (!ok)
+    throw ScenarioError("--set " + quotedForMessage(text) +
+                        ": malformed override; expected path@attribute=value, e.g. "
+                        "control/leg_placement/vbla@mu=0.3 or @name=x for <scenario> itself");
+  return o;
+}
+
+namespace {
+XMLElement* parseRoot(XMLDocument& doc, const std::string& xml, const std::string& name_for_messages) {
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    // ErrorStr() repeats name and line before the detail; keep only the detail.
+    const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
+    const std::size_t colon = full.find(": ");
+    const std::string detail =
+        colon == std::string::npos ? "" : " (" + quotedForMessage(full.substr(colon + 2)) + ")";
+    const int line = doc.ErrorLineNum();
+    throw ScenarioError(name_for_messages + (line > 0 ? ":" + std::to_string(line) : "") +
+                        ": XML syntax error: " + doc.ErrorName() + detail);
+  }
+  XMLElement* root = doc.RootElement();
+  if (!root) throw ScenarioError(name_for_messages + ": no root element; expected <scenario>");
+  if (std::strcmp(root->Name(), "scenario") != 0)
+    throw ScenarioError(name_for_messages + ":" + std::to_string(root->GetLineNum()) + ": root element is <" +
+                        quotedForMessage(root->Name()) + ">; expected <scenario>");
+  if (const XMLElement* second = root->NextSiblingElement())
+    throw ScenarioError(name_for_messages + ":" + std::to_string(second->GetLineNum()) +
+                        ": second top-level element <" + quotedForMessage(second->Name()) +
+                        ">; a file holds one <scenario>");
+  // tinyxml2 keeps text outside the root element as a node and reads on: it
+  // would be silently ignored.
+  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n; n = n->NextSibling())
+    if (const tinyxml2::XMLText* stray = n->ToText())
+      throw ScenarioError(name_for_messages + ":" + std::to_string(stray->GetLineNum()) + ": text \"" +
+                          quotedForMessage(stray->Value()) +
+                          "\" outside <scenario>; a file holds one element");
+  return root;
+}
+
+// Where in the text the line holding byte `at` is, 1-based.
+int lineAt(const std::string& text, std::size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// The index just past the end marker found from `from` on, or the end of
+// the text when it is missing (the parser then reports the syntax error).
+std::size_t skipPast(const std::string& text, std::size_t from, const char* marker) {
+  const std::size_t at = text.find(marker, from);
+  return at == std::string::npos ? text.size() : at + std::strlen(marker);
+}
+
+// Checks of the raw text before tinyxml2 sees it, each linear in its size:
+// its length, that it is UTF-8 (the JSON writer refuses anything else, and a
+// message can name the line only here), and the number of attributes of each
+// start tag (the parser's duplicate check is quadratic in it). Comments,
+// CDATA sections, processing instructions, declarations and quoted values
+// are skipped, so that an "=" in them is not counted.
+void checkRawText(const std::string& xml, const std::string& name) {
+  if (xml.size() > kMaxScenarioBytes)
+    throw ScenarioError(name + ": " + std::to_string(xml.size()) + " bytes; a scenario may have at most " +
+                        std::to_string(kMaxScenarioBytes) + " (16 MiB)");
+  int line = 1;
+  for (std::size_t begin = 0; begin < xml.size(); ++line) {
+    const std::size_t end = std::min(xml.find('\n', begin), xml.size());
+    const std::string text = xml.substr(begin, end - begin);
+    // tinyxml2 stops at a NUL byte and would ignore the rest of the file.
+    if (text.find('\0') != std::string::npos)
+      throw ScenarioError(name + ":" + std::to_string(line) +
+                          ": a NUL byte (a scenario is UTF-8 text): " + inQuotes(text));
+    if (!isValidUtf8(text))
+      throw ScenarioError(name + ":" + std::to_string(line) +
+                          ": not valid UTF-8 (a scenario is UTF-8 text): " + inQuotes(text));
+    begin = end + 1;
+  }
+  for (std::size_t i = 0; (i = xml.find('<', i)) != std::string::npos;) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(xml, i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(xml, i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skipPast(xml, i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "</") == 0) {
+      i = skipPast(xml, i + 2, ">");
+    } else {
+      const std::size_t tag = i++;
+      std::size_t attributes = 0;
+      while (i < xml.size() && xml[i] != '>') {
+        if (xml[i] == '"' || xml[i] == '\'') {
+          const std::size_t close = xml.find(xml[i], i + 1);
+          i = close == std::string::npos ? xml.size() : close + 1;
+          continue;
+        }
+        if (xml[i++] == '=') ++attributes;
+      }
+      if (attributes > kMaxAttributesPerElement) {
+        const std::size_t name_end = xml.find_first_of(" \t\r\n/>", tag + 1);
+        throw ScenarioError(name + ":" + std::to_string(lineAt(xml, tag)) + ": <" +
+                            quotedForMessage(xml.substr(tag + 1, name_end - tag - 1)) + "> has " +
+                            std::to_string(attributes) + " attributes; an element may have at most " +
+                            std::to_string(kMaxAttributesPerElement));
+      }
+    }
+  }
+}
+
+// The scenario of one <variant>: a copy of the base document (with the
+// command-line overrides applied) with the variant's <control> slots in
+// place of the base's and its <set>s applied after the overrides.
+Scenario readVariant(const Reader& base, const XMLElement* root, const XMLElement* variant,
+                     const std::string& name) {
+  XMLDocument doc;
+  Reader reader(name);
+  XMLElement* copy = reader.adoptBase(base, root, doc);
+  std::vector<Override> sets;
+  std::vector<const XMLElement*> slots;
+  for (const XMLElement* c = variant->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::strcmp(c->Name(), "set") == 0) sets.push_back(base.setOverride(c));
+    if (std::strcmp(c->Name(), "control") == 0)
+      for (const XMLElement* slot = c->FirstChildElement(); slot; slot = slot->NextSiblingElement())
+        slots.push_back(slot);
+  }
+  XMLElement* control = copy->FirstChildElement("control");
+  if (!control && !slots.empty()) {
+    control = doc.NewElement("control");
+    copy->InsertEndChild(control);
+  }
+  for (const XMLElement* slot : slots) {
+    if (XMLElement* old = control->FirstChildElement(slot->Name())) reader.remove(old);
+    control->InsertEndChild(reader.adopt(base, slot, doc));
+  }
+  reader.applyOverrides(copy, sets);
+  return reader.read(copy);
+}
+
+// The scenario at one grid point of the <sweep>: a copy of the base
+// document with the point's values applied after the overrides.
+Scenario readSweepPoint(const Reader& base, const XMLElement* root, const SweepOptions& sweep,
+                        const std::vector<std::size_t>& index, const std::string& name) {
+  XMLDocument doc;
+  Reader reader(name);
+  XMLElement* copy = reader.adoptBase(base, root, doc);
+  reader.applyOverrides(copy, base.pointOverrides(root->FirstChildElement("sweep"), sweep, index));
+  return reader.read(copy);
+}
+}  // namespace
+
+Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
+                          const std::vector<Override>& overrides) {
+  checkRawText(xml, name_for_messages);
+  for (const Override& o : overrides)
+    if (!isValidUtf8(o.value)) throw ScenarioError(overrideText(o) + ": the value is not valid UTF-8");
+  XMLDocument doc;
+  XMLElement* root = parseRoot(doc, xml, name_for_messages);
+  Reader reader(name_for_messages);
+  reader.applyOverrides(root, overrides);
+  Scenario scenario = reader.read(root);
+  if (const XMLElement* compare = root->FirstChildElement("compare"))
+    for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
+      scenario.variants.push_back(
+          {v->Attribute("name"), v->GetLineNum(), readVariant(reader, root, v, name_for_messages)});
+  SweepOptions& sweep = scenario.sweep;
+  if (!sweep.parameters.empty()) {
+    // Each grid point is a whole scenario, read and kept before anything
+    // runs; the count is checked before each multiplication, so that it
+    // cannot overflow.
+    std::size_t total = 1;
+    std::string shape;
+    for (const SweepParameter& p : sweep.parameters) {
+      shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
+      if (total > kMaxSweepPoints / p.values.size())
+        total = kMaxSweepPoints + 1;
+      else
+        total *= p.values.size();
+    }
+    if (total > kMaxSweepPoints)
+      throw ScenarioError(name_for_messages + ":" +
+                          std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
+                          ": <sweep> grid of " + shape + " points: more than " +
+                          std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
+    std::vector<std::size_t> index(sweep.parameters.size(), 0);
+    for (std::size_t k = 0; k < total; ++k) {
+      std::size_t rest = k;
+      for (std::size_t a = sweep.parameters.size(); a-- > 0;) {
+        index[a] = rest % sweep.parameters[a].values.size();
+        rest /= sweep.parameters[a].values.size();
+      }
+      SweepGridPoint point;
+      for (std::size_t a = 0; a < index.size(); ++a)
+        point.values.push_back(sweep.parameters[a].values[index[a]]);
+      point.scenario = readSweepPoint(reader, root, sweep, index, name_for_messages);
+      sweep.points.push_back(std::move(point));
+    }
+  }
+  return scenario;
+}
+
+std::string readScenarioBytes(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ScenarioError(path + ": cannot read: " + std::strerror(errno));
+  const auto fail = [&](const std::string& what) {
+    ::close(fd);
+    throw ScenarioError(path + ": cannot read: " + what);
+  };
+  const std::string too_large =
+      "more than " + std::to_string(kMaxScenarioBytes) + " bytes (16 MiB), the most a scenario file may have";
+  struct stat st;
+  if (::fstat(fd, &st) != 0) fail(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) fail("not a regular file (a folder, a FIFO or a device); a scenario is a file");
+  if (static_cast<unsigned long long>(st.st_size) > kMaxScenarioBytes) fail(too_large);
+  // The size may change after fstat: read at most one byte more than allowed.
+  std::string bytes;
+  char buffer[65536];
+  while (bytes.size() <= kMaxScenarioBytes) {
+    const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, kMaxScenarioBytes + 1 - bytes.size()));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(std::strerror(errno));
+    if (n == 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  if (bytes.size() > kMaxScenarioBytes) fail(too_large);
+  ::close(fd);
+  return bytes;
+}
+
+Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides) {
+  Scenario s = readScenarioText(readScenarioBytes(path), path, overrides);
+  s.file = path;
+  return s;
+}
+
+}  // namespace vppsim

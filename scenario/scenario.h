@@ -1,0 +1,181 @@
+// A scenario: the unit users write, share, compare and test (DESIGN.md,
+// "Scenario files"). The reader is strict: every element and attribute is
+// known, every value is range-checked against its declaration, and every
+// error names file, line, element, attribute, what is wrong and what is
+// allowed. Nothing is simulated before the whole file has been validated.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/hopper.h"
+#include "bodies/parameters.h"
+#include "controllers/laws.h"
+#include "controllers/registry.h"
+
+namespace vppsim {
+
+// Bad input: the CLI prints what() and exits with status 2.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A chosen law: registered element name and every declared parameter, with
+// defaults filled in.
+using LawChoice = LawSelection;
+using IntegratorKind = Integrator;
+const char* integratorName(IntegratorKind k);
+
+struct SimulateOptions {
+  int hops = 20;           // stop after this many apex-to-apex hops
+  double max_time = 60.0;  // s, stop at this time at the latest
+  double accuracy = 1e-8;  // relative accuracy of the integration
+  IntegratorKind integrator = IntegratorKind::Dop853;
+};
+
+struct OutputOptions {
+  double trajectory_interval = 0.005;  // s between trajectory.csv rows; 0: none
+  bool plots = true;
+};
+
+// One <expect> entry. kind: "outcome", "near", "less", "greater",
+// "settling_time".
+struct Expectation {
+  std::string kind;
+  std::string variant;  // <compare>: the variant it checks
+  // <sweep>: the grid point it checks (index into sweep.points), or every
+  // point when at_all.
+  std::string at;  // as written: "all" or "path@attr=value ..."
+  int at_point = -1;
+  bool at_all = false;
+  std::string metric;      // metric name (near / less / greater)
+  std::string outcome;     // expected outcome name (outcome)
+  std::string signal;      // settling_time: trunk_angle, vx or trunk_rate
+  double value = 0;        // near: expected value; less/greater: bound
+  double tolerance = 0;    // near
+  double fraction = 0.05;  // settling_time
+  double below = 0;        // settling_time: upper bound (s)
+  double above = 0;        // settling_time: lower bound (s), 0: none
+  int line = 0;            // where it was written, for messages
+};
+
+// <analysis>: studies of the apex return map ([P1] 2.2.2, 2.5).
+struct AnalysisOptions {
+  // S* (refine false) or the start of the Newton search (refine true);
+  // empty: in-place hopping [y0, 90deg, 0, 0] with y0 the height law's apex
+  // height, or the initial apex height without one.
+  std::vector<double> fixed_point;
+  bool refine = true;
+  double accuracy = 1e-10;        // integration accuracy of the map
+  bool stability = false;         // <stability/>
+  std::vector<double> steps;      // finite-difference steps; empty: defaults
+  std::string hold;               // apex component held in the fixed-point search; "": none
+  bool exclude_neutral = false;   // the eigenvalue nearest 1 is the gait family's, not in lambda_max
+  bool vpp_estimate = false;      // <vpp_estimate/>
+  double vpp_min_force = 50.0;    // N: weaker GRFs have no reliable line
+  int vpp_skip_hops = 1;          // stances of the first hops left out (transients)
+  bool robustness = false;        // <robustness/>
+  ParamValues robustness_params;  // <robustness> attributes, SI (see robustnessSpecs)
+};
+
+struct Variant;
+struct SweepGridPoint;
+
+// <sweep>: one axis per <parameter>.
+struct SweepParameter {
+  std::string path;            // "control/leg_placement/vbla@mu"
+  std::vector<double> values;  // SI
+  // Each value as the grid point's reader sees it: a word of values= as
+  // written ("10deg"), so that the attribute's own unit rules apply to it;
+  // from/to/steps: from as written for the first value, the others in SI.
+  std::vector<std::string> texts;
+  bool angle = false;  // written in degrees
+  int line = 0;
+};
+
+// The largest <sweep> grid the reader accepts, a 316 x 316 map. Every point
+// is read, validated and kept as a whole scenario before anything runs
+// (measured: about 2.5 kB and 35 us per point, so 250 MB and 3.5 s at the
+// limit); a larger grid is bad input.
+constexpr std::size_t kMaxSweepPoints = 100000;
+
+// The most <variant>s a <compare> may have: each is a whole scenario, read
+// and run before the comparison is written.
+constexpr std::size_t kMaxVariants = 1000;
+
+// The largest scenario file the reader accepts (16 MiB); the bundled ones
+// are a few kB.
+constexpr std::size_t kMaxScenarioBytes = 16u << 20;
+
+// The most attributes one element may carry: no element of the schema has
+// more than about 25. Checked by a linear scan before the XML parser sees
+// the text, because tinyxml2 looks for duplicate attributes pairwise.
+constexpr std::size_t kMaxAttributesPerElement = 64;
+
+struct SweepOptions {
+  std::vector<SweepParameter> parameters;  // empty: no sweep
+  std::vector<std::string> metrics;
+  unsigned threads = 0;                // 0: every core
+  std::vector<SweepGridPoint> points;  // grid order, first parameter slowest
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;  // path it was read from ("" for built-ins)
+  ModelParams model;
+  std::map<Slot, LawChoice> control;  // every slot present (default "none"/"fixed")
+  ApexState initial;                  // SI, radians
+  SimulateOptions simulate;
+  OutputOptions output;
+  AnalysisOptions analysis;
+  std::vector<Variant> variants;  // <compare>: empty when there is none
+  SweepOptions sweep;
+  std::vector<Expectation> expects;
+};
+
+// One <variant> of a <compare>: the whole scenario with the variant's
+// changes applied (no compare, no sweep, no expects of its own).
+struct Variant {
+  std::string name;
+  int line = 0;
+  Scenario scenario;
+};
+
+// One point of a <sweep> grid: its parameter values and the scenario read
+// with them (validated like any scenario before anything is simulated).
+struct SweepGridPoint {
+  std::vector<double> values;
+  Scenario scenario;
+};
+
+// The attributes of <robustness>, with units, defaults and ranges.
+const std::vector<ParamSpec>& robustnessSpecs();
+
+// A command-line override "path@attr=value", e.g.
+// "control/leg_placement/vbla@mu=0.3" (path relative to <scenario>).
+struct Override {
+  std::string path;
+  std::string attribute;
+  std::string value;
+  std::string text;    // as written, for messages
+  std::string origin;  // where it came from when not the command line ("file:12: <set>")
+};
+Override parseOverride(const std::string& text);  // throws ScenarioError
+
+// The bytes of a scenario file: only a regular file (not a FIFO, which would
+// block, nor a device such as /dev/zero, which never ends) of at most
+// kMaxScenarioBytes. Throws ScenarioError naming the path.
+std::string readScenarioBytes(const std::string& path);
+
+// Reads, applies the overrides to the document, and validates. Throws
+// ScenarioError with "file:line: <element> attr: ..." on any problem.
+Scenario readScenarioFile(const std::string& path, const std::vector<Override>& overrides = {});
+Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
+                          const std::vector<Override>& overrides = {});
+
+}  // namespace vppsim

@@ -1,0 +1,1 @@
+vppsim_layer(vppsim_sim vppsim_events)

@@ -1,0 +1,314 @@
+// Assembly of model, forces, laws and events, and the run loop; see hopper.h.
+#include "sim/hopper.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "bodies/tslip_model.h"
+#include "bodies/xtslip_model.h"
+#include "forces/tslip_forces.h"
+#include "forces/xtslip_forces.h"
+
+namespace vppsim {
+namespace {
+// Whether every coordinate and speed of s is finite.
+bool stateIsFinite(const SimTK::State& s) {
+  for (int i = 0; i < s.getNY(); ++i)
+    if (!std::isfinite(s.getY()[i])) return false;
+  return true;
+}
+
+// The outcome of a run whose control law threw LawFailure in state s:
+// non_finite when the state itself is no longer finite (the law only saw it
+// first), law_failure with the law's message otherwise.
+void endByLawFailure(RunResult& result, const SimTK::State& s, const std::string& message) {
+  result.outcome = stateIsFinite(s) ? Outcome::LawFailure : Outcome::NonFinite;
+  result.reason = message + " (near t = " + std::to_string(s.getTime()) + " s)";
+}
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A number for a reason, as short as it prints ("1e-08").
+std::string shortNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
+  const auto it = control.find(slot);
+  const std::string name = it == control.end() ? defaultLawName(slot) : it->second.name;
+  const LawEntry* entry = findLaw(slot, name);
+  if (!entry)
+    throw std::invalid_argument(std::string("unknown ") + slotName(slot) + " law '" + name +
+                                "'; registered: " + lawNames(slot));
+  return *entry;
+}
+
+// The law's parameters: the selection's values over the declared defaults.
+ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& control) {
+  ParamValues values;
+  for (const auto& spec : entry.params)
+    if (!spec.list) values[spec.name] = spec.default_value;
+  const auto it = control.find(slot);
+  if (it != control.end()) {
+    for (const auto& [name, value] : it->second.params) values[name] = value;
+    values.lists = it->second.params.lists;
+  }
+  for (const auto& spec : entry.params) {
+    const auto bad = [&](double v) {
+      throw std::invalid_argument("<" + entry.name + "> " + spec.name + ": must be in " + spec.rangeText() +
+                                  ", got " + formatValue(spec, v));
+    };
+    const bool absent = spec.optional && std::isnan(values[spec.name]);
+    if (!spec.list && !absent && !spec.inRange(values[spec.name])) bad(values[spec.name]);
+    for (double v : values.list(spec.name))
+      if (!spec.inRange(v)) bad(v);
+  }
+  return values;
+}
+
+// A trajectory sample goes to the run's sink when it has one, else into the result.
+void keepSample(RunResult& result, const TrajectorySample& sample, const RunSettings& settings) {
+  ++result.trajectory_samples;
+  if (settings.trajectory_sink)
+    settings.trajectory_sink(sample);
+  else
+    result.trajectory.push_back(sample);
+}
+}  // namespace
+
+Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
+  if (params.type == ModelType::Tslip)
+    model_ = std::make_unique<TslipModel>(params);
+  else
+    model_ = std::make_unique<XtslipModel>(params);
+  const LawContext context{model_->params()};
+  for (Slot slot : allSlots()) {
+    const LawEntry& entry = lawFor(slot, selection);
+    const ParamValues values = paramsFor(entry, slot, selection);
+    switch (slot) {
+      case Slot::LegPlacement:
+        control_.leg_placement = entry.make_leg_placement(values, context);
+        break;
+      case Slot::HipTorque:
+        control_.hip_torque = entry.make_hip_torque(values, context);
+        if (values.count("gamma")) nominal_gamma_ = values.at("gamma");
+        break;
+      case Slot::VppAdaptation:
+        control_.vpp_adaptation = entry.make_vpp_adaptation(values, context);
+        break;
+      case Slot::Height:
+        control_.height = entry.make_height(values, context);
+        break;
+      case Slot::FlightHip:
+        control_.flight_hip = entry.make_flight_hip(values, context);
+        break;
+    }
+  }
+  if (auto* tslip = dynamic_cast<TslipModel*>(model_.get())) {
+    SimTK::Force::Custom(model_->forces(), new LegSpringForce(*tslip));
+    SimTK::Force::Custom(model_->forces(), new HipActuatorForce(*tslip, *control_.hip_torque));
+  } else {
+    const auto& xtslip = static_cast<const XtslipModel&>(*model_);
+    SimTK::Force::Custom(model_->forces(), new XtslipLegSpring(xtslip));
+    SimTK::Force::Custom(
+        model_->forces(),
+        new XtslipHipActuator(xtslip, *control_.hip_torque, *control_.leg_placement, *control_.flight_hip));
+  }
+  context_.reset(new HopContext{*model_, control_, nominal_gamma_, {}});
+  handlers_ = addHopEvents(*model_, *context_);
+  default_state_ = model_->system().realizeTopology();
+  model_->system().realizeModel(default_state_);
+  // TslipModel reads the trunk's q and u as the State's own (one mobilizer).
+  if (params.type == ModelType::Tslip && (default_state_.getNQ() != 3 || default_state_.getNU() != 3))
+    throw std::logic_error("TSLIP system must have exactly the trunk's 3 q and 3 u");
+  stepper_ = std::make_unique<EventStepper>(model_->system(), handlers_);
+}
+
+TrajectorySample Hopper::sample(const SimTK::State& s) const {
+  const LeggedModel& m = *model_;
+  TrajectorySample out{};
+  out.t = s.getTime();
+  out.phase = m.phase(s);
+  out.x = m.comX(s);
+  out.y = m.comY(s);
+  out.phi = m.trunkAngle(s);
+  out.vx = m.comVx(s);
+  out.vy = m.comVy(s);
+  out.phidot = m.trunkRate(s);
+  out.rest_length = m.restLength(s);
+  out.vpp_angle = m.vppAngle(s);
+  out.energy = m.mechanicalEnergy(s);
+  if (inStance(out.phase)) {
+    const StanceLeg leg = m.stanceLeg(s);
+    out.leg_length = leg.length;
+    out.leg_angle = leg.angle;
+    out.leg_force = m.legForce(leg, out.rest_length);
+    out.hip_torque = stanceHipTorque(m, *control_.hip_torque, s);
+    m.system().realize(s, m.groundReactionStage());
+    const Force2 grf = m.groundReaction(s, out.hip_torque);
+    out.grf_x = grf.x;
+    out.grf_y = grf.y;
+    out.foot_x = m.footX(s);
+  } else {
+    const Direction2 d = flightFootDirection(*context_, s);
+    const Signals flight = m.readSignals(s, d.x, d.y);
+    out.leg_length = flight.leg_length;
+    out.leg_angle = flight.leg_angle;
+    out.foot_x = flight.foot_x;
+    if (const auto* xtslip = dynamic_cast<const XtslipModel*>(&m))
+      out.hip_torque = flightHipTorque(*xtslip, *control_.leg_placement, *control_.flight_hip, s);
+  }
+  return out;
+}
+
+RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
+  SimTK::State s = default_state_;
+  HopLog& log = context_->log;
+  log.reset(settings.hops);
+  const double gamma0 = std::isnan(settings.initial_vpp_angle)
+                            ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
+                            : settings.initial_vpp_angle;
+  model_->setApex(s, initial, gamma0);
+  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
+
+  RunResult result;
+  // on_apex learns of hops by looking at the log after every step of vppsim's
+  // integrator (or at the trajectory samples of Simbody's), so the event
+  // handlers and the steps are the same with it or without.
+  std::size_t apexes_reported = 1;  // log.apexes[0] is the initial apex
+  const std::function<void()> report_apexes = [&] {
+    if (!settings.on_apex) return;
+    while (apexes_reported < log.apexes.size()) settings.on_apex(log.apexes[apexes_reported++]);
+  };
+  const Direction2 d = flightFootDirection(*context_, s);
+  if (fallMargin(*model_, s) <= 0.0) {
+    result.outcome = Outcome::Fell;
+    result.reason = "the initial apex is already fallen: trunk horizontal or hip on the ground";
+  } else if (model_->flightFoot(s, d.x, d.y).y <= 0.0) {
+    result.outcome = Outcome::NoTouchdown;
+    result.reason = "at the initial apex the leg placement puts the foot below the ground";
+  } else if (settings.integrator == Integrator::Dop853 || settings.integrator == Integrator::Dopri5) {
+    StepperSettings ss;
+    ss.method = settings.integrator == Integrator::Dop853 ? RkMethod::Dop853 : RkMethod::Dopri5;
+    ss.accuracy = settings.accuracy;
+    ss.t_end = settings.max_time;
+    ss.max_steps_per_phase = settings.max_steps_per_phase;
+    const bool trajectory = settings.trajectory_interval > 0;
+    ss.sample_interval = trajectory ? settings.trajectory_interval : 0.0;
+    if (settings.on_apex) ss.after_step = report_apexes;
+    EventStepper::Sampler sampler;
+    if (trajectory)
+      sampler = [&](const SimTK::State& st) {
+        keepSample(result, sample(st), settings);
+        if (settings.observer) settings.observer(st);
+      };
+    StepperStop stop;
+    std::string simbody_error, law_error;
+    try {
+      stop = stepper_->run(s, ss, sampler);
+    } catch (const LawFailure& e) {
+      // A law that cannot compute its output here ends this run as an
+      // outcome (a non-finite state is named as such), like Simbody below.
+      law_error = e.what();
+      stop = StepperStop::Terminated;
+    } catch (const SimTK::Exception::Base& e) {
+      // Simbody refuses states it cannot evaluate (a NaN in an inertia, a
+      // singular configuration): that ends this run, never the program or
+      // the sweep around it. Our own logic errors are not caught here.
+      simbody_error = e.getMessageText();
+      stop = stateIsFinite(s) ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
+    }
+    result.stats = stepper_->stats();
+    result.t_end = s.getTime();
+    switch (stop) {
+      case StepperStop::Terminated:
+        result.outcome = log.outcome;
+        break;
+      case StepperStop::TimeLimit:
+        result.outcome = Outcome::TimeLimit;
+        break;
+      case StepperStop::StepSizeTooSmall:
+        result.outcome = Outcome::IntegratorFailure;
+        result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) +
+                        " s at t = " + std::to_string(s.getTime()) + " s";
+        break;
+      case StepperStop::TooManySteps:
+        result.outcome = Outcome::IntegratorFailure;
+        result.reason = "more than " + std::to_string(settings.max_steps_per_phase) +
+                        " integration steps in the " + phaseName(model_->phase(s)) + " of hop " +
+                        std::to_string(log.hops_done + 1) + " (t = " + std::to_string(s.getTime()) +
+                        " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
+                        " (a very small mass or inertia?)";
+        break;
+      case StepperStop::NonFinite:
+        result.outcome = Outcome::NonFinite;
+        result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
+        break;
+    }
+    if (!simbody_error.empty()) result.reason += "; Simbody: " + simbody_error;
+    if (!law_error.empty()) endByLawFailure(result, s, law_error);
+  } else {
+    RunResult stepped;
+    try {
+      stepped = runWithTimeStepper(s, settings, report_apexes);
+    } catch (const LawFailure& e) {
+      stepped.t_end = s.getTime();
+      endByLawFailure(stepped, s, e.what());
+    }
+    result.outcome = stepped.outcome;
+    result.reason = stepped.reason;
+    result.trajectory = stepped.trajectory;
+    result.trajectory_samples = stepped.trajectory_samples;
+    result.t_end = stepped.t_end;
+    result.stats = stepped.stats;
+  }
+  if (result.outcome == Outcome::TimeLimit)
+    result.reason = "max_time " + std::to_string(settings.max_time) + " s reached after " +
+                    std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) + " hops, in " +
+                    phaseName(model_->phase(s));
+  if (result.reason.empty()) result.reason = log.reason;
+  report_apexes();
+  result.apexes = log.apexes;
+  result.events = log.events;
+  return result;
+}
+
+RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
+                                     const std::function<void()>& report_apexes) {
+  std::unique_ptr<SimTK::Integrator> integ;
+  if (settings.integrator == Integrator::SimbodyMerson)
+    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(model_->system());
+  else
+    integ = std::make_unique<SimTK::CPodesIntegrator>(model_->system(), SimTK::CPodes::Adams,
+                                                      SimTK::CPodes::Functional);
+  integ->setAccuracy(settings.accuracy);
+  SimTK::TimeStepper stepper(model_->system(), *integ);
+  stepper.initialize(s);
+  RunResult result;
+  const double interval = settings.trajectory_interval;
+  if (interval > 0) keepSample(result, sample(stepper.getState()), settings);
+  for (long k = 1;; ++k) {
+    const double target = interval > 0 ? std::min(settings.max_time, k * interval) : settings.max_time;
+    const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(target);
+    if (interval > 0) keepSample(result, sample(stepper.getState()), settings);
+    report_apexes();
+    if (status == SimTK::Integrator::EndOfSimulation) {
+      result.outcome = context_->log.outcome;
+      break;
+    }
+    if (stepper.getTime() >= settings.max_time) {
+      result.outcome = Outcome::TimeLimit;
+      break;
+    }
+  }
+  s = stepper.getState();
+  result.t_end = s.getTime();
+  result.stats.steps = integ->getNumStepsTaken();
+  result.stats.realizations = integ->getNumRealizations();
+  return result;
+}
+
+}  // namespace vppsim

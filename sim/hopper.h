@@ -1,0 +1,120 @@
+// One controlled hopper, built once and run many times: the TSLIP model, its
+// force elements, the four control laws and the hop events, assembled into
+// one Simbody system. A run starts from an apex state and produces the apex
+// sequence, the event log, an optional trajectory and an outcome. Nothing
+// is rebuilt between runs, so the apex return map (one hop from a given
+// apex) costs one hop.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "sim/event_stepper.h"
+#include "bodies/legged_model.h"
+#include "controllers/registry.h"
+#include "events/hop_events.h"
+
+namespace vppsim {
+
+// Dop853 and Dopri5 are vppsim's own event stepper (sim/event_stepper.h)
+// with the 8th- or 5th-order pair; the other two are Simbody's TimeStepper.
+enum class Integrator { Dop853, Dopri5, SimbodyMerson, SimbodyCpodes };
+
+// One trajectory.csv row (SI, radians).
+struct TrajectorySample {
+  double t;
+  Phase phase;
+  double x, y, phi, vx, vy, phidot;
+  double leg_length, leg_angle, leg_force, hip_torque, grf_x, grf_y;
+  double foot_x, rest_length, vpp_angle;
+  double energy;
+};
+
+struct RunSettings {
+  int hops = 20;
+  double max_time = 60.0;  // s
+  double accuracy = 1e-8;
+  Integrator integrator = Integrator::Dop853;
+  double trajectory_interval = 0;  // s; 0: no trajectory
+  // The watchdog on runaway work (vppsim's integrator only): a flight or
+  // stance phase that takes more steps, accepted and rejected, ends the run
+  // as integrator_failure. Measured with DOP853: a phase takes at most 31
+  // steps at accuracy 1e-8 and 69 at 1e-13 (XTSLIP, [P1] Fig. 11); 10 000
+  // leaves a factor of 140 for stiff but honest models, and ends a model too
+  // stiff for an explicit method (trunk inertia 1e-12 kg m^2: 240 000
+  // realisations for 20 000 steps, 6 s) within a few seconds.
+  long max_steps_per_phase = 10000;
+  // VPP angle for the first stance (rad); NaN: the VPP adaptation law
+  // decides at the initial apex. The apex map's input B_gamma uses it.
+  double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();
+  // Called with the state of every trajectory sample (vppsim's integrator only), for
+  // checks that need more than a TrajectorySample.
+  std::function<void(const SimTK::State&)> observer;
+  // Called once for every hop, in order, with the apex record that closed it
+  // (hop 1, 2, ...; not the initial apex), for progress displays; the
+  // results do not depend on it. With vppsim's integrator a hop is reported
+  // after the step or event that closed it; with a Simbody integrator at the
+  // next trajectory sample, or at the end of the run without a trajectory.
+  // Every hop is reported before run() returns.
+  std::function<void(const ApexRecord&)> on_apex;
+  // When set, every trajectory sample is handed to it, in order, instead of
+  // being kept in RunResult::trajectory: a long run's trajectory does not fit
+  // in memory (study/study.cpp streams it to trajectory.csv). An exception it
+  // throws (a full disk) ends the run and leaves run().
+  std::function<void(const TrajectorySample&)> trajectory_sink;
+};
+
+struct RunResult {
+  Outcome outcome = Outcome::Running;
+  std::string reason;
+  std::vector<ApexRecord> apexes;  // apexes[0] is the initial apex
+  std::vector<EventRecord> events;
+  std::vector<TrajectorySample> trajectory;  // empty with a trajectory_sink
+  std::size_t trajectory_samples = 0;        // samples taken, kept or handed to the sink
+  double t_end = 0;
+  StepperStats stats;
+};
+
+// Chosen laws with their parameter values, one per slot.
+struct LawSelection {
+  std::string name;
+  ParamValues params;
+};
+using ControlSelection = std::map<Slot, LawSelection>;
+
+class Hopper {
+ public:
+  // Throws std::invalid_argument for an unknown law or invalid parameters.
+  Hopper(const ModelParams& model, const ControlSelection& control);
+  Hopper(const Hopper&) = delete;
+  Hopper& operator=(const Hopper&) = delete;
+
+  RunResult run(const ApexState& initial, const RunSettings& settings);
+
+  const LeggedModel& model() const { return *model_; }
+  const ControlSet& control() const { return control_; }
+  double nominalGamma() const { return nominal_gamma_; }
+  // A sample of the current state, for trajectories and tests.
+  TrajectorySample sample(const SimTK::State& s) const;
+
+ private:
+  // report_apexes passes the hops logged so far to RunSettings::on_apex.
+  RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
+                               const std::function<void()>& report_apexes);
+
+  std::unique_ptr<LeggedModel> model_;
+  ControlSet control_;
+  double nominal_gamma_ = 0;
+  std::unique_ptr<HopContext> context_;
+  std::vector<WitnessedEvent*> handlers_;
+  std::unique_ptr<EventStepper> stepper_;
+  SimTK::State default_state_;
+};
+
+}  // namespace vppsim
