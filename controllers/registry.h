@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,5 +45,13 @@ const std::vector<LawEntry>& lawsOf(Slot slot);
 const LawEntry* findLaw(Slot slot, const std::string& name);
 // "none, vppc" for error messages.
 std::string lawNames(Slot slot);
+
+// A chosen law: its registered name and every declared parameter, with the
+// defaults filled in; one per slot.
+struct LawSelection {
+  std::string name;
+  ParamValues params;
+};
+using ControlSelection = std::map<Slot, LawSelection>;
 
 }  // namespace vppsim

@@ -73,7 +73,7 @@ std::string trajectoryCsv(const RunResult& r) {
   return os.str();
 }
 
-nlohmann::json lawJson(const LawChoice& law) {
+nlohmann::json lawJson(const LawSelection& law) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : law.params) params[name] = jsonNumber(value);
   for (const auto& [name, values] : law.params.lists) {

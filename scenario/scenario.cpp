@@ -66,17 +66,6 @@ struct TextSpec {
   std::vector<std::string> choices;
 };
 
-struct IntegratorEntry {
-  IntegratorKind kind;
-  const char* name;
-};
-constexpr IntegratorEntry kIntegrators[] = {
-    {IntegratorKind::Dop853, "dop853"},
-    {IntegratorKind::Dopri5, "dopri5"},
-    {IntegratorKind::SimbodyMerson, "simbody_merson"},
-    {IntegratorKind::SimbodyCpodes, "simbody_cpodes"},
-};
-
 // The <apex> attributes: TSLIP [y, phi, xdot, phidot], XTSLIP adds the leg
 // angle and rate ([P1] eq. 1).
 const std::vector<ParamSpec>& apexSpecs(ModelType type) {
@@ -100,19 +89,15 @@ const std::vector<ParamSpec>& apexSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& simulateSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"hops", Unit::Count, 20, 1, 1e6, true, true, "apex-to-apex hops to simulate"},
-      {"max_time", Unit::Second, 60.0, 0.0, 1e5, false, true, "simulated time limit"},
-      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-2, true, true, "relative integration accuracy"},
+      {"hops", Unit::Count, static_cast<double>(RunLimits{}.hops), 1, 1e6, true, true, "apex-to-apex hops to simulate"},
+      {"max_time", Unit::Second, RunLimits{}.max_time, 0.0, 1e5, false, true, "simulated time limit"},
+      {"accuracy", Unit::None, RunLimits{}.accuracy, kFinestAccuracy, 1e-2, true, true, "relative integration accuracy"},
   };
   return specs;
 }
 
 const TextSpec& integratorSpec() {
-  static const TextSpec spec = [] {
-    TextSpec s{"integrator", false, integratorName(IntegratorKind::Dop853), {}};
-    for (const IntegratorEntry& i : kIntegrators) s.choices.push_back(i.name);
-    return s;
-  }();
+  static const TextSpec spec{"integrator", false, integratorName(RunLimits{}.integrator), integratorNames()};
   return spec;
 }
 
@@ -879,7 +864,7 @@ class Reader {
         given.count("stiffness") ? v.at("stiffness") : stiffnessFromRelative(v.at("relative_stiffness"), p);
   }
 
-  std::map<Slot, LawChoice> control(const XMLElement* e, ModelType type) const {
+  std::map<Slot, LawSelection> control(const XMLElement* e, ModelType type) const {
     Children c;
     if (e) {
       checkAttributes(e, {});
@@ -891,12 +876,12 @@ class Reader {
       failElem(flight,
                "the TSLIP leg is massless and placed without a hip torque in flight; "
                "flight_hip applies to <model type=\"xtslip\">");
-    std::map<Slot, LawChoice> laws;
+    std::map<Slot, LawSelection> laws;
     for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)), type);
     return laws;
   }
 
-  LawChoice law(Slot slot, const XMLElement* e, ModelType type) const {
+  LawSelection law(Slot slot, const XMLElement* e, ModelType type) const {
     if (!e) {
       const LawEntry* entry = findLaw(slot, defaultLawName(slot));
       if (!entry)
@@ -912,7 +897,7 @@ class Reader {
     const LawEntry* entry = findLaw(slot, l->Name());
     if (!entry)
       failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
-    const LawChoice choice{entry->name, read(l, entry->params).numbers};
+    const LawSelection choice{entry->name, read(l, entry->params).numbers};
     checkListLengths(l, choice, type);
     return choice;
   }
@@ -921,7 +906,7 @@ class Reader {
   // reference X*) have one value per state X of [P1] eq. 8: every apex
   // component but the height (controllers/vpp_adaptation.h). A wrong length
   // would otherwise surface only when the design or the hopper is built.
-  void checkListLengths(const XMLElement* e, const LawChoice& law, ModelType type) const {
+  void checkListLengths(const XMLElement* e, const LawSelection& law, ModelType type) const {
     if (law.name != "lqr") return;
     const ApexLayout& layout = apexLayoutOf(type);
     const std::size_t n = layout.size() - 1;
@@ -947,7 +932,7 @@ class Reader {
     double dir_y = -1;
     std::string leg;
     if (s.model.type == ModelType::Tslip) {
-      const LawChoice& choice = s.control.at(Slot::LegPlacement);
+      const LawSelection& choice = s.control.at(Slot::LegPlacement);
       const LawEntry* entry = findLaw(Slot::LegPlacement, choice.name);
       Signals apex;
       apex.phase = Phase::FlightDescent;
@@ -1003,14 +988,13 @@ class Reader {
     return a;
   }
 
-  SimulateOptions simulate(const XMLElement* e) const {
+  RunLimits simulate(const XMLElement* e) const {
     const Values v = read(e, simulateSpecs(), {integratorSpec()});
-    SimulateOptions o;
+    RunLimits o;
     o.hops = static_cast<int>(v.numbers.at("hops"));
     o.max_time = v.numbers.at("max_time");
     o.accuracy = v.numbers.at("accuracy");
-    for (const IntegratorEntry& i : kIntegrators)
-      if (v.texts.at("integrator") == i.name) o.integrator = i.kind;
+    o.integrator = *integratorFromName(v.texts.at("integrator"));
     return o;
   }
 
@@ -1281,12 +1265,6 @@ const std::vector<ParamSpec>& robustnessSpecs() {
        "bisection resolution of phidot"},
   };
   return specs;
-}
-
-const char* integratorName(IntegratorKind k) {
-  for (const IntegratorEntry& i : kIntegrators)
-    if (i.kind == k) return i.name;
-  return "?";
 }
 
 Override parseOverride(const std::string& text) {

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/hopper.h"
 #include "bodies/parameters.h"
+#include "bodies/signals.h"
 #include "controllers/laws.h"
 #include "controllers/registry.h"
+#include "sim/run_limits.h"
 
 namespace vppsim {
 
@@ -22,19 +23,6 @@ namespace vppsim {
 class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// A chosen law: registered element name and every declared parameter, with
-// defaults filled in.
-using LawChoice = LawSelection;
-using IntegratorKind = Integrator;
-const char* integratorName(IntegratorKind k);
-
-struct SimulateOptions {
-  int hops = 20;           // stop after this many apex-to-apex hops
-  double max_time = 60.0;  // s, stop at this time at the latest
-  double accuracy = 1e-8;  // relative accuracy of the integration
-  IntegratorKind integrator = IntegratorKind::Dop853;
 };
 
 struct OutputOptions {
@@ -128,9 +116,9 @@ struct Scenario {
   std::string description;
   std::string file;  // path it was read from ("" for built-ins)
   ModelParams model;
-  std::map<Slot, LawChoice> control;  // every slot present (default "none"/"fixed")
+  std::map<Slot, LawSelection> control;  // every slot present (default "none"/"fixed")
   ApexState initial;                  // SI, radians
-  SimulateOptions simulate;
+  RunLimits simulate;
   OutputOptions output;
   AnalysisOptions analysis;
   std::vector<Variant> variants;  // <compare>: empty when there is none

@@ -8,7 +8,7 @@
 // most of a hop copying States and localising events (DESIGN.md, "Simbody
 // 3.7 pitfalls"); this loop works in one State, in place, with no copies and
 // no allocation per step. The same handlers also run under TimeStepper
-// (IntegratorKind::SimbodyMerson / SimbodyCpodes), which the tests use as an
+// (Integrator::SimbodyMerson / SimbodyCpodes), which the tests use as an
 // independent second integration of the same model.
 //
 // Methods (Hairer, Norsett, Wanner, Solving ODEs I, 2nd ed., II.4-II.6 and

@@ -16,15 +16,12 @@
 #include <Simbody.h>
 
 #include "sim/event_stepper.h"
+#include "sim/run_limits.h"
 #include "bodies/legged_model.h"
 #include "controllers/registry.h"
 #include "events/hop_events.h"
 
 namespace vppsim {
-
-// Dop853 and Dopri5 are vppsim's own event stepper (sim/event_stepper.h)
-// with the 8th- or 5th-order pair; the other two are Simbody's TimeStepper.
-enum class Integrator { Dop853, Dopri5, SimbodyMerson, SimbodyCpodes };
 
 // One trajectory.csv row (SI, radians).
 struct TrajectorySample {
@@ -36,11 +33,8 @@ struct TrajectorySample {
   double energy;
 };
 
-struct RunSettings {
-  int hops = 20;
-  double max_time = 60.0;  // s
-  double accuracy = 1e-8;
-  Integrator integrator = Integrator::Dop853;
+// A scenario's RunLimits, and what a program adds to them.
+struct RunSettings : RunLimits {
   double trajectory_interval = 0;  // s; 0: no trajectory
   // The watchdog on runaway work (vppsim's integrator only): a flight or
   // stance phase that takes more steps, accepted and rejected, ends the run
@@ -80,13 +74,6 @@ struct RunResult {
   double t_end = 0;
   StepperStats stats;
 };
-
-// Chosen laws with their parameter values, one per slot.
-struct LawSelection {
-  std::string name;
-  ParamValues params;
-};
-using ControlSelection = std::map<Slot, LawSelection>;
 
 class Hopper {
  public:

@@ -109,7 +109,7 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
   if (!given.empty())
     return Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
   double y0 = sc.initial.y;
-  const LawChoice& height = sc.control.at(Slot::Height);
+  const LawSelection& height = sc.control.at(Slot::Height);
   if (height.params.count("apex_height")) y0 = height.params.at("apex_height");
   ApexState upright;
   upright.y = y0;
@@ -130,10 +130,7 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
 
 RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory) {
   RunSettings rs;
-  rs.hops = sc.simulate.hops;
-  rs.max_time = sc.simulate.max_time;
-  rs.accuracy = sc.simulate.accuracy;
-  rs.integrator = sc.simulate.integrator;
+  static_cast<RunLimits&>(rs) = sc.simulate;
   rs.trajectory_interval = with_trajectory ? sc.output.trajectory_interval : 0.0;
   return rs;
 }
@@ -166,7 +163,7 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   const Eigen::VectorXd start = nominalFixedPoint(sc);
 
   ControlSelection control(sc.control.begin(), sc.control.end());
-  const LawChoice& adaptation = sc.control.at(Slot::VppAdaptation);
+  const LawSelection& adaptation = sc.control.at(Slot::VppAdaptation);
   if (adaptation.name == "lqr" && adaptation.params.list("gain").empty()) {
     out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(adaptation));
     if (!out.lqr->ok) {

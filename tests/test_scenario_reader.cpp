@@ -83,7 +83,7 @@ TEST(ScenarioReader, FullScenarioInSiUnits) {
   EXPECT_EQ(s.simulate.hops, 100);
   EXPECT_DOUBLE_EQ(s.simulate.max_time, 200.0);
   EXPECT_DOUBLE_EQ(s.simulate.accuracy, 1e-9);
-  EXPECT_EQ(s.simulate.integrator, IntegratorKind::SimbodyMerson);
+  EXPECT_EQ(s.simulate.integrator, Integrator::SimbodyMerson);
   EXPECT_DOUBLE_EQ(s.output.trajectory_interval, 0.0);
   EXPECT_FALSE(s.output.plots);
 
@@ -127,7 +127,7 @@ TEST(ScenarioReader, DefaultsForEverythingAbsent) {
   EXPECT_EQ(s.simulate.hops, 20);
   EXPECT_DOUBLE_EQ(s.simulate.max_time, 60.0);
   EXPECT_DOUBLE_EQ(s.simulate.accuracy, 1e-8);
-  EXPECT_EQ(s.simulate.integrator, IntegratorKind::Dop853);
+  EXPECT_EQ(s.simulate.integrator, Integrator::Dop853);
   EXPECT_DOUBLE_EQ(s.output.trajectory_interval, 0.005);
   EXPECT_TRUE(s.output.plots);
   EXPECT_TRUE(s.expects.empty());
@@ -156,12 +156,12 @@ TEST(ScenarioReader, RelativeStiffnessUsesMassGravityAndRestLength) {
 }
 
 TEST(ScenarioReader, IntegratorNames) {
-  EXPECT_STREQ(integratorName(IntegratorKind::Dop853), "dop853");
-  EXPECT_STREQ(integratorName(IntegratorKind::Dopri5), "dopri5");
-  EXPECT_STREQ(integratorName(IntegratorKind::SimbodyMerson), "simbody_merson");
-  EXPECT_STREQ(integratorName(IntegratorKind::SimbodyCpodes), "simbody_cpodes");
+  EXPECT_STREQ(integratorName(Integrator::Dop853), "dop853");
+  EXPECT_STREQ(integratorName(Integrator::Dopri5), "dopri5");
+  EXPECT_STREQ(integratorName(Integrator::SimbodyMerson), "simbody_merson");
+  EXPECT_STREQ(integratorName(Integrator::SimbodyCpodes), "simbody_cpodes");
   const Scenario s = readScenarioText(scenarioWith({"<simulate integrator=\"simbody_cpodes\"/>"}), "t.xml");
-  EXPECT_EQ(s.simulate.integrator, IntegratorKind::SimbodyCpodes);
+  EXPECT_EQ(s.simulate.integrator, Integrator::SimbodyCpodes);
 }
 
 TEST(ScenarioReader, ReadsFileAndRecordsPath) {
@@ -411,7 +411,7 @@ TEST(ScenarioLists, LqrWeightsAndGainAreLists) {
       scenarioWith({"<control><vpp_adaptation>", "<lqr weights=\"8 1  1\" gain=\"0.1 -0.2 3e-1\"/>",
                     "</vpp_adaptation></control>"}),
       "t.xml");
-  const LawChoice& lqr = s.control.at(Slot::VppAdaptation);
+  const LawSelection& lqr = s.control.at(Slot::VppAdaptation);
   EXPECT_EQ(lqr.name, "lqr");
   EXPECT_EQ(lqr.params.list("weights"), (std::vector<double>{8, 1, 1}));
   EXPECT_EQ(lqr.params.list("gain"), (std::vector<double>{0.1, -0.2, 0.3}));
