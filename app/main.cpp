@@ -48,28 +48,6 @@ using namespace vppsim;
 constexpr int kExitExpectationFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitSetupFailed = 9;
-// The exit status of a run that ended with a failure outcome.
-int exitStatusOf(Outcome o) {
-  switch (o) {
-    case Outcome::Fell:
-      return 3;
-    case Outcome::NoTouchdown:
-      return 5;
-    case Outcome::NoTakeoff:
-      return 6;
-    case Outcome::IntegratorFailure:
-      return 7;
-    case Outcome::NonFinite:
-      return 8;
-    case Outcome::LawFailure:
-      return 10;
-    case Outcome::Running:
-    case Outcome::Completed:
-    case Outcome::TimeLimit:
-      return 0;
-  }
-  return 4;
-}
 // The main job: [P1] Fig. 6, VPPC-FP against VPPC-LQR after the perturbation.
 const char* const kDefaultScenario = VPPSIM_SCENARIO_DIR "/tslip-fig6-compare.xml";
 // The benchmark's hops: VPPC-FP with height control from the [P1] Fig. 6
@@ -147,7 +125,7 @@ int runCommand(const std::string& file, const std::string& out_dir, const std::v
             << (sc.variants.empty() ? ", apex.csv, events.csv, trajectory.csv" : ", compare.csv, variants/")
             << (plots && sc.output.plots ? ", plots" : "") << ")\n";
   for (const StudyRun& r : runs)
-    if (!r.endedNormally()) return r.simulated ? exitStatusOf(r.run.outcome) : kExitSetupFailed;
+    if (!r.endedNormally()) return r.simulated ? outcomeExitStatus(r.run.outcome) : kExitSetupFailed;
   return 0;
 }
 

@@ -60,12 +60,6 @@ double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
   return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
 }
 
-const ApexLayout& apexLayoutOf(ModelType type) {
-  static const ApexLayout tslip{{"y", "phi", "vx", "phidot"}, 0, 1, 2, 3};
-  static const ApexLayout xtslip{{"y", "phi_leg", "phi", "vx", "phi_leg_rate", "phidot"}, 0, 2, 3, 5, 1, 4};
-  return type == ModelType::Tslip ? tslip : xtslip;
-}
-
 Eigen::VectorXd apexVector(const ApexState& a, const ApexLayout& l) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(l.size()));
   v[l.y] = a.y;

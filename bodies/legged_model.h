@@ -13,6 +13,8 @@
 #include <Eigen/Dense>
 #include <Simbody.h>
 
+#include "bodies/apex_layout.h"
+#include "bodies/geometry.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 
@@ -31,21 +33,7 @@ struct Force2 {
   double x = 0, y = 0;
 };
 
-struct Point2 {
-  double x = 0, y = 0;
-};
-
-// The apex state as a vector ([P1] eq. 1) and the places of its components.
-struct ApexLayout {
-  std::vector<std::string> names;       // "y", "phi", "vx", "phidot"[, "phi_leg", "phi_leg_rate"]
-  int y, phi, vx, phidot;               // indices
-  int phi_leg = -1, phi_leg_rate = -1;  // XTSLIP only
-  std::size_t size() const { return names.size(); }
-};
-
-// TSLIP: [y, phi, vx, phidot]; XTSLIP: [y, phi_leg, phi, vx, phi_leg_rate,
-// phidot] ([P1] eq. 1).
-const ApexLayout& apexLayoutOf(ModelType type);
+// The apex state as an Eigen vector in the model's layout (bodies/apex_layout.h).
 Eigen::VectorXd apexVector(const ApexState& a, const ApexLayout& layout);
 // Throws std::invalid_argument for a vector of the wrong size.
 ApexState apexFromVector(const Eigen::VectorXd& v, const ApexLayout& layout);

@@ -7,10 +7,10 @@
 
 #include "forces/hip_torque.h"
 #include "forces/xtslip_forces.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInactive = 1.0;  // witness value outside the event's phase
 
 int currentHop(const HopContext& ctx) { return ctx.log.hops_done + 1; }
@@ -195,42 +195,6 @@ class FallEvent : public HopEvent {
 double fallMargin(const LeggedModel& model, const SimTK::State& s) {
   const double phi = model.trunkAngle(s);
   return std::min({model.hipY(s), phi, kPi - phi});
-}
-
-const char* outcomeName(Outcome o) {
-  switch (o) {
-    case Outcome::Running:
-      return "running";
-    case Outcome::Completed:
-      return "completed";
-    case Outcome::TimeLimit:
-      return "time_limit";
-    case Outcome::Fell:
-      return "fell";
-    case Outcome::NoTouchdown:
-      return "no_touchdown";
-    case Outcome::NoTakeoff:
-      return "no_takeoff";
-    case Outcome::IntegratorFailure:
-      return "integrator_failure";
-    case Outcome::NonFinite:
-      return "non_finite";
-    case Outcome::LawFailure:
-      return "law_failure";
-  }
-  return "?";
-}
-
-const std::vector<std::string>& finalOutcomeNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (Outcome o :
-         {Outcome::Completed, Outcome::TimeLimit, Outcome::Fell, Outcome::NoTouchdown, Outcome::NoTakeoff,
-          Outcome::IntegratorFailure, Outcome::NonFinite, Outcome::LawFailure})
-      out.emplace_back(outcomeName(o));
-    return out;
-  }();
-  return names;
 }
 
 void HopLog::reset(int max_hops_) {

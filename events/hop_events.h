@@ -34,27 +34,13 @@
 
 #include "bodies/legged_model.h"
 #include "controllers/laws.h"
+#include "events/outcome.h"
 #include "events/witnessed_event.h"
 
 namespace vppsim {
 
-enum class Outcome {
-  Running,            // not finished yet
-  Completed,          // the requested number of hops
-  TimeLimit,          // max_time reached first
-  Fell,               // hip on the ground or trunk horizontal
-  NoTouchdown,        // the leg cannot be placed above the ground at apex, or never reaches it
-  NoTakeoff,          // a stance that never ends (the leg came to rest loaded)
-  IntegratorFailure,  // the integrator could not continue
-  NonFinite,          // NaN or infinite state
-  LawFailure          // a control law could not compute its output in the state reached
-};
-const char* outcomeName(Outcome o);
-
 // The fall witness: min(hip height, phi, pi - phi); fallen at or below 0.
 double fallMargin(const LeggedModel& model, const SimTK::State& s);
-// The names a finished run can end with (every outcome but "running").
-const std::vector<std::string>& finalOutcomeNames();
 
 struct EventRecord {
   double t;

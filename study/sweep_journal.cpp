@@ -16,7 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "events/hop_events.h"
+#include "events/outcome.h"
 #include "scenario/text_rules.h"
 
 namespace vppsim {

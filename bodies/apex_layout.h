@@ -1,0 +1,24 @@
+// The apex state as a vector ([P1] eq. 1) and the places of its components:
+// TSLIP [y, phi, vx, phidot], XTSLIP [y, phi_leg, phi, vx, phi_leg_rate,
+// phidot]. Plain (no Simbody, no Eigen), for the scenario reader and the
+// law interface; bodies/legged_model.h converts to and from Eigen vectors.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "bodies/parameters.h"
+
+namespace vppsim {
+
+struct ApexLayout {
+  std::vector<std::string> names;       // "y", "phi", "vx", "phidot"[, "phi_leg", "phi_leg_rate"]
+  int y, phi, vx, phidot;               // indices
+  int phi_leg = -1, phi_leg_rate = -1;  // XTSLIP only
+  std::size_t size() const { return names.size(); }
+};
+
+const ApexLayout& apexLayoutOf(ModelType type);
+
+}  // namespace vppsim
