@@ -1,4 +1,5 @@
 #include "analysis/metrics.h"
+#include "bodies/units.h"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +7,6 @@
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double deviation(const ApexState& s, SettlingSignal signal) {

@@ -3,6 +3,7 @@
 // perturbation kinds, and the probe counts reported to progress displays.
 // See robustness.h for the semantics and the choices.
 #include "analysis/robustness.h"
+#include "bodies/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,6 @@ namespace vppsim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 bool constrained(double half_width) { return std::isfinite(half_width); }
 

@@ -58,6 +58,8 @@
 
 #include <Eigen/Dense>
 
+#include "bodies/units.h"
+
 namespace vppsim {
 
 // One hop of the apex return map S_{k+1} = F(S_k), or a failure.
@@ -186,7 +188,6 @@ struct RobustnessProgress {
 };
 
 struct RobustnessSettings {
-  static constexpr double kDeg = 3.14159265358979323846 / 180.0;  // rad per degree
   // Neighbourhood A_n of [P1] 2.5 (half-widths, SI): about 1.5 standard
   // deviations of human hopping, apex height tight because height control
   // is dead beat.

@@ -2,6 +2,7 @@
 // leg-mass family of [P1] 3.2.1 and the checks that relate several
 // parameters. Formulas and the reading of 3.2.1 are in parameters.h.
 #include "bodies/parameters.h"
+#include "bodies/units.h"
 
 #include <cmath>
 #include <limits>
@@ -12,7 +13,6 @@ namespace vppsim {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 
 bool isAngular(Unit u) { return u == Unit::Radian || u == Unit::RadianPerSecond; }
 
@@ -77,12 +77,13 @@ const std::vector<double>& ParamValues::list(const std::string& name) const {
   return it == lists.end() ? empty : it->second;
 }
 
-bool ParamSpec::inRange(double v) const {
-  if (!std::isfinite(v)) return false;
-  const bool lo = min_inclusive ? v >= min : v > min;
-  const bool hi = max_inclusive ? v <= max : v < max;
+bool Range::contains(double v) const {
+  const bool lo = min_bound == Bound::Closed ? v >= min : v > min;
+  const bool hi = max_bound == Bound::Closed ? v <= max : v < max;
   return lo && hi;
 }
+
+bool ParamSpec::inRange(double v) const { return std::isfinite(v) && range.contains(v); }
 
 std::string formatValue(const ParamSpec& spec, double value) {
   if (std::isinf(value)) return number(value);
@@ -92,8 +93,8 @@ std::string formatValue(const ParamSpec& spec, double value) {
 }
 
 std::string ParamSpec::rangeText() const {
-  std::string text = std::string(min_inclusive ? "[" : "(") + formatValue(*this, min) + ", " +
-                     formatValue(*this, max) + (max_inclusive ? "]" : ")");
+  std::string text = std::string(range.min_bound == Bound::Closed ? "[" : "(") + formatValue(*this, range.min) +
+                     ", " + formatValue(*this, range.max) + (range.max_bound == Bound::Closed ? "]" : ")");
   if (!isAngular(unit) && unit != Unit::None && unit != Unit::Count)
     text += std::string(" ") + unitSymbol(unit);
   return text;
@@ -167,10 +168,10 @@ ModelParams xtslipFamily(double ratio) {
 const std::vector<ParamSpec>& trunkParamSpecs(ModelType type) {
   const auto make = [](double mass, double inertia, double hip_to_com) {
     return std::vector<ParamSpec>{
-        {"mass", Unit::Kilogram, mass, 0.0, 1e4, false, true, "trunk mass m_t ([P1] Table 1)"},
-        {"inertia", Unit::KilogramMeter2, inertia, 0.0, 1e4, false, true,
+        {"mass", Unit::Kilogram, mass, Range::openClosed(0.0, 1e4), "trunk mass m_t ([P1] Table 1)"},
+        {"inertia", Unit::KilogramMeter2, inertia, Range::openClosed(0.0, 1e4),
          "trunk moment of inertia J_t about its CoM"},
-        {"hip_to_com", Unit::Meter, hip_to_com, 0.0, 2.0, true, true,
+        {"hip_to_com", Unit::Meter, hip_to_com, Range::closed(0.0, 2.0),
          "distance r_CoM from the hip up the trunk axis to the trunk CoM"},
     };
   };
@@ -183,21 +184,21 @@ const std::vector<ParamSpec>& trunkParamSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& legParamSpecs(ModelType type) {
   static const std::vector<ParamSpec> tslip_specs = {
-      {"rest_length", Unit::Meter, 1.0, 0.0, 10.0, false, true, "leg rest length l_0"},
-      {"relative_stiffness", Unit::None, 20.0, 0.0, 1e4, false, true,
+      {"rest_length", Unit::Meter, 1.0, Range::openClosed(0.0, 10.0), "leg rest length l_0"},
+      {"relative_stiffness", Unit::None, 20.0, Range::openClosed(0.0, 1e4),
        "dimensionless stiffness k~ = k l_0 / (m g), m the total mass; not together with stiffness"},
-      {"stiffness", Unit::NewtonPerMeter, kNoDefault, 0.0, 1e8, false, true,
+      {"stiffness", Unit::NewtonPerMeter, kNoDefault, Range::openClosed(0.0, 1e8),
        "leg stiffness k; replaces relative_stiffness when given"},
-      {"damping_ratio", Unit::None, 0.0, 0.0, 1.0, true, false,
+      {"damping_ratio", Unit::None, 0.0, Range::closedOpen(0.0, 1.0),
        "d~ = d / (2 sqrt(m k)), m the total mass; d~ >= 1 (d^2 >= 4 k m) allows no bounce"},
   };
   static const std::vector<ParamSpec> xtslip_specs = [] {
     std::vector<ParamSpec> specs = tslip_specs;
     specs.push_back(
-        {"mass", Unit::Kilogram, kXtslip.leg_mass, 0.0, 1e4, false, true, "leg mass m_l ([P1] Table 1)"});
-    specs.push_back({"inertia", Unit::KilogramMeter2, kXtslip.leg_inertia, 0.0, 1e4, false, true,
+        {"mass", Unit::Kilogram, kXtslip.leg_mass, Range::openClosed(0.0, 1e4), "leg mass m_l ([P1] Table 1)"});
+    specs.push_back({"inertia", Unit::KilogramMeter2, kXtslip.leg_inertia, Range::openClosed(0.0, 1e4),
                      "leg moment of inertia J_l about the leg CoM"});
-    specs.push_back({"hip_to_com", Unit::Meter, kXtslip.leg_hip_to_com, 0.0, 10.0, false, false,
+    specs.push_back({"hip_to_com", Unit::Meter, kXtslip.leg_hip_to_com, Range::open(0.0, 10.0),
                      "distance r_leg from the hip down the leg axis to the leg CoM; below rest_length"});
     return specs;
   }();
@@ -206,7 +207,7 @@ const std::vector<ParamSpec>& legParamSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& gravityParamSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"g", Unit::MeterPerSecond2, 9.81, 0.0, 100.0, false, true, "gravitational acceleration"},
+      {"g", Unit::MeterPerSecond2, 9.81, Range::openClosed(0.0, 100.0), "gravitational acceleration"},
   };
   return specs;
 }
@@ -216,10 +217,7 @@ const ParamSpec& legMassRatioSpec() {
       "leg_mass_ratio",
       Unit::None,
       kNoDefault,
-      0.0,
-      0.5,
-      false,
-      true,
+      Range::openClosed(0.0, 0.5),
       "p = m_l / m: the XTSLIP model of the leg-mass family ([P1] 3.2.1) replaces masses, "
       "inertias and trunk hip_to_com; p = 0 is <model type=\"tslip\">"};
   return spec;

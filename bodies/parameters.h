@@ -42,16 +42,31 @@ enum class Unit {
 
 const char* unitSymbol(Unit unit);
 
+// Whether an end of a range belongs to it.
+enum class Bound : bool { Open, Closed };
+
+// The values a parameter may take, named as intervals are written:
+// Range::closed(0, 1) is [0, 1], Range::openClosed(0, 1e4) is (0, 1e4].
+struct Range {
+  double min;
+  Bound min_bound;
+  double max;
+  Bound max_bound;
+
+  static constexpr Range closed(double a, double b) { return {a, Bound::Closed, b, Bound::Closed}; }
+  static constexpr Range open(double a, double b) { return {a, Bound::Open, b, Bound::Open}; }
+  static constexpr Range openClosed(double a, double b) { return {a, Bound::Open, b, Bound::Closed}; }
+  static constexpr Range closedOpen(double a, double b) { return {a, Bound::Closed, b, Bound::Open}; }
+  bool contains(double value) const;  // false for NaN
+};
+
 // One declared, range-checked parameter: a scalar, or a list of numbers
 // written as one attribute ("8 1 1"), each element in the range.
 struct ParamSpec {
   std::string name;
   Unit unit;
   double default_value;  // NaN: no default, the value is required
-  double min;
-  double max;
-  bool min_inclusive;
-  bool max_inclusive;
+  Range range;
   std::string meaning;
   // A list parameter has no scalar default; absent, it is an empty list
   // (the law then derives the value, e.g. an LQR gain from its design).

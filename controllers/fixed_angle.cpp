@@ -1,4 +1,5 @@
 #include "controllers/fixed_angle.h"
+#include "bodies/units.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +7,6 @@
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 void checkAngle(double angle_of_attack) {
   if (!(angle_of_attack > 0.0 && angle_of_attack < kPi))

@@ -10,6 +10,7 @@
 // z = a = (m g - d v_to)/k and z' = v_to (C.1, C.5); the apex condition gives
 // v_to (C.2). Assumes a vertical, point-mass stance and 0 <= d < 2 sqrt(k m).
 #include "controllers/height_control.h"
+#include "bodies/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,6 @@
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 // Bisection stops when the bracket on l_d is this narrow (m).
 constexpr double kRestLengthTolerance = 1e-13;
 // More than enough halvings for a bracket of any physical width to reach the

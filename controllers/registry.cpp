@@ -15,10 +15,10 @@
 #include "controllers/vbla.h"
 #include "controllers/vpp_adaptation.h"
 #include "controllers/vppc.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // An entry with its name, summary and sensors; the caller adds parameters
@@ -39,14 +39,14 @@ std::vector<LawEntry> sorted(std::vector<LawEntry> entries) {
 
 std::vector<LawEntry> legPlacementLaws() {
   LawEntry vbla = entry("vbla", "velocity-based leg adjustment, [P1] eq. 14", Vbla::kSensors);
-  vbla.params = {{"mu", Unit::None, 0.36, 0.0, 1.0, true, true,
+  vbla.params = {{"mu", Unit::None, 0.36, Range::closed(0.0, 1.0),
                   "weight of gravity against CoM velocity in the leg direction"}};
   vbla.make_leg_placement = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vbla>(p.at("mu"), c.model.gravity);
   };
   LawEntry fixed_angle =
       entry("fixed_angle", "fixed angle of attack, classic SLIP running, [P2] II.B.1", FixedAngle::kSensors);
-  fixed_angle.params = {{"angle_of_attack", Unit::Radian, 68.0 * kPi / 180, 0.0, kPi, false, false,
+  fixed_angle.params = {{"angle_of_attack", Unit::Radian, 68.0 * kPi / 180, Range::open(0.0, kPi),
                          "leg angle to the ground at touchdown, foot ahead in the direction of "
                          "travel; 90deg is vertical"}};
   fixed_angle.make_leg_placement = [](const ParamValues& p, const LawContext&) {
@@ -62,9 +62,9 @@ std::vector<LawEntry> hipTorqueLaws() {
   };
   LawEntry vppc = entry("vppc", "virtual pendulum posture control, [P1] eq. 2", Vppc::kSensors);
   vppc.params = {
-      {"r_vpp", Unit::Meter, 0.08, -0.5, 2.0, true, true,
+      {"r_vpp", Unit::Meter, 0.08, Range::closed(-0.5, 2.0),
        "distance CoM to VPP; positive puts the VPP above the CoM"},
-      {"gamma", Unit::Radian, 0.0, -kPi / 2, kPi / 2, false, false,
+      {"gamma", Unit::Radian, 0.0, Range::open(-kPi / 2, kPi / 2),
        "VPP angle gamma*, counter-clockwise from the trunk axis"},
   };
   vppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
@@ -73,11 +73,11 @@ std::vector<LawEntry> hipTorqueLaws() {
   LawEntry hzd =
       entry("hzd", "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3", Hzd::kSensors);
   hzd.params = {
-      {"kp", Unit::None, 400.0, 0.0, 1e6, true, true,
+      {"kp", Unit::None, 400.0, Range::closed(0.0, 1e6),
        "stiffness of the trunk-angle error dynamics (1/s^2); ours, [P1] gives none"},
-      {"kd", Unit::None, 40.0, 0.0, 1e4, true, true,
+      {"kd", Unit::None, 40.0, Range::closed(0.0, 1e4),
        "damping of the trunk-angle error dynamics (1/s); ours, [P1] gives none"},
-      {"phi_ref", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+      {"phi_ref", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
        "desired trunk angle phi_ref, counter-clockwise from +x; 90deg is upright"},
   };
   hzd.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
@@ -95,14 +95,14 @@ std::vector<LawEntry> hipTorqueLaws() {
   // [P2] eqs. 8-9; signs, eq. 9's reading and the defaults in hip_springs.h.
   const auto springParams = [](double k, double psi1, double psi2, double d) {
     return std::vector<ParamSpec>{
-        {"k1", Unit::NewtonMeterPerRadian, k, 0.0, 1e5, true, true,
+        {"k1", Unit::NewtonMeterPerRadian, k, Range::closed(0.0, 1e5),
          "stiffness of the spring acting for psi > psi1"},
-        {"k2", Unit::NewtonMeterPerRadian, k, 0.0, 1e5, true, true,
+        {"k2", Unit::NewtonMeterPerRadian, k, Range::closed(0.0, 1e5),
          "stiffness of the spring acting for psi < psi2"},
-        {"psi1", Unit::Radian, psi1, -kPi / 2, kPi / 2, true, true,
+        {"psi1", Unit::Radian, psi1, Range::closed(-kPi / 2, kPi / 2),
          "rest angle of spring 1; psi1 < psi2 overlaps the springs, psi1 > psi2 is a dead zone"},
-        {"psi2", Unit::Radian, psi2, -kPi / 2, kPi / 2, true, true, "rest angle of spring 2"},
-        {"damping", Unit::NewtonMeterSecondPerRadian, d, 0.0, 1e4, true, true,
+        {"psi2", Unit::Radian, psi2, Range::closed(-kPi / 2, kPi / 2), "rest angle of spring 2"},
+        {"damping", Unit::NewtonMeterSecondPerRadian, d, Range::closed(0.0, 1e4),
          "hip damping d, torque +d psi' (dissipative)"}};
   };
   const auto springSet = [](const ParamValues& p) {
@@ -120,15 +120,12 @@ std::vector<LawEntry> hipTorqueLaws() {
   modulated.params = springParams(250.0, 0.0, 0.0, 0.0);
   modulated.params[0].meaning = "stiffness k1^0 at leg force force_norm, spring for psi > psi1";
   modulated.params[1].meaning = "stiffness k2^0 at leg force force_norm, spring for psi < psi2";
-  modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, 0.0, 1e6, false, true,
+  modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, Range::openClosed(0.0, 1e6),
                               "leg force F_s^n at which the stiffnesses are k1, k2"});
   ParamSpec vpp_distance{"vpp_distance",
                          Unit::Meter,
                          kNaN,
-                         0.0,
-                         2.0,
-                         true,
-                         true,
+                         Range::closed(0.0, 2.0),
                          "r_VPP to mimic: k1 = k2 from [P2] eq. 14 at the rest length "
                          "(replaces k1, k2); default: k1, k2 as given"};
   vpp_distance.optional = true;
@@ -154,14 +151,14 @@ std::vector<LawEntry> vppAdaptationLaws() {
   LawEntry lqr = entry("lqr", "VPPC-LQR: gamma = gamma* - K X at each apex, [P1] eqs. 8-13",
                        kTrunkAngle | kTrunkRate | kComVelocity);
   lqr.params = {
-      {"weights", Unit::None, kNaN, 0.0, 1e6, true, true,
+      {"weights", Unit::None, kNaN, Range::closed(0.0, 1e6),
        "diagonal of W, Q = W^T W, one per state X in SI/rad; default TSLIP 8 1 1, XTSLIP 0 8 1 0 1", true},
-      {"r", Unit::None, 0.0, 0.0, 1e9, true, true, "input weight R on gamma (rad); 0 allowed"},
-      {"gain", Unit::None, kNaN, -1e9, 1e9, true, true,
+      {"r", Unit::None, 0.0, Range::closed(0.0, 1e9), "input weight R on gamma (rad); 0 allowed"},
+      {"gain", Unit::None, kNaN, Range::closed(-1e9, 1e9),
        "K given explicitly (rad per SI unit of each state of X); default: designed", true},
-      {"reference", Unit::None, kNaN, -1e3, 1e3, true, true,
+      {"reference", Unit::None, kNaN, Range::closed(-1e3, 1e3),
        "X* = the fixed point's X (rad, m/s, rad/s); default: designed, or upright in place", true},
-      {"design_accuracy", Unit::None, 1e-10, 1e-14, 1e-4, true, true,
+      {"design_accuracy", Unit::None, 1e-10, Range::closed(1e-14, 1e-4),
        "integration accuracy of the linearisation"},
   };
   lqr.make_vpp_adaptation = [](const ParamValues& p, const LawContext& c) {
@@ -194,7 +191,7 @@ std::vector<LawEntry> heightLaws() {
       entry("rest_length_at_mlc", "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
             RestLengthAtMlc::kSensors);
   mlc.params = {
-      {"apex_height", Unit::Meter, 1.125, 0.0, 10.0, false, true, "desired CoM height y_d at apex"}};
+      {"apex_height", Unit::Meter, 1.125, Range::openClosed(0.0, 10.0), "desired CoM height y_d at apex"}};
   mlc.make_height = [](const ParamValues& p, const LawContext& c) {
     return std::make_unique<RestLengthAtMlc>(p.at("apex_height"), c.model);
   };
@@ -208,11 +205,11 @@ std::vector<LawEntry> flightHipLaws() {
   LawEntry pd =
       entry("pd", "PD on the leg angle to the placement law's, saturated, [P1] 2.4.1", PdFlightHip::kSensors);
   pd.params = {
-      {"kp", Unit::NewtonMeterPerRadian, 8000.0, 0.0, 1e6, true, true,
+      {"kp", Unit::NewtonMeterPerRadian, 8000.0, Range::closed(0.0, 1e6),
        "stiffness on the leg-angle error; ours, [P1] gives none"},
-      {"kd", Unit::NewtonMeterSecondPerRadian, 500.0, 0.0, 1e5, true, true,
+      {"kd", Unit::NewtonMeterSecondPerRadian, 500.0, Range::closed(0.0, 1e5),
        "damping on the leg rate; ours, [P1] gives none"},
-      {"max_torque", Unit::NewtonMeter, 400.0, 0.0, 1e5, false, true,
+      {"max_torque", Unit::NewtonMeter, 400.0, Range::openClosed(0.0, 1e5),
        "saturation |tau| <= max_torque, [P1] 2.4.1: 400 N m"},
   };
   pd.make_flight_hip = [](const ParamValues& p, const LawContext&) {

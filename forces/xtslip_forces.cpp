@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "forces/hip_torque.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 
@@ -21,7 +22,7 @@ FlightHipInput flightHipInput(const XtslipModel& model, const LegPlacementLaw& p
   const Direction2 d = placement.footDirection(SignalView(signals, placement.sensors()));
   // The placement law gives hip -> foot; the leg angle is foot -> hip.
   const double desired = std::atan2(-d.y, -d.x);
-  return {signals, signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * SimTK::Pi)};
+  return {signals, signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * kPi)};
 }
 }  // namespace
 

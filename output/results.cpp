@@ -19,10 +19,10 @@
 
 #include "output/output_folder.h"
 #include "scenario/text_rules.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) { return formatNumber(v); }
 

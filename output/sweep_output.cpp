@@ -10,10 +10,10 @@
 
 #include "output/output_folder.h"
 #include "output/results.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 
 std::string num(double v) { return formatNumber(v); }

@@ -11,6 +11,7 @@
 #include "scenario/text_rules.h"
 #include "bodies/legged_model.h"
 #include "controllers/vpp_adaptation.h"
+#include "bodies/units.h"
 
 #include <tinyxml2.h>
 
@@ -35,8 +36,6 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
 
@@ -70,18 +69,18 @@ struct TextSpec {
 // angle and rate ([P1] eq. 1).
 const std::vector<ParamSpec>& apexSpecs(ModelType type) {
   static const std::vector<ParamSpec> tslip = {
-      {"height", Unit::Meter, 1.125, 0.0, 100.0, false, true, "CoM height y at apex"},
-      {"vx", Unit::MeterPerSecond, 0.0, -50.0, 50.0, true, true, "forward CoM speed at apex"},
-      {"trunk_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+      {"height", Unit::Meter, 1.125, Range::openClosed(0.0, 100.0), "CoM height y at apex"},
+      {"vx", Unit::MeterPerSecond, 0.0, Range::closed(-50.0, 50.0), "forward CoM speed at apex"},
+      {"trunk_angle", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
        "trunk angle phi from +x, 90deg upright"},
-      {"trunk_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "trunk angular rate at apex"},
+      {"trunk_rate", Unit::RadianPerSecond, 0.0, Range::closed(-50.0, 50.0), "trunk angular rate at apex"},
   };
   static const std::vector<ParamSpec> xtslip = [] {
     std::vector<ParamSpec> specs = tslip;
-    specs.push_back({"leg_angle", Unit::Radian, kPi / 2, 0.0, kPi, false, false,
+    specs.push_back({"leg_angle", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
                      "leg angle phi_l (foot to hip) from +x, 90deg vertical"});
     specs.push_back(
-        {"leg_rate", Unit::RadianPerSecond, 0.0, -50.0, 50.0, true, true, "leg angular rate at apex"});
+        {"leg_rate", Unit::RadianPerSecond, 0.0, Range::closed(-50.0, 50.0), "leg angular rate at apex"});
     return specs;
   }();
   return type == ModelType::Xtslip ? xtslip : tslip;
@@ -89,9 +88,9 @@ const std::vector<ParamSpec>& apexSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& simulateSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"hops", Unit::Count, static_cast<double>(RunLimits{}.hops), 1, 1e6, true, true, "apex-to-apex hops to simulate"},
-      {"max_time", Unit::Second, RunLimits{}.max_time, 0.0, 1e5, false, true, "simulated time limit"},
-      {"accuracy", Unit::None, RunLimits{}.accuracy, kFinestAccuracy, 1e-2, true, true, "relative integration accuracy"},
+      {"hops", Unit::Count, static_cast<double>(RunLimits{}.hops), Range::closed(1, 1e6), "apex-to-apex hops to simulate"},
+      {"max_time", Unit::Second, RunLimits{}.max_time, Range::openClosed(0.0, 1e5), "simulated time limit"},
+      {"accuracy", Unit::None, RunLimits{}.accuracy, Range::closed(kFinestAccuracy, 1e-2), "relative integration accuracy"},
   };
   return specs;
 }
@@ -103,7 +102,7 @@ const TextSpec& integratorSpec() {
 
 const std::vector<ParamSpec>& outputSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"trajectory_interval", Unit::Second, 0.005, 0.0, 10.0, true, true,
+      {"trajectory_interval", Unit::Second, 0.005, Range::closed(0.0, 10.0),
        "time between trajectory.csv rows; 0: no trajectory"},
   };
   return specs;
@@ -111,7 +110,7 @@ const std::vector<ParamSpec>& outputSpecs() {
 
 const std::vector<ParamSpec>& analysisSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"accuracy", Unit::None, 1e-10, kFinestAccuracy, 1e-4, true, true,
+      {"accuracy", Unit::None, 1e-10, Range::closed(kFinestAccuracy, 1e-4),
        "integration accuracy of the apex map in the analyses"},
   };
   return specs;
@@ -122,29 +121,23 @@ const std::vector<ParamSpec>& analysisSpecs() {
 std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
   const ApexLayout& layout = apexLayoutOf(type);
   std::vector<ParamSpec> specs(layout.size());
-  const auto put = [&](int index, Unit unit, double lo, double hi, bool closed) {
+  const auto put = [&](int index, Unit unit, Range range) {
     if (index >= 0)
-      specs[static_cast<std::size_t>(index)] = {"fixed_point",
-                                                unit,
-                                                kNoDefault,
-                                                lo,
-                                                hi,
-                                                closed,
-                                                closed,
+      specs[static_cast<std::size_t>(index)] = {"fixed_point", unit, kNoDefault, range,
                                                 layout.names[static_cast<std::size_t>(index)]};
   };
-  put(layout.y, Unit::Meter, 0.0, 100.0, true);
-  put(layout.phi, Unit::Radian, 0.0, kPi, false);
-  put(layout.vx, Unit::MeterPerSecond, -50.0, 50.0, true);
-  put(layout.phidot, Unit::RadianPerSecond, -50.0, 50.0, true);
-  put(layout.phi_leg, Unit::Radian, 0.0, kPi, false);
-  put(layout.phi_leg_rate, Unit::RadianPerSecond, -50.0, 50.0, true);
+  put(layout.y, Unit::Meter, Range::closed(0.0, 100.0));
+  put(layout.phi, Unit::Radian, Range::open(0.0, kPi));
+  put(layout.vx, Unit::MeterPerSecond, Range::closed(-50.0, 50.0));
+  put(layout.phidot, Unit::RadianPerSecond, Range::closed(-50.0, 50.0));
+  put(layout.phi_leg, Unit::Radian, Range::open(0.0, kPi));
+  put(layout.phi_leg_rate, Unit::RadianPerSecond, Range::closed(-50.0, 50.0));
   return specs;
 }
 
 const std::vector<ParamSpec>& stabilitySpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"steps", Unit::None, kNoDefault, kFinestJacobianStep, 1.0, true, true,
+      {"steps", Unit::None, kNoDefault, Range::closed(kFinestJacobianStep, 1.0),
        "central-difference steps, one per apex component (SI, rad); default 1e-4 each", true},
   };
   return specs;
@@ -152,7 +145,7 @@ const std::vector<ParamSpec>& stabilitySpecs() {
 
 const std::vector<ParamSpec>& sweepSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"threads", Unit::Count, 0, 0, 1024, true, true, "worker threads; 0: every core"},
+      {"threads", Unit::Count, 0, Range::closed(0, 1024), "worker threads; 0: every core"},
   };
   return specs;
 }
@@ -166,22 +159,21 @@ struct ExpectSchema {
 
 const std::vector<ExpectSchema>& expectSchemas() {
   static const TextSpec metric{"metric", true, "", allMetricNames()};
-  static const ParamSpec than{"than", Unit::None, kNoDefault, -kInf,
-                              kInf,   false,      false,      "bound on the metric"};
+  static const ParamSpec than{"than", Unit::None, kNoDefault, Range::open(-kInf, kInf),      "bound on the metric"};
   static const TextSpec variant{"variant", false, "", {}};
   static const TextSpec at{"at", false, "", {}};
   static const std::vector<ExpectSchema> schemas = {
       {"near",
-       {{"value", Unit::None, kNoDefault, -kInf, kInf, false, false, "expected value"},
-        {"tolerance", Unit::None, kNoDefault, 0.0, kInf, true, false, "allowed |error|"}},
+       {{"value", Unit::None, kNoDefault, Range::open(-kInf, kInf), "expected value"},
+        {"tolerance", Unit::None, kNoDefault, Range::closedOpen(0.0, kInf), "allowed |error|"}},
        {metric, variant, at}},
       {"less", {than}, {metric, variant, at}},
       {"greater", {than}, {metric, variant, at}},
       {"settling_time",
-       {{"fraction", Unit::None, 0.05, 0.0, 1.0, false, false,
+       {{"fraction", Unit::None, 0.05, Range::open(0.0, 1.0),
          "settled: within this fraction of the initial deviation"},
-        {"below", Unit::Second, kNoDefault, 0.0, kInf, false, false, "upper bound"},
-        {"above", Unit::Second, 0.0, 0.0, kInf, true, false, "lower bound, 0: none"}},
+        {"below", Unit::Second, kNoDefault, Range::open(0.0, kInf), "upper bound"},
+        {"above", Unit::Second, 0.0, Range::closedOpen(0.0, kInf), "lower bound, 0: none"}},
        {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}, variant}},
   };
   return schemas;
@@ -846,12 +838,12 @@ class Reader {
         std::string attr = "hip_to_com", bound = "below rest_length";
         double value = p.leg.hip_to_com;
         if (given.count("hip_to_com")) {
-          range.max = p.leg.rest_length;
-          range.max_inclusive = false;
+          range.range.max = p.leg.rest_length;
+          range.range.max_bound = Bound::Open;
         } else {
           range = spec("rest_length");
-          range.min = p.leg.hip_to_com;
-          range.min_inclusive = false;
+          range.range.min = p.leg.hip_to_com;
+          range.range.min_bound = Bound::Open;
           attr = "rest_length";
           bound = "above the leg's hip_to_com";
           value = p.leg.rest_length;
@@ -928,7 +920,7 @@ class Reader {
   // reads only the CoM velocity); the XTSLIP leg has its own angle in the
   // apex state. Geometry: apexFootHeight, bodies/parameters.h.
   void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element, const Scenario& s) const {
-    const ParamSpec angle{"", Unit::Radian, 0, 0, 0, true, true, ""};
+    const ParamSpec angle{"", Unit::Radian, 0, Range::closed(0, 0), ""};
     double dir_y = -1;
     std::string leg;
     if (s.model.type == ModelType::Tslip) {
@@ -951,8 +943,8 @@ class Reader {
     const double clearance = apexFootHeight(s.model, s.initial, dir_y);
     if (clearance > 0) return;
     ParamSpec height = apexSpecs(s.model.type)[0];
-    height.min = s.initial.y - clearance;
-    height.min_inclusive = false;
+    height.range.min = s.initial.y - clearance;
+    height.range.min_bound = Bound::Open;
     const std::string range =
         "must be in " + height.rangeText() + ", got " + formatValue(height, s.initial.y);
     const std::string reason = "the foot of the leg (rest length " +
@@ -1080,8 +1072,8 @@ class Reader {
     }
     if (const XMLElement* ve = find(c, "vpp_estimate")) {
       static const std::vector<ParamSpec> specs = {
-          {"min_force", Unit::Newton, 50.0, 0.0, 1e6, true, true, "GRFs weaker than this are left out"},
-          {"skip_hops", Unit::Count, 1, 0, 1e6, true, true, "stances of the first hops left out"},
+          {"min_force", Unit::Newton, 50.0, Range::closed(0.0, 1e6), "GRFs weaker than this are left out"},
+          {"skip_hops", Unit::Count, 1, Range::closed(0, 1e6), "stances of the first hops left out"},
       };
       const ParamValues v = read(ve, specs).numbers;
       o.vpp_estimate = true;
@@ -1173,7 +1165,7 @@ class Reader {
     };
     if (std::strcmp(suffix("from"), suffix("to")) != 0)
       failAttr(e, "to", "written in another unit than from; give both in the same unit");
-    const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, 1, 10000, true, true, "grid points"};
+    const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, Range::closed(1, 10000), "grid points"};
     const std::optional<double> steps = number(e, steps_spec);
     if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
     const int n = static_cast<int>(*steps);
@@ -1227,41 +1219,41 @@ class Reader {
 const std::vector<ParamSpec>& robustnessSpecs() {
   constexpr double deg = kPi / 180.0;
   static const std::vector<ParamSpec> specs = {
-      {"horizon", Unit::Count, 100, 1, 1e5, true, true,
+      {"horizon", Unit::Count, 100, Range::closed(1, 1e5),
        "hops within which the state must enter the neighbourhood ([P1] Definition 1)"},
-      {"hold", Unit::Count, 20, 0, 1e5, true, true,
+      {"hold", Unit::Count, 20, Range::closed(0, 1e5),
        "further hops it must stay there, unless settled earlier"},
-      {"settled_fraction", Unit::None, 0.01, 0.0, 1.0, false, true,
+      {"settled_fraction", Unit::None, 0.01, Range::openClosed(0.0, 1.0),
        "inside this fraction of the neighbourhood a probe counts as settled"},
-      {"linear_margin", Unit::None, 0.5, 0.0, 1.0, true, true,
+      {"linear_margin", Unit::None, 0.5, Range::closed(0.0, 1.0),
        "settled also when it and its continuation by the Jacobian stay inside this fraction "
        "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
-      {"accuracy", Unit::None, 1e-8, kFinestAccuracy, 1e-4, true, true, "integration accuracy of the probes"},
-      {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, 0.0, 10.0, false, true, "A_n: |vx| below"},
-      {"neighbourhood_y", Unit::Meter, 0.005, 0.0, 10.0, false, true, "A_n: |y - y*| below"},
-      {"neighbourhood_phi", Unit::Radian, 2 * deg, 0.0, kPi, false, true, "A_n: |phi - phi*| below"},
-      {"neighbourhood_phidot", Unit::RadianPerSecond, 10 * deg, 0.0, 100.0, false, true,
+      {"accuracy", Unit::None, 1e-8, Range::closed(kFinestAccuracy, 1e-4), "integration accuracy of the probes"},
+      {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, Range::openClosed(0.0, 10.0), "A_n: |vx| below"},
+      {"neighbourhood_y", Unit::Meter, 0.005, Range::openClosed(0.0, 10.0), "A_n: |y - y*| below"},
+      {"neighbourhood_phi", Unit::Radian, 2 * deg, Range::openClosed(0.0, kPi), "A_n: |phi - phi*| below"},
+      {"neighbourhood_phidot", Unit::RadianPerSecond, 10 * deg, Range::openClosed(0.0, 100.0),
        "A_n: |phidot| below"},
-      {"phi_reduction", Unit::None, 0.1, 0.0, 1.0, false, true,
+      {"phi_reduction", Unit::None, 0.1, Range::openClosed(0.0, 1.0),
        "dphi_max: reduce the trunk deviation below this fraction of the initial one"},
-      {"phidot_final", Unit::RadianPerSecond, 5 * deg, 0.0, 100.0, false, true,
+      {"phidot_final", Unit::RadianPerSecond, 5 * deg, Range::openClosed(0.0, 100.0),
        "dphidot_max: reduce the trunk rate below this"},
-      {"vx_cap", Unit::MeterPerSecond, 6.0, 0.0, 100.0, false, true, "largest vx perturbation tried"},
-      {"phi_cap", Unit::Radian, 90 * deg, 0.0, kPi / 2, false, true,
+      {"vx_cap", Unit::MeterPerSecond, 6.0, Range::openClosed(0.0, 100.0), "largest vx perturbation tried"},
+      {"phi_cap", Unit::Radian, 90 * deg, Range::openClosed(0.0, kPi / 2),
        "largest trunk-angle perturbation tried"},
-      {"phidot_cap", Unit::RadianPerSecond, 230 * deg, 0.0, 100.0, false, true,
+      {"phidot_cap", Unit::RadianPerSecond, 230 * deg, Range::openClosed(0.0, 100.0),
        "largest trunk-rate perturbation tried"},
-      {"vx_step", Unit::MeterPerSecond, 0.25, kFinestRobustnessStep, 100.0, true, true,
+      {"vx_step", Unit::MeterPerSecond, 0.25, Range::closed(kFinestRobustnessStep, 100.0),
        "coarse scan step of vx"},
-      {"phi_step", Unit::Radian, 5 * deg, kFinestRobustnessStep, kPi / 2, true, true,
+      {"phi_step", Unit::Radian, 5 * deg, Range::closed(kFinestRobustnessStep, kPi / 2),
        "coarse scan step of phi"},
-      {"phidot_step", Unit::RadianPerSecond, 10 * deg, kFinestRobustnessStep, 100.0, true, true,
+      {"phidot_step", Unit::RadianPerSecond, 10 * deg, Range::closed(kFinestRobustnessStep, 100.0),
        "coarse scan step of phidot"},
-      {"vx_tolerance", Unit::MeterPerSecond, 0.01, kFinestRobustnessTolerance, 100.0, true, true,
+      {"vx_tolerance", Unit::MeterPerSecond, 0.01, Range::closed(kFinestRobustnessTolerance, 100.0),
        "bisection resolution of vx"},
-      {"phi_tolerance", Unit::Radian, 0.5 * deg, kFinestRobustnessTolerance, kPi / 2, true, true,
+      {"phi_tolerance", Unit::Radian, 0.5 * deg, Range::closed(kFinestRobustnessTolerance, kPi / 2),
        "bisection resolution of phi"},
-      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, kFinestRobustnessTolerance, 100.0, true, true,
+      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, Range::closed(kFinestRobustnessTolerance, 100.0),
        "bisection resolution of phidot"},
   };
   return specs;

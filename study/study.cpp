@@ -1,5 +1,6 @@
 // One scenario's LQR design, simulation and analyses; see study.h.
 #include "study/study.h"
+#include "bodies/units.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +9,6 @@
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // The most stance samples the VPP estimate keeps (64 MB): a million is
 // hundreds of thousands of hops at the default 5 ms interval.
 constexpr std::size_t kMaxVppSamples = 1000000;

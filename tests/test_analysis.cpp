@@ -20,12 +20,10 @@
 #include "study/study.h"
 #include "output/sweep_output.h"
 #include "study/sweep_run.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kApexHeight = 1.125;
 
 ControlSelection fpControl(double mu = 0.36) {

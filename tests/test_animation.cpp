@@ -15,12 +15,12 @@
 #include <string>
 
 #include "output/animation.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
 using namespace vppsim::test_support;  // runVppsim, scratchDir, readFile
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTight = 1e-12;
 
 std::string invalidArgumentMessage(const std::function<void()>& f) {

@@ -25,11 +25,10 @@
 #include "controllers/registry.h"
 #include "controllers/vbla.h"
 #include "controllers/vppc.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // --- 1. Eq. (2) against a hand-computed value --------------------------------
 
@@ -316,7 +315,7 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         // A list parameter has no scalar default; give one TSLIP-sized list
         // (an lqr gain, for instance) so that the factory can build the law.
         if (spec.list) {
-          defaults.lists[spec.name] = {spec.min, spec.max, 0.5 * (spec.min + spec.max)};
+          defaults.lists[spec.name] = {spec.range.min, spec.range.max, 0.5 * (spec.range.min + spec.range.max)};
           continue;
         }
         if (!spec.optional) {

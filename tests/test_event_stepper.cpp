@@ -17,11 +17,10 @@
 
 #include "sim/dop853_tableau.h"
 #include "sim/event_stepper.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMass = 2.0, kStiffness = 50.0, kAmplitude = 0.3;
 const double kOmega = std::sqrt(kStiffness / kMass);  // 5 rad/s
 

@@ -27,12 +27,10 @@
 #include "controllers/evppc.h"
 #include "controllers/registry.h"
 #include "controllers/vppc.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 struct Vec {
   double x, y;
@@ -342,13 +340,13 @@ TEST(EvppcRegistry, DeclaresVppParametersAndFullState) {
   EXPECT_EQ(e->params[0].name, "r_vpp");
   EXPECT_EQ(e->params[0].unit, Unit::Meter);
   EXPECT_EQ(e->params[0].default_value, 0.08);
-  EXPECT_EQ(e->params[0].min, -0.5);
-  EXPECT_EQ(e->params[0].max, 2.0);
+  EXPECT_EQ(e->params[0].range.min, -0.5);
+  EXPECT_EQ(e->params[0].range.max, 2.0);
   EXPECT_EQ(e->params[1].name, "gamma");
   EXPECT_EQ(e->params[1].unit, vppc->params[1].unit);
   EXPECT_EQ(e->params[1].default_value, vppc->params[1].default_value);
-  EXPECT_EQ(e->params[1].min, vppc->params[1].min);
-  EXPECT_EQ(e->params[1].max, vppc->params[1].max);
+  EXPECT_EQ(e->params[1].range.min, vppc->params[1].range.min);
+  EXPECT_EQ(e->params[1].range.max, vppc->params[1].range.max);
   ASSERT_TRUE(e->make_hip_torque);
 
   ModelParams model = defaultTslipParams();

@@ -5,6 +5,7 @@
 // and the RestLengthAtMlc law. Human-like numbers: m = 80 kg, k~ = 20 with
 // l_0 = 1 m, y_c = 0.93 m, y_d = 1.05 m.
 #include "controllers/height_control.h"
+#include "bodies/units.h"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +17,6 @@
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.81;
 constexpr double kMass = 80.0;
 constexpr double kStiffness = 20.0 * kMass * kG / 1.0;

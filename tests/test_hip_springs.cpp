@@ -25,12 +25,10 @@
 #include "controllers/vppc.h"
 #include "scenario/scenario.h"
 #include "study/study.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // [P2] III.A, type 1: k1 = k2 = 300 N m/rad, psi1 = -psi2 = -5deg, d = 0.5.
@@ -353,13 +351,13 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
   EXPECT_EQ(spec(*compliant, "k1").unit, Unit::NewtonMeterPerRadian);
   EXPECT_EQ(spec(*compliant, "k1").default_value, 300.0);
   EXPECT_EQ(spec(*compliant, "k2").default_value, 300.0);
-  EXPECT_EQ(spec(*compliant, "k1").max, 1e5);
+  EXPECT_EQ(spec(*compliant, "k1").range.max, 1e5);
   EXPECT_EQ(spec(*compliant, "psi1").unit, Unit::Radian);
   EXPECT_NEAR(spec(*compliant, "psi1").default_value, -5.0 * kDeg, 1e-16);
   EXPECT_NEAR(spec(*compliant, "psi2").default_value, 5.0 * kDeg, 1e-16);
   EXPECT_EQ(spec(*compliant, "damping").unit, Unit::NewtonMeterSecondPerRadian);
   EXPECT_EQ(spec(*compliant, "damping").default_value, 0.5);
-  EXPECT_EQ(spec(*compliant, "damping").max, 1e4);
+  EXPECT_EQ(spec(*compliant, "damping").range.max, 1e4);
   // force_modulated_hip: [P2] III.A, F_n as derived in hip_springs.h.
   EXPECT_EQ(spec(*modulated, "k1").default_value, 250.0);
   EXPECT_EQ(spec(*modulated, "k2").default_value, 250.0);

@@ -23,12 +23,10 @@
 #include "bodies/signals.h"
 #include "controllers/hzd.h"
 #include "controllers/registry.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // The law's scalar parameters as ParamValues.
 ParamValues hzdParams(double kp, double kd, double phi_ref) {
@@ -136,12 +134,12 @@ TEST(HzdRegistry, DeclaresGainsReferenceAndFullState) {
   ASSERT_EQ(e->params.size(), 3u);
   EXPECT_EQ(e->params[0].name, "kp");
   EXPECT_EQ(e->params[0].default_value, 400.0);
-  EXPECT_EQ(e->params[0].min, 0.0);
-  EXPECT_EQ(e->params[0].max, 1e6);
+  EXPECT_EQ(e->params[0].range.min, 0.0);
+  EXPECT_EQ(e->params[0].range.max, 1e6);
   EXPECT_EQ(e->params[1].name, "kd");
   EXPECT_EQ(e->params[1].default_value, 40.0);
-  EXPECT_EQ(e->params[1].min, 0.0);
-  EXPECT_EQ(e->params[1].max, 1e4);
+  EXPECT_EQ(e->params[1].range.min, 0.0);
+  EXPECT_EQ(e->params[1].range.max, 1e4);
   EXPECT_EQ(e->params[2].name, "phi_ref");
   EXPECT_EQ(e->params[2].unit, Unit::Radian);
   EXPECT_EQ(e->params[2].default_value, kPi / 2);

@@ -28,12 +28,12 @@
 #include "study/progress.h"
 #include "output/results.h"
 #include "output/sweep_output.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 // A deterministic function of the index with an index-dependent cost, so
 // that dynamic scheduling interleaves differently for each thread count.

@@ -18,10 +18,10 @@
 
 #include "sim/hopper.h"
 #include "scenario/scenario.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 using test_support::errorOf;
 using test_support::scenarioWith;

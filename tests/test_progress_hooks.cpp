@@ -17,12 +17,10 @@
 #include "map_support.h"
 #include "scenario/scenario.h"
 #include "study/study.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 
 using test_support::linearMap;
 

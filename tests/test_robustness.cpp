@@ -21,12 +21,10 @@
 
 #include "analysis/robustness.h"
 #include "map_support.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using test_support::linearMap;

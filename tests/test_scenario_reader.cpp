@@ -12,11 +12,10 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 const char* kFull = R"(<scenario name="full">
   <description>  [P1] Fig. 6 </description>

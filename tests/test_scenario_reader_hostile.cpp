@@ -19,6 +19,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
@@ -216,7 +217,7 @@ TEST(ScenarioReaderHostile, SweepValuesFollowTheAttributesUnitRules) {
   ASSERT_EQ(s.sweep.points.size(), 3u);
   for (const SweepGridPoint& p : s.sweep.points)
     EXPECT_EQ(p.scenario.control.at(Slot::HipTorque).params.at("gamma"), p.values[0]);
-  EXPECT_EQ(s.sweep.points[0].values[0], -10 * 3.14159265358979323846 / 180.0);
+  EXPECT_EQ(s.sweep.points[0].values[0], -10 * kPi / 180.0);
 }
 
 TEST(ScenarioReaderHostile, AccuraciesAndStepsFinerThanDoublesResolveAreRefused) {

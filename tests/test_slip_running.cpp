@@ -27,12 +27,10 @@
 #include "sim/hopper.h"
 #include "controllers/fixed_angle.h"
 #include "scenario/scenario.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Seyfarth et al. 2002's runner: m 80 kg, k 20 kN/m, l0 1 m.

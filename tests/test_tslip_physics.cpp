@@ -17,12 +17,10 @@
 #include <vector>
 
 #include "sim/hopper.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kRvpp = 0.08;
 constexpr double kApexHeight = 1.125;
 

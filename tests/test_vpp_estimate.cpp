@@ -19,11 +19,10 @@
 #include <vector>
 
 #include "analysis/vpp_estimate.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Point {
   double x, y;

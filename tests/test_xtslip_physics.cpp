@@ -16,12 +16,10 @@
 #include "bodies/xtslip_model.h"
 #include "forces/hip_torque.h"
 #include "forces/xtslip_forces.h"
+#include "bodies/units.h"
 
 namespace vppsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 ControlSelection control(const std::string& hip = "vppc", const std::string& flight = "pd") {
   ControlSelection c;
