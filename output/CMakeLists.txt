@@ -1,0 +1,1 @@
+vppsim_layer(vppsim_output vppsim_study nlohmann_json::nlohmann_json)
