@@ -22,23 +22,27 @@ double deviation(const ApexState& s, SettlingSignal signal) {
 }
 }  // namespace
 
-SettlingSignal settlingSignalFromName(const std::string& name) {
-  if (name == "trunk_angle") return SettlingSignal::TrunkAngle;
-  if (name == "vx") return SettlingSignal::Vx;
-  if (name == "trunk_rate") return SettlingSignal::TrunkRate;
-  throw std::invalid_argument("unknown signal '" + name + "'; allowed: trunk_angle, vx, trunk_rate");
+const char* settlingSignalName(SettlingSignal s) {
+  for (const auto& [signal, name] : kSettlingSignalNames)
+    if (signal == s) return name;
+  return "?";
 }
 
-const char* settlingSignalName(SettlingSignal s) {
-  switch (s) {
-    case SettlingSignal::TrunkAngle:
-      return "trunk_angle";
-    case SettlingSignal::Vx:
-      return "vx";
-    case SettlingSignal::TrunkRate:
-      return "trunk_rate";
-  }
-  return "?";
+SettlingSignal settlingSignalFromName(const std::string& name) {
+  for (const auto& [signal, signal_name] : kSettlingSignalNames)
+    if (name == signal_name) return signal;
+  std::string allowed;
+  for (const std::string& n : settlingSignalNames()) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown signal '" + name + "'; allowed: " + allowed);
+}
+
+const std::vector<std::string>& settlingSignalNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> list;
+    for (const auto& entry : kSettlingSignalNames) list.push_back(entry.second);
+    return list;
+  }();
+  return names;
 }
 
 double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal, double fraction) {
@@ -111,8 +115,8 @@ Metrics computeMetrics(const RunResult& r) {
     double worst = 0;
     for (const auto& a : r.apexes) worst = std::max(worst, std::fabs(a.state.phi - kPi / 2));
     m["max_trunk_deviation"] = worst;
-    for (SettlingSignal s : {SettlingSignal::TrunkAngle, SettlingSignal::Vx, SettlingSignal::TrunkRate})
-      m[std::string("settling_time.") + settlingSignalName(s)] = settlingTime(r.apexes, s, 0.05);
+    for (const auto& [s, name] : kSettlingSignalNames)
+      m[std::string("settling_time.") + name] = settlingTime(r.apexes, s, 0.05);
   }
   if (hops > 0) {
     m["mean_hop_period"] = (r.apexes.back().t - r.apexes.front().t) / hops;

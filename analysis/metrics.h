@@ -15,16 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "analysis/metric_names.h"
 #include "sim/hopper.h"
 
 namespace vppsim {
 
 using Metrics = std::map<std::string, double>;
-
-enum class SettlingSignal { TrunkAngle, Vx, TrunkRate };
-// Throws std::invalid_argument for an unknown name.
-SettlingSignal settlingSignalFromName(const std::string& name);
-const char* settlingSignalName(SettlingSignal s);
 
 // NaN when the signal has not settled by the last apex; 0 when the initial
 // deviation is zero.
@@ -32,20 +28,7 @@ double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal
 
 // hops, t_end, final_apex.{y,phi,vx,phidot}, max_trunk_deviation,
 // settling_time.{trunk_angle,vx,trunk_rate} (5 %), mean_hop_period,
-// steps_per_hop.
+// steps_per_hop: every name of metricNames() (analysis/metric_names.h).
 Metrics computeMetrics(const RunResult& result);
-
-// The metric names computeMetrics() provides, for validating <expect>.
-const std::vector<std::string>& metricNames();
-
-// Metrics of the analyses (<analysis>): lambda_max from <stability/>,
-// dvx_max, dphi_max, dphidot_max from <robustness/>.
-const std::vector<std::string>& stabilityMetricNames();
-const std::vector<std::string>& robustnessMetricNames();
-// vpp.r_vpp and vpp.rms_miss from <vpp_estimate/> ([P2] App. B).
-const std::vector<std::string>& vppEstimateMetricNames();
-// Run metrics followed by the analysis metrics: every name <expect> and
-// <sweep metrics> accept.
-const std::vector<std::string>& allMetricNames();
 
 }  // namespace vppsim

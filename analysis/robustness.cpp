@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace vppsim {
 namespace {
@@ -165,15 +166,16 @@ long long bisectionProbes(double width, double tolerance) {
 
 }  // namespace
 
+// The one name table of ProbeVerdict.
+constexpr std::pair<ProbeVerdict, const char*> kProbeVerdictNames[] = {
+    {ProbeVerdict::Converged, "converged"},
+    {ProbeVerdict::TooSlow, "too_slow"},
+    {ProbeVerdict::Failed, "failed"},
+};
+
 const char* probeVerdictName(ProbeVerdict v) {
-  switch (v) {
-    case ProbeVerdict::Converged:
-      return "converged";
-    case ProbeVerdict::TooSlow:
-      return "too_slow";
-    case ProbeVerdict::Failed:
-      return "failed";
-  }
+  for (const auto& [verdict, name] : kProbeVerdictNames)
+    if (verdict == v) return name;
   return "?";
 }
 

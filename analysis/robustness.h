@@ -82,21 +82,31 @@ struct ComponentLabel {
   double scale = 1;
 };
 
+// Definition 1's defaults, shared by ProbeSpec and RobustnessSettings (and
+// through RobustnessSettings by the <robustness> attributes): 100 hops as in
+// [P1], then a hold of 20 hops, settled within 1 % of the region, and the
+// linearised stop inside half of it.
+inline constexpr int kDefaultHorizon = 100;
+inline constexpr int kDefaultHoldHops = 20;
+inline constexpr double kDefaultSettledFraction = 0.01;
+inline constexpr double kDefaultLinearMargin = 0.5;
+
 // One perturbed start: fixed point + perturbation in one component, iterated hop by hop.
 struct ProbeSpec {
   Eigen::VectorXd fixed_point;
   int component = 0;               // index of the perturbed component
   double perturbation = 0;         // added to fixed_point[component]
   Eigen::VectorXd half_widths;     // region |S_i - S*_i| < half_widths[i]; +inf = unconstrained
-  int horizon = 100;               // Definition 1: inside within this many hops...
-  int hold_hops = 20;              // ...and still inside for this many more hops, unless settled
-  double settled_fraction = 0.01;  // inside settled_fraction * half_widths: settled, stop as converged
+  int horizon = kDefaultHorizon;    // Definition 1: inside within this many hops...
+  int hold_hops = kDefaultHoldHops;  // ...and still inside for this many more hops, unless settled
+  // inside settled_fraction * half_widths: settled, stop as converged
+  double settled_fraction = kDefaultSettledFraction;
   // The map's Jacobian at fixed_point (empty: not known). With it, a state
   // inside linear_margin * the region whose linearised continuation
   // S* + J^j (S_k - S*) stays inside linear_margin * the region for every
   // remaining hop up to horizon + hold_hops is settled as well (see above).
   Eigen::MatrixXd jacobian;
-  double linear_margin = 0.5;          // in (0, 1]; 0 disables the linearised stop
+  double linear_margin = kDefaultLinearMargin;  // in (0, 1]; 0 disables the linearised stop
   std::vector<ComponentLabel> labels;  // optional, one per component; empty: "S[i]", SI
 };
 
@@ -195,13 +205,16 @@ struct RobustnessSettings {
   double y = 0.005;           // m
   double phi = 2 * kDeg;      // rad
   double phidot = 10 * kDeg;  // rad/s
-  int horizon = 100;
-  int hold_hops = 20;
-  double settled_fraction = 0.01;
+  int horizon = kDefaultHorizon;
+  int hold_hops = kDefaultHoldHops;
+  double settled_fraction = kDefaultSettledFraction;
   // The apex map's Jacobian at the fixed point, for the linearised settled
   // test of ProbeSpec (empty: that test is off); linear_margin as there.
   Eigen::MatrixXd jacobian;
-  double linear_margin = 0.5;
+  double linear_margin = kDefaultLinearMargin;
+  // Integration accuracy of the probes' apex map: the default of
+  // <robustness accuracy>, which the study passes to the map it builds.
+  double accuracy = 1e-8;
   double phi_reduction = 0.1;                 // Delta phi_max: reduce to below Delta phi_0 / 10
   double phidot_final = 5 * kDeg;             // Delta phidot_max: reduce to below 5 deg/s (rad/s)
   SearchSettings vx_search{6.0, 0.25, 0.01};  // m/s

@@ -34,39 +34,21 @@ constexpr XtslipTable kXtslip{54.0, 10.6, 0.33, 26.0, 2.76, 0.45};
 }  // namespace
 
 const char* unitSymbol(Unit unit) {
-  switch (unit) {
-    case Unit::None:
-      return "1";
-    case Unit::Meter:
-      return "m";
-    case Unit::Kilogram:
-      return "kg";
-    case Unit::KilogramMeter2:
-      return "kg m^2";
-    case Unit::NewtonPerMeter:
-      return "N/m";
-    case Unit::MeterPerSecond2:
-      return "m/s^2";
-    case Unit::MeterPerSecond:
-      return "m/s";
-    case Unit::Radian:
-      return "rad";
-    case Unit::RadianPerSecond:
-      return "rad/s";
-    case Unit::Second:
-      return "s";
-    case Unit::NewtonMeter:
-      return "N m";
-    case Unit::NewtonMeterPerRadian:
-      return "N m/rad";
-    case Unit::NewtonMeterSecondPerRadian:
-      return "N m s/rad";
-    case Unit::Newton:
-      return "N";
-    case Unit::Count:
-      return "count";
-  }
+  for (const UnitInfo& info : kUnits)
+    if (info.unit == unit) return info.symbol;
   return "?";
+}
+
+std::optional<Unit> unitFromSymbol(const std::string& symbol) {
+  for (const UnitInfo& info : kUnits)
+    if (symbol == info.symbol) return info.unit;
+  return std::nullopt;
+}
+
+std::string unitWrittenAs(Unit unit) {
+  for (const UnitInfo& info : kUnits)
+    if (info.unit == unit && *info.written_as != '\0') return info.written_as;
+  return std::string("a plain number in SI units (") + unitSymbol(unit) + ")";
 }
 
 bool ParamSpec::required() const { return !list && !optional && std::isnan(default_value); }
@@ -113,13 +95,21 @@ double stiffnessFromRelative(double relative_stiffness, const ModelParams& p) {
 }
 
 const char* modelTypeName(ModelType type) {
-  switch (type) {
-    case ModelType::Tslip:
-      return "tslip";
-    case ModelType::Xtslip:
-      return "xtslip";
-  }
+  for (const auto& [t, name] : kModelTypeNames)
+    if (t == type) return name;
   return "?";
+}
+
+std::optional<ModelType> modelTypeFromName(const std::string& name) {
+  for (const auto& [t, type_name] : kModelTypeNames)
+    if (name == type_name) return t;
+  return std::nullopt;
+}
+
+std::vector<std::string> modelTypeNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kModelTypeNames) names.push_back(entry.second);
+  return names;
 }
 
 ModelParams defaultTslipParams() {

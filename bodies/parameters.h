@@ -13,7 +13,9 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bodies/signals.h"
@@ -37,10 +39,46 @@ enum class Unit {
   NewtonMeterPerRadian,
   NewtonMeterSecondPerRadian,
   Newton,
+  PerSecond2,  // a stiffness per unit inertia, e.g. a PD gain on an angle (1/s^2)
+  PerSecond,   // a damping per unit inertia, e.g. a PD gain on a rate (1/s)
   Count
 };
 
+// One row of the unit table: the symbol printed in ranges, `vppsim list` and
+// the reference, and how a value is written, for messages ("" for the usual
+// "a plain number in SI units (<symbol>)").
+struct UnitInfo {
+  Unit unit;
+  const char* symbol;
+  const char* written_as;
+};
+
+// The one table of Unit, in declaration order.
+inline constexpr UnitInfo kUnits[] = {
+    {Unit::None, "1", "a plain number"},
+    {Unit::Meter, "m", ""},
+    {Unit::Kilogram, "kg", ""},
+    {Unit::KilogramMeter2, "kg m^2", ""},
+    {Unit::NewtonPerMeter, "N/m", ""},
+    {Unit::MeterPerSecond2, "m/s^2", ""},
+    {Unit::MeterPerSecond, "m/s", ""},
+    {Unit::Radian, "rad", "a number in rad, or in degrees with suffix deg (e.g. 110deg)"},
+    {Unit::RadianPerSecond, "rad/s", "a number in rad/s, or in degrees with suffix deg/s (e.g. 50deg/s)"},
+    {Unit::Second, "s", ""},
+    {Unit::NewtonMeter, "N m", ""},
+    {Unit::NewtonMeterPerRadian, "N m/rad", ""},
+    {Unit::NewtonMeterSecondPerRadian, "N m s/rad", ""},
+    {Unit::Newton, "N", ""},
+    {Unit::PerSecond2, "1/s^2", ""},
+    {Unit::PerSecond, "1/s", ""},
+    {Unit::Count, "count", "an integer"},
+};
+
 const char* unitSymbol(Unit unit);
+// The unit with this symbol, or nothing.
+std::optional<Unit> unitFromSymbol(const std::string& symbol);
+// How a value in this unit is written: "a plain number in SI units (m/s)".
+std::string unitWrittenAs(Unit unit);
 
 // Whether an end of a range belongs to it.
 enum class Bound : bool { Open, Closed };
@@ -127,8 +165,16 @@ struct ModelParams {
   double relativeStiffness() const;
 };
 
-// Scenario names "tslip", "xtslip".
+// The one name table of ModelType: the scenario names of <model type>.
+inline constexpr std::pair<ModelType, const char*> kModelTypeNames[] = {
+    {ModelType::Tslip, "tslip"},
+    {ModelType::Xtslip, "xtslip"},
+};
 const char* modelTypeName(ModelType type);
+// The model type of this name, or nothing.
+std::optional<ModelType> modelTypeFromName(const std::string& name);
+// Every name, in table order.
+std::vector<std::string> modelTypeNames();
 
 // TSLIP defaults with k~ = 20 ([P1] 3.1.1: "we choose the intermediate value").
 ModelParams defaultTslipParams();

@@ -73,9 +73,9 @@ std::vector<LawEntry> hipTorqueLaws() {
   LawEntry hzd =
       entry("hzd", "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3", Hzd::kSensors);
   hzd.params = {
-      {"kp", Unit::None, 400.0, Range::closed(0.0, 1e6),
+      {"kp", Unit::PerSecond2, 400.0, Range::closed(0.0, 1e6),
        "stiffness of the trunk-angle error dynamics (1/s^2); ours, [P1] gives none"},
-      {"kd", Unit::None, 40.0, Range::closed(0.0, 1e4),
+      {"kd", Unit::PerSecond, 40.0, Range::closed(0.0, 1e4),
        "damping of the trunk-angle error dynamics (1/s); ours, [P1] gives none"},
       {"phi_ref", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
        "desired trunk angle phi_ref, counter-clockwise from +x; 90deg is upright"},

@@ -74,9 +74,9 @@ std::vector<Section> gatherSections() {
     }
     sections.push_back(s);
   }
-  for (ModelType type : {ModelType::Tslip, ModelType::Xtslip}) {
+  for (const auto& [type, type_name] : kModelTypeNames) {
     Section s;
-    s.title = std::string("<model type=\"") + modelTypeName(type) + "\">";
+    s.title = std::string("<model type=\"") + type_name + "\">";
     s.note = type == ModelType::Tslip ? "Defaults: [P1] Table 1, TSLIP column, with k~ = 20"
                                       : "Defaults: [P1] Table 1, XTSLIP column, with k~ = 20";
     if (type == ModelType::Xtslip) s.tables.push_back({"model", "", false, {}, {legMassRatioSpec()}});

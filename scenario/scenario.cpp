@@ -6,12 +6,13 @@
 // "--set path@attr=value" for text an override put into the document.
 #include "scenario/scenario.h"
 
-#include "analysis/metrics.h"
+#include "analysis/metric_names.h"
 #include "analysis/robustness.h"
-#include "scenario/text_rules.h"
-#include "bodies/legged_model.h"
-#include "controllers/vpp_adaptation.h"
+#include "bodies/apex_layout.h"
 #include "bodies/units.h"
+#include "controllers/vpp_adaptation.h"
+#include "events/outcome.h"
+#include "scenario/text_rules.h"
 
 #include <tinyxml2.h>
 
@@ -65,6 +66,11 @@ struct TextSpec {
   std::vector<std::string> choices;
 };
 
+// A true/false attribute whose default is the settings struct's.
+TextSpec flagSpec(const char* name, bool default_value) {
+  return {name, false, default_value ? "true" : "false", {"true", "false"}};
+}
+
 // The <apex> attributes: TSLIP [y, phi, xdot, phidot], XTSLIP adds the leg
 // angle and rate ([P1] eq. 1).
 const std::vector<ParamSpec>& apexSpecs(ModelType type) {
@@ -102,7 +108,7 @@ const TextSpec& integratorSpec() {
 
 const std::vector<ParamSpec>& outputSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"trajectory_interval", Unit::Second, 0.005, Range::closed(0.0, 10.0),
+      {"trajectory_interval", Unit::Second, OutputOptions{}.trajectory_interval, Range::closed(0.0, 10.0),
        "time between trajectory.csv rows; 0: no trajectory"},
   };
   return specs;
@@ -110,7 +116,7 @@ const std::vector<ParamSpec>& outputSpecs() {
 
 const std::vector<ParamSpec>& analysisSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"accuracy", Unit::None, 1e-10, Range::closed(kFinestAccuracy, 1e-4),
+      {"accuracy", Unit::None, AnalysisOptions{}.accuracy, Range::closed(kFinestAccuracy, 1e-4),
        "integration accuracy of the apex map in the analyses"},
   };
   return specs;
@@ -145,7 +151,7 @@ const std::vector<ParamSpec>& stabilitySpecs() {
 
 const std::vector<ParamSpec>& sweepSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"threads", Unit::Count, 0, Range::closed(0, 1024), "worker threads; 0: every core"},
+      {"threads", Unit::Count, static_cast<double>(SweepOptions{}.threads), Range::closed(0, 1024), "worker threads; 0: every core"},
   };
   return specs;
 }
@@ -170,11 +176,11 @@ const std::vector<ExpectSchema>& expectSchemas() {
       {"less", {than}, {metric, variant, at}},
       {"greater", {than}, {metric, variant, at}},
       {"settling_time",
-       {{"fraction", Unit::None, 0.05, Range::open(0.0, 1.0),
+       {{"fraction", Unit::None, Expectation{}.fraction, Range::open(0.0, 1.0),
          "settled: within this fraction of the initial deviation"},
         {"below", Unit::Second, kNoDefault, Range::open(0.0, kInf), "upper bound"},
-        {"above", Unit::Second, 0.0, Range::closedOpen(0.0, kInf), "lower bound, 0: none"}},
-       {{"signal", true, "", {"trunk_angle", "vx", "trunk_rate"}}, variant}},
+        {"above", Unit::Second, Expectation{}.above, Range::closedOpen(0.0, kInf), "lower bound, 0: none"}},
+       {{"signal", true, "", settlingSignalNames()}, variant}},
   };
   return schemas;
 }
@@ -221,21 +227,6 @@ std::optional<double> parsePlain(const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
-}
-
-std::string expectedForm(Unit unit) {
-  switch (unit) {
-    case Unit::Radian:
-      return "a number in rad, or in degrees with suffix deg (e.g. 110deg)";
-    case Unit::RadianPerSecond:
-      return "a number in rad/s, or in degrees with suffix deg/s (e.g. 50deg/s)";
-    case Unit::None:
-      return "a plain number";
-    case Unit::Count:
-      return "an integer";
-    default:
-      return std::string("a plain number in SI units (") + unitSymbol(unit) + ")";
-  }
 }
 
 bool isXmlName(const std::string& s) {
@@ -663,7 +654,7 @@ class Reader {
                  got +
                      ", but \"deg\" is allowed only on angles and angular rates; this value "
                      "is in " +
-                     unitSymbol(spec.unit) + ", write " + expectedForm(spec.unit));
+                     unitSymbol(spec.unit) + ", write " + unitWrittenAs(spec.unit));
       text.resize(text.size() - (deg_s ? 5 : 3));
       scale = kPi / 180.0;
     }
@@ -672,7 +663,7 @@ class Reader {
     const std::optional<double> plain = parsePlain(text);
     if (!plain)
       failAttr(e, spec.name,
-               "malformed number, " + got + "; expected " + expectedForm(spec.unit) +
+               "malformed number, " + got + "; expected " + unitWrittenAs(spec.unit) +
                    (spec.list ? ", or a list of them separated by blanks" : ""));
     const double value = *plain * scale;
     if (spec.unit == Unit::Count && value != std::floor(value))
@@ -751,10 +742,8 @@ class Reader {
     ModelParams p = defaultTslipParams();
     if (!e) return p;
     checkAttributes(e, {"type", "leg_mass_ratio"});
-    const char* xtslip = modelTypeName(ModelType::Xtslip);
-    const std::string type =
-        text(e, {"type", false, modelTypeName(ModelType::Tslip), {modelTypeName(ModelType::Tslip), xtslip}});
-    p = defaultParams(type == xtslip ? ModelType::Xtslip : ModelType::Tslip);
+    const std::string type = text(e, {"type", false, modelTypeName(ModelType::Tslip), modelTypeNames()});
+    p = defaultParams(*modelTypeFromName(type));
     if (e->Attribute("leg_mass_ratio")) {
       if (p.type != ModelType::Xtslip)
         failAttr(e, "leg_mass_ratio", "only for <model type=\"xtslip\">; the TSLIP leg is massless");
@@ -991,7 +980,7 @@ class Reader {
   }
 
   OutputOptions output(const XMLElement* e) const {
-    const Values v = read(e, outputSpecs(), {{"plots", false, "true", {"true", "false"}}});
+    const Values v = read(e, outputSpecs(), {flagSpec("plots", OutputOptions{}.plots)});
     return {v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true"};
   }
 
@@ -1044,7 +1033,7 @@ class Reader {
     if (!e) return o;
     checkAttributes(e, {"accuracy", "fixed_point", "refine"});
     o.accuracy = number(e, analysisSpecs()[0]).value_or(o.accuracy);
-    o.refine = text(e, {"refine", false, "true", {"true", "false"}}) == "true";
+    o.refine = text(e, flagSpec("refine", AnalysisOptions{}.refine)) == "true";
     const std::vector<ParamSpec> specs = apexComponentSpecs(type);
     if (const char* raw = e->Attribute("fixed_point")) {
       const std::vector<std::string> parts = words(raw);
@@ -1061,7 +1050,7 @@ class Reader {
       for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
       const Values v =
           read(st, stabilitySpecs(),
-               {{"hold", false, "", holdable}, {"exclude_neutral", false, "false", {"true", "false"}}});
+               {{"hold", false, "", holdable}, flagSpec("exclude_neutral", AnalysisOptions{}.exclude_neutral)});
       o.steps = v.numbers.list("steps");
       o.hold = v.texts.at("hold");
       o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
@@ -1072,8 +1061,10 @@ class Reader {
     }
     if (const XMLElement* ve = find(c, "vpp_estimate")) {
       static const std::vector<ParamSpec> specs = {
-          {"min_force", Unit::Newton, 50.0, Range::closed(0.0, 1e6), "GRFs weaker than this are left out"},
-          {"skip_hops", Unit::Count, 1, Range::closed(0, 1e6), "stances of the first hops left out"},
+          {"min_force", Unit::Newton, AnalysisOptions{}.vpp_min_force, Range::closed(0.0, 1e6),
+           "GRFs weaker than this are left out"},
+          {"skip_hops", Unit::Count, static_cast<double>(AnalysisOptions{}.vpp_skip_hops), Range::closed(0, 1e6),
+           "stances of the first hops left out"},
       };
       const ParamValues v = read(ve, specs).numbers;
       o.vpp_estimate = true;
@@ -1216,46 +1207,52 @@ class Reader {
 };
 }  // namespace
 
+// The defaults are those of RobustnessSettings, the owner of the
+// robustness settings ([P1] 2.5).
 const std::vector<ParamSpec>& robustnessSpecs() {
-  constexpr double deg = kPi / 180.0;
-  static const std::vector<ParamSpec> specs = {
-      {"horizon", Unit::Count, 100, Range::closed(1, 1e5),
-       "hops within which the state must enter the neighbourhood ([P1] Definition 1)"},
-      {"hold", Unit::Count, 20, Range::closed(0, 1e5),
-       "further hops it must stay there, unless settled earlier"},
-      {"settled_fraction", Unit::None, 0.01, Range::openClosed(0.0, 1.0),
-       "inside this fraction of the neighbourhood a probe counts as settled"},
-      {"linear_margin", Unit::None, 0.5, Range::closed(0.0, 1.0),
-       "settled also when it and its continuation by the Jacobian stay inside this fraction "
-       "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
-      {"accuracy", Unit::None, 1e-8, Range::closed(kFinestAccuracy, 1e-4), "integration accuracy of the probes"},
-      {"neighbourhood_vx", Unit::MeterPerSecond, 0.05, Range::openClosed(0.0, 10.0), "A_n: |vx| below"},
-      {"neighbourhood_y", Unit::Meter, 0.005, Range::openClosed(0.0, 10.0), "A_n: |y - y*| below"},
-      {"neighbourhood_phi", Unit::Radian, 2 * deg, Range::openClosed(0.0, kPi), "A_n: |phi - phi*| below"},
-      {"neighbourhood_phidot", Unit::RadianPerSecond, 10 * deg, Range::openClosed(0.0, 100.0),
-       "A_n: |phidot| below"},
-      {"phi_reduction", Unit::None, 0.1, Range::openClosed(0.0, 1.0),
-       "dphi_max: reduce the trunk deviation below this fraction of the initial one"},
-      {"phidot_final", Unit::RadianPerSecond, 5 * deg, Range::openClosed(0.0, 100.0),
-       "dphidot_max: reduce the trunk rate below this"},
-      {"vx_cap", Unit::MeterPerSecond, 6.0, Range::openClosed(0.0, 100.0), "largest vx perturbation tried"},
-      {"phi_cap", Unit::Radian, 90 * deg, Range::openClosed(0.0, kPi / 2),
-       "largest trunk-angle perturbation tried"},
-      {"phidot_cap", Unit::RadianPerSecond, 230 * deg, Range::openClosed(0.0, 100.0),
-       "largest trunk-rate perturbation tried"},
-      {"vx_step", Unit::MeterPerSecond, 0.25, Range::closed(kFinestRobustnessStep, 100.0),
-       "coarse scan step of vx"},
-      {"phi_step", Unit::Radian, 5 * deg, Range::closed(kFinestRobustnessStep, kPi / 2),
-       "coarse scan step of phi"},
-      {"phidot_step", Unit::RadianPerSecond, 10 * deg, Range::closed(kFinestRobustnessStep, 100.0),
-       "coarse scan step of phidot"},
-      {"vx_tolerance", Unit::MeterPerSecond, 0.01, Range::closed(kFinestRobustnessTolerance, 100.0),
-       "bisection resolution of vx"},
-      {"phi_tolerance", Unit::Radian, 0.5 * deg, Range::closed(kFinestRobustnessTolerance, kPi / 2),
-       "bisection resolution of phi"},
-      {"phidot_tolerance", Unit::RadianPerSecond, 1 * deg, Range::closed(kFinestRobustnessTolerance, 100.0),
-       "bisection resolution of phidot"},
-  };
+  static const std::vector<ParamSpec> specs = [] {
+    const RobustnessSettings d;
+    return std::vector<ParamSpec>{
+        {"horizon", Unit::Count, static_cast<double>(d.horizon), Range::closed(1, 1e5),
+         "hops within which the state must enter the neighbourhood ([P1] Definition 1)"},
+        {"hold", Unit::Count, static_cast<double>(d.hold_hops), Range::closed(0, 1e5),
+         "further hops it must stay there, unless settled earlier"},
+        {"settled_fraction", Unit::None, d.settled_fraction, Range::openClosed(0.0, 1.0),
+         "inside this fraction of the neighbourhood a probe counts as settled"},
+        {"linear_margin", Unit::None, d.linear_margin, Range::closed(0.0, 1.0),
+         "settled also when it and its continuation by the Jacobian stay inside this fraction "
+         "of the neighbourhood until the end of the hold (needs <stability/>); 0: off"},
+        {"accuracy", Unit::None, d.accuracy, Range::closed(kFinestAccuracy, 1e-4),
+         "integration accuracy of the probes"},
+        {"neighbourhood_vx", Unit::MeterPerSecond, d.vx, Range::openClosed(0.0, 10.0), "A_n: |vx| below"},
+        {"neighbourhood_y", Unit::Meter, d.y, Range::openClosed(0.0, 10.0), "A_n: |y - y*| below"},
+        {"neighbourhood_phi", Unit::Radian, d.phi, Range::openClosed(0.0, kPi), "A_n: |phi - phi*| below"},
+        {"neighbourhood_phidot", Unit::RadianPerSecond, d.phidot, Range::openClosed(0.0, 100.0),
+         "A_n: |phidot| below"},
+        {"phi_reduction", Unit::None, d.phi_reduction, Range::openClosed(0.0, 1.0),
+         "dphi_max: reduce the trunk deviation below this fraction of the initial one"},
+        {"phidot_final", Unit::RadianPerSecond, d.phidot_final, Range::openClosed(0.0, 100.0),
+         "dphidot_max: reduce the trunk rate below this"},
+        {"vx_cap", Unit::MeterPerSecond, d.vx_search.cap, Range::openClosed(0.0, 100.0),
+         "largest vx perturbation tried"},
+        {"phi_cap", Unit::Radian, d.phi_search.cap, Range::openClosed(0.0, kPi / 2),
+         "largest trunk-angle perturbation tried"},
+        {"phidot_cap", Unit::RadianPerSecond, d.phidot_search.cap, Range::openClosed(0.0, 100.0),
+         "largest trunk-rate perturbation tried"},
+        {"vx_step", Unit::MeterPerSecond, d.vx_search.scan_step, Range::closed(kFinestRobustnessStep, 100.0),
+         "coarse scan step of vx"},
+        {"phi_step", Unit::Radian, d.phi_search.scan_step, Range::closed(kFinestRobustnessStep, kPi / 2),
+         "coarse scan step of phi"},
+        {"phidot_step", Unit::RadianPerSecond, d.phidot_search.scan_step,
+         Range::closed(kFinestRobustnessStep, 100.0), "coarse scan step of phidot"},
+        {"vx_tolerance", Unit::MeterPerSecond, d.vx_search.tolerance,
+         Range::closed(kFinestRobustnessTolerance, 100.0), "bisection resolution of vx"},
+        {"phi_tolerance", Unit::Radian, d.phi_search.tolerance,
+         Range::closed(kFinestRobustnessTolerance, kPi / 2), "bisection resolution of phi"},
+        {"phidot_tolerance", Unit::RadianPerSecond, d.phidot_search.tolerance,
+         Range::closed(kFinestRobustnessTolerance, 100.0), "bisection resolution of phidot"},
+    };
+  }();
   return specs;
 }
 

@@ -520,7 +520,7 @@ TEST(ScenarioCompare, ErrorsNameTheVariantsLines) {
   EXPECT_EQ(replaced("value=\"0.25\"", "value=\"1.5\""),
             "t.xml:10: <set path=\"control/leg_placement/vbla@mu\" value=\"1.5\">: <vbla> mu: must be "
             "in [0, 1], got 1.5");
-  EXPECT_EQ(replaced("kp=\"100\"", "kp=\"-1\""), "t.xml:13: <hzd> kp: must be in [0, 1000000], got -1");
+  EXPECT_EQ(replaced("kp=\"100\"", "kp=\"-1\""), "t.xml:13: <hzd> kp: must be in [0, 1000000] 1/s^2, got -1");
   EXPECT_EQ(replaced("path=\"control/leg_placement/vbla@mu\"", "path=\"control/leg_placement/vbla\""),
             "t.xml:10: <set> path: got \"control/leg_placement/vbla\"; expected path@attribute, e.g. "
             "control/leg_placement/vbla@mu");
