@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/output_files.h"
 #include "output/output_folder.h"
 #include "output/results.h"
 #include "scenario/text_rules.h"
@@ -114,7 +115,7 @@ std::string scenarioName(const nlohmann::json& summary, const fs::path& file) {
 // both real folders, not symlinks, so that the GIF stays inside dir.
 fs::path checkedVariantFolder(const fs::path& dir, const nlohmann::json& folder, const fs::path& file) {
   const std::string f = folder.is_string() ? folder.get<std::string>() : std::string();
-  const std::string prefix = "variants/";
+  const std::string prefix = std::string(files::kVariants) + "/";
   const std::string rest = f.rfind(prefix, 0) == 0 ? f.substr(prefix.size()) : std::string();
   const bool well_formed =
       !rest.empty() && rest.size() <= 120 && std::all_of(rest.begin(), rest.end(), [](char c) {
@@ -123,7 +124,7 @@ fs::path checkedVariantFolder(const fs::path& dir, const nlohmann::json& folder,
   if (!well_formed)
     throw std::invalid_argument(file.string() + ": variant folder \"" + quotedForMessage(f) +
                                 "\" is not variants/<k>-<name>");
-  for (const fs::path& p : {dir / "variants", dir / f})
+  for (const fs::path& p : {dir / files::kVariants, dir / f})
     if (!fs::is_directory(fs::symlink_status(p)))
       throw std::invalid_argument(p.string() + ": not a folder (a symlink is not followed)");
   return dir / f;
@@ -139,8 +140,8 @@ const nlohmann::json* findVariant(const nlohmann::json& summary, const std::stri
 AnimationSource sourceOfRun(const nlohmann::json& run, const fs::path& summary_file, const fs::path& run_dir,
                             const std::string& title) {
   AnimationSource s;
-  s.trajectory_path = (run_dir / "trajectory.csv").string();
-  s.gif_path = (run_dir / "animation.gif").string();
+  s.trajectory_path = (run_dir / files::kTrajectory).string();
+  s.gif_path = (run_dir / files::kAnimation).string();
   s.title = title;
   s.body = bodyOf(run, summary_file);
   return s;
@@ -297,7 +298,7 @@ AnimationSource findAnimationSource(const std::string& dir) {
   fs::path d = fs::path(dir).lexically_normal();
   if (d.filename().empty()) d = d.parent_path();
   if (!fs::is_directory(d)) throw std::invalid_argument(dir + ": no such folder");
-  const fs::path summary_file = d / "summary.json";
+  const fs::path summary_file = d / files::kSummary;
   if (fs::exists(summary_file)) {
     const nlohmann::json summary = readJson(summary_file);
     const std::string name = scenarioName(summary, summary_file);
@@ -320,10 +321,10 @@ AnimationSource findAnimationSource(const std::string& dir) {
   }
   // A variant folder: its parameters are in the comparison's summary.json.
   const fs::path compare_dir = d.parent_path().parent_path();
-  const fs::path compare_summary = (compare_dir.empty() ? fs::path(".") : compare_dir) / "summary.json";
-  if (d.parent_path().filename() == "variants" && fs::exists(compare_summary)) {
+  const fs::path compare_summary = (compare_dir.empty() ? fs::path(".") : compare_dir) / files::kSummary;
+  if (d.parent_path().filename() == files::kVariants && fs::exists(compare_summary)) {
     const nlohmann::json summary = readJson(compare_summary);
-    const std::string folder = "variants/" + d.filename().string();
+    const std::string folder = std::string(files::kVariants) + "/" + d.filename().string();
     const nlohmann::json* variant = summary.contains("variants") ? findVariant(summary, folder) : nullptr;
     if (!variant)
       throw std::invalid_argument(compare_summary.string() + ": no variant with folder " + folder);
@@ -414,7 +415,7 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   const std::string name = gif.filename().string();
   OutputFolder output = OutputFolder::claim(folder.string(), false, OutputFolder::Kind::Addition);
   const std::string script = animationScript(frames, source, options, plan, plotTemporary(name));
-  const std::string problem = runGnuplot(output.staging(), "animation.gp", script, {name}, folder.string());
+  const std::string problem = runGnuplot(output.staging(), files::kAnimationScript, script, {name}, folder.string());
   if (!problem.empty()) throw std::runtime_error(problem);
   output.commit();
 

@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "output/output_files.h"
 #include "scenario/scenario.h"  // ScenarioError
 
 namespace vppsim {
@@ -32,13 +33,6 @@ constexpr const char* kStagingPrefix = ".vppsim-staging-";
 constexpr std::size_t kMaxManifestBytes = 64 * 1024;
 // NewFileWriter's buffer: what a streamed file holds in memory at most.
 constexpr std::size_t kWriteBuffer = 1 << 20;
-
-// The fixed names vppsim writes at the top of an output folder.
-const char* const kResultEntries[] = {
-    "summary.json",         "apex.csv",       "events.csv",        "trajectory.csv",
-    "compare.csv",          "sweep.csv",      "variants",          "plots.gp",
-    "animation.gif",        "animation.gp",   "time_response.png", "apex_sequence.png",
-    "hip_torque_angle.png", "gait_cycle.png", "grf_vpp.png",       "gnuplot.log"};
 
 // The staging folders of this process, removed on SIGINT / SIGTERM, and
 // the mutex held while an entry is created in a staging folder or a
@@ -106,7 +100,7 @@ void removeQuietly(const std::string& path) {
 }  // namespace
 
 bool isResultEntryName(const std::string& name) {
-  for (const char* entry : kResultEntries)
+  for (const std::string& entry : resultEntries())
     if (name == entry) return true;
   // A map's files: sweep_<metric>.png, sweep_grid_<metric>.dat, sweep_line_<metric>.dat,
   // sweep_plots.gp; <metric> is letters, digits and '_' (output/sweep_output.cpp).

@@ -1,34 +1,26 @@
-// Result files of a run (DESIGN.md, "Outputs"; columns in
-// docs/conventions.md): summary.json, apex.csv, events.csv, trajectory.csv
-// and PNG plots. vppsim writes them into the staging folder of the output
-// folder (output/output_folder.h), each created new and never through a
-// symlink; the trajectory is streamed to its file while the run goes.
-// Numbers are written with 17 significant digits: the same run gives the
-// same bytes.
+// Result files of a run (docs/architecture.md, "Outputs"; columns in
+// docs/conventions.md and output/columns.h, file names in
+// output/output_files.h): summary.json, apex.csv, events.csv, trajectory.csv
+// and PNG plots, and the console summary. Implemented by role:
+// output/run_files.cpp (the files and the trajectory sinks), output/plots.cpp
+// (the gnuplot script and runner), output/summary_text.cpp (the summary). vppsim writes them into the staging
+// folder of the output folder (output/output_folder.h), each created new and never through a symlink; the
+// trajectory is streamed to its file while the run goes. Numbers are written with 17 significant digits: the
+// same run gives the same bytes.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "study/sweep_types.h"
 #include "output/output_folder.h"
 #include "scenario/scenario.h"
+#include "scenario/text_rules.h"  // formatNumber
+#include "study/expectations.h"
 #include "study/study.h"
+#include "study/sweep_types.h"
 
 namespace vppsim {
-
-struct ExpectationResult {
-  bool passed = false;
-  std::string description;  // "final_apex.y = 1.1250003 near 1.125 +- 0.001"
-};
-
-// Checks every <expect> of the scenario against its runs (one, or one per
-// <compare> variant, chosen by the expectation's variant attribute).
-std::vector<ExpectationResult> evaluateExpectations(const Scenario& scenario,
-                                                    const std::vector<StudyRun>& runs);
-// Checks every <expect> of a <sweep> scenario against the grid points it names.
-std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& scenario, const SweepResult& sweep);
 
 // summary.json, apex.csv, events.csv, trajectory.csv for a plain scenario;
 // for a comparison, summary.json and compare.csv in dir and each variant's
@@ -56,10 +48,6 @@ std::string writePlots(const std::string& dir, const Scenario& scenario, const s
 // A few lines for a person: outcome, hops, final apex, settling times and
 // the analyses; a table for a comparison.
 std::string summaryText(const Scenario& scenario, const std::vector<StudyRun>& runs);
-
-// A number as the result files write it: 17 significant digits (the same
-// run gives the same bytes), "nan", "inf", "-inf".
-std::string formatNumber(double v);
 
 // trajectory.csv written row by row while the run goes, through a bounded
 // buffer (NewFileWriter, output/output_folder.h): the file is created new at the

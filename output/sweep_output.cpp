@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "output/output_files.h"
 #include "output/output_folder.h"
 #include "output/results.h"
 #include "bodies/units.h"
@@ -187,7 +188,7 @@ std::string sweepCsv(const SweepResult& r) {
 void writeSweepCsv(const std::string& dir, const SweepResult& r) {
   const std::string text = sweepCsv(r);
   createFolder(dir);
-  writeFileAtomically((std::filesystem::path(dir) / "sweep.csv").string(), text);
+  writeFileAtomically((std::filesystem::path(dir) / files::kSweep).string(), text);
 }
 
 std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const std::string& shown_dir) {
@@ -224,7 +225,7 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const 
   }
   const std::string note = skipped.empty() ? "" : "no plot for " + skipped + ": no point has a value";
   if (script.empty()) return note;
-  const std::string problem = runGnuplot(dir, "sweep_plots.gp", script, outputs, shown_dir);
+  const std::string problem = runGnuplot(dir, files::kSweepPlotScript, script, outputs, shown_dir);
   return problem.empty() ? note : problem;
 }
 

@@ -1,6 +1,8 @@
-// Name and free-text rules, message quoting (scenario/text_rules.h).
+// Name and free-text rules, message quoting and the number format of the
+// result files (scenario/text_rules.h).
 #include "scenario/text_rules.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace vppsim {
@@ -97,6 +99,14 @@ std::string quotedForMessage(const std::string& text) {
   }
   if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
   return out;
+}
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 }  // namespace vppsim

@@ -32,4 +32,9 @@ bool isValidUtf8(const std::string& text);
 // when it was cut. Not quoted: the caller adds quotes.
 std::string quotedForMessage(const std::string& text);
 
+// A number as the result files and the expectation reports write it: 17
+// significant digits (the same run gives the same bytes), "nan", "inf",
+// "-inf".
+std::string formatNumber(double v);
+
 }  // namespace vppsim

@@ -1,0 +1,137 @@
+// The console summary of a run or a comparison (output/results.h
+// summaryText): outcome, hops, first and last apex, settling times and the
+// analyses, a few lines per run.
+#include "output/results.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "bodies/units.h"
+#include "scenario/text_rules.h"
+
+namespace vppsim {
+namespace {
+
+std::string num(double v) { return formatNumber(v); }
+
+// An apex vector with its component names and units, angles in degrees.
+std::string apexText(const std::vector<std::string>& names, const Eigen::VectorXd& x) {
+  std::ostringstream os;
+  for (std::size_t i = 0; i < names.size() && static_cast<Eigen::Index>(i) < x.size(); ++i) {
+    const std::string& n = names[i];
+    const bool angle = n == "phi" || n == "phi_leg", rate = n == "phidot" || n == "phi_leg_rate";
+    const double v = x[static_cast<Eigen::Index>(i)] * (angle || rate ? 180 / kPi : 1.0);
+    char part[80];
+    std::snprintf(part, sizeof part, "%s%s %.6g %s", i ? ", " : "", n.c_str(), v,
+                  angle      ? "deg"
+                  : rate     ? "deg/s"
+                  : n == "y" ? "m"
+                             : "m/s");
+    os << part;
+  }
+  return os.str();
+}
+
+std::string settleText(const Metrics& m, const char* name) {
+  const double t = m.at(std::string("settling_time.") + name);
+  return std::isfinite(t) ? num(std::round(t * 1000) / 1000) + " s" : std::string("not settled");
+}
+
+// The gain of a successful LQR design and the closed loop's lambda_max.
+void lqrText(std::ostringstream& os, const LqrDesign& lqr) {
+  const Eigen::MatrixXd& K = lqr.lqr.K;
+  os << "lqr       K = [";
+  for (Eigen::Index i = 0; i < K.cols(); ++i) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", K(0, i));
+    os << (i ? ", " : "") << value;
+  }
+  std::string states;
+  for (const auto& n : lqr.state_names) states += (states.empty() ? "" : ", ") + n;
+  char tail[120];
+  std::snprintf(tail, sizeof tail, "] on [%s], closed-loop lambda_max %.4f\n", states.c_str(),
+                lqr.lqr.closed_loop.lambda_max);
+  os << tail;
+}
+
+// Hops, the first and last apex and the settling times of a simulated run.
+void simulationText(std::ostringstream& os, const StudyRun& run) {
+  const Metrics& m = run.metrics;
+  const RunResult& r = run.run;
+  os << "hops      " << static_cast<int>(m.at("hops")) << " in " << r.t_end << " s, " << m.at("steps_per_hop")
+     << " integration steps per hop\n";
+  if (!r.apexes.empty()) {
+    const ApexState& a = r.apexes.front().state;
+    const ApexState& f = r.apexes.back().state;
+    os << "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
+    char line[160];
+    std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y, a.phi * 180 / kPi,
+                  a.vx, a.phidot * 180 / kPi);
+    os << line;
+    std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y, f.phi * 180 / kPi,
+                  f.vx, f.phidot * 180 / kPi);
+    os << line;
+  }
+  os << "settling  (5 % of the initial deviation, at apexes) trunk angle " << settleText(m, "trunk_angle")
+     << ", vx " << settleText(m, "vx") << ", trunk rate " << settleText(m, "trunk_rate") << "\n";
+}
+
+// The results of the analyses the scenario asked for.
+void analysesText(std::ostringstream& os, const StudyRun& run) {
+  if (run.stability) {
+    if (run.stability->ok)
+      os << "stability lambda_max " << num(run.stability->eigen.lambda_max) << " ("
+         << (run.stability->eigen.lambda_max < 1 ? "asymptotically stable" : "not asymptotically stable")
+         << "), fixed point residual " << num(run.stability->residual) << "\n"
+         << "          at S* = " << apexText(run.stability->components, run.stability->fixed_point) << "\n";
+    else
+      os << "stability failed: " << run.stability->failure << "\n";
+  }
+  if (run.vpp_estimate) {
+    const VppEstimate& v = *run.vpp_estimate;
+    char line[220];
+    if (v.ok)
+      std::snprintf(line, sizeof line,
+                    "vpp       r_VPP %.4f m (along the trunk %.4f m, across %.4f m), GRF lines miss it "
+                    "by %.2g m RMS, %.2g m at most, %zu samples\n",
+                    v.r_vpp, v.along, v.across, v.rms_miss, v.max_miss, v.samples);
+    else
+      std::snprintf(line, sizeof line, "vpp       no estimate: %s\n", v.failure.c_str());
+    os << line;
+  }
+  if (run.robustness) {
+    const RobustnessResult& r = *run.robustness;
+    char line[200];
+    std::snprintf(
+        line, sizeof line, "robust    dvx_max %.3g m/s%s, dphi_max %.3g deg%s, dphidot_max %.3g deg/s%s\n",
+        r.dvx.limit, r.dvx.capped ? " (cap)" : "", r.dphi.limit * 180 / kPi, r.dphi.capped ? " (cap)" : "",
+        r.dphidot.limit * 180 / kPi, r.dphidot.capped ? " (cap)" : "");
+    os << line;
+  }
+}
+
+void runText(std::ostringstream& os, const StudyRun& run) {
+  os << "outcome   " << run.outcome() << (run.reason().empty() ? "" : " (" + run.reason() + ")") << "\n";
+  if (run.lqr && run.lqr->ok) lqrText(os, *run.lqr);
+  if (run.simulated) simulationText(os, run);
+  analysesText(os, run);
+}
+}  // namespace
+
+std::string summaryText(const Scenario& sc, const std::vector<StudyRun>& runs) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "scenario  " << sc.name << (sc.description.empty() ? "" : " — " + sc.description) << "\n";
+  if (sc.variants.empty()) {
+    runText(os, runs.front());
+    return os.str();
+  }
+  for (const StudyRun& run : runs) {
+    os << "\n[" << run.name << "]\n";
+    runText(os, run);
+  }
+  return os.str();
+}
+
+}  // namespace vppsim
