@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/columns.h"
 #include "output/output_files.h"
 #include "output/output_folder.h"
 #include "output/results.h"
@@ -205,6 +206,16 @@ AnimationSample sampleAt(const std::vector<AnimationSample>& samples, double t) 
   return out;
 }
 
+namespace {
+// The phase a trajectory.csv row names, by the phase names of bodies/signals.h.
+Phase phaseOf(const std::string& name, const std::string& where) {
+  for (Phase phase :
+       {Phase::FlightAscent, Phase::FlightDescent, Phase::StanceCompression, Phase::StanceDecompression})
+    if (name == phaseName(phase)) return phase;
+  throw std::invalid_argument(where + "phase: unknown phase '" + quotedForMessage(name) + "'");
+}
+}  // namespace
+
 std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": not found (the output folder of `vppsim run` has it)");
@@ -213,7 +224,9 @@ std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
   const std::vector<std::string> header = splitCsv(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  // The names are those the writer's table declares (output/columns.h).
   const auto index = [&](const char* name) {
+    trajectoryColumnNumber(name);
     const auto it = column.find(name);
     if (it == column.end()) throw std::invalid_argument(path + ":1: no column '" + std::string(name) + "'");
     return it->second;
@@ -241,11 +254,7 @@ std::vector<AnimationSample> readTrajectoryCsv(const std::string& path) {
       return v;
     };
     AnimationSample s;
-    const std::string& p = cells[phase];
-    if (p == "stance_compression" || p == "stance_decompression")
-      s.stance = true;
-    else if (p != "flight_ascent" && p != "flight_descent")
-      throw std::invalid_argument(where + "phase: unknown phase '" + quotedForMessage(p) + "'");
+    s.stance = inStance(phaseOf(cells[phase], where));
     s.t = number(t);
     s.x = number(x);
     s.y = number(y);
@@ -415,7 +424,8 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   const std::string name = gif.filename().string();
   OutputFolder output = OutputFolder::claim(folder.string(), false, OutputFolder::Kind::Addition);
   const std::string script = animationScript(frames, source, options, plan, plotTemporary(name));
-  const std::string problem = runGnuplot(output.staging(), files::kAnimationScript, script, {name}, folder.string());
+  const std::string problem =
+      runGnuplot(output.staging(), files::kAnimationScript, script, {name}, folder.string());
   if (!problem.empty()) throw std::runtime_error(problem);
   output.commit();
 
