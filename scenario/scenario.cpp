@@ -1,4 +1,4 @@
-// Scenario XML reader (DESIGN.md "Scenario files"). tinyxml2 parses the file,
+// Scenario XML reader (docs/architecture.md, "Scenario files"). tinyxml2 parses the file,
 // the --set overrides are applied to the document, and only then is every
 // element and attribute checked against its declaration: the ParamSpec lists
 // of the model and the registered laws, and the tables below for the rest.
@@ -77,8 +77,7 @@ const std::vector<ParamSpec>& apexSpecs(ModelType type) {
   static const std::vector<ParamSpec> tslip = {
       {"height", Unit::Meter, 1.125, Range::openClosed(0.0, 100.0), "CoM height y at apex"},
       {"vx", Unit::MeterPerSecond, 0.0, Range::closed(-50.0, 50.0), "forward CoM speed at apex"},
-      {"trunk_angle", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
-       "trunk angle phi from +x, 90deg upright"},
+      {"trunk_angle", Unit::Radian, kPi / 2, Range::open(0.0, kPi), "trunk angle phi from +x, 90deg upright"},
       {"trunk_rate", Unit::RadianPerSecond, 0.0, Range::closed(-50.0, 50.0), "trunk angular rate at apex"},
   };
   static const std::vector<ParamSpec> xtslip = [] {
@@ -94,9 +93,11 @@ const std::vector<ParamSpec>& apexSpecs(ModelType type) {
 
 const std::vector<ParamSpec>& simulateSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"hops", Unit::Count, static_cast<double>(RunLimits{}.hops), Range::closed(1, 1e6), "apex-to-apex hops to simulate"},
+      {"hops", Unit::Count, static_cast<double>(RunLimits{}.hops), Range::closed(1, 1e6),
+       "apex-to-apex hops to simulate"},
       {"max_time", Unit::Second, RunLimits{}.max_time, Range::openClosed(0.0, 1e5), "simulated time limit"},
-      {"accuracy", Unit::None, RunLimits{}.accuracy, Range::closed(kFinestAccuracy, 1e-2), "relative integration accuracy"},
+      {"accuracy", Unit::None, RunLimits{}.accuracy, Range::closed(kFinestAccuracy, 1e-2),
+       "relative integration accuracy"},
   };
   return specs;
 }
@@ -151,7 +152,8 @@ const std::vector<ParamSpec>& stabilitySpecs() {
 
 const std::vector<ParamSpec>& sweepSpecs() {
   static const std::vector<ParamSpec> specs = {
-      {"threads", Unit::Count, static_cast<double>(SweepOptions{}.threads), Range::closed(0, 1024), "worker threads; 0: every core"},
+      {"threads", Unit::Count, static_cast<double>(SweepOptions{}.threads), Range::closed(0, 1024),
+       "worker threads; 0: every core"},
   };
   return specs;
 }
@@ -165,7 +167,8 @@ struct ExpectSchema {
 
 const std::vector<ExpectSchema>& expectSchemas() {
   static const TextSpec metric{"metric", true, "", allMetricNames()};
-  static const ParamSpec than{"than", Unit::None, kNoDefault, Range::open(-kInf, kInf),      "bound on the metric"};
+  static const ParamSpec than{"than", Unit::None, kNoDefault, Range::open(-kInf, kInf),
+                              "bound on the metric"};
   static const TextSpec variant{"variant", false, "", {}};
   static const TextSpec at{"at", false, "", {}};
   static const std::vector<ExpectSchema> schemas = {
@@ -816,33 +819,37 @@ class Reader {
       p.leg.mass = v.at("mass");
       p.leg.inertia = v.at("inertia");
       p.leg.hip_to_com = v.at("hip_to_com");
-      // The leg CoM lies on the leg, between hip and foot of the uncompressed
-      // leg: each of the two bounds the other's range.
-      if (!(p.leg.hip_to_com < p.leg.rest_length)) {
-        const auto spec = [&](const std::string& name) {
-          return *std::find_if(specs.begin(), specs.end(),
-                               [&](const ParamSpec& s) { return s.name == name; });
-        };
-        ParamSpec range = spec("hip_to_com");
-        std::string attr = "hip_to_com", bound = "below rest_length";
-        double value = p.leg.hip_to_com;
-        if (given.count("hip_to_com")) {
-          range.range.max = p.leg.rest_length;
-          range.range.max_bound = Bound::Open;
-        } else {
-          range = spec("rest_length");
-          range.range.min = p.leg.hip_to_com;
-          range.range.min_bound = Bound::Open;
-          attr = "rest_length";
-          bound = "above the leg's hip_to_com";
-          value = p.leg.rest_length;
-        }
-        failAttr(e, attr,
-                 "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
-      }
+      checkLegComOnLeg(e, p, specs, given);
     }
     p.leg.stiffness =
         given.count("stiffness") ? v.at("stiffness") : stiffnessFromRelative(v.at("relative_stiffness"), p);
+  }
+
+  // The leg CoM lies on the leg, between hip and foot of the uncompressed
+  // leg: each of the two bounds the other's range. The message names the
+  // attribute that was given (hip_to_com when both were).
+  void checkLegComOnLeg(const XMLElement* e, const ModelParams& p, const std::vector<ParamSpec>& specs,
+                        const std::set<std::string>& given) const {
+    if (p.leg.hip_to_com < p.leg.rest_length) return;
+    const auto spec = [&](const std::string& name) {
+      return *std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    };
+    ParamSpec range = spec("hip_to_com");
+    std::string attr = "hip_to_com", bound = "below rest_length";
+    double value = p.leg.hip_to_com;
+    if (given.count("hip_to_com")) {
+      range.range.max = p.leg.rest_length;
+      range.range.max_bound = Bound::Open;
+    } else {
+      range = spec("rest_length");
+      range.range.min = p.leg.hip_to_com;
+      range.range.min_bound = Bound::Open;
+      attr = "rest_length";
+      bound = "above the leg's hip_to_com";
+      value = p.leg.rest_length;
+    }
+    failAttr(e, attr,
+             "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
   }
 
   std::map<Slot, LawSelection> control(const XMLElement* e, ModelType type) const {
@@ -1048,9 +1055,9 @@ class Reader {
       o.stability = true;
       std::vector<std::string> holdable = {""};
       for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
-      const Values v =
-          read(st, stabilitySpecs(),
-               {{"hold", false, "", holdable}, flagSpec("exclude_neutral", AnalysisOptions{}.exclude_neutral)});
+      const Values v = read(
+          st, stabilitySpecs(),
+          {{"hold", false, "", holdable}, flagSpec("exclude_neutral", AnalysisOptions{}.exclude_neutral)});
       o.steps = v.numbers.list("steps");
       o.hold = v.texts.at("hold");
       o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
@@ -1063,8 +1070,8 @@ class Reader {
       static const std::vector<ParamSpec> specs = {
           {"min_force", Unit::Newton, AnalysisOptions{}.vpp_min_force, Range::closed(0.0, 1e6),
            "GRFs weaker than this are left out"},
-          {"skip_hops", Unit::Count, static_cast<double>(AnalysisOptions{}.vpp_skip_hops), Range::closed(0, 1e6),
-           "stances of the first hops left out"},
+          {"skip_hops", Unit::Count, static_cast<double>(AnalysisOptions{}.vpp_skip_hops),
+           Range::closed(0, 1e6), "stances of the first hops left out"},
       };
       const ParamValues v = read(ve, specs).numbers;
       o.vpp_estimate = true;
@@ -1122,6 +1129,30 @@ class Reader {
                    "; expected path@attribute as for --set, e.g. "
                    "control/leg_placement/vbla@mu");
     }
+    if (const char* list = e->Attribute("values")) {
+      if (e->Attribute("from") || e->Attribute("to") || e->Attribute("steps"))
+        failAttr(e, "values", "give either values or from/to/steps, not both");
+      sweepValues(e, list, p);
+    } else {
+      sweepRange(e, p);
+    }
+    return p;
+  }
+
+  // values="...": each word a swept value, kept as written.
+  void sweepValues(const XMLElement* e, const char* list, SweepParameter& p) const {
+    for (const std::string& word : words(list)) {
+      const std::optional<double> v = sweepValue(word);
+      if (!v) failAttr(e, "values", "malformed number " + inQuotes(word));
+      if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
+      p.values.push_back(*v);
+      p.texts.push_back(word);
+    }
+    if (p.values.empty()) failAttr(e, "values", "empty list");
+  }
+
+  // from/to/steps: steps values evenly spaced from from to to.
+  void sweepRange(const XMLElement* e, SweepParameter& p) const {
     const auto value = [&](const char* attr) {
       const char* raw = e->Attribute(attr);
       if (!raw) failAttr(e, attr, "required with from/to/steps");
@@ -1133,19 +1164,6 @@ class Reader {
       if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
       return *v;
     };
-    if (const char* list = e->Attribute("values")) {
-      if (e->Attribute("from") || e->Attribute("to") || e->Attribute("steps"))
-        failAttr(e, "values", "give either values or from/to/steps, not both");
-      for (const std::string& word : words(list)) {
-        const std::optional<double> v = sweepValue(word);
-        if (!v) failAttr(e, "values", "malformed number " + inQuotes(word));
-        if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
-        p.values.push_back(*v);
-        p.texts.push_back(word);
-      }
-      if (p.values.empty()) failAttr(e, "values", "empty list");
-      return p;
-    }
     const double from = value("from");
     const double to = value("to");
     // Only the first point sees from as written (the others are computed, in
@@ -1167,7 +1185,6 @@ class Reader {
       std::snprintf(text, sizeof text, "%.17g", p.values.back());
       p.texts.push_back(k == 0 ? e->Attribute("from") : text);
     }
-    return p;
   }
 
   Expectation expectation(const XMLElement* e, const ExpectSchema& schema) const {
