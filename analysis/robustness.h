@@ -31,7 +31,7 @@
 //       linearisation misses: the terms of second order in d, which in the
 //       regions of [P1] (0.05 m/s, 2 deg, 10 deg/s) are a few per cent of
 //       d. It is the check the remaining hops would make, made on J instead
-//       of on simulated hops (DESIGN.md "Studies at scale": stop a probe once
+//       of on simulated hops (docs/architecture.md, "Studies at scale": stop a probe once
 //       provably settled). linear_margin = 0 disables it.
 //   Probes at lambda_max 0.93 spend most of their hops shrinking from the
 //   region's edge to 1 % of it (63 hops); (b) stops them within a few hops
@@ -94,10 +94,10 @@ inline constexpr double kDefaultLinearMargin = 0.5;
 // One perturbed start: fixed point + perturbation in one component, iterated hop by hop.
 struct ProbeSpec {
   Eigen::VectorXd fixed_point;
-  int component = 0;               // index of the perturbed component
-  double perturbation = 0;         // added to fixed_point[component]
-  Eigen::VectorXd half_widths;     // region |S_i - S*_i| < half_widths[i]; +inf = unconstrained
-  int horizon = kDefaultHorizon;    // Definition 1: inside within this many hops...
+  int component = 0;                 // index of the perturbed component
+  double perturbation = 0;           // added to fixed_point[component]
+  Eigen::VectorXd half_widths;       // region |S_i - S*_i| < half_widths[i]; +inf = unconstrained
+  int horizon = kDefaultHorizon;     // Definition 1: inside within this many hops...
   int hold_hops = kDefaultHoldHops;  // ...and still inside for this many more hops, unless settled
   // inside settled_fraction * half_widths: settled, stop as converged
   double settled_fraction = kDefaultSettledFraction;
@@ -107,7 +107,7 @@ struct ProbeSpec {
   // remaining hop up to horizon + hold_hops is settled as well (see above).
   Eigen::MatrixXd jacobian;
   double linear_margin = kDefaultLinearMargin;  // in (0, 1]; 0 disables the linearised stop
-  std::vector<ComponentLabel> labels;  // optional, one per component; empty: "S[i]", SI
+  std::vector<ComponentLabel> labels;           // optional, one per component; empty: "S[i]", SI
 };
 
 struct ProbeResult {
@@ -157,7 +157,7 @@ using SearchProbeReport = std::function<void(const ProbeResult& probe, long long
 // non-converged p_f with last converged p_s (0 if none), bisect between p_s
 // and p_f until p_f - p_s <= tolerance; limit = p_s. The probe's result has
 // its perturbation field set to the p it was called with.
-// (DESIGN.md "Studies at scale": coarse scan, then bisection between last
+// (docs/architecture.md, "Studies at scale": coarse scan, then bisection between last
 // success and first failure.) The bisection also stops when the midpoint
 // rounds onto an end (p_s and p_f adjacent doubles: a tolerance of 1e-300
 // never ended). Throws std::invalid_argument unless cap, scan_step and

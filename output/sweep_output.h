@@ -1,4 +1,4 @@
-// Output files of a parameter map (DESIGN.md "Scenario files", <sweep>):
+// Output files of a parameter map (docs/architecture.md, "Scenario files", <sweep>):
 // sweep.csv and gnuplot PNG plots of each chosen metric over the grid. No
 // equations; angles are radians in sweep.csv (docs/conventions.md, Units)
 // and degrees in the plots.

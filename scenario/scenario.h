@@ -1,4 +1,4 @@
-// A scenario: the unit users write, share, compare and test (DESIGN.md,
+// A scenario: the unit users write, share, compare and test (docs/architecture.md,
 // "Scenario files"). The reader is strict: every element and attribute is
 // known, every value is range-checked against its declaration, and every
 // error names file, line, element, attribute, what is wrong and what is
@@ -117,7 +117,7 @@ struct Scenario {
   std::string file;  // path it was read from ("" for built-ins)
   ModelParams model;
   std::map<Slot, LawSelection> control;  // every slot present (default "none"/"fixed")
-  ApexState initial;                  // SI, radians
+  ApexState initial;                     // SI, radians
   RunLimits simulate;
   OutputOptions output;
   AnalysisOptions analysis;
