@@ -225,67 +225,89 @@ int benchCommand(int hops) {
               kBenchXtslipScenario);
   return 0;
 }
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Before any thread starts: an interrupted run removes its staging folder.
-  removeStagingOnTermination();
-  CLI::App app{"vppsim: planar hopping with virtual pivot point posture control"};
-  app.require_subcommand(0, 1);
+// Every option of every subcommand, and the subcommands given.
+struct Cli {
   std::string out_dir = "vppsim-out";
   std::vector<std::string> sets;
   bool no_plots = false;
   bool force = false;
-  app.add_flag("--force", force, "the default job: replace the results in vppsim-out/");
-
   std::string run_file;
   unsigned threads = 0;
   bool quiet = false;
-  auto* run = app.add_subcommand("run", "run a scenario (a single run, a <compare> or a <sweep>)");
-  run->add_option("FILE", run_file, "scenario XML file")->required();
-  run->add_option("--out", out_dir, "output folder")->capture_default_str();
-  run->add_option("--set", sets, "override a value: path@attr=value");
-  run->add_flag("--no-plots", no_plots, "do not render PNG plots");
-  run->add_flag("--force", force, "replace the results already in the output folder");
-  run->add_option("--threads", threads, "worker threads of a sweep; 0: every core");
-  run->add_flag("--quiet", quiet, "no progress output");
   bool animate_run = false;
-  run->add_flag("--animate", animate_run,
-                "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
-
-  auto* sweep = app.add_subcommand("sweep", "run the parameter map of a scenario with a <sweep>");
-  sweep->add_option("FILE", run_file, "scenario XML file")->required();
-  sweep->add_option("--out", out_dir, "output folder, with the sweep.journal checkpoint")
-      ->capture_default_str();
-  sweep->add_option("--set", sets, "override a value: path@attr=value");
-  sweep->add_flag("--no-plots", no_plots, "do not render PNG plots");
-  sweep->add_flag("--force", force, "write into an output folder that holds other files (a journal is kept)");
-  sweep->add_option("--threads", threads, "worker threads; 0: every core");
-  sweep->add_flag("--quiet", quiet, "no progress output");
-
   std::vector<std::string> files;
-  auto* check = app.add_subcommand("check", "run scenarios and evaluate their <expect> elements");
-  check->add_option("FILE", files, "scenario XML files")->required();
-  check->add_option("--set", sets, "override a value in every file: path@attr=value");
-  check->add_option("--threads", threads, "worker threads of sweeps; 0: every core");
-  check->add_flag("--quiet", quiet, "no progress output");
-
-  auto* validate = app.add_subcommand("validate", "read and validate scenarios without running");
-  validate->add_option("FILE", files, "scenario XML files")->required();
-  validate->add_option("--set", sets, "override a value: path@attr=value");
-
   bool markdown = false;
-  auto* list = app.add_subcommand("list", "print every registered control law and the model attributes");
-  list->add_flag("--markdown", markdown, "as Markdown, the text of docs/scenario-reference.md");
-
   std::string animate_dir;
   AnimationOptions animation;
+  int bench_hops = 200;
+
+  CLI::App* run = nullptr;
+  CLI::App* sweep = nullptr;
+  CLI::App* check = nullptr;
+  CLI::App* validate = nullptr;
+  CLI::App* list = nullptr;
+  CLI::App* animate = nullptr;
+  CLI::App* bench = nullptr;
+};
+
+void addRunCommand(CLI::App& app, Cli& cli) {
+  auto* run = app.add_subcommand("run", "run a scenario (a single run, a <compare> or a <sweep>)");
+  run->add_option("FILE", cli.run_file, "scenario XML file")->required();
+  run->add_option("--out", cli.out_dir, "output folder")->capture_default_str();
+  run->add_option("--set", cli.sets, "override a value: path@attr=value");
+  run->add_flag("--no-plots", cli.no_plots, "do not render PNG plots");
+  run->add_flag("--force", cli.force, "replace the results already in the output folder");
+  run->add_option("--threads", cli.threads, "worker threads of a sweep; 0: every core");
+  run->add_flag("--quiet", cli.quiet, "no progress output");
+  run->add_flag("--animate", cli.animate_run,
+                "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
+  cli.run = run;
+}
+
+void addSweepCommand(CLI::App& app, Cli& cli) {
+  auto* sweep = app.add_subcommand("sweep", "run the parameter map of a scenario with a <sweep>");
+  sweep->add_option("FILE", cli.run_file, "scenario XML file")->required();
+  sweep->add_option("--out", cli.out_dir, "output folder, with the sweep.journal checkpoint")
+      ->capture_default_str();
+  sweep->add_option("--set", cli.sets, "override a value: path@attr=value");
+  sweep->add_flag("--no-plots", cli.no_plots, "do not render PNG plots");
+  sweep->add_flag("--force", cli.force,
+                  "write into an output folder that holds other files (a journal is kept)");
+  sweep->add_option("--threads", cli.threads, "worker threads; 0: every core");
+  sweep->add_flag("--quiet", cli.quiet, "no progress output");
+  cli.sweep = sweep;
+}
+
+void addCheckCommand(CLI::App& app, Cli& cli) {
+  auto* check = app.add_subcommand("check", "run scenarios and evaluate their <expect> elements");
+  check->add_option("FILE", cli.files, "scenario XML files")->required();
+  check->add_option("--set", cli.sets, "override a value in every file: path@attr=value");
+  check->add_option("--threads", cli.threads, "worker threads of sweeps; 0: every core");
+  check->add_flag("--quiet", cli.quiet, "no progress output");
+  cli.check = check;
+}
+
+void addValidateCommand(CLI::App& app, Cli& cli) {
+  auto* validate = app.add_subcommand("validate", "read and validate scenarios without running");
+  validate->add_option("FILE", cli.files, "scenario XML files")->required();
+  validate->add_option("--set", cli.sets, "override a value: path@attr=value");
+  cli.validate = validate;
+}
+
+void addListCommand(CLI::App& app, Cli& cli) {
+  auto* list = app.add_subcommand("list", "print every registered control law and the model attributes");
+  list->add_flag("--markdown", cli.markdown, "as Markdown, the text of docs/scenario-reference.md");
+  cli.list = list;
+}
+
+void addAnimateCommand(CLI::App& app, Cli& cli) {
   auto* animate = app.add_subcommand("animate", "draw a run's output folder as an animated GIF");
   animate
-      ->add_option("DIR", animate_dir,
+      ->add_option("DIR", cli.animate_dir,
                    "output folder of `vppsim run` (of a comparison: its first variant), or a "
                    "variant's folder; animation.gif goes next to the trajectory.csv drawn")
       ->required();
+  AnimationOptions& animation = cli.animation;
   animate->add_option("--speed", animation.speed, "playback speed: 1 real time, 0.25 four times slower")
       ->capture_default_str();
   animate->add_option("--fps", animation.fps, "frames per second, 1 to 50")->capture_default_str();
@@ -293,37 +315,45 @@ int main(int argc, char** argv) {
   animate->add_option("--to", animation.to, "end time (s); default: the end of the run");
   animate->add_option("--grf-scale", animation.grf_scale, "GRF arrow length per body weight (m)")
       ->capture_default_str();
-  int bench_hops = 200;
+  cli.animate = animate;
+}
+
+void addBenchCommand(CLI::App& app, Cli& cli) {
   auto* bench = app.add_subcommand("bench", "milliseconds per hop at several accuracies");
-  bench->add_option("--hops", bench_hops, "hops per measurement")->capture_default_str();
+  bench->add_option("--hops", cli.bench_hops, "hops per measurement")->capture_default_str();
+  cli.bench = bench;
+}
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+// Runs the subcommand given (none: the default job).
+int dispatch(const Cli& cli) {
+  SweepRunOptions sweep_options;
+  sweep_options.threads = cli.threads;
+  sweep_options.progress = cli.quiet ? Progress::Mode::Quiet : Progress::Mode::Auto;
+  sweep_options.overrides = cli.sets;
+  // Several copies of any other command would write the same files.
+  if (mpiLaunch().size > 1 && !*cli.sweep)
+    throw ScenarioError("only `vppsim sweep` runs on several MPI processes (this is one of " +
+                        std::to_string(mpiLaunch().size) + ")");
+  if (*cli.run) {
+    const int status =
+        runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force, sweep_options);
+    return cli.animate_run ? std::max(status, animateCommand(cli.out_dir, cli.animation)) : status;
   }
+  if (*cli.sweep)
+    return sweepCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force, sweep_options);
+  if (*cli.check) return checkCommand(cli.files, cli.sets, sweep_options);
+  if (*cli.validate) return validateCommand(cli.files, cli.sets);
+  if (*cli.list) return listCommand(cli.markdown);
+  if (*cli.animate) return animateCommand(cli.animate_dir, cli.animation);
+  if (*cli.bench) return benchCommand(cli.bench_hops);
+  return runCommand(kDefaultScenario, cli.out_dir, {}, true, cli.force, sweep_options);
+}
 
+// The exit status of the exception being handled, after its message on
+// stderr: bad input 2, anything else 4. Call it only inside a catch block.
+int exitStatusForException() {
   try {
-    SweepRunOptions sweep_options;
-    sweep_options.threads = threads;
-    sweep_options.progress = quiet ? Progress::Mode::Quiet : Progress::Mode::Auto;
-    sweep_options.overrides = sets;
-    // Several copies of any other command would write the same files.
-    if (mpiLaunch().size > 1 && !*sweep)
-      throw ScenarioError("only `vppsim sweep` runs on several MPI processes (this is one of " +
-                          std::to_string(mpiLaunch().size) + ")");
-    if (*run) {
-      const int status = runCommand(run_file, out_dir, sets, !no_plots, force, sweep_options);
-      return animate_run ? std::max(status, animateCommand(out_dir, animation)) : status;
-    }
-    if (*sweep) return sweepCommand(run_file, out_dir, sets, !no_plots, force, sweep_options);
-    if (*check) return checkCommand(files, sets, sweep_options);
-    if (*validate) return validateCommand(files, sets);
-    if (*list) return listCommand(markdown);
-    if (*animate) return animateCommand(animate_dir, animation);
-    if (*bench) return benchCommand(bench_hops);
-    return runCommand(kDefaultScenario, out_dir, {}, true, force, sweep_options);
+    throw;
   } catch (const ScenarioError& e) {
     std::cerr << "vppsim: " << e.what() << "\n";
     return kExitBadInput;
@@ -333,5 +363,34 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "vppsim: error: " << e.what() << "\n";
     return 4;
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Before any thread starts: an interrupted run removes its staging folder.
+  removeStagingOnTermination();
+  CLI::App app{"vppsim: planar hopping with virtual pivot point posture control"};
+  app.require_subcommand(0, 1);
+  Cli cli;
+  app.add_flag("--force", cli.force, "the default job: replace the results in vppsim-out/");
+  addRunCommand(app, cli);
+  addSweepCommand(app, cli);
+  addCheckCommand(app, cli);
+  addValidateCommand(app, cli);
+  addListCommand(app, cli);
+  addAnimateCommand(app, cli);
+  addBenchCommand(app, cli);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    return dispatch(cli);
+  } catch (const std::exception&) {
+    return exitStatusForException();
   }
 }

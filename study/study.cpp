@@ -155,6 +155,174 @@ RobustnessSettings robustnessSettingsOf(const Scenario& sc) {
   return r;
 }
 
+namespace {
+// The law's design step, run before the simulation when the law asks for
+// one; false when it failed (out.setup_failure says why). `control` gets
+// the designed law.
+bool applyDesignStep(const Scenario& sc, const Eigen::VectorXd& start, StudyRun& out,
+                     ControlSelection& control) {
+  const LawSelection& adaptation = sc.control.at(Slot::VppAdaptation);
+  if (adaptation.name == "lqr" && adaptation.params.list("gain").empty()) {
+    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(adaptation));
+    if (!out.lqr->ok) {
+      out.setup_failure = out.lqr->failure;
+      return false;
+    }
+    control = withDesignedGain(control, *out.lqr);
+    out.scenario.control = {control.begin(), control.end()};
+  }
+  return true;
+}
+
+// The stance samples the VPP estimate reads, at most kMaxVppSamples of them.
+struct StanceSamples {
+  std::vector<GrfSample> samples;
+  bool cut = false;  // more than kMaxVppSamples were offered
+};
+
+// Shows a run's progress: the unit is the limit that ends the run first,
+// judged from the hops so far: hops against the hop limit, or whole
+// simulated seconds against max_time. A run that ends at the other limit
+// jumps to done.
+void showRunProgress(const Scenario& sc, const std::string& run_name, LongWorkProgress& progress,
+                     bool& in_hops, RunSettings& run_settings) {
+  run_settings.on_apex = [&sc, &progress, &in_hops, run_name](const ApexRecord& apex) {
+    if (progress.judging()) {
+      const double hop_fraction = static_cast<double>(apex.hop) / sc.simulate.hops;
+      const double time_fraction = apex.t / sc.simulate.max_time;
+      in_hops = hop_fraction >= time_fraction;
+      progress.judge("run " + run_name + (in_hops ? " (hops)" : " (simulated s)"),
+                     in_hops ? static_cast<std::size_t>(sc.simulate.hops)
+                             : static_cast<std::size_t>(std::ceil(sc.simulate.max_time)),
+                     std::max(hop_fraction, time_fraction));
+    }
+    progress.update(in_hops ? static_cast<std::size_t>(apex.hop) : static_cast<std::size_t>(apex.t));
+  };
+}
+
+// The simulation: the trajectory is streamed, never kept whole: to
+// trajectory.csv when the results are written, and its stance samples for
+// the VPP estimate into `stance`.
+void simulateStep(const Scenario& sc, const StudyOptions& options, const std::string& name, Hopper& hopper,
+                  StudyRun& out, StanceSamples& stance) {
+  RunSettings run_settings = runSettingsOf(sc, options.trajectory);
+  std::unique_ptr<TrajectorySink> csv;
+  if (options.trajectory && options.trajectory_sinks) csv = options.trajectory_sinks(std::nullopt, name);
+  run_settings.trajectory_sink = [&](const TrajectorySample& t) {
+    if (csv) csv->add(t);
+    if (!options.vpp_estimate || !inStance(t.phase)) return;
+    if (stance.samples.size() < kMaxVppSamples)
+      stance.samples.push_back({t.t, t.foot_x, 0.0, t.grf_x, t.grf_y, t.x, t.y, t.phi});
+    else
+      stance.cut = true;
+  };
+  LongWorkProgress progress(options.progress);
+  bool in_hops = true;
+  if (options.progress != Progress::Mode::Quiet)
+    showRunProgress(sc, out.name, progress, in_hops, run_settings);
+  out.run = hopper.run(sc.initial, run_settings);
+  if (csv) csv->close();
+  progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
+  out.simulated = true;
+  for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
+}
+
+// The VPP estimate from the stance samples after vpp_skip_hops.
+void vppEstimateStep(const Scenario& sc, const StanceSamples& stance, StudyRun& out) {
+  const double t_start = sc.analysis.vpp_skip_hops < static_cast<int>(out.run.apexes.size())
+                             ? out.run.apexes[static_cast<std::size_t>(sc.analysis.vpp_skip_hops)].t
+                             : out.run.t_end;
+  std::vector<GrfSample> samples;
+  for (const GrfSample& g : stance.samples)
+    if (g.t >= t_start) samples.push_back(g);
+  if (stance.cut) {
+    out.vpp_estimate = VppEstimate{};
+    out.vpp_estimate->failure = "more than " + std::to_string(kMaxVppSamples) +
+                                " stance samples: choose a larger output@trajectory_interval";
+  } else {
+    out.vpp_estimate = estimateVpp(samples, sc.analysis.vpp_min_force);
+  }
+  if (out.vpp_estimate->ok) {
+    out.metrics["vpp.r_vpp"] = out.vpp_estimate->r_vpp;
+    out.metrics["vpp.rms_miss"] = out.vpp_estimate->rms_miss;
+  }
+}
+
+// The fixed point, its Jacobian and eigenvalues.
+void stabilityStep(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start, StudyRun& out) {
+  ApexMapSettings ms;
+  ms.accuracy = sc.analysis.accuracy;
+  const ApexMap map(hopper, ms);
+  StabilitySettings ss;
+  ss.refine = sc.analysis.refine;
+  ss.exclude_neutral = sc.analysis.exclude_neutral;
+  const std::vector<std::string>& names = map.layout().names;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
+  if (!sc.analysis.steps.empty())
+    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
+                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
+  out.stability = analyseStability(map, start, ss);
+  if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
+}
+
+// The fixed point the robustness search perturbs: the one the stability
+// analysis found; without one, searched the same way (Newton from the
+// nominal start, at the analysis accuracy) unless the scenario gives S* as
+// exact.
+Eigen::VectorXd robustnessFixedPoint(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start,
+                                     const StudyRun& out) {
+  Eigen::VectorXd fixed_point = start;
+  if (out.stability && out.stability->ok) {
+    fixed_point = out.stability->fixed_point;
+  } else if (sc.analysis.refine) {
+    ApexMapSettings fs;
+    fs.accuracy = sc.analysis.accuracy;
+    const ApexMap fixed_point_map(hopper, fs);
+    const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
+                                               defaultJacobianSteps(static_cast<std::size_t>(start.size())),
+                                               newtonSettingsFor(fixed_point_map));
+    if (fp.converged) fixed_point = fp.x;
+  }
+  return fixed_point;
+}
+
+// The robustness search around fixed_point, with its progress: the unit is
+// a probe run or ruled out: the total is the most probes the three searches
+// can need, and a search that narrows or ends early rules out the rest
+// (analysis/robustness.h, RobustnessProgress).
+void robustnessStep(const Scenario& sc, const StudyOptions& options, Hopper& hopper,
+                    const Eigen::VectorXd& fixed_point, StudyRun& out) {
+  ApexMapSettings ms;
+  const ParamValues& p = sc.analysis.robustness_params;
+  ms.accuracy = p.count("accuracy") ? p.at("accuracy") : 1e-8;
+  const ApexMap map(hopper, ms);
+  const ApexLayout& layout = map.layout();
+  RobustnessSettings settings = robustnessSettingsOf(sc);
+  // The Jacobian at the same fixed point lets probes stop once the
+  // linearised map settles them (analysis/robustness.h, rule (b)).
+  if (out.stability && out.stability->ok) settings.jacobian = out.stability->jacobian;
+  LongWorkProgress progress(options.progress);
+  std::size_t most_probes = 0;
+  if (options.progress != Progress::Mode::Quiet) {
+    most_probes = static_cast<std::size_t>(maxRobustnessProbes(settings));
+    settings.on_probe = [&](const RobustnessProgress& p) {
+      const std::size_t done = most_probes - std::min(most_probes, static_cast<std::size_t>(p.probes_left));
+      if (progress.judging())
+        progress.judge("robustness " + out.name + " (probes run or ruled out)", most_probes,
+                       static_cast<double>(done) / static_cast<double>(most_probes));
+      progress.update(done);
+    };
+  }
+  out.robustness = analyseRobustness(returnMapOf(map), fixed_point,
+                                     {layout.y, layout.phi, layout.vx, layout.phidot}, settings);
+  progress.finish(true);
+  out.metrics["dvx_max"] = out.robustness->dvx.limit;
+  out.metrics["dphi_max"] = out.robustness->dphi.limit;
+  out.metrics["dphidot_max"] = out.robustness->dphidot.limit;
+}
+}  // namespace
+
 StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::string& name) {
   StudyRun out;
   out.name = name.empty() ? sc.name : name;
@@ -163,141 +331,15 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   const Eigen::VectorXd start = nominalFixedPoint(sc);
 
   ControlSelection control(sc.control.begin(), sc.control.end());
-  const LawSelection& adaptation = sc.control.at(Slot::VppAdaptation);
-  if (adaptation.name == "lqr" && adaptation.params.list("gain").empty()) {
-    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(adaptation));
-    if (!out.lqr->ok) {
-      out.setup_failure = out.lqr->failure;
-      return out;
-    }
-    control = withDesignedGain(control, *out.lqr);
-    out.scenario.control = {control.begin(), control.end()};
-  }
+  if (!applyDesignStep(sc, start, out, control)) return out;
 
   Hopper hopper(sc.model, control);
-  // The trajectory is streamed, never kept whole: to trajectory.csv when the
-  // results are written, and its stance samples for the VPP estimate, at
-  // most kMaxVppSamples of them.
-  std::vector<GrfSample> stance;
-  bool stance_cut = false;
-  if (options.simulate) {
-    RunSettings run_settings = runSettingsOf(sc, options.trajectory);
-    std::unique_ptr<TrajectorySink> csv;
-    if (options.trajectory && options.trajectory_sinks) csv = options.trajectory_sinks(std::nullopt, name);
-    run_settings.trajectory_sink = [&](const TrajectorySample& t) {
-      if (csv) csv->add(t);
-      if (!options.vpp_estimate || !inStance(t.phase)) return;
-      if (stance.size() < kMaxVppSamples)
-        stance.push_back({t.t, t.foot_x, 0.0, t.grf_x, t.grf_y, t.x, t.y, t.phi});
-      else
-        stance_cut = true;
-    };
-    // The unit is the limit that ends the run first, judged from the hops so
-    // far: hops against the hop limit, or whole simulated seconds against
-    // max_time. A run that ends at the other limit jumps to done.
-    LongWorkProgress progress(options.progress);
-    bool in_hops = true;
-    if (options.progress != Progress::Mode::Quiet)
-      run_settings.on_apex = [&](const ApexRecord& apex) {
-        if (progress.judging()) {
-          const double hop_fraction = static_cast<double>(apex.hop) / sc.simulate.hops;
-          const double time_fraction = apex.t / sc.simulate.max_time;
-          in_hops = hop_fraction >= time_fraction;
-          progress.judge("run " + out.name + (in_hops ? " (hops)" : " (simulated s)"),
-                         in_hops ? static_cast<std::size_t>(sc.simulate.hops)
-                                 : static_cast<std::size_t>(std::ceil(sc.simulate.max_time)),
-                         std::max(hop_fraction, time_fraction));
-        }
-        progress.update(in_hops ? static_cast<std::size_t>(apex.hop) : static_cast<std::size_t>(apex.t));
-      };
-    out.run = hopper.run(sc.initial, run_settings);
-    if (csv) csv->close();
-    progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
-    out.simulated = true;
-    for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
-  }
-  if (options.vpp_estimate && out.simulated) {
-    const double t_start = sc.analysis.vpp_skip_hops < static_cast<int>(out.run.apexes.size())
-                               ? out.run.apexes[static_cast<std::size_t>(sc.analysis.vpp_skip_hops)].t
-                               : out.run.t_end;
-    std::vector<GrfSample> samples;
-    for (const GrfSample& g : stance)
-      if (g.t >= t_start) samples.push_back(g);
-    if (stance_cut) {
-      out.vpp_estimate = VppEstimate{};
-      out.vpp_estimate->failure = "more than " + std::to_string(kMaxVppSamples) +
-                                  " stance samples: choose a larger output@trajectory_interval";
-    } else {
-      out.vpp_estimate = estimateVpp(samples, sc.analysis.vpp_min_force);
-    }
-    if (out.vpp_estimate->ok) {
-      out.metrics["vpp.r_vpp"] = out.vpp_estimate->r_vpp;
-      out.metrics["vpp.rms_miss"] = out.vpp_estimate->rms_miss;
-    }
-  }
-  if (options.stability) {
-    ApexMapSettings ms;
-    ms.accuracy = sc.analysis.accuracy;
-    const ApexMap map(hopper, ms);
-    StabilitySettings ss;
-    ss.refine = sc.analysis.refine;
-    ss.exclude_neutral = sc.analysis.exclude_neutral;
-    const std::vector<std::string>& names = map.layout().names;
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
-    if (!sc.analysis.steps.empty())
-      ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
-                                                   static_cast<Eigen::Index>(sc.analysis.steps.size()));
-    out.stability = analyseStability(map, start, ss);
-    if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
-  }
-  if (options.robustness) {
-    ApexMapSettings ms;
-    const ParamValues& p = sc.analysis.robustness_params;
-    ms.accuracy = p.count("accuracy") ? p.at("accuracy") : 1e-8;
-    const ApexMap map(hopper, ms);
-    // Perturb the fixed point the stability analysis found; without one,
-    // search it the same way (Newton from the nominal start, at the
-    // analysis accuracy) unless the scenario gives S* as exact.
-    Eigen::VectorXd fixed_point = start;
-    if (out.stability && out.stability->ok) {
-      fixed_point = out.stability->fixed_point;
-    } else if (sc.analysis.refine) {
-      ApexMapSettings fs;
-      fs.accuracy = sc.analysis.accuracy;
-      const ApexMap fixed_point_map(hopper, fs);
-      const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
-                                                 defaultJacobianSteps(static_cast<std::size_t>(start.size())),
-                                                 newtonSettingsFor(fixed_point_map));
-      if (fp.converged) fixed_point = fp.x;
-    }
-    const ApexLayout& layout = map.layout();
-    RobustnessSettings settings = robustnessSettingsOf(sc);
-    // The Jacobian at the same fixed point lets probes stop once the
-    // linearised map settles them (analysis/robustness.h, rule (b)).
-    if (out.stability && out.stability->ok) settings.jacobian = out.stability->jacobian;
-    // The unit is a probe run or ruled out: the total is the most probes the
-    // three searches can need, and a search that narrows or ends early
-    // rules out the rest (analysis/robustness.h, RobustnessProgress).
-    LongWorkProgress progress(options.progress);
-    std::size_t most_probes = 0;
-    if (options.progress != Progress::Mode::Quiet) {
-      most_probes = static_cast<std::size_t>(maxRobustnessProbes(settings));
-      settings.on_probe = [&](const RobustnessProgress& p) {
-        const std::size_t done = most_probes - std::min(most_probes, static_cast<std::size_t>(p.probes_left));
-        if (progress.judging())
-          progress.judge("robustness " + out.name + " (probes run or ruled out)", most_probes,
-                         static_cast<double>(done) / static_cast<double>(most_probes));
-        progress.update(done);
-      };
-    }
-    out.robustness = analyseRobustness(returnMapOf(map), fixed_point,
-                                       {layout.y, layout.phi, layout.vx, layout.phidot}, settings);
-    progress.finish(true);
-    out.metrics["dvx_max"] = out.robustness->dvx.limit;
-    out.metrics["dphi_max"] = out.robustness->dphi.limit;
-    out.metrics["dphidot_max"] = out.robustness->dphidot.limit;
-  }
+  StanceSamples stance;
+  if (options.simulate) simulateStep(sc, options, name, hopper, out, stance);
+  if (options.vpp_estimate && out.simulated) vppEstimateStep(sc, stance, out);
+  if (options.stability) stabilityStep(sc, hopper, start, out);
+  if (options.robustness)
+    robustnessStep(sc, options, hopper, robustnessFixedPoint(sc, hopper, start, out), out);
   return out;
 }
 

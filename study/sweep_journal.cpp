@@ -269,105 +269,142 @@ bool parseJournalLine(const std::string& line_in, JournalRecord& r) {
   return true;
 }
 
+namespace {
+// Opens (or creates) the journal, never through a symbolic link: a results
+// folder may come from someone else, and a link would make the sweep write
+// wherever it points. O_NONBLOCK: a FIFO in its place must not block the
+// open.
+int openJournalFile(const std::string& path) {
+  const int flags = O_RDWR | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK;
+  int fd = ::open(path.c_str(), flags);
+  if (fd < 0 && errno == ENOENT) fd = ::open(path.c_str(), flags | O_CREAT | O_EXCL, 0644);
+  if (fd < 0 && errno == ELOOP)
+    throw ScenarioError(path +
+                        ": is a symbolic link; a sweep journal is a file of its own. Remove the link "
+                        "or use another --out");
+  if (fd < 0) throw systemError("open", path);
+  return fd;
+}
+
+// Refuses anything but a regular file, and takes the file's lock, or warns
+// where the filesystem has none.
+void checkAndLock(int fd, const std::string& path) {
+  struct stat st;
+  if (::fstat(fd, &st) != 0) throw systemError("stat", path);
+  if (!S_ISREG(st.st_mode))
+    throw ScenarioError(path + ": is not a regular file; remove it or use another --out");
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK)
+      throw ScenarioError(path +
+                          ": in use by another vppsim sweep (it holds the file's lock); "
+                          "let it finish or stop it first");
+    // Some cluster filesystems have no locks (Lustre without -o flock):
+    // the sweep still works, the guard against a second writer does not.
+    std::fprintf(stderr, "vppsim: cannot lock %s (%s): make sure no other vppsim uses this folder\n",
+                 path.c_str(), std::strerror(errno));
+  }
+}
+
+// A journal without a whole header line: empty, or killed while the header
+// was being written: nothing was recorded, so it starts afresh with
+// `header`. Anything else is not ours to overwrite.
+void startAfresh(int fd, const std::string& bytes, const std::string& header, const std::string& path,
+                 const std::string& dir) {
+  const std::string magic = kFormat;
+  const bool torn_header = (bytes.size() <= magic.size() && magic.compare(0, bytes.size(), bytes) == 0) ||
+                           bytes.rfind(magic, 0) == 0;
+  if (!torn_header)
+    throw ScenarioError(path + ": is not a vppsim sweep journal; move it away or use another --out");
+  if (::ftruncate(fd, 0) != 0) throw systemError("truncate", path);
+  writeAll(fd, header, path);
+  syncDirectory(dir);
+}
+
+// Refuses a header line of another version or another sweep.
+void checkHeader(const std::string& header_line, const std::string& path, const std::string& fingerprint,
+                 std::size_t points) {
+  std::string text;
+  const std::vector<std::string> fields =
+      unseal(header_line, text) ? split(text, '\t') : std::vector<std::string>{};
+  if (fields.size() != 4 || fields[0] != kFormat)
+    throw ScenarioError(path + ":1: is not a vppsim sweep journal of this version (" + kFormat +
+                        "); move it away or use another --out");
+  if (fields[1] != fingerprint || fields[2] != std::to_string(points))
+    throw ScenarioError(path + ": belongs to another sweep (fingerprint " + fields[1] + " with " + fields[2] +
+                        " points; this one is " + fingerprint + " with " + std::to_string(points) +
+                        "): the scenario file, the --set overrides or the grid differ. Rerun the same "
+                        "command to resume it, or delete the journal (or use another --out) to start again");
+}
+
+// Refuses a valid record on line_number that vppsim would not have
+// written there: a forged one, one outside the grid, or a repeated index.
+void checkRecord(const JournalRecord& record, int line_number, const std::string& path, std::size_t points,
+                 std::map<std::size_t, int>& line_of_index) {
+  const std::string where = path + ":" + std::to_string(line_number) + ": ";
+  if (const std::string problem = recordProblem(record); !problem.empty()) {
+    throw ScenarioError(where + problem +
+                        ": not a record vppsim writes; the journal was changed by "
+                        "something else than vppsim. Delete it (or use another --out) to start again");
+  } else if (record.index >= points) {
+    throw ScenarioError(where + "grid index " + std::to_string(record.index) + " outside the " +
+                        std::to_string(points) + " points of the sweep");
+  } else if (!line_of_index.emplace(record.index, line_number).second) {
+    throw ScenarioError(where + "repeats grid point " + std::to_string(record.index) + " (first on line " +
+                        std::to_string(line_of_index[record.index]) + "); delete the journal to start again");
+  }
+}
+
+// The records after the header, one per line, into `records`; returns the
+// offset of the damaged tail (npos: none). A damaged line may only be the
+// start of the tail the last kill left behind: nothing valid may follow it.
+std::size_t readRecords(const std::string& bytes, std::size_t header_end, const std::string& path,
+                        std::size_t points, std::vector<JournalRecord>& records) {
+  std::map<std::size_t, int> line_of_index;
+  std::size_t damaged_at = std::string::npos;
+  int damaged_line = 0;
+  int line_number = 2;  // the header is line 1
+  for (std::size_t begin = header_end + 1; begin < bytes.size(); ++line_number) {
+    const std::size_t end = bytes.find('\n', begin);
+    const bool complete = end != std::string::npos;
+    const std::size_t next = complete ? end + 1 : bytes.size();
+    JournalRecord record;
+    // A line without its newline was cut short, even if what is there
+    // happens to check out.
+    const bool valid = complete && parseJournalLine(bytes.substr(begin, end - begin), record);
+    if (!valid) {
+      if (damaged_at == std::string::npos) {
+        damaged_at = begin;
+        damaged_line = line_number;
+      }
+    } else if (damaged_at != std::string::npos) {
+      throw ScenarioError(path + ":" + std::to_string(damaged_line) +
+                          ": damaged, and valid records follow it: the journal was changed by something "
+                          "else than vppsim; delete it to start again");
+    } else {
+      checkRecord(record, line_number, path, points, line_of_index);
+      records.push_back(std::move(record));
+    }
+    begin = next;
+  }
+  return damaged_at;
+}
+}  // namespace
+
 SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprint,
                            const std::string& scenario_name, std::size_t points)
     : path_((std::filesystem::path(dir) / kFileName).string()) {
   std::filesystem::create_directories(dir);
-  // Never through a symbolic link: a results folder may come from someone
-  // else, and a link would make the sweep write wherever it points.
-  // O_NONBLOCK: a FIFO in its place must not block the open.
-  const int flags = O_RDWR | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK;
-  fd_ = ::open(path_.c_str(), flags);
-  if (fd_ < 0 && errno == ENOENT) fd_ = ::open(path_.c_str(), flags | O_CREAT | O_EXCL, 0644);
-  if (fd_ < 0 && errno == ELOOP)
-    throw ScenarioError(path_ +
-                        ": is a symbolic link; a sweep journal is a file of its own. Remove the link "
-                        "or use another --out");
-  if (fd_ < 0) throw systemError("open", path_);
+  fd_ = openJournalFile(path_);
   try {
-    struct stat st;
-    if (::fstat(fd_, &st) != 0) throw systemError("stat", path_);
-    if (!S_ISREG(st.st_mode))
-      throw ScenarioError(path_ + ": is not a regular file; remove it or use another --out");
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      if (errno == EWOULDBLOCK)
-        throw ScenarioError(path_ +
-                            ": in use by another vppsim sweep (it holds the file's lock); "
-                            "let it finish or stop it first");
-      // Some cluster filesystems have no locks (Lustre without -o flock):
-      // the sweep still works, the guard against a second writer does not.
-      std::fprintf(stderr, "vppsim: cannot lock %s (%s): make sure no other vppsim uses this folder\n",
-                   path_.c_str(), std::strerror(errno));
-    }
+    checkAndLock(fd_, path_);
     const std::string bytes = readAll(fd_, path_);
-    const std::string header = headerLine(fingerprint, scenario_name, points);
     const std::size_t header_end = bytes.find('\n');
     if (header_end == std::string::npos) {
-      // Empty, or killed while the header was being written: nothing was
-      // recorded, start afresh. Anything else is not ours to overwrite.
-      const std::string magic = kFormat;
-      const bool torn_header = (bytes.size() <= magic.size() && magic.compare(0, bytes.size(), bytes) == 0) ||
-                               bytes.rfind(magic, 0) == 0;
-      if (!torn_header)
-        throw ScenarioError(path_ + ": is not a vppsim sweep journal; move it away or use another --out");
-      if (::ftruncate(fd_, 0) != 0) throw systemError("truncate", path_);
-      writeAll(fd_, header, path_);
-      syncDirectory(dir);
+      startAfresh(fd_, bytes, headerLine(fingerprint, scenario_name, points), path_, dir);
       return;
     }
-    std::string text;
-    const std::vector<std::string> fields =
-        unseal(bytes.substr(0, header_end), text) ? split(text, '\t') : std::vector<std::string>{};
-    if (fields.size() != 4 || fields[0] != kFormat)
-      throw ScenarioError(path_ + ":1: is not a vppsim sweep journal of this version (" + kFormat +
-                          "); move it away or use another --out");
-    if (fields[1] != fingerprint || fields[2] != std::to_string(points))
-      throw ScenarioError(
-          path_ + ": belongs to another sweep (fingerprint " + fields[1] + " with " + fields[2] +
-          " points; this one is " + fingerprint + " with " + std::to_string(points) +
-          "): the scenario file, the --set overrides or the grid differ. Rerun the same "
-          "command to resume it, or delete the journal (or use another --out) to start again");
-
-    // Records, one per line. A damaged line may only be the start of the
-    // tail the last kill left behind: nothing valid may follow it.
-    std::map<std::size_t, int> line_of_index;
-    std::size_t damaged_at = std::string::npos;
-    int damaged_line = 0;
-    int line_number = 2;  // the header is line 1
-    for (std::size_t begin = header_end + 1; begin < bytes.size(); ++line_number) {
-      const std::size_t end = bytes.find('\n', begin);
-      const bool complete = end != std::string::npos;
-      const std::size_t next = complete ? end + 1 : bytes.size();
-      JournalRecord record;
-      // A line without its newline was cut short, even if what is there
-      // happens to check out.
-      const bool valid = complete && parseJournalLine(bytes.substr(begin, end - begin), record);
-      const std::string where = path_ + ":" + std::to_string(line_number) + ": ";
-      if (!valid) {
-        if (damaged_at == std::string::npos) {
-          damaged_at = begin;
-          damaged_line = line_number;
-        }
-      } else if (damaged_at != std::string::npos) {
-        throw ScenarioError(path_ + ":" + std::to_string(damaged_line) +
-                            ": damaged, and valid records follow it: the journal was changed by something "
-                            "else than vppsim; delete it to start again");
-      } else if (const std::string problem = recordProblem(record); !problem.empty()) {
-        throw ScenarioError(where + problem +
-                            ": not a record vppsim writes; the journal was changed by "
-                            "something else than vppsim. Delete it (or use another --out) to start again");
-      } else if (record.index >= points) {
-        throw ScenarioError(where + "grid index " + std::to_string(record.index) + " outside the " +
-                            std::to_string(points) + " points of the sweep");
-      } else if (!line_of_index.emplace(record.index, line_number).second) {
-        throw ScenarioError(where + "repeats grid point " + std::to_string(record.index) +
-                            " (first on line " + std::to_string(line_of_index[record.index]) +
-                            "); delete the journal to start again");
-      } else {
-        records_.push_back(std::move(record));
-      }
-      begin = next;
-    }
+    checkHeader(bytes.substr(0, header_end), path_, fingerprint, points);
+    const std::size_t damaged_at = readRecords(bytes, header_end, path_, points, records_);
     if (damaged_at != std::string::npos) {
       dropped_bytes_ = bytes.size() - damaged_at;
       if (::ftruncate(fd_, static_cast<off_t>(damaged_at)) != 0 || ::fsync(fd_) != 0)
