@@ -113,8 +113,11 @@ std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const E
   return Eigen::VectorXd((*f_plus - *f_minus) / (u_plus - u_minus));
 }
 
-FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, const Eigen::VectorXd& steps,
-                                const NewtonSettings& settings) {
+namespace {
+// Step halvings the line search of findFixedPoint tries.
+constexpr int kMaxHalvings = 10;
+
+void validateNewton(const Eigen::VectorXd& x0, const Eigen::VectorXd& steps, const NewtonSettings& settings) {
   checkSteps("findFixedPoint", x0, steps);
   if (!(settings.tolerance >= 0))
     throw std::invalid_argument("findFixedPoint: tolerance = " + number(settings.tolerance) +
@@ -125,7 +128,56 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
   if (!(settings.rank_threshold >= 0 && settings.rank_threshold < 1))
     throw std::invalid_argument("findFixedPoint: rank_threshold = " + number(settings.rank_threshold) +
                                 ", must be in [0, 1)");
-  constexpr int kMaxHalvings = 10;
+}
+
+// The Newton step at result.x, where the map gives fx; nullopt (result.failure
+// set) when the Jacobian fails.
+std::optional<Eigen::VectorXd> newtonStep(const VectorMap& f, const Eigen::VectorXd& fx,
+                                          const Eigen::VectorXd& steps, const NewtonSettings& settings,
+                                          FixedPointResult& result) {
+  const Eigen::Index n = result.x.size();
+  const Eigen::VectorXd g = fx - result.x;
+  const JacobianResult jac = centralDifferenceJacobian(f, result.x, steps);
+  if (!jac.ok) {
+    result.failure = "Jacobian at iteration " + std::to_string(result.iterations) + ": " + jac.failure;
+    return std::nullopt;
+  }
+  if (jac.jacobian.rows() != n)
+    throw std::invalid_argument("findFixedPoint: the map returned vectors of different sizes");
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+  cod.setThreshold(settings.rank_threshold);  // before compute: the rank fixes the decomposition
+  cod.compute(jac.jacobian - Eigen::MatrixXd::Identity(n, n));
+  return Eigen::VectorXd(cod.solve(-g));
+}
+
+// Takes the longest of dx, dx/2, ... (kMaxHalvings halvings) that lowers
+// the residual, into result.x and fx; false when none does.
+bool lineSearch(const VectorMap& f, const Eigen::VectorXd& dx, FixedPointResult& result,
+                Eigen::VectorXd& fx) {
+  const Eigen::Index n = result.x.size();
+  bool accepted = false;
+  double alpha = 1.0;
+  for (int halving = 0; halving <= kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
+    const Eigen::VectorXd trial = result.x + alpha * dx;
+    const std::optional<Eigen::VectorXd> f_trial = evaluate(f, trial);
+    if (!f_trial) continue;
+    if (f_trial->size() != n)
+      throw std::invalid_argument("findFixedPoint: the map returned vectors of different sizes");
+    const double trial_residual = maxAbs(*f_trial - trial);
+    if (trial_residual < result.residual) {
+      result.x = trial;
+      fx = *f_trial;
+      result.residual = trial_residual;
+      accepted = true;
+    }
+  }
+  return accepted;
+}
+}  // namespace
+
+FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, const Eigen::VectorXd& steps,
+                                const NewtonSettings& settings) {
+  validateNewton(x0, steps, settings);
   const Eigen::Index n = x0.size();
 
   FixedPointResult result;
@@ -147,36 +199,9 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
                        number(result.residual) + " > tolerance " + number(settings.tolerance);
       return result;
     }
-    const Eigen::VectorXd g = fx - result.x;
-    const JacobianResult jac = centralDifferenceJacobian(f, result.x, steps);
-    if (!jac.ok) {
-      result.failure = "Jacobian at iteration " + std::to_string(result.iterations) + ": " + jac.failure;
-      return result;
-    }
-    if (jac.jacobian.rows() != n)
-      throw std::invalid_argument("findFixedPoint: the map returned vectors of different sizes");
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
-    cod.setThreshold(settings.rank_threshold);  // before compute: the rank fixes the decomposition
-    cod.compute(jac.jacobian - Eigen::MatrixXd::Identity(n, n));
-    const Eigen::VectorXd dx = cod.solve(-g);
-
-    bool accepted = false;
-    double alpha = 1.0;
-    for (int halving = 0; halving <= kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
-      const Eigen::VectorXd trial = result.x + alpha * dx;
-      const std::optional<Eigen::VectorXd> f_trial = evaluate(f, trial);
-      if (!f_trial) continue;
-      if (f_trial->size() != n)
-        throw std::invalid_argument("findFixedPoint: the map returned vectors of different sizes");
-      const double trial_residual = maxAbs(*f_trial - trial);
-      if (trial_residual < result.residual) {
-        result.x = trial;
-        fx = *f_trial;
-        result.residual = trial_residual;
-        accepted = true;
-      }
-    }
-    if (!accepted) {
+    const std::optional<Eigen::VectorXd> dx = newtonStep(f, fx, steps, settings, result);
+    if (!dx) return result;
+    if (!lineSearch(f, *dx, result, fx)) {
       result.failure = "iteration " + std::to_string(result.iterations) +
                        ": no step along the Newton direction (" + std::to_string(kMaxHalvings) +
                        " halvings) decreased the residual " + number(result.residual) +

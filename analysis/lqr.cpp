@@ -62,10 +62,8 @@ Eigen::MatrixXd riccatiUpdate(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
   return 0.5 * (next + next.transpose());
 }
 
-}  // namespace
-
-LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                           const Eigen::MatrixXd& R, const LqrSettings& settings) {
+void validateLqrInputs(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                       const Eigen::MatrixXd& R, const LqrSettings& settings) {
   const Eigen::Index n = A.rows(), m = B.cols();
   if (n == 0 || A.cols() != n)
     throw std::invalid_argument("solveDiscreteLqr: A must be non-empty square, is " + sizeText(A));
@@ -88,29 +86,31 @@ LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
   if (settings.max_iterations < 1)
     throw std::invalid_argument(
         "solveDiscreteLqr: max_iterations = " + std::to_string(settings.max_iterations) + ", must be >= 1");
-  const Eigen::MatrixXd Qs = 0.5 * (Q + Q.transpose());
-  const Eigen::MatrixXd Rs = 0.5 * (R + R.transpose());
+}
 
-  LqrResult result;
-  result.P = Qs;
-  double rcond = 0;
-  const auto singular = [&] {
-    result.failure = "R + B^T P B is singular at iteration " + std::to_string(result.iterations) +
-                     " (reciprocal condition number " + number(rcond) + ")";
-    return result;
-  };
+void markSingular(LqrResult& result, double rcond) {
+  result.failure = "R + B^T P B is singular at iteration " + std::to_string(result.iterations) +
+                   " (reciprocal condition number " + number(rcond) + ")";
+}
 
-  bool settled = false;
-  double change = 0;
+// The Riccati iteration from result.P until it settles or max_iterations;
+// false (result.failure set) when it broke down. `settled` and the last
+// `change` say how it ended.
+bool iterateRiccati(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Qs,
+                    const Eigen::MatrixXd& Rs, const LqrSettings& settings, LqrResult& result, double& rcond,
+                    bool& settled, double& change) {
   while (result.iterations < settings.max_iterations) {
     const std::optional<Eigen::LDLT<Eigen::MatrixXd>> S = factorGain(B, Rs, result.P, rcond);
-    if (!S) return singular();
+    if (!S) {
+      markSingular(result, rcond);
+      return false;
+    }
     Eigen::MatrixXd next = riccatiUpdate(A, B, Qs, result.P, *S);
     ++result.iterations;
     if (!next.allFinite()) {
       result.failure =
           "P diverged at iteration " + std::to_string(result.iterations) + " (is (A, B) stabilisable?)";
-      return result;
+      return false;
     }
     // stableNorm: a diverging P passes 1e154 long before it overflows, and
     // norm() (sqrt of the sum of squares) would turn both sides into inf.
@@ -121,15 +121,12 @@ LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
       break;
     }
   }
+  return true;
+}
 
-  const std::optional<Eigen::LDLT<Eigen::MatrixXd>> S = factorGain(B, Rs, result.P, rcond);
-  if (!S) return singular();
-  result.K = S->solve(B.transpose() * result.P * A);
-  const double p_norm = result.P.stableNorm();
-  const double absolute = (result.P - riccatiUpdate(A, B, Qs, result.P, *S)).stableNorm();
-  result.residual = p_norm > 0 ? absolute / p_norm : absolute;
-  result.closed_loop = eigenvaluesOf(A - B * result.K);
-
+// converged, or the failure: no convergence, a large residual or an
+// unstable closed loop.
+void judgeLqr(LqrResult& result, bool settled, double change, double p_norm) {
   if (!settled)
     result.failure = "no convergence in " + std::to_string(result.iterations) +
                      " iterations (relative change " + number(p_norm > 0 ? change / p_norm : change) + ")";
@@ -141,6 +138,34 @@ LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
                      " (is (A, W) detectable?)";
   else
     result.converged = true;
+}
+
+}  // namespace
+
+LqrResult solveDiscreteLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                           const Eigen::MatrixXd& R, const LqrSettings& settings) {
+  validateLqrInputs(A, B, Q, R, settings);
+  const Eigen::MatrixXd Qs = 0.5 * (Q + Q.transpose());
+  const Eigen::MatrixXd Rs = 0.5 * (R + R.transpose());
+
+  LqrResult result;
+  result.P = Qs;
+  double rcond = 0;
+  bool settled = false;
+  double change = 0;
+  if (!iterateRiccati(A, B, Qs, Rs, settings, result, rcond, settled, change)) return result;
+
+  const std::optional<Eigen::LDLT<Eigen::MatrixXd>> S = factorGain(B, Rs, result.P, rcond);
+  if (!S) {
+    markSingular(result, rcond);
+    return result;
+  }
+  result.K = S->solve(B.transpose() * result.P * A);
+  const double p_norm = result.P.stableNorm();
+  const double absolute = (result.P - riccatiUpdate(A, B, Qs, result.P, *S)).stableNorm();
+  result.residual = p_norm > 0 ? absolute / p_norm : absolute;
+  result.closed_loop = eigenvaluesOf(A - B * result.K);
+  judgeLqr(result, settled, change, p_norm);
   return result;
 }
 

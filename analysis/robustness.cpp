@@ -298,9 +298,8 @@ SearchResult searchLimit(const std::function<ProbeResult(double)>& probe, const 
   return out;
 }
 
-RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& fixed_point,
-                                   const ApexComponents& idx, const RobustnessSettings& settings) {
-  const int n = static_cast<int>(fixed_point.size());
+namespace {
+void validateRobustness(const ApexComponents& idx, const RobustnessSettings& settings, int n) {
   const int indices[] = {idx.y, idx.phi, idx.vx, idx.phidot};
   for (int a = 0; a < 4; ++a) {
     if (indices[a] < 0 || indices[a] >= n)
@@ -322,7 +321,13 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
   validate(settings.phi_search, "analyseRobustness phi_search");
   validate(settings.phidot_search, "analyseRobustness phidot_search");
   checkBudget(maxRobustnessProbes(settings), "analyseRobustness");
+}
 
+// The probe the three searches start from: the region A_n around the fixed
+// point, the horizon and the settled rules, and the components' labels.
+ProbeSpec baseProbe(const Eigen::VectorXd& fixed_point, const ApexComponents& idx,
+                    const RobustnessSettings& settings) {
+  const int n = static_cast<int>(fixed_point.size());
   ProbeSpec base;
   base.fixed_point = fixed_point;
   base.half_widths = Eigen::VectorXd::Constant(n, kInf);
@@ -342,58 +347,87 @@ RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& 
   base.labels[static_cast<std::size_t>(idx.phi)] = {"phi", "deg", kRadToDeg};
   base.labels[static_cast<std::size_t>(idx.vx)] = {"vx", "m/s", 1};
   base.labels[static_cast<std::size_t>(idx.phidot)] = {"phidot", "deg/s", kRadToDeg};
+  return base;
+}
 
-  RobustnessResult result;
+// Progress across the three searches: the searches still to come can need
+// at most their maxima.
+class ProbeReporter {
+ public:
+  explicit ProbeReporter(const RobustnessSettings& settings) : settings_(settings) {}
 
-  // Progress: the searches still to come can need at most their maxima.
-  RobustnessProgress progress;
-  const auto reporter = [&](int search) -> SearchProbeReport {
-    if (!settings.on_probe) return nullptr;
+  // The report of search 0 (vx), 1 (phi) or 2 (phidot); null without on_probe.
+  SearchProbeReport forSearch(int search) {
+    if (!settings_.on_probe) return nullptr;
     long long later_maxima = 0;
-    if (search < 1) later_maxima += maxSearchProbes(settings.phi_search);
-    if (search < 2) later_maxima += maxSearchProbes(settings.phidot_search);
-    return [&, search, later_maxima](const ProbeResult& probe, long long probes_left) {
-      progress.search = search;
-      ++progress.probes;
-      progress.hops += probe.hops;
-      progress.probes_left = probes_left + later_maxima;
-      settings.on_probe(progress);
+    if (search < 1) later_maxima += maxSearchProbes(settings_.phi_search);
+    if (search < 2) later_maxima += maxSearchProbes(settings_.phidot_search);
+    return [this, search, later_maxima](const ProbeResult& probe, long long probes_left) {
+      progress_.search = search;
+      ++progress_.probes;
+      progress_.hops += probe.hops;
+      progress_.probes_left = probes_left + later_maxima;
+      settings_.on_probe(progress_);
     };
-  };
+  }
 
-  // Delta xdot_max: IC = [xdot_0, 90deg, 0], region A_n.
+ private:
+  const RobustnessSettings& settings_;
+  RobustnessProgress progress_;
+};
+
+// Delta xdot_max: IC = [xdot_0, 90deg, 0], region A_n.
+SearchResult searchVx(const ReturnMap& map, const ProbeSpec& base, const ApexComponents& idx,
+                      const RobustnessSettings& settings, ProbeReporter& reporter) {
   ProbeSpec vx = base;
   vx.component = idx.vx;
-  result.dvx = searchLimit(
+  return searchLimit(
       [&](double p) {
         vx.perturbation = p;
         return runProbe(map, vx);
       },
-      settings.vx_search, reporter(0));
+      settings.vx_search, reporter.forSearch(0));
+}
 
-  // Delta phi_max: IC = [0, 90deg + dphi_0, 0], and |phi - phi*| must fall
-  // below dphi_0 / 10, so the region depends on the perturbation tried.
+// Delta phi_max: IC = [0, 90deg + dphi_0, 0], and |phi - phi*| must fall
+// below dphi_0 / 10, so the region depends on the perturbation tried.
+SearchResult searchPhi(const ReturnMap& map, const ProbeSpec& base, const ApexComponents& idx,
+                       const RobustnessSettings& settings, ProbeReporter& reporter) {
   ProbeSpec phi = base;
   phi.component = idx.phi;
-  result.dphi = searchLimit(
+  return searchLimit(
       [&](double p) {
         phi.perturbation = p;
         phi.half_widths[idx.phi] = std::min(settings.phi, p * settings.phi_reduction);
         return runProbe(map, phi);
       },
-      settings.phi_search, reporter(1));
+      settings.phi_search, reporter.forSearch(1));
+}
 
-  // Delta phidot_max: IC = [0, 90deg, phidot_0], |phidot| below 5 deg/s.
+// Delta phidot_max: IC = [0, 90deg, phidot_0], |phidot| below 5 deg/s.
+SearchResult searchPhidot(const ReturnMap& map, const ProbeSpec& base, const ApexComponents& idx,
+                          const RobustnessSettings& settings, ProbeReporter& reporter) {
   ProbeSpec phidot = base;
   phidot.component = idx.phidot;
   phidot.half_widths[idx.phidot] = std::min(settings.phidot, settings.phidot_final);
-  result.dphidot = searchLimit(
+  return searchLimit(
       [&](double p) {
         phidot.perturbation = p;
         return runProbe(map, phidot);
       },
-      settings.phidot_search, reporter(2));
+      settings.phidot_search, reporter.forSearch(2));
+}
+}  // namespace
 
+RobustnessResult analyseRobustness(const ReturnMap& map, const Eigen::VectorXd& fixed_point,
+                                   const ApexComponents& idx, const RobustnessSettings& settings) {
+  validateRobustness(idx, settings, static_cast<int>(fixed_point.size()));
+  const ProbeSpec base = baseProbe(fixed_point, idx, settings);
+  ProbeReporter reporter(settings);
+  RobustnessResult result;
+  result.dvx = searchVx(map, base, idx, settings, reporter);
+  result.dphi = searchPhi(map, base, idx, settings, reporter);
+  result.dphidot = searchPhidot(map, base, idx, settings, reporter);
   return result;
 }
 

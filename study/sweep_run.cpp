@@ -176,10 +176,12 @@ class WorkQueue {
   std::exception_ptr failure_;
 };
 
-SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, SweepTransport& transport) {
-  const auto start = std::chrono::steady_clock::now();
-  WorkQueue queue;
-  std::unique_ptr<SweepState> state;
+// Opens the journal and fills the queue; a failure is kept in the queue,
+// so that the workers are still served below, each with "stop", and none
+// waits for ever. Returns the fingerprint ("" when it failed first).
+std::string startCoordinator(const Scenario& sc, const SweepRunOptions& options,
+                             const SweepTransport& transport, WorkQueue& queue,
+                             std::unique_ptr<SweepState>& state) {
   std::string fingerprint;
   try {
     if (options.journal_dir.empty())
@@ -188,9 +190,56 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
     state = std::make_unique<SweepState>(sc, options, static_cast<unsigned>(transport.size()));
     queue.fill(state->unfinished());
   } catch (...) {
-    // Still serve the workers below, each with "stop", so none waits for ever.
     queue.fail(std::current_exception());
   }
+  return fingerprint;
+}
+
+// A worker's message: its greeting, checked against our fingerprint, or
+// the result of the grid point it was given. Throws when it is neither.
+void takeWorkerMessage(const SweepTransport::Message& m, const std::string& fingerprint, long long assigned,
+                       const Scenario& sc, const std::unique_ptr<SweepState>& state) {
+  const std::string who = "rank " + std::to_string(m.worker);
+  if (m.text.rfind(kGreeting, 0) == 0) {
+    const std::string theirs = m.text.substr(std::string(kGreeting).size());
+    if (!fingerprint.empty() && theirs != fingerprint)
+      throw ScenarioError(who + " read another scenario (fingerprint " + theirs + ", rank 0 has " +
+                          fingerprint + "): every process needs the same scenario file and --set options");
+    return;
+  }
+  JournalRecord r;
+  if (!parseJournalLine(m.text, r)) throw std::runtime_error(who + " sent a damaged result");
+  if (static_cast<long long>(r.index) != assigned)
+    throw std::runtime_error(who + " sent grid point " + std::to_string(r.index) + ", it was given " +
+                             std::to_string(assigned));
+  checkAgainstGrid(r, sc.sweep, who);
+  state->record(r.index, r.point);
+}
+
+// Answers every worker's messages with the next index, until each has been
+// told to stop. Throws only when the transport itself fails.
+void serveWorkers(const Scenario& sc, const std::string& fingerprint, SweepTransport& transport,
+                  WorkQueue& queue, const std::unique_ptr<SweepState>& state) {
+  std::vector<long long> assigned(transport.size(), SweepTransport::kStop);
+  for (int active = transport.size() - 1; active > 0;) {
+    const SweepTransport::Message m = transport.receiveFromAnyWorker();
+    try {
+      takeWorkerMessage(m, fingerprint, assigned[m.worker], sc, state);
+    } catch (...) {
+      queue.fail(std::current_exception());
+    }
+    const auto next = queue.take();
+    assigned[m.worker] = next ? static_cast<long long>(*next) : SweepTransport::kStop;
+    transport.sendIndex(m.worker, assigned[m.worker]);
+    if (!next) --active;
+  }
+}
+
+SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, SweepTransport& transport) {
+  const auto start = std::chrono::steady_clock::now();
+  WorkQueue queue;
+  std::unique_ptr<SweepState> state;
+  const std::string fingerprint = startCoordinator(sc, options, transport, queue, state);
 
   // The coordinator computes too: its main thread only answers messages.
   std::thread local([&] {
@@ -201,36 +250,8 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
       queue.fail(std::current_exception());
     }
   });
-
-  std::vector<long long> assigned(transport.size(), SweepTransport::kStop);
   try {
-    for (int active = transport.size() - 1; active > 0;) {
-      const SweepTransport::Message m = transport.receiveFromAnyWorker();
-      const std::string who = "rank " + std::to_string(m.worker);
-      try {
-        if (m.text.rfind(kGreeting, 0) == 0) {
-          const std::string theirs = m.text.substr(std::string(kGreeting).size());
-          if (!fingerprint.empty() && theirs != fingerprint)
-            throw ScenarioError(who + " read another scenario (fingerprint " + theirs + ", rank 0 has " +
-                                fingerprint +
-                                "): every process needs the same scenario file and --set options");
-        } else {
-          JournalRecord r;
-          if (!parseJournalLine(m.text, r)) throw std::runtime_error(who + " sent a damaged result");
-          if (static_cast<long long>(r.index) != assigned[m.worker])
-            throw std::runtime_error(who + " sent grid point " + std::to_string(r.index) + ", it was given " +
-                                     std::to_string(assigned[m.worker]));
-          checkAgainstGrid(r, sc.sweep, who);
-          state->record(r.index, r.point);
-        }
-      } catch (...) {
-        queue.fail(std::current_exception());
-      }
-      const auto next = queue.take();
-      assigned[m.worker] = next ? static_cast<long long>(*next) : SweepTransport::kStop;
-      transport.sendIndex(m.worker, assigned[m.worker]);
-      if (!next) --active;
-    }
+    serveWorkers(sc, fingerprint, transport, queue, state);
   } catch (const std::exception& e) {
     // The transport itself failed, so the workers cannot be told to stop.
     queue.fail(std::current_exception());
