@@ -177,6 +177,10 @@ const char* probeVerdictName(ProbeVerdict v) {
   return "?";
 }
 
+std::string probeOutcomeName(const ProbeResult& r) {
+  return r.outcome ? outcomeName(*r.outcome) : probeVerdictName(r.verdict);
+}
+
 ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
   validate(spec);
   ProbeResult r;
@@ -203,12 +207,10 @@ ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
     if (in && (insideBox(s, spec, spec.settled_fraction) || k == last_hop ||
                settledByLinearisedMap(s, spec, last_hop - k))) {
       r.verdict = ProbeVerdict::Converged;
-      r.outcome = probeVerdictName(r.verdict);
       return r;
     }
     if (!in && k >= spec.horizon) {
       r.verdict = ProbeVerdict::TooSlow;
-      r.outcome = probeVerdictName(r.verdict);
       std::ostringstream why;
       if (stint_exit >= 0)
         why << "inside from hop " << stint_start << ", left the region at hop " << stint_exit << "; ";
@@ -221,7 +223,7 @@ ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
     r.hops = k + 1;
     if (!step.ok) {
       r.verdict = ProbeVerdict::Failed;
-      r.outcome = step.outcome.empty() ? probeVerdictName(r.verdict) : step.outcome;
+      r.outcome = step.outcome;
       r.reason = "hop " + std::to_string(k + 1) + ": " + step.reason;
       return r;
     }
@@ -230,7 +232,7 @@ ProbeResult runProbe(const ReturnMap& map, const ProbeSpec& spec) {
                                   "-D state for a " + std::to_string(s.size()) + "-D one");
     if (!step.next.allFinite()) {
       r.verdict = ProbeVerdict::Failed;
-      r.outcome = "non_finite";
+      r.outcome = Outcome::NonFinite;
       r.reason = "hop " + std::to_string(k + 1) + ": the return map produced a non-finite state";
       return r;
     }

@@ -31,7 +31,7 @@
 //       linearisation misses: the terms of second order in d, which in the
 //       regions of [P1] (0.05 m/s, 2 deg, 10 deg/s) are a few per cent of
 //       d. It is the check the remaining hops would make, made on J instead
-//       of on simulated hops (DESIGN.md "Studies at scale": stop a probe once
+//       of on simulated hops (docs/architecture.md "Studies at scale": stop a probe once
 //       provably settled). linear_margin = 0 disables it.
 //   Probes at lambda_max 0.93 spend most of their hops shrinking from the
 //   region's edge to 1 % of it (63 hops); (b) stops them within a few hops
@@ -53,12 +53,14 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "bodies/units.h"
+#include "events/outcome.h"
 
 namespace vppsim {
 
@@ -66,8 +68,8 @@ namespace vppsim {
 struct MapStep {
   bool ok = false;
   Eigen::VectorXd next;
-  std::string outcome;  // failure outcome name ("fell", "no_touchdown", ...) when !ok
-  std::string reason;   // human-readable reason when !ok
+  std::optional<Outcome> outcome;  // how the hop failed (fell, no_touchdown, ...) when !ok, if known
+  std::string reason;              // human-readable reason when !ok
 };
 using ReturnMap = std::function<MapStep(const Eigen::VectorXd&)>;
 
@@ -105,9 +107,15 @@ struct ProbeResult {
   ProbeVerdict verdict = ProbeVerdict::Failed;
   int hops = 0;         // map evaluations, a failing one included
   int entered_at = -1;  // hop index from which the state stayed inside (-1: outside at the end)
-  std::string outcome;  // "converged", "too_slow", or the map's failure outcome ("non_finite" for NaN/inf)
-  std::string reason;   // empty when converged
+  // Failed: the map's failure outcome (NonFinite for a NaN or infinite
+  // state), if it gave one; otherwise nullopt.
+  std::optional<Outcome> outcome;
+  std::string reason;  // empty when converged
 };
+// The probe's outcome as written in summary.json: the map's failure outcome
+// name when there is one, else the verdict's ("converged", "too_slow",
+// "failed").
+std::string probeOutcomeName(const ProbeResult& r);
 
 // S_0 = fixed point + perturbation; S_k after k hops. Converged at the first
 // hop k at which S_k is settled (inside the settled box, every constrained
@@ -147,7 +155,7 @@ using SearchProbeReport = std::function<void(const ProbeResult& probe, long long
 // non-converged p_f with last converged p_s (0 if none), bisect between p_s
 // and p_f until p_f - p_s <= tolerance; limit = p_s. The probe's result has
 // its perturbation field set to the p it was called with.
-// (DESIGN.md "Studies at scale": coarse scan, then bisection between last
+// (docs/architecture.md "Studies at scale": coarse scan, then bisection between last
 // success and first failure.) The bisection also stops when the midpoint
 // rounds onto an end (p_s and p_f adjacent doubles: a tolerance of 1e-300
 // never ended). Throws std::invalid_argument unless cap, scan_step and

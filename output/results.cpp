@@ -156,7 +156,7 @@ nlohmann::json searchJson(const SearchResult& s) {
   for (const ProbeResult& p : s.probes) {
     nlohmann::json q = {{"perturbation", jsonNumber(p.perturbation)},
                         {"verdict", probeVerdictName(p.verdict)},
-                        {"outcome", p.outcome},
+                        {"outcome", probeOutcomeName(p)},
                         {"hops", p.hops},
                         {"entered_at", p.entered_at}};
     if (!p.reason.empty()) q["reason"] = p.reason;
@@ -584,7 +584,7 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
   nlohmann::json j;
   j["scenario"] = scenarioJson(sc);
   nlohmann::json axes = nlohmann::json::array();
-  for (const SweepAxis& a : sweep.axes) axes.push_back({{"path", a.path}, {"values", a.values}});
+  for (const SweepParameter& a : sweep.axes) axes.push_back({{"path", a.path}, {"values", a.values}});
   std::size_t failed = 0;
   for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
   j["sweep"] = {{"axes", axes},

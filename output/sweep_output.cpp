@@ -35,7 +35,7 @@ std::string csvField(const std::string& s) {
 void validate(const SweepResult& r) {
   if (r.axes.empty()) throw std::invalid_argument("sweep result: no axis");
   std::size_t count = 1;
-  for (const SweepAxis& a : r.axes) {
+  for (const SweepParameter& a : r.axes) {
     if (a.values.empty()) throw std::invalid_argument("sweep result: axis '" + a.path + "' has no values");
     count *= a.values.size();
   }
@@ -99,8 +99,8 @@ std::string fileStem(const std::string& m) {
   return s;
 }
 
-double axisShown(const SweepAxis& a, double v) { return a.angle ? v * kDegPerRad : v; }
-std::string axisLabel(const SweepAxis& a) { return a.path + (a.angle ? " (deg)" : ""); }
+double axisShown(const SweepParameter& a, double v) { return a.angle ? v * kDegPerRad : v; }
+std::string axisLabel(const SweepParameter& a) { return a.path + (a.angle ? " (deg)" : ""); }
 
 // The value plotted for metric m at point p: NaN for a failed point.
 double shown(const SweepPoint& p, const std::string& m) {
@@ -109,8 +109,8 @@ double shown(const SweepPoint& p, const std::string& m) {
 }
 
 std::string gridData(const SweepResult& r, const std::string& m) {
-  const SweepAxis& ax = r.axes[0];
-  const SweepAxis& ay = r.axes[1];
+  const SweepParameter& ax = r.axes[0];
+  const SweepParameter& ay = r.axes[1];
   std::ostringstream os;
   for (std::size_t i = 0; i < ax.values.size(); ++i) {
     for (std::size_t j = 0; j < ay.values.size(); ++j)
@@ -122,7 +122,7 @@ std::string gridData(const SweepResult& r, const std::string& m) {
 }
 
 std::string lineData(const SweepResult& r, const std::string& m) {
-  const SweepAxis& ax = r.axes[0];
+  const SweepParameter& ax = r.axes[0];
   std::ostringstream os;
   for (std::size_t i = 0; i < ax.values.size(); ++i)
     os << plotNum(axisShown(ax, ax.values[i])) << ' ' << plotNum(shown(r.points[i], m)) << '\n';
@@ -170,7 +170,7 @@ std::string lineScript(const SweepResult& r, const std::string& m, const std::st
 std::string sweepCsv(const SweepResult& r) {
   validate(r);
   std::ostringstream os;
-  for (const SweepAxis& a : r.axes) os << csvField(a.path) << ',';
+  for (const SweepParameter& a : r.axes) os << csvField(a.path) << ',';
   os << "outcome";
   for (const std::string& m : r.metrics) os << ',' << csvField(m);
   os << ",reason\n";

@@ -71,7 +71,7 @@ ReturnMap returnMapOf(const ApexMap& map) {
     out.ok = step.ok;
     out.next = step.next;
     if (!step.ok) {
-      out.outcome = outcomeName(step.outcome);
+      out.outcome = step.outcome;
       out.reason = step.reason;
     }
     return out;

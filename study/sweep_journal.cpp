@@ -16,7 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "events/outcome.h"
+#include "study/outcomes.h"
 #include "scenario/text_rules.h"
 
 namespace vppsim {
@@ -157,15 +157,11 @@ std::string readAll(int fd, const std::string& path) {
 // The checksum only shows that a line was written whole, not by whom: a
 // line written by hand with a recomputed checksum would otherwise go into
 // sweep.csv unchecked. A record must be one vppsim can write: a known
-// outcome (study/sweep_run.cpp: "ok", "error", "no_stability", a study's
-// outcome), a reason that is free text, no metrics at a failed point, and
-// at an ok point finite values of the metrics that an ok point always has.
+// outcome (study/outcomes.h, sweepPointOutcomeNames), a reason that is free
+// text, no metrics at a failed point, and at an ok point finite values of
+// the metrics that an ok point always has.
 std::string recordProblem(const JournalRecord& r) {
-  static const std::vector<std::string> outcomes = [] {
-    std::vector<std::string> names = {"ok", "error", "no_stability", "lqr_design_failed"};
-    for (const std::string& n : finalOutcomeNames()) names.push_back(n);
-    return names;
-  }();
+  const std::vector<std::string>& outcomes = sweepPointOutcomeNames();
   // Every ok run has these (analysis/metrics.cpp; lambda_max only when the
   // stability analysis succeeded, else the point is no_stability); the
   // others, a settling time or a robustness limit, may be undefined (NaN).
@@ -184,7 +180,7 @@ std::string recordProblem(const JournalRecord& r) {
   if (const std::string problem = freeTextProblem(p.reason); !problem.empty()) return "reason: " + problem;
   for (double v : p.values)
     if (!std::isfinite(v)) return "a parameter value is not finite";
-  if (p.outcome != "ok") {
+  if (!isOkOutcome(p.outcome)) {
     if (!p.metrics.empty()) return "metrics at a failed point (" + p.outcome + ")";
     return "";
   }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "study/outcomes.h"
 #include "study/parallel.h"
 #include "study/study.h"
 #include "study/sweep_journal.h"
@@ -35,14 +36,14 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
   options.robustness = anyOf(metrics, robustnessMetricNames());
   SweepPoint point;
   point.values = grid.values;
-  point.outcome = "ok";
+  point.outcome = studyOutcomeName(StudyOutcome::Ok);
   StudyRun run;
   try {
     run = runStudy(grid.scenario, options);
   } catch (const std::exception& e) {
     // Bad parameter combinations are rejected when the scenario is read;
     // whatever still goes wrong at one point is that point's outcome.
-    point.outcome = "error";
+    point.outcome = studyOutcomeName(StudyOutcome::Error);
     point.reason = e.what();
     return point;
   }
@@ -50,10 +51,10 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
     point.outcome = run.outcome();
     point.reason = run.reason();
   } else if (run.stability && !run.stability->ok) {
-    point.outcome = "no_stability";
+    point.outcome = studyOutcomeName(StudyOutcome::NoStability);
     point.reason = run.stability->failure;
   }
-  if (point.outcome == "ok")
+  if (isOkOutcome(point.outcome))
     for (const auto& m : metrics) point.metrics[m] = run.metrics.at(m);
   return point;
 }
@@ -72,7 +73,7 @@ void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const s
                         " points of the sweep");
   if (r.point.values != sweep.points[r.index].values)
     throw ScenarioError(at + " has other parameter values than the grid");
-  if (r.point.outcome != "ok") return;
+  if (!isOkOutcome(r.point.outcome)) return;
   bool same = r.point.metrics.size() == sweep.metrics.size();
   for (const std::string& m : sweep.metrics) same = same && r.point.metrics.count(m) == 1;
   if (!same) throw ScenarioError(at + " has other metrics than the sweep's");
@@ -84,7 +85,7 @@ void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const s
 class SweepState {
  public:
   SweepState(const Scenario& sc, const SweepRunOptions& options, unsigned threads) : sweep_(sc.sweep) {
-    for (const SweepParameter& p : sweep_.parameters) result_.axes.push_back({p.path, p.values, p.angle});
+    result_.axes = sweep_.parameters;
     result_.metrics = sweep_.metrics;
     result_.threads = threads;
     result_.points.resize(sweep_.points.size());

@@ -1,4 +1,4 @@
-// The result of a parameter map (<sweep>, DESIGN.md "Scenario files"): a
+// The result of a parameter map (<sweep>, docs/architecture.md "Scenario files"): a
 // grid over parameter paths (the same paths as `--set`), one point per
 // combination in grid order (first axis slowest), each with its outcome and
 // the chosen metrics. A point that fails keeps its outcome and reason and
@@ -9,23 +9,19 @@
 #include <string>
 #include <vector>
 
-namespace vppsim {
+#include "scenario/scenario.h"
 
-struct SweepAxis {
-  std::string path;            // "control/leg_placement/vbla@mu", as written
-  std::vector<double> values;  // SI, radians
-  bool angle = false;          // radians; plots label it in degrees
-};
+namespace vppsim {
 
 struct SweepPoint {
   std::vector<double> values;             // one per axis
-  std::string outcome;                    // "ok", or the failure outcome name
+  std::string outcome;                    // study/outcomes.h: "ok", or the failure outcome name
   std::string reason;                     // empty when ok
   std::map<std::string, double> metrics;  // chosen metric -> value (NaN: undefined)
 };
 
 struct SweepResult {
-  std::vector<SweepAxis> axes;
+  std::vector<SweepParameter> axes;  // the <sweep>'s parameters, in grid order
   std::vector<std::string> metrics;  // the chosen metric names, in column order
   std::vector<SweepPoint> points;    // grid order, first axis slowest
   double seconds = 0;                // wall time of the sweep

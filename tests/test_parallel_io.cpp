@@ -267,8 +267,8 @@ TEST(Progress, QuietPrintsNothing) {
 
 SweepResult smallSweep() {
   SweepResult r;
-  r.axes = {{"control/leg_placement/vbla@mu", {0.2, 0.25}, false},
-            {"initial/apex@trunk_angle", {1.5, 2.0}, true}};
+  r.axes = {{"control/leg_placement/vbla@mu", {0.2, 0.25}, {}, false},
+            {"initial/apex@trunk_angle", {1.5, 2.0}, {}, true}};
   r.metrics = {"lambda_max", "settling_time.vx"};
   r.points = {
       {{0.2, 1.5}, "ok", "", {{"lambda_max", 0.5}, {"settling_time.vx", 1.25}}},
@@ -339,14 +339,14 @@ std::vector<std::string> lines(const fs::path& p) {
   return out;
 }
 
-// A map like the one of DESIGN.md: mu x r_vpp, with a made-up eigenvalue
+// A map like the one of docs/architecture.md "Studies at scale": mu x r_vpp, with a made-up eigenvalue
 // field whose |lambda_max| = 1 level is a closed curve inside the grid, one
 // failed point, and an angle metric shown in degrees.
 SweepResult mapSweep() {
   SweepResult r;
-  SweepAxis mu{"control/leg_placement/vbla@mu", {}, false};
+  SweepParameter mu{"control/leg_placement/vbla@mu", {}, {}, false};
   for (int i = 0; i <= 15; ++i) mu.values.push_back(0.2 + 0.02 * i);
-  SweepAxis rv{"control/hip_torque/vppc@r_vpp", {0.02, 0.05, 0.08, 0.12, 0.20}, false};
+  SweepParameter rv{"control/hip_torque/vppc@r_vpp", {0.02, 0.05, 0.08, 0.12, 0.20}, {}, false};
   r.axes = {mu, rv};
   r.metrics = {"lambda_max", "dphi_max"};
   for (double m : mu.values)
@@ -440,7 +440,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   const fs::path dir = fs::temp_directory_path() / "vppsim-sweep-line-test";
   fs::remove_all(dir);
   SweepResult r;
-  r.axes = {{"control/hip_torque/vppc@gamma", {-0.2, -0.1, 0.0, 0.1, 0.2}, true}};
+  r.axes = {{"control/hip_torque/vppc@gamma", {-0.2, -0.1, 0.0, 0.1, 0.2}, {}, true}};
   r.metrics = {"settling_time.trunk_angle", "hops"};
   for (double g : r.axes[0].values) {
     SweepPoint p{{g}, "ok", "", {{"settling_time.trunk_angle", 2 + 10 * g * g}, {"hops", std::nan("")}}};
@@ -460,7 +460,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);       // %.17g reads back exactly
 
   SweepResult three;
-  three.axes = {{"a@x", {1}, false}, {"b@y", {2}, false}, {"c@z", {3}, false}};
+  three.axes = {{"a@x", {1}, {}, false}, {"b@y", {2}, {}, false}, {"c@z", {3}, {}, false}};
   three.points = {{{1, 2, 3}, "ok", "", {}}};
   const fs::path none = fs::temp_directory_path() / "vppsim-sweep-three-test";
   fs::remove_all(none);

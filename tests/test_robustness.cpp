@@ -60,7 +60,7 @@ TEST(RobustnessProbe, LinearContractionEntersAtClosedFormHop) {
   spec.perturbation = 3;
   ProbeResult r = runProbe(map, spec);
   EXPECT_EQ(r.verdict, ProbeVerdict::Converged);
-  EXPECT_EQ(r.outcome, "converged");
+  EXPECT_EQ(probeOutcomeName(r), "converged");
   EXPECT_EQ(r.entered_at, static_cast<int>(std::ceil(std::log(1.0 / 3) / std::log(kLambda))));
   EXPECT_EQ(r.entered_at, 11);
   EXPECT_EQ(r.hops, 40);
@@ -85,7 +85,7 @@ TEST(RobustnessProbe, LinearContractionEntersAtClosedFormHop) {
   spec.perturbation = kL20 * (1 + 1e-6);
   r = runProbe(map, spec);
   EXPECT_EQ(r.verdict, ProbeVerdict::TooSlow);
-  EXPECT_EQ(r.outcome, "too_slow");
+  EXPECT_EQ(probeOutcomeName(r), "too_slow");
   EXPECT_EQ(r.hops, 20);
   EXPECT_EQ(r.entered_at, -1);
   EXPECT_NE(r.reason.find("S[0]"), std::string::npos) << r.reason;
@@ -242,13 +242,13 @@ TEST(RobustnessProbe, MapFailureAndNonFiniteStateAreFailed) {
   spec.perturbation = 2;
   const ReturnMap falls = [](const Eigen::VectorXd&) {
     MapStep step;
-    step.outcome = "fell";
+    step.outcome = Outcome::Fell;
     step.reason = "hip below the ground";
     return step;
   };
   ProbeResult r = runProbe(falls, spec);
   EXPECT_EQ(r.verdict, ProbeVerdict::Failed);
-  EXPECT_EQ(r.outcome, "fell");
+  EXPECT_EQ(probeOutcomeName(r), "fell");
   EXPECT_EQ(r.hops, 1);
   EXPECT_NE(r.reason.find("hip below the ground"), std::string::npos) << r.reason;
 
@@ -261,7 +261,7 @@ TEST(RobustnessProbe, MapFailureAndNonFiniteStateAreFailed) {
   };
   r = runProbe(blows_up, spec);
   EXPECT_EQ(r.verdict, ProbeVerdict::Failed);
-  EXPECT_EQ(r.outcome, "non_finite");
+  EXPECT_EQ(probeOutcomeName(r), "non_finite");
   EXPECT_EQ(r.hops, 2);
 }
 
@@ -342,7 +342,7 @@ TEST(RobustnessSearch, FallingMapLimitIsTheThreshold) {
   const ReturnMap map = [c](const Eigen::VectorXd& s) {
     MapStep step;
     if (std::fabs(s[0]) > c) {
-      step.outcome = "fell";
+      step.outcome = Outcome::Fell;
       step.reason = "|x| = " + std::to_string(s[0]) + " > 3.3";
       return step;
     }
@@ -367,7 +367,7 @@ TEST(RobustnessSearch, FallingMapLimitIsTheThreshold) {
   for (const ProbeResult& r : s.probes) {
     if (r.perturbation > c) {
       EXPECT_EQ(r.verdict, ProbeVerdict::Failed) << r.perturbation;
-      EXPECT_EQ(r.outcome, "fell");
+      EXPECT_EQ(probeOutcomeName(r), "fell");
       EXPECT_EQ(r.hops, 1);
       EXPECT_NE(r.reason.find("> 3.3"), std::string::npos) << r.reason;
     } else {
@@ -431,7 +431,7 @@ TEST(RobustnessSearch, FirstProbeFailingGivesZero) {
         ++calls;
         ProbeResult r;
         r.verdict = ProbeVerdict::Failed;
-        r.outcome = "fell";
+        r.outcome = Outcome::Fell;
         r.hops = 1;
         return r;
       },
