@@ -37,6 +37,7 @@
 #include "output/output_folder.h"
 #include "output/results.h"
 #include "scenario/scenario.h"
+#include "study/outcomes.h"
 #include "study/study.h"
 #include "output/sweep_output.h"
 #include "study/sweep_mpi.h"
@@ -61,12 +62,20 @@ std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   return out;
 }
 
-// Prints the expectation lines; true when there were some and all passed.
-bool reportExpectations(const std::vector<ExpectationResult>& results) {
+// Prints the expectation lines, a failed one with the file and line of its
+// <expect> first; true when there were some and all passed.
+bool reportExpectations(const Scenario& sc, const std::vector<ExpectationResult>& results) {
   bool ok = !results.empty();
   for (const auto& e : results) ok = ok && e.passed;
   if (results.empty()) std::printf("  FAIL no <expect> elements: nothing to check\n");
-  for (const auto& e : results) std::printf("  %s %s\n", e.passed ? "ok  " : "FAIL", e.description.c_str());
+  // One result per <expect>, in order (output/results.h).
+  const bool located = results.size() == sc.expects.size();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ExpectationResult& e = results[i];
+    const std::string where =
+        !e.passed && located ? sc.file + ":" + std::to_string(sc.expects[i].line) + ": " : std::string();
+    std::printf("  %s %s%s\n", e.passed ? "ok  " : "FAIL", where.c_str(), e.description.c_str());
+  }
   return ok;
 }
 
@@ -87,7 +96,7 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
   writeSweepCsv(folder->staging(), sweep);
   writeSweepSummary(folder->staging(), sc, sweep, expectations);
   std::size_t failed = 0;
-  for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
+  for (const SweepPoint& p : sweep.points) failed += isOkOutcome(p.outcome) ? 0 : 1;
   std::printf("scenario  %s%s\n", sc.name.c_str(),
               sc.description.empty() ? "" : (" — " + sc.description).c_str());
   std::printf("sweep     %zu grid points (%zu failed) on %u %s in %.1f s\n", sweep.points.size(), failed,
@@ -168,7 +177,7 @@ int checkCommand(const std::vector<std::string>& files, const std::vector<std::s
           return ok ? "PASS" : "FAIL";
         }(),
         sc.file.c_str(), what.c_str(), s);
-    failed += reportExpectations(results) ? 0 : 1;
+    failed += reportExpectations(sc, results) ? 0 : 1;
   }
   std::printf("%zu passed, %d failed\n", scenarios.size() - failed, failed);
   return failed ? kExitExpectationFailed : 0;

@@ -1,5 +1,5 @@
-// A deterministic parallel loop for sweeps and analyses (DESIGN.md, the
-// analysis layer): every index of [0, n) is run once, on a fixed pool of
+// A deterministic parallel loop for sweeps and analyses (docs/architecture.md,
+// "Studies at scale"): every index of [0, n) is run once, on a fixed pool of
 // worker threads. No equations; the assumptions are the contract below.
 //
 // Determinism: indices are handed out by an atomic counter in increasing

@@ -105,14 +105,6 @@ MpiLaunch mpiLaunch() {
   return launch;
 }
 
-bool mpiSupported() {
-#ifdef VPPSIM_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 std::unique_ptr<SweepTransport> startMpiTransport() {
 #ifdef VPPSIM_WITH_MPI
   return std::make_unique<MpiTransport>();

@@ -28,9 +28,6 @@ struct MpiLaunch {
 };
 MpiLaunch mpiLaunch();
 
-// True when vppsim was built with MPI.
-bool mpiSupported();
-
 // MPI_Init_thread (MPI_THREAD_FUNNELED: rank 0 computes on a second thread
 // that makes no MPI calls) and a transport over MPI_COMM_WORLD; MPI is
 // finalised when it is destroyed. Waiting for a message polls every 0.2 ms

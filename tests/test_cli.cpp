@@ -80,6 +80,8 @@ TEST(Cli, CheckFailsWithExpectedAndMeasured) {
   // The scenario expects 20 hops; three hops must fail and say both numbers.
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("hops = 3, expected 20"), std::string::npos) << r.output;
+  // The failed line names the file and the line of its <expect>.
+  EXPECT_NE(r.output.find("tslip-hop-in-place.xml:22: hops = 3, expected 20"), std::string::npos) << r.output;
 }
 
 TEST(Cli, ComparisonWritesOneTableAndEachVariantsFiles) {
