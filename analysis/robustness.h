@@ -53,12 +53,14 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "bodies/units.h"
+#include "events/outcome.h"
 
 namespace vppsim {
 
@@ -66,8 +68,8 @@ namespace vppsim {
 struct MapStep {
   bool ok = false;
   Eigen::VectorXd next;
-  std::string outcome;  // failure outcome name ("fell", "no_touchdown", ...) when !ok
-  std::string reason;   // human-readable reason when !ok
+  std::optional<Outcome> outcome;  // how the hop failed (fell, no_touchdown, ...) when !ok, if known
+  std::string reason;              // human-readable reason when !ok
 };
 using ReturnMap = std::function<MapStep(const Eigen::VectorXd&)>;
 
@@ -115,9 +117,15 @@ struct ProbeResult {
   ProbeVerdict verdict = ProbeVerdict::Failed;
   int hops = 0;         // map evaluations, a failing one included
   int entered_at = -1;  // hop index from which the state stayed inside (-1: outside at the end)
-  std::string outcome;  // "converged", "too_slow", or the map's failure outcome ("non_finite" for NaN/inf)
-  std::string reason;   // empty when converged
+  // Failed: the map's failure outcome (NonFinite for a NaN or infinite
+  // state), if it gave one; otherwise nullopt.
+  std::optional<Outcome> outcome;
+  std::string reason;  // empty when converged
 };
+// The probe's outcome as written in summary.json: the map's failure outcome
+// name when there is one, else the verdict's ("converged", "too_slow",
+// "failed").
+std::string probeOutcomeName(const ProbeResult& r);
 
 // S_0 = fixed point + perturbation; S_k after k hops. Converged at the first
 // hop k at which S_k is settled (inside the settled box, every constrained

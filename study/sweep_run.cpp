@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "study/outcomes.h"
 #include "study/parallel.h"
 #include "study/study.h"
 #include "study/sweep_journal.h"
@@ -35,14 +36,14 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
   options.robustness = anyOf(metrics, robustnessMetricNames());
   SweepPoint point;
   point.values = grid.values;
-  point.outcome = "ok";
+  point.outcome = studyOutcomeName(StudyOutcome::Ok);
   StudyRun run;
   try {
     run = runStudy(grid.scenario, options);
   } catch (const std::exception& e) {
     // Bad parameter combinations are rejected when the scenario is read;
     // whatever still goes wrong at one point is that point's outcome.
-    point.outcome = "error";
+    point.outcome = studyOutcomeName(StudyOutcome::Error);
     point.reason = e.what();
     return point;
   }
@@ -50,10 +51,10 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
     point.outcome = run.outcome();
     point.reason = run.reason();
   } else if (run.stability && !run.stability->ok) {
-    point.outcome = "no_stability";
+    point.outcome = studyOutcomeName(StudyOutcome::NoStability);
     point.reason = run.stability->failure;
   }
-  if (point.outcome == "ok")
+  if (isOkOutcome(point.outcome))
     for (const auto& m : metrics) point.metrics[m] = run.metrics.at(m);
   return point;
 }
@@ -72,7 +73,7 @@ void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const s
                         " points of the sweep");
   if (r.point.values != sweep.points[r.index].values)
     throw ScenarioError(at + " has other parameter values than the grid");
-  if (r.point.outcome != "ok") return;
+  if (!isOkOutcome(r.point.outcome)) return;
   bool same = r.point.metrics.size() == sweep.metrics.size();
   for (const std::string& m : sweep.metrics) same = same && r.point.metrics.count(m) == 1;
   if (!same) throw ScenarioError(at + " has other metrics than the sweep's");
@@ -84,7 +85,7 @@ void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const s
 class SweepState {
  public:
   SweepState(const Scenario& sc, const SweepRunOptions& options, unsigned threads) : sweep_(sc.sweep) {
-    for (const SweepParameter& p : sweep_.parameters) result_.axes.push_back({p.path, p.values, p.angle});
+    result_.axes = sweep_.parameters;
     result_.metrics = sweep_.metrics;
     result_.threads = threads;
     result_.points.resize(sweep_.points.size());
@@ -176,10 +177,12 @@ class WorkQueue {
   std::exception_ptr failure_;
 };
 
-SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, SweepTransport& transport) {
-  const auto start = std::chrono::steady_clock::now();
-  WorkQueue queue;
-  std::unique_ptr<SweepState> state;
+// Opens the journal and fills the queue; a failure is kept in the queue,
+// so that the workers are still served below, each with "stop", and none
+// waits for ever. Returns the fingerprint ("" when it failed first).
+std::string startCoordinator(const Scenario& sc, const SweepRunOptions& options,
+                             const SweepTransport& transport, WorkQueue& queue,
+                             std::unique_ptr<SweepState>& state) {
   std::string fingerprint;
   try {
     if (options.journal_dir.empty())
@@ -188,9 +191,56 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
     state = std::make_unique<SweepState>(sc, options, static_cast<unsigned>(transport.size()));
     queue.fill(state->unfinished());
   } catch (...) {
-    // Still serve the workers below, each with "stop", so none waits for ever.
     queue.fail(std::current_exception());
   }
+  return fingerprint;
+}
+
+// A worker's message: its greeting, checked against our fingerprint, or
+// the result of the grid point it was given. Throws when it is neither.
+void takeWorkerMessage(const SweepTransport::Message& m, const std::string& fingerprint, long long assigned,
+                       const Scenario& sc, const std::unique_ptr<SweepState>& state) {
+  const std::string who = "rank " + std::to_string(m.worker);
+  if (m.text.rfind(kGreeting, 0) == 0) {
+    const std::string theirs = m.text.substr(std::string(kGreeting).size());
+    if (!fingerprint.empty() && theirs != fingerprint)
+      throw ScenarioError(who + " read another scenario (fingerprint " + theirs + ", rank 0 has " +
+                          fingerprint + "): every process needs the same scenario file and --set options");
+    return;
+  }
+  JournalRecord r;
+  if (!parseJournalLine(m.text, r)) throw std::runtime_error(who + " sent a damaged result");
+  if (static_cast<long long>(r.index) != assigned)
+    throw std::runtime_error(who + " sent grid point " + std::to_string(r.index) + ", it was given " +
+                             std::to_string(assigned));
+  checkAgainstGrid(r, sc.sweep, who);
+  state->record(r.index, r.point);
+}
+
+// Answers every worker's messages with the next index, until each has been
+// told to stop. Throws only when the transport itself fails.
+void serveWorkers(const Scenario& sc, const std::string& fingerprint, SweepTransport& transport,
+                  WorkQueue& queue, const std::unique_ptr<SweepState>& state) {
+  std::vector<long long> assigned(transport.size(), SweepTransport::kStop);
+  for (int active = transport.size() - 1; active > 0;) {
+    const SweepTransport::Message m = transport.receiveFromAnyWorker();
+    try {
+      takeWorkerMessage(m, fingerprint, assigned[m.worker], sc, state);
+    } catch (...) {
+      queue.fail(std::current_exception());
+    }
+    const auto next = queue.take();
+    assigned[m.worker] = next ? static_cast<long long>(*next) : SweepTransport::kStop;
+    transport.sendIndex(m.worker, assigned[m.worker]);
+    if (!next) --active;
+  }
+}
+
+SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, SweepTransport& transport) {
+  const auto start = std::chrono::steady_clock::now();
+  WorkQueue queue;
+  std::unique_ptr<SweepState> state;
+  const std::string fingerprint = startCoordinator(sc, options, transport, queue, state);
 
   // The coordinator computes too: its main thread only answers messages.
   std::thread local([&] {
@@ -201,36 +251,8 @@ SweepResult coordinate(const Scenario& sc, const SweepRunOptions& options, Sweep
       queue.fail(std::current_exception());
     }
   });
-
-  std::vector<long long> assigned(transport.size(), SweepTransport::kStop);
   try {
-    for (int active = transport.size() - 1; active > 0;) {
-      const SweepTransport::Message m = transport.receiveFromAnyWorker();
-      const std::string who = "rank " + std::to_string(m.worker);
-      try {
-        if (m.text.rfind(kGreeting, 0) == 0) {
-          const std::string theirs = m.text.substr(std::string(kGreeting).size());
-          if (!fingerprint.empty() && theirs != fingerprint)
-            throw ScenarioError(who + " read another scenario (fingerprint " + theirs + ", rank 0 has " +
-                                fingerprint +
-                                "): every process needs the same scenario file and --set options");
-        } else {
-          JournalRecord r;
-          if (!parseJournalLine(m.text, r)) throw std::runtime_error(who + " sent a damaged result");
-          if (static_cast<long long>(r.index) != assigned[m.worker])
-            throw std::runtime_error(who + " sent grid point " + std::to_string(r.index) + ", it was given " +
-                                     std::to_string(assigned[m.worker]));
-          checkAgainstGrid(r, sc.sweep, who);
-          state->record(r.index, r.point);
-        }
-      } catch (...) {
-        queue.fail(std::current_exception());
-      }
-      const auto next = queue.take();
-      assigned[m.worker] = next ? static_cast<long long>(*next) : SweepTransport::kStop;
-      transport.sendIndex(m.worker, assigned[m.worker]);
-      if (!next) --active;
-    }
+    serveWorkers(sc, fingerprint, transport, queue, state);
   } catch (const std::exception& e) {
     // The transport itself failed, so the workers cannot be told to stop.
     queue.fail(std::current_exception());
