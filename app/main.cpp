@@ -32,16 +32,18 @@
 #include "sim/hop_benchmark.h"
 #include "sim/hopper.h"
 #include "analysis/metrics.h"
-#include "output/animation.h"
 #include "scenario/catalogue.h"
-#include "output/output_folder.h"
-#include "output/results.h"
 #include "scenario/scenario.h"
 #include "study/outcomes.h"
 #include "study/study.h"
-#include "output/sweep_output.h"
+#include "study/sweep_journal.h"
 #include "study/sweep_mpi.h"
 #include "study/sweep_run.h"
+#include "output/animation.h"
+#include "output/output_files.h"
+#include "output/output_folder.h"
+#include "output/results.h"
+#include "output/sweep_output.h"
 
 namespace {
 using namespace vppsim;
@@ -106,8 +108,8 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
   folder->commit();
-  std::printf("results   %s/ (summary.json, sweep.csv, sweep.journal%s)\n", out_dir.c_str(),
-              plots && sc.output.plots ? ", plots" : "");
+  std::printf("results   %s/ (%s, %s, %s%s)\n", out_dir.c_str(), files::kSummary, files::kSweep,
+              SweepJournal::kFileName, plots && sc.output.plots ? ", plots" : "");
   return 0;
 }
 
@@ -117,7 +119,7 @@ int runCommand(const std::string& file, const std::string& out_dir, const std::v
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   // A comparison writes variants/, which replaces the old one whole.
   const std::vector<std::string> folders_written =
-      sc.variants.empty() ? std::vector<std::string>{} : std::vector<std::string>{"variants"};
+      sc.variants.empty() ? std::vector<std::string>{} : std::vector<std::string>{files::kVariants};
   OutputFolder folder = OutputFolder::claim(out_dir, force, OutputFolder::Kind::Run, folders_written);
   StudyOptions options = studyOptionsOf(sc, opt.progress);
   options.trajectory_sinks = trajectoryCsvSinks(folder.staging());  // streamed there while the run goes
@@ -130,9 +132,12 @@ int runCommand(const std::string& file, const std::string& out_dir, const std::v
     if (!problem.empty()) std::cerr << "vppsim: " << problem << "\n";
   }
   folder.commit();
-  std::cout << "results   " << out_dir << "/ (summary.json"
-            << (sc.variants.empty() ? ", apex.csv, events.csv, trajectory.csv" : ", compare.csv, variants/")
-            << (plots && sc.output.plots ? ", plots" : "") << ")\n";
+  std::cout << "results   " << out_dir << "/ (" << files::kSummary;
+  if (sc.variants.empty())
+    std::cout << ", " << files::kApex << ", " << files::kEvents << ", " << files::kTrajectory;
+  else
+    std::cout << ", " << files::kCompare << ", " << files::kVariants << "/";
+  std::cout << (plots && sc.output.plots ? ", plots" : "") << ")\n";
   for (const StudyRun& r : runs)
     if (!r.endedNormally()) return r.simulated ? outcomeExitStatus(r.run.outcome) : kExitSetupFailed;
   return 0;

@@ -22,6 +22,7 @@
 
 #include "output/output_files.h"
 #include "scenario/scenario.h"  // ScenarioError
+#include "study/sweep_journal.h"
 
 namespace vppsim {
 namespace {
@@ -162,7 +163,7 @@ OutputFolder OutputFolder::claim(const std::string& target, bool force, Kind kin
     const std::string name = e.path().filename().string();
     if (name.rfind(kStagingPrefix, 0) == 0) removeQuietly(e.path().string());
     holds_files = holds_files || !isHiddenOwnEntry(name);
-    has_journal = has_journal || name == "sweep.journal";
+    has_journal = has_journal || name == SweepJournal::kFileName;
   }
   // A typo in --out must not destroy an earlier study; a sweep goes on in
   // its journal's folder (the journal refuses another scenario's).

@@ -316,7 +316,7 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
   nlohmann::json axes = nlohmann::json::array();
   for (const SweepParameter& a : sweep.axes) axes.push_back({{"path", a.path}, {"values", a.values}});
   std::size_t failed = 0;
-  for (const SweepPoint& p : sweep.points) failed += p.outcome == "ok" ? 0 : 1;
+  for (const SweepPoint& p : sweep.points) failed += isOkOutcome(p.outcome) ? 0 : 1;
   j["sweep"] = {{"axes", axes},
                 {"metrics", sweep.metrics},
                 {"points", sweep.points.size()},

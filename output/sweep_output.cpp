@@ -60,7 +60,7 @@ void validate(const SweepResult& r) {
                                     ", grid order needs " + num(expected));
     }
     if (p.outcome.empty()) throw std::invalid_argument(where + " has no outcome");
-    if (p.outcome != "ok") continue;
+    if (!isOkOutcome(p.outcome)) continue;
     for (const std::string& m : r.metrics)
       if (p.metrics.count(m) == 0)
         throw std::invalid_argument(where + " is ok but has no metric '" + m + "'");
@@ -105,7 +105,7 @@ std::string axisLabel(const SweepParameter& a) { return a.path + (a.angle ? " (d
 
 // The value plotted for metric m at point p: NaN for a failed point.
 double shown(const SweepPoint& p, const std::string& m) {
-  if (p.outcome != "ok") return std::nan("");
+  if (!isOkOutcome(p.outcome)) return std::nan("");
   return p.metrics.at(m) * metricScale(m);
 }
 
@@ -178,7 +178,7 @@ std::string sweepCsv(const SweepResult& r) {
   for (const SweepPoint& p : r.points) {
     for (double v : p.values) os << num(v) << ',';
     os << csvField(p.outcome);
-    const bool ok = p.outcome == "ok";
+    const bool ok = isOkOutcome(p.outcome);
     for (const std::string& m : r.metrics) os << ',' << (ok ? num(p.metrics.at(m)) : "");
     os << ',' << csvField(p.reason) << '\n';
   }

@@ -1119,7 +1119,6 @@ class Reader {
     checkAttributes(e, {"path", "from", "to", "steps", "values"});
     children(e, {});
     SweepParameter p;
-    p.line = e->GetLineNum();
     p.path = text(e, {"path", true, "", {}});
     try {
       parseOverride(p.path + "=0");
@@ -1441,7 +1440,7 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   if (const XMLElement* compare = root->FirstChildElement("compare"))
     for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
       scenario.variants.push_back(
-          {v->Attribute("name"), v->GetLineNum(), readVariant(reader, root, v, name_for_messages)});
+          {v->Attribute("name"), readVariant(reader, root, v, name_for_messages)});
   SweepOptions& sweep = scenario.sweep;
   if (!sweep.parameters.empty()) {
     // Each grid point is a whole scenario, read and kept before anything

@@ -82,7 +82,6 @@ struct SweepParameter {
   // from/to/steps: from as written for the first value, the others in SI.
   std::vector<std::string> texts;
   bool angle = false;  // written in degrees
-  int line = 0;
 };
 
 // The largest <sweep> grid the reader accepts, a 316 x 316 map. Every point
@@ -130,7 +129,6 @@ struct Scenario {
 // changes applied (no compare, no sweep, no expects of its own).
 struct Variant {
   std::string name;
-  int line = 0;
   Scenario scenario;
 };
 

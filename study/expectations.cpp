@@ -99,7 +99,7 @@ std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc, con
       const SweepPoint& p = sweep.points.at(static_cast<std::size_t>(e.at_point));
       out.passed = compare(e, p.metrics.count(e.metric) ? p.metrics.at(e.metric) : std::nan(""), d);
       d << " at " << e.at;
-      if (p.outcome != "ok") d << " (point " << p.outcome << ": " << p.reason << ")";
+      if (!isOkOutcome(p.outcome)) d << " (point " << p.outcome << ": " << p.reason << ")";
     }
     out.description = d.str();
     results.push_back(out);

@@ -295,7 +295,7 @@ void robustnessStep(const Scenario& sc, const StudyOptions& options, Hopper& hop
                     const Eigen::VectorXd& fixed_point, StudyRun& out) {
   ApexMapSettings ms;
   const ParamValues& p = sc.analysis.robustness_params;
-  ms.accuracy = p.count("accuracy") ? p.at("accuracy") : 1e-8;
+  ms.accuracy = p.count("accuracy") ? p.at("accuracy") : RobustnessSettings{}.accuracy;
   const ApexMap map(hopper, ms);
   const ApexLayout& layout = map.layout();
   RobustnessSettings settings = robustnessSettingsOf(sc);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "study/outcomes.h"
 
 namespace vppsim {
 
