@@ -3,36 +3,70 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
 #include "analysis/stability.h"
 #include "controllers/vpp_adaptation.h"
 
 namespace vppsim {
 
-Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout) {
-  Eigen::VectorXd w(static_cast<Eigen::Index>(layout.size() - 1));
-  if (layout.phi_leg < 0)
-    w << 8, 1, 1;
-  else
-    w << 0, 8, 1, 0, 1;
-  return w;
+namespace {
+// The slot of control whose law has a design step; nullopt for none.
+std::optional<Slot> designedSlot(const ControlSelection& control) {
+  for (const auto& [slot, law] : control) {
+    const LawEntry* entry = findLaw(slot, law.name);
+    if (entry && entry->design) return slot;
+  }
+  return std::nullopt;
 }
 
-LqrDesignSettings lqrDesignSettings(const LawSelection& lqr) {
+const LinearDesign& designOf(const ControlSelection& control, Slot slot) {
+  return *findLaw(slot, control.at(slot).name)->design;
+}
+
+Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+}  // namespace
+
+Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout) { return toVector(lqrDefaultWeights(layout)); }
+
+std::optional<Slot> designStepSlot(const ControlSelection& control) {
+  const std::optional<Slot> slot = designedSlot(control);
+  if (slot && designOf(control, *slot).needed(control.at(*slot).params)) return slot;
+  return std::nullopt;
+}
+
+const LinearDesign* linearDesignOf(const LawSelection& law, Slot slot) {
+  const LawEntry* entry = findLaw(slot, law.name);
+  return entry && entry->design ? &*entry->design : nullptr;
+}
+
+LqrDesignSettings lqrDesignSettings(const LawSelection& law) {
   LqrDesignSettings s;
-  const std::vector<double>& w = lqr.params.list("weights");
-  if (!w.empty())
-    s.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
-  if (lqr.params.count("r")) s.r = lqr.params.at("r");
-  if (lqr.params.count("design_accuracy")) s.accuracy = lqr.params.at("design_accuracy");
+  const LinearDesign* design = linearDesignOf(law, Slot::VppAdaptation);
+  if (!design) return s;
+  // r and the accuracy do not depend on the model; the weights do, and
+  // designLqr asks for them with the model's layout.
+  const ModelType any = ModelType::Tslip;
+  const DesignRequest request = design->request(law.params, {any, apexLayoutOf(any)});
+  s.r = request.r;
+  s.accuracy = request.accuracy;
   return s;
 }
 
 LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, const Eigen::VectorXd& start,
                     const LqrDesignSettings& settings) {
   LqrDesign d;
+  const std::optional<Slot> slot = designedSlot(control);
+  if (!slot) {
+    d.failure = "no law of this control has a design step";
+    return d;
+  }
+  const LinearDesign& design = designOf(control, *slot);
   ControlSelection fp = control;
-  fp[Slot::VppAdaptation] = {"fixed", {}};
+  fp[*slot] = {design.baseline_law, {}};
   Hopper hopper(model, fp);
   ApexMapSettings map_settings;
   map_settings.accuracy = settings.accuracy;
@@ -46,10 +80,14 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, c
       d.state_names.push_back(layout.names[static_cast<std::size_t>(i)]);
     }
   const Eigen::Index m = static_cast<Eigen::Index>(d.states.size());
-  const Eigen::VectorXd w = settings.weights.size() ? settings.weights : defaultLqrWeights(layout);
+  const Eigen::VectorXd w =
+      settings.weights.size()
+          ? settings.weights
+          : toVector(design.request(control.at(*slot).params, {model.type, layout}).weights);
   if (w.size() != m) {
-    d.failure = "<lqr> weights: need " + std::to_string(m) + " values (one per state " +
-                LqrVpp::controlledStates(layout) + "), got " + std::to_string(w.size());
+    d.failure = "<" + control.at(*slot).name + "> design: need " + std::to_string(m) +
+                " values of W (one per state " + controlledStateNames(layout) + "), got " +
+                std::to_string(w.size());
     return d;
   }
 
@@ -104,12 +142,12 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, c
 }
 
 ControlSelection withDesignedGain(ControlSelection control, const LqrDesign& design) {
-  LawSelection& lqr = control.at(Slot::VppAdaptation);
-  std::vector<double> gain, reference;
-  for (Eigen::Index i = 0; i < design.lqr.K.cols(); ++i) gain.push_back(design.lqr.K(0, i));
-  for (int i : design.states) reference.push_back(design.fixed_point[i]);
-  lqr.params.lists["gain"] = gain;
-  lqr.params.lists["reference"] = reference;
+  const std::optional<Slot> slot = designedSlot(control);
+  if (!slot) throw std::logic_error("withDesignedGain: no law of this control has a design step");
+  DesignResult result;
+  for (Eigen::Index i = 0; i < design.lqr.K.cols(); ++i) result.gain.push_back(design.lqr.K(0, i));
+  for (int i : design.states) result.reference.push_back(design.fixed_point[i]);
+  designOf(control, *slot).apply(control.at(*slot).params, result);
   return control;
 }
 

@@ -21,6 +21,7 @@
 // the paper's W = diag(8, 1, 1) is used as written, on SI/radian states.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@
 namespace vppsim {
 
 struct LqrDesignSettings {
-  Eigen::VectorXd weights;   // diag(W) over X; empty: defaultLqrWeights
+  Eigen::VectorXd weights;   // diag(W) over X; empty: the law's request
   double r = 0;              // R
   double accuracy = 1e-10;   // integration accuracy of the linearisation
   double gamma_step = 1e-4;  // rad
@@ -55,21 +56,28 @@ struct LqrDesign {
   LqrResult lqr;                // K, P, closed-loop eigenvalues
 };
 
-// The weights of [P1]: TSLIP W = diag(8, 1, 1) (3.1.2) on [phi, xdot,
-// phidot]; XTSLIP W = diag(0, 8, 1, 0, 1) (3.2.3) on [phi_l, phi, xdot,
-// phi_l dot, phidot].
+// The weights of [P1] (controllers/vpp_adaptation.h, lqrDefaultWeights).
 Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout);
 
-// Designs K for the hopper described by model and control (its VPP
-// adaptation slot is replaced by `fixed` for the linearisation), starting the
-// fixed-point search at start.
+// The slot whose law asks for a design step before the run
+// (LawEntry::design and its `needed`); nullopt for none.
+std::optional<Slot> designStepSlot(const ControlSelection& control);
+// The design of a selected law (LawEntry::design); nullptr for none.
+const LinearDesign* linearDesignOf(const LawSelection& law, Slot slot);
+
+// Designs K for the hopper described by model and control: the law with a
+// design step is replaced by its baseline_law (VPPC-FP) for the
+// linearisation, and the fixed-point search starts at start. Empty weights:
+// those the law's request gives for the model.
 LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, const Eigen::VectorXd& start,
                     const LqrDesignSettings& settings);
 
-// The design settings an lqr selection asks for (weights, r, accuracy).
-LqrDesignSettings lqrDesignSettings(const LawSelection& lqr);
+// The design settings a selection of the vpp_adaptation slot asks for (its
+// request): r and the accuracy. The weights depend on the model, and
+// designLqr asks for them.
+LqrDesignSettings lqrDesignSettings(const LawSelection& law);
 
-// control with the lqr law's gain and reference set from the design.
+// control with the design's result (gain and reference) applied by the law.
 ControlSelection withDesignedGain(ControlSelection control, const LqrDesign& design);
 
 }  // namespace vppsim

@@ -21,4 +21,10 @@ struct ApexLayout {
 
 const ApexLayout& apexLayoutOf(ModelType type);
 
+// The apex state as values in the layout's order (as apexVector, plain).
+std::vector<double> apexValues(const ApexState& a, const ApexLayout& layout);
+// "phi, vx, phidot": every component but the height, the states X of
+// [P1] eq. (8) a VPP adaptation steers, for messages.
+std::string controlledStateNames(const ApexLayout& layout);
+
 }  // namespace vppsim

@@ -1,7 +1,8 @@
-// Sensor names and the error raised when a law reads an undeclared signal.
+// Sensor and phase names, and the error raised when a law reads an undeclared signal.
 #include "bodies/signals.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace vppsim {
 namespace {
@@ -10,18 +11,34 @@ const char* const kSensorNames[] = {"leg_force",    "leg_length",  "leg_rate",  
                                     "com_position", "leg_angle",   "foot_position"};
 }
 
+namespace {
+constexpr std::pair<Phase, const char*> kPhaseNames[] = {
+    {Phase::FlightAscent, "flight_ascent"},
+    {Phase::FlightDescent, "flight_descent"},
+    {Phase::StanceCompression, "stance_compression"},
+    {Phase::StanceDecompression, "stance_decompression"},
+};
+}  // namespace
+
 const char* phaseName(Phase p) {
-  switch (p) {
-    case Phase::FlightAscent:
-      return "flight_ascent";
-    case Phase::FlightDescent:
-      return "flight_descent";
-    case Phase::StanceCompression:
-      return "stance_compression";
-    case Phase::StanceDecompression:
-      return "stance_decompression";
-  }
+  for (const auto& [phase, name] : kPhaseNames)
+    if (phase == p) return name;
   return "?";
+}
+
+std::optional<Phase> phaseFromName(const std::string& name) {
+  for (const auto& [phase, phase_name] : kPhaseNames)
+    if (name == phase_name) return phase;
+  return std::nullopt;
+}
+
+const std::vector<Phase>& allPhases() {
+  static const std::vector<Phase> phases = [] {
+    std::vector<Phase> all;
+    for (const auto& row : kPhaseNames) all.push_back(row.first);
+    return all;
+  }();
+  return phases;
 }
 
 std::vector<std::string> sensorNames(SensorSet set) {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,11 @@ enum class Phase : int {
   StanceDecompression = 3  // maximum leg compression -> takeoff
 };
 inline bool inStance(Phase p) { return p == Phase::StanceCompression || p == Phase::StanceDecompression; }
+// The phase names of trajectory.csv and events.csv: "flight_ascent", ...
 const char* phaseName(Phase p);
+// The phase of a name; nullopt for none.
+std::optional<Phase> phaseFromName(const std::string& name);
+const std::vector<Phase>& allPhases();
 
 enum Sensor : std::uint32_t {
   kLegForce = 1u << 0,       // F_leg = F_s + F_d along the leg (N)

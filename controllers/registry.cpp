@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "controllers/evppc.h"
 #include "controllers/fixed_angle.h"
@@ -41,25 +43,24 @@ std::vector<LawEntry> legPlacementLaws() {
   LawEntry vbla = entry("vbla", "velocity-based leg adjustment, [P1] eq. 14", Vbla::kSensors);
   vbla.params = {{"mu", Unit::None, 0.36, Range::closed(0.0, 1.0),
                   "weight of gravity against CoM velocity in the leg direction"}};
-  vbla.make_leg_placement = [](const ParamValues& p, const LawContext& c) {
+  vbla.make = Factory<LegPlacementLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vbla>(p.at("mu"), c.model.gravity);
-  };
+  });
   LawEntry fixed_angle =
       entry("fixed_angle", "fixed angle of attack, classic SLIP running, [P2] II.B.1", FixedAngle::kSensors);
   fixed_angle.params = {{"angle_of_attack", Unit::Radian, 68.0 * kPi / 180, Range::open(0.0, kPi),
                          "leg angle to the ground at touchdown, foot ahead in the direction of "
                          "travel; 90deg is vertical"}};
-  fixed_angle.make_leg_placement = [](const ParamValues& p, const LawContext&) {
+  fixed_angle.make = Factory<LegPlacementLaw>([](const ParamValues& p, const LawContext&) {
     return std::make_unique<FixedAngle>(p.at("angle_of_attack"));
-  };
+  });
   return {vbla, fixed_angle};
 }
 
 std::vector<LawEntry> hipTorqueLaws() {
   LawEntry none = entry("none", "no hip torque", NoHipTorque::kSensors);
-  none.make_hip_torque = [](const ParamValues&, const LawContext&) {
-    return std::make_unique<NoHipTorque>();
-  };
+  none.make = Factory<HipTorqueLaw>(
+      [](const ParamValues&, const LawContext&) { return std::make_unique<NoHipTorque>(); });
   LawEntry vppc = entry("vppc", "virtual pendulum posture control, [P1] eq. 2", Vppc::kSensors);
   vppc.params = {
       {"r_vpp", Unit::Meter, 0.08, Range::closed(-0.5, 2.0),
@@ -67,9 +68,11 @@ std::vector<LawEntry> hipTorqueLaws() {
       {"gamma", Unit::Radian, 0.0, Range::open(-kPi / 2, kPi / 2),
        "VPP angle gamma*, counter-clockwise from the trunk axis"},
   };
-  vppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
+  vppc.make = Factory<HipTorqueLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Vppc>(p.at("r_vpp"), c.model.trunk.hip_to_com);
-  };
+  });
+  vppc.nominal_vpp_angle = [](const ParamValues& p) -> std::optional<double> { return p.at("gamma"); };
+  vppc.draws = [](const ParamValues& p) { return DrawHints{p.at("r_vpp")}; };
   LawEntry hzd =
       entry("hzd", "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3", Hzd::kSensors);
   hzd.params = {
@@ -80,18 +83,20 @@ std::vector<LawEntry> hipTorqueLaws() {
       {"phi_ref", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
        "desired trunk angle phi_ref, counter-clockwise from +x; 90deg is upright"},
   };
-  hzd.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
+  hzd.make = Factory<HipTorqueLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Hzd>(p.at("kp"), p.at("kd"), p.at("phi_ref"), c.model.trunk);
-  };
+  });
   LawEntry evppc = entry("evppc",
                          "exact VPPC for XTSLIP: the GRF with the constraint force points at "
                          "the VPP, [P1] App. B",
                          Evppc::kSensors);
   // The same VPP as vppc: r_vpp from the trunk CoM, gamma from the trunk axis.
   evppc.params = vppc.params;
-  evppc.make_hip_torque = [](const ParamValues& p, const LawContext& c) {
+  evppc.make = Factory<HipTorqueLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Evppc>(p.at("r_vpp"), c.model);
-  };
+  });
+  evppc.nominal_vpp_angle = vppc.nominal_vpp_angle;
+  evppc.draws = vppc.draws;
   // [P2] eqs. 8-9; signs, eq. 9's reading and the defaults in hip_springs.h.
   const auto springParams = [](double k, double psi1, double psi2, double d) {
     return std::vector<ParamSpec>{
@@ -111,9 +116,9 @@ std::vector<LawEntry> hipTorqueLaws() {
   LawEntry compliant =
       entry("compliant_hip", "passive hip springs and damper, [P2] eq. 8", CompliantHip::kSensors);
   compliant.params = springParams(300.0, -5.0 * kPi / 180, 5.0 * kPi / 180, 0.5);
-  compliant.make_hip_torque = [springSet](const ParamValues& p, const LawContext&) {
+  compliant.make = Factory<HipTorqueLaw>([springSet](const ParamValues& p, const LawContext&) {
     return std::make_unique<CompliantHip>(springSet(p));
-  };
+  });
   LawEntry modulated =
       entry("force_modulated_hip", "hip springs with stiffness k0 F_leg / F_n, [P2] eq. 9, App. A",
             ForceModulatedHip::kSensors);
@@ -122,29 +127,63 @@ std::vector<LawEntry> hipTorqueLaws() {
   modulated.params[1].meaning = "stiffness k2^0 at leg force force_norm, spring for psi < psi2";
   modulated.params.push_back({"force_norm", Unit::Newton, kDefaultHipForceNorm, Range::openClosed(0.0, 1e6),
                               "leg force F_s^n at which the stiffnesses are k1, k2"});
-  ParamSpec vpp_distance{"vpp_distance",
-                         Unit::Meter,
-                         kNaN,
-                         Range::closed(0.0, 2.0),
+  ParamSpec vpp_distance{"vpp_distance", Unit::Meter, kNaN, Range::closed(0.0, 2.0),
                          "r_VPP to mimic: k1 = k2 from [P2] eq. 14 at the rest length "
                          "(replaces k1, k2); default: k1, k2 as given"};
   vpp_distance.optional = true;
   modulated.params.push_back(vpp_distance);
-  modulated.make_hip_torque = [springSet](const ParamValues& p, const LawContext& c) {
+  modulated.make = Factory<HipTorqueLaw>([springSet](const ParamValues& p, const LawContext& c) {
     HipSpringSet springs = springSet(p);
     if (!std::isnan(p.at("vpp_distance")))
       springs.k1 = springs.k2 = forceModulatedStiffnessForVpp(p.at("vpp_distance"), c.model.trunk.hip_to_com,
                                                               c.model.leg.rest_length, p.at("force_norm"));
     return std::make_unique<ForceModulatedHip>(springs, p.at("force_norm"));
-  };
+  });
   return {none, vppc, hzd, evppc, compliant, modulated};
+}
+
+// The lists of the lqr law (weights of W, an explicit gain K, the reference
+// X*) have one value per state X of [P1] eq. 8: every apex component but the
+// height. A wrong length would otherwise surface only when the design or the
+// hopper is built.
+std::optional<ParamProblem> checkLqrLists(const ParamValues& p, const ModelInfo& model) {
+  const std::size_t n = model.layout.size() - 1;
+  for (const char* name : {"weights", "gain", "reference"}) {
+    const std::vector<double>& list = p.list(name);
+    if (!list.empty() && list.size() != n)
+      return ParamProblem{name, "needs " + std::to_string(n) + " values, one per state [" +
+                                    controlledStateNames(model.layout) + "] of the " +
+                                    modelTypeName(model.type) + " model, got " + std::to_string(list.size())};
+  }
+  return std::nullopt;
+}
+
+// VPPC-LQR's design step (analysis/lqr_design.h): on the map of VPPC-FP,
+// unless the gain is given.
+LinearDesign lqrDesign() {
+  LinearDesign d;
+  d.baseline_law = "fixed";
+  d.summary_key = "lqr";
+  d.failure_outcome = "lqr_design_failed";
+  d.needed = [](const ParamValues& p) { return p.list("gain").empty(); };
+  d.request = [](const ParamValues& p, const ModelInfo& model) {
+    DesignRequest r;
+    r.weights = p.list("weights").empty() ? lqrDefaultWeights(model.layout) : p.list("weights");
+    if (p.count("r")) r.r = p.at("r");
+    if (p.count("design_accuracy")) r.accuracy = p.at("design_accuracy");
+    return r;
+  };
+  d.apply = [](ParamValues& p, const DesignResult& result) {
+    p.lists["gain"] = result.gain;
+    p.lists["reference"] = result.reference;
+  };
+  return d;
 }
 
 std::vector<LawEntry> vppAdaptationLaws() {
   LawEntry fixed = entry("fixed", "VPPC-FP: the VPP angle stays gamma*, [P1] 2.3.2", 0);
-  fixed.make_vpp_adaptation = [](const ParamValues&, const LawContext&) {
-    return std::make_unique<FixedVpp>();
-  };
+  fixed.make = Factory<VppAdaptationLaw>(
+      [](const ParamValues&, const LawContext&) { return std::make_unique<FixedVpp>(); });
   // The lqr gain is designed by the study (analysis/lqr_design.h) before the
   // hopper is built, which fills in gain and reference; the design settings
   // are parameters here so that a scenario holds them in one place.
@@ -161,47 +200,48 @@ std::vector<LawEntry> vppAdaptationLaws() {
       {"design_accuracy", Unit::None, 1e-10, Range::closed(1e-14, 1e-4),
        "integration accuracy of the linearisation"},
   };
-  lqr.make_vpp_adaptation = [](const ParamValues& p, const LawContext& c) {
+  lqr.make = Factory<VppAdaptationLaw>([](const ParamValues& p, const LawContext& c) {
     const ApexLayout& layout = apexLayoutOf(c.model.type);
     if (p.list("gain").empty())
       throw std::invalid_argument(
           "<lqr> gain: not designed; the study designs it from the linearised apex map before "
           "building the hopper, or give gain=\"...\" with one value per state (" +
-          LqrVpp::controlledStates(layout) + ")");
+          controlledStateNames(layout) + ")");
     std::vector<double> reference = p.list("reference");
     if (reference.empty()) {
       // Upright in-place hopping: every angle 90deg, every rate and speed 0.
       ApexState upright;
       upright.phi = kPi / 2;
-      const Eigen::VectorXd s = apexVector(upright, layout);
-      for (Eigen::Index i = 0; i < s.size(); ++i)
-        if (i != layout.y) reference.push_back(s[i]);
+      const std::vector<double> s = apexValues(upright, layout);
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (static_cast<int>(i) != layout.y) reference.push_back(s[i]);
     }
     return std::make_unique<LqrVpp>(p.list("gain"), reference, layout);
-  };
+  });
+  lqr.check = checkLqrLists;
+  lqr.design = lqrDesign();
   return {fixed, lqr};
 }
 
 std::vector<LawEntry> heightLaws() {
   LawEntry none = entry("none", "rest length stays l_0", NoHeightControl::kSensors);
-  none.make_height = [](const ParamValues&, const LawContext&) {
-    return std::make_unique<NoHeightControl>();
-  };
+  none.make = Factory<HeightLaw>(
+      [](const ParamValues&, const LawContext&) { return std::make_unique<NoHeightControl>(); });
   LawEntry mlc =
       entry("rest_length_at_mlc", "dead-beat rest length at maximum leg compression, [P1] eqs. 16-17, App. C",
             RestLengthAtMlc::kSensors);
   mlc.params = {
       {"apex_height", Unit::Meter, 1.125, Range::openClosed(0.0, 10.0), "desired CoM height y_d at apex"}};
-  mlc.make_height = [](const ParamValues& p, const LawContext& c) {
+  mlc.make = Factory<HeightLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<RestLengthAtMlc>(p.at("apex_height"), c.model);
-  };
+  });
+  mlc.apex_height_target = [](const ParamValues& p) -> std::optional<double> { return p.at("apex_height"); };
   return {none, mlc};
 }
 std::vector<LawEntry> flightHipLaws() {
   LawEntry none = entry("none", "no hip torque in flight", NoFlightHipTorque::kSensors);
-  none.make_flight_hip = [](const ParamValues&, const LawContext&) {
-    return std::make_unique<NoFlightHipTorque>();
-  };
+  none.make = Factory<FlightHipLaw>(
+      [](const ParamValues&, const LawContext&) { return std::make_unique<NoFlightHipTorque>(); });
   LawEntry pd =
       entry("pd", "PD on the leg angle to the placement law's, saturated, [P1] 2.4.1", PdFlightHip::kSensors);
   pd.params = {
@@ -212,50 +252,12 @@ std::vector<LawEntry> flightHipLaws() {
       {"max_torque", Unit::NewtonMeter, 400.0, Range::openClosed(0.0, 1e5),
        "saturation |tau| <= max_torque, [P1] 2.4.1: 400 N m"},
   };
-  pd.make_flight_hip = [](const ParamValues& p, const LawContext&) {
+  pd.make = Factory<FlightHipLaw>([](const ParamValues& p, const LawContext&) {
     return std::make_unique<PdFlightHip>(p.at("kp"), p.at("kd"), p.at("max_torque"));
-  };
+  });
   return {none, pd};
 }
 }  // namespace
-
-const char* slotName(Slot slot) {
-  switch (slot) {
-    case Slot::LegPlacement:
-      return "leg_placement";
-    case Slot::HipTorque:
-      return "hip_torque";
-    case Slot::VppAdaptation:
-      return "vpp_adaptation";
-    case Slot::Height:
-      return "height";
-    case Slot::FlightHip:
-      return "flight_hip";
-  }
-  return "?";
-}
-
-const char* defaultLawName(Slot slot) {
-  switch (slot) {
-    case Slot::LegPlacement:
-      return "vbla";
-    case Slot::HipTorque:
-      return "none";
-    case Slot::VppAdaptation:
-      return "fixed";
-    case Slot::Height:
-      return "none";
-    case Slot::FlightHip:
-      return "pd";
-  }
-  return "none";
-}
-
-const std::vector<Slot>& allSlots() {
-  static const std::vector<Slot> slots = {Slot::LegPlacement, Slot::HipTorque, Slot::VppAdaptation,
-                                          Slot::Height, Slot::FlightHip};
-  return slots;
-}
 
 const std::vector<LawEntry>& lawsOf(Slot slot) {
   static const std::vector<LawEntry> leg = sorted(legPlacementLaws());

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "bodies/legged_model.h"
+#include "bodies/apex_layout.h"
 #include "controllers/laws.h"
 
 namespace vppsim {
@@ -38,27 +38,19 @@ class LqrVpp : public VppAdaptationLaw {
     const std::size_t n = layout_.size() - 1;
     if (gain_.size() != n || reference_.size() != n)
       throw std::invalid_argument("<lqr> gain and reference need " + std::to_string(n) + " values each (" +
-                                  controlledStates(layout_) + "), got " + std::to_string(gain_.size()) +
+                                  controlledStateNames(layout_) + "), got " + std::to_string(gain_.size()) +
                                   " and " + std::to_string(reference_.size()));
   }
   double vppAngleAtApex(const ApexState& apex, double nominal_gamma) const override {
-    const Eigen::VectorXd s = apexVector(apex, layout_);
+    const std::vector<double> s = apexValues(apex, layout_);
     double kx = 0;
     std::size_t i = 0;
-    for (Eigen::Index c = 0; c < s.size(); ++c) {
-      if (c == layout_.y) continue;
+    for (std::size_t c = 0; c < s.size(); ++c) {
+      if (static_cast<int>(c) == layout_.y) continue;
       kx += gain_[i] * (s[c] - reference_[i]);
       ++i;
     }
     return nominal_gamma - kx;
-  }
-
-  // "phi, vx, phidot": the states X of eq. (8), for messages.
-  static std::string controlledStates(const ApexLayout& layout) {
-    std::string names;
-    for (std::size_t c = 0; c < layout.size(); ++c)
-      if (static_cast<int>(c) != layout.y) names += (names.empty() ? "" : ", ") + layout.names[c];
-    return names;
   }
 
  private:
@@ -66,5 +58,13 @@ class LqrVpp : public VppAdaptationLaw {
   std::vector<double> reference_;
   const ApexLayout& layout_;
 };
+
+// The weights of [P1]: TSLIP W = diag(8, 1, 1) (3.1.2) on [phi, xdot,
+// phidot]; XTSLIP W = diag(0, 8, 1, 0, 1) (3.2.3) on [phi_l, phi, xdot,
+// phi_l dot, phidot].
+inline std::vector<double> lqrDefaultWeights(const ApexLayout& layout) {
+  if (layout.phi_leg < 0) return {8, 1, 1};
+  return {0, 8, 1, 0, 1};
+}
 
 }  // namespace vppsim

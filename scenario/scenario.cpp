@@ -890,26 +890,17 @@ class Reader {
     if (!entry)
       failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
     const LawSelection choice{entry->name, read(l, entry->params).numbers};
-    checkListLengths(l, choice, type);
+    checkListLengths(l, *entry, choice, type);
     return choice;
   }
 
-  // The lists of the lqr law (weights of W, an explicit gain K, the
-  // reference X*) have one value per state X of [P1] eq. 8: every apex
-  // component but the height (controllers/vpp_adaptation.h). A wrong length
-  // would otherwise surface only when the design or the hopper is built.
-  void checkListLengths(const XMLElement* e, const LawSelection& law, ModelType type) const {
-    if (law.name != "lqr") return;
-    const ApexLayout& layout = apexLayoutOf(type);
-    const std::size_t n = layout.size() - 1;
-    for (const char* name : {"weights", "gain", "reference"}) {
-      const std::vector<double>& list = law.params.list(name);
-      if (!list.empty() && list.size() != n)
-        failAttr(e, name,
-                 "needs " + std::to_string(n) + " values, one per state [" +
-                     LqrVpp::controlledStates(layout) + "] of the " + modelTypeName(type) + " model, got " +
-                     std::to_string(list.size()));
-    }
+  // The law's own model-dependent check (LawEntry::check): a wrong list
+  // length would otherwise surface only when a design or the hopper is built.
+  void checkListLengths(const XMLElement* e, const LawEntry& entry, const LawSelection& law,
+                        ModelType type) const {
+    if (!entry.check) return;
+    if (const std::optional<ParamProblem> problem = entry.check(law.params, {type, apexLayoutOf(type)}))
+      failAttr(e, problem->param, problem->message);
   }
 
   // The hopper cannot start from an apex at which the leg, at its rest
@@ -933,7 +924,7 @@ class Reader {
       apex.com_y = s.initial.y;
       apex.com_vx = s.initial.vx;
       apex.rest_length = apex.leg_length = s.model.leg.rest_length;
-      const auto law = entry->make_leg_placement(choice.params, LawContext{s.model});
+      const auto law = makeLaw<LegPlacementLaw>(*entry, choice.params, LawContext{s.model});
       const Direction2 d = law->footDirection(SignalView(apex, law->sensors()));
       dir_y = d.y;
       leg = "placed by <" + choice.name + "> at leg angle " + formatValue(angle, std::atan2(-d.y, -d.x));

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "bodies/tslip_model.h"
 #include "bodies/xtslip_model.h"
@@ -69,6 +71,21 @@ ParamValues paramsFor(const LawEntry& entry, Slot slot, const ControlSelection& 
   return values;
 }
 
+// The entry's law into its place in the control set: the factory's type is the slot.
+void buildLaw(ControlSet& set, const LawEntry& entry, const ParamValues& values, const LawContext& context) {
+  struct Into {
+    ControlSet& set;
+    const ParamValues& values;
+    const LawContext& context;
+    void operator()(const Factory<LegPlacementLaw>& f) const { set.leg_placement = f(values, context); }
+    void operator()(const Factory<HipTorqueLaw>& f) const { set.hip_torque = f(values, context); }
+    void operator()(const Factory<VppAdaptationLaw>& f) const { set.vpp_adaptation = f(values, context); }
+    void operator()(const Factory<HeightLaw>& f) const { set.height = f(values, context); }
+    void operator()(const Factory<FlightHipLaw>& f) const { set.flight_hip = f(values, context); }
+  };
+  std::visit(Into{set, values, context}, entry.make);
+}
+
 // A trajectory sample goes to the run's sink when it has one, else into the result.
 void keepSample(RunResult& result, const TrajectorySample& sample, const RunSettings& settings) {
   ++result.trajectory_samples;
@@ -88,24 +105,9 @@ Hopper::Hopper(const ModelParams& params, const ControlSelection& selection) {
   for (Slot slot : allSlots()) {
     const LawEntry& entry = lawFor(slot, selection);
     const ParamValues values = paramsFor(entry, slot, selection);
-    switch (slot) {
-      case Slot::LegPlacement:
-        control_.leg_placement = entry.make_leg_placement(values, context);
-        break;
-      case Slot::HipTorque:
-        control_.hip_torque = entry.make_hip_torque(values, context);
-        if (values.count("gamma")) nominal_gamma_ = values.at("gamma");
-        break;
-      case Slot::VppAdaptation:
-        control_.vpp_adaptation = entry.make_vpp_adaptation(values, context);
-        break;
-      case Slot::Height:
-        control_.height = entry.make_height(values, context);
-        break;
-      case Slot::FlightHip:
-        control_.flight_hip = entry.make_flight_hip(values, context);
-        break;
-    }
+    buildLaw(control_, entry, values, context);
+    if (entry.nominal_vpp_angle)
+      if (const std::optional<double> gamma = entry.nominal_vpp_angle(values)) nominal_gamma_ = *gamma;
   }
   if (auto* tslip = dynamic_cast<TslipModel*>(model_.get())) {
     SimTK::Force::Custom(model_->forces(), new LegSpringForce(*tslip));

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "bodies/parameters.h"
@@ -315,7 +316,8 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         // A list parameter has no scalar default; give one TSLIP-sized list
         // (an lqr gain, for instance) so that the factory can build the law.
         if (spec.list) {
-          defaults.lists[spec.name] = {spec.range.min, spec.range.max, 0.5 * (spec.range.min + spec.range.max)};
+          defaults.lists[spec.name] = {spec.range.min, spec.range.max,
+                                       0.5 * (spec.range.min + spec.range.max)};
           continue;
         }
         if (!spec.optional) {
@@ -323,29 +325,28 @@ TEST(ControlLawRegistry, FindSortedUnknown) {
         }
         defaults[spec.name] = spec.default_value;
       }
-      const int factories = bool(e.make_leg_placement) + bool(e.make_hip_torque) +
-                            bool(e.make_vpp_adaptation) + bool(e.make_height) + bool(e.make_flight_hip);
-      EXPECT_EQ(factories, 1) << e.name;
+      // The factory's type is the slot, and the law it makes reads what it declares.
+      ASSERT_EQ(slotOf(e), slot) << e.name;
       switch (slot) {
         case Slot::LegPlacement:
-          ASSERT_TRUE(e.make_leg_placement) << e.name;
-          EXPECT_EQ(e.make_leg_placement(defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_EQ(makeLaw<LegPlacementLaw>(e, defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_THROW(makeLaw<HipTorqueLaw>(e, defaults, context), std::logic_error) << e.name;
           break;
         case Slot::HipTorque:
-          ASSERT_TRUE(e.make_hip_torque) << e.name;
-          EXPECT_EQ(e.make_hip_torque(defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_EQ(makeLaw<HipTorqueLaw>(e, defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_THROW(makeLaw<HeightLaw>(e, defaults, context), std::logic_error) << e.name;
           break;
         case Slot::VppAdaptation:
-          ASSERT_TRUE(e.make_vpp_adaptation) << e.name;
-          EXPECT_NE(e.make_vpp_adaptation(defaults, context), nullptr) << e.name;
+          EXPECT_NE(makeLaw<VppAdaptationLaw>(e, defaults, context), nullptr) << e.name;
+          EXPECT_THROW(makeLaw<FlightHipLaw>(e, defaults, context), std::logic_error) << e.name;
           break;
         case Slot::Height:
-          ASSERT_TRUE(e.make_height) << e.name;
-          EXPECT_EQ(e.make_height(defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_EQ(makeLaw<HeightLaw>(e, defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_THROW(makeLaw<LegPlacementLaw>(e, defaults, context), std::logic_error) << e.name;
           break;
         case Slot::FlightHip:
-          ASSERT_TRUE(e.make_flight_hip) << e.name;
-          EXPECT_EQ(e.make_flight_hip(defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_EQ(makeLaw<FlightHipLaw>(e, defaults, context)->sensors(), e.sensors) << e.name;
+          EXPECT_THROW(makeLaw<VppAdaptationLaw>(e, defaults, context), std::logic_error) << e.name;
           break;
       }
     }
@@ -373,7 +374,7 @@ TEST(ControlLawRegistry, VppcFactoryUsesModelHipToCom) {
   model.trunk.hip_to_com = 0.1;
   const LawEntry* e = findLaw(Slot::HipTorque, "vppc");
   ASSERT_NE(e, nullptr);
-  const auto law = e->make_hip_torque({{"r_vpp", 0.2}, {"gamma", kPi / 6}}, LawContext{model});
+  const auto law = makeLaw<HipTorqueLaw>(*e, {{"r_vpp", 0.2}, {"gamma", kPi / 6}}, LawContext{model});
   Signals s;
   s.leg_force = 1000.0;
   s.leg_length = 1.0;
@@ -381,6 +382,83 @@ TEST(ControlLawRegistry, VppcFactoryUsesModelHipToCom) {
   s.vpp_angle = kPi / 6;  // the VPP angle in force
   const double expected = 1000.0 * (36.0 + 17.0 * std::sqrt(3.0)) / 429.0;
   EXPECT_NEAR(law->stanceTorque(SignalView(s, law->sensors())), expected, 1e-14 * expected);
+}
+
+// The slot table: every slot's name parses back to it, and the default law
+// of each is registered in it.
+TEST(ControlLawRegistry, SlotNamesRoundTrip) {
+  ASSERT_EQ(allSlots().size(), std::variant_size_v<LawFactory>);
+  for (Slot slot : allSlots()) {
+    EXPECT_EQ(slotFromName(slotName(slot)), slot) << slotName(slot);
+    EXPECT_NE(findLaw(slot, defaultLawName(slot)), nullptr) << slotName(slot);
+  }
+  EXPECT_EQ(slotFromName("no_such_slot"), std::nullopt);
+  EXPECT_EQ(slotFromName(""), std::nullopt);
+}
+
+TEST(ControlLawSignals, PhaseNamesRoundTrip) {
+  ASSERT_EQ(allPhases().size(), 4u);
+  for (Phase p : allPhases()) EXPECT_EQ(phaseFromName(phaseName(p)), p) << phaseName(p);
+  EXPECT_EQ(phaseFromName("stance"), std::nullopt);
+}
+
+// The hooks say what the callers outside controllers/ need of a law, and an
+// empty hook means nothing to say.
+TEST(ControlLawRegistry, HooksOfTheLawsThatHaveThem) {
+  const ParamValues vpp{{"r_vpp", 0.2}, {"gamma", 0.1}};
+  for (const char* name : {"vppc", "evppc"}) {
+    const LawEntry* e = findLaw(Slot::HipTorque, name);
+    ASSERT_NE(e, nullptr);
+    ASSERT_TRUE(e->nominal_vpp_angle) << name;
+    EXPECT_EQ(e->nominal_vpp_angle(vpp), 0.1) << name;
+    ASSERT_TRUE(e->draws) << name;
+    EXPECT_EQ(e->draws(vpp).vpp_distance, 0.2) << name;
+  }
+  for (Slot slot : allSlots())
+    for (const LawEntry& e : lawsOf(slot)) {
+      const bool vpp_law = slot == Slot::HipTorque && (e.name == "vppc" || e.name == "evppc");
+      EXPECT_EQ(bool(e.nominal_vpp_angle), vpp_law) << e.name;
+      EXPECT_EQ(bool(e.draws), vpp_law) << e.name;
+      EXPECT_EQ(bool(e.apex_height_target), slot == Slot::Height && e.name == "rest_length_at_mlc") << e.name;
+      EXPECT_EQ(e.design.has_value(), slot == Slot::VppAdaptation && e.name == "lqr") << e.name;
+      EXPECT_EQ(bool(e.check), slot == Slot::VppAdaptation && e.name == "lqr") << e.name;
+    }
+  const LawEntry* mlc = findLaw(Slot::Height, "rest_length_at_mlc");
+  EXPECT_EQ(mlc->apex_height_target({{"apex_height", 1.2}}), 1.2);
+}
+
+TEST(ControlLawRegistry, LqrDesignAndCheckHooks) {
+  const LawEntry* lqr = findLaw(Slot::VppAdaptation, "lqr");
+  ASSERT_NE(lqr, nullptr);
+  ASSERT_TRUE(lqr->design);
+  const LinearDesign& d = *lqr->design;
+  EXPECT_EQ(d.baseline_law, "fixed");
+  EXPECT_NE(findLaw(Slot::VppAdaptation, d.baseline_law), nullptr);
+  EXPECT_EQ(d.summary_key, "lqr");
+  EXPECT_EQ(d.failure_outcome, "lqr_design_failed");
+  const ModelInfo tslip{ModelType::Tslip, apexLayoutOf(ModelType::Tslip)};
+  const ModelInfo xtslip{ModelType::Xtslip, apexLayoutOf(ModelType::Xtslip)};
+  ParamValues p{{"r", 0.5}, {"design_accuracy", 1e-9}};
+  EXPECT_TRUE(d.needed(p));
+  DesignRequest r = d.request(p, tslip);
+  EXPECT_EQ(r.weights, (std::vector<double>{8, 1, 1}));
+  EXPECT_EQ(r.r, 0.5);
+  EXPECT_EQ(r.accuracy, 1e-9);
+  EXPECT_EQ(d.request(p, xtslip).weights, (std::vector<double>{0, 8, 1, 0, 1}));
+  p.lists["weights"] = {1, 2, 3};
+  EXPECT_EQ(d.request(p, tslip).weights, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(lqr->check(p, tslip), std::nullopt);
+  const std::optional<ParamProblem> problem = lqr->check(p, xtslip);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->param, "weights");
+  EXPECT_EQ(
+      problem->message,
+      "needs 5 values, one per state [phi_leg, phi, vx, phi_leg_rate, phidot] of the xtslip model, got 3");
+  d.apply(p, DesignResult{{0.1, 0.2, 0.3}, {1.5, 0.0, 0.0}});
+  EXPECT_FALSE(d.needed(p));
+  EXPECT_EQ(p.list("gain"), (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(p.list("reference"), (std::vector<double>{1.5, 0.0, 0.0}));
+  EXPECT_EQ(controlledStateNames(tslip.layout), "phi, vx, phidot");
 }
 
 }  // namespace

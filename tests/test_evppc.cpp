@@ -347,7 +347,7 @@ TEST(EvppcRegistry, DeclaresVppParametersAndFullState) {
   EXPECT_EQ(e->params[1].default_value, vppc->params[1].default_value);
   EXPECT_EQ(e->params[1].range.min, vppc->params[1].range.min);
   EXPECT_EQ(e->params[1].range.max, vppc->params[1].range.max);
-  ASSERT_TRUE(e->make_hip_torque);
+  ASSERT_EQ(slotOf(*e), Slot::HipTorque);
 
   ModelParams model = defaultTslipParams();
   model.trunk.mass = 54;
@@ -359,7 +359,7 @@ TEST(EvppcRegistry, DeclaresVppParametersAndFullState) {
   ParamValues p;
   p["r_vpp"] = 0.05;
   p["gamma"] = 3 * kDeg;
-  const auto law = e->make_hip_torque(p, LawContext{model});
+  const auto law = makeLaw<HipTorqueLaw>(*e, p, LawContext{model});
   EXPECT_EQ(law->sensors(), kFullState);
 
   // The law reads the Signals as the stance of evppcTorque, with

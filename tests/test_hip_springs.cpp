@@ -377,8 +377,8 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
   ParamValues pc, pm;
   for (const auto& p : compliant->params) pc[p.name] = p.default_value;
   for (const auto& p : modulated->params) pm[p.name] = p.default_value;
-  const auto c = compliant->make_hip_torque(pc, context);
-  const auto m = modulated->make_hip_torque(pm, context);
+  const auto c = makeLaw<HipTorqueLaw>(*compliant, pc, context);
+  const auto m = makeLaw<HipTorqueLaw>(*modulated, pm, context);
   EXPECT_EQ(c->sensors(), compliant->sensors);
   EXPECT_EQ(m->sensors(), modulated->sensors);
   EXPECT_NEAR(stance(*c, 0.0, 10.0 * kDeg, 2.0), 25.0 * kPi + 1.0, kRel * 80.0);
@@ -393,7 +393,7 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
   ParamValues pv = pm;
   pv["k1"] = pv["k2"] = 1.0;  // replaced by the derived stiffness
   pv["vpp_distance"] = 0.08;
-  const auto derived = modulated->make_hip_torque(pv, p2_context);
+  const auto derived = makeLaw<HipTorqueLaw>(*modulated, pv, p2_context);
   EXPECT_NEAR(stance(*derived, kDefaultHipForceNorm, 0.2, 0.0), 50.0, kRel * 50.0);
   // The declared sensors are the ones read: without the leg force the
   // modulated law throws, without the hip rate both do.
@@ -404,7 +404,7 @@ TEST(HipSpringRegistry, EntriesParamsSensorsAndFactories) {
   EXPECT_NO_THROW(c->stanceTorque(SignalView(s, kHipAngle | kHipRate)));
   // Out-of-range parameters are caught by the factory's law as well.
   pc["k1"] = -1.0;
-  EXPECT_THROW(compliant->make_hip_torque(pc, context), std::invalid_argument);
+  EXPECT_THROW(makeLaw<HipTorqueLaw>(*compliant, pc, context), std::invalid_argument);
 }
 
 }  // namespace

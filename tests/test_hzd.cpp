@@ -146,9 +146,9 @@ TEST(HzdRegistry, DeclaresGainsReferenceAndFullState) {
   // The defaults are critically damped: kd^2 = 4 kp.
   EXPECT_EQ(e->params[1].default_value * e->params[1].default_value, 4 * e->params[0].default_value);
 
-  ASSERT_TRUE(e->make_hip_torque);
+  ASSERT_EQ(slotOf(*e), Slot::HipTorque);
   const ModelParams model = defaultTslipParams();
-  const auto law = e->make_hip_torque(hzdParams(400.0, 40.0, kPi / 2), LawContext{model});
+  const auto law = makeLaw<HipTorqueLaw>(*e, hzdParams(400.0, 40.0, kPi / 2), LawContext{model});
   EXPECT_EQ(law->sensors(), kFullState);
 
   // Out-of-range gains are rejected when the hopper is built.
