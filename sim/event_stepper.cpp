@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "sim/dop853_tableau.h"
 
@@ -20,14 +21,6 @@ constexpr int kMaxKinkAims = 4;
 // treated as behind it.
 constexpr double kMinKinkAim = 100;
 
-// The largest position and velocity constraint error of a state.
-double constraintError(const SimTK::System& system, const SimTK::State& s) {
-  system.realize(s, SimTK::Stage::Velocity);
-  double worst = 0;
-  for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::fabs(s.getQErr()[i]));
-  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::fabs(s.getUErr()[i]));
-  return worst;
-}
 // Butcher tableau of RK5(4)7M (Dormand & Prince 1980).
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
@@ -92,7 +85,7 @@ void EventStepper::readState(const SimTK::State& s, std::vector<double>& y) cons
 void EventStepper::derivative(SimTK::State& s, double t, const std::vector<double>& y,
                               std::vector<double>& dy) {
   loadState(s, t, y);
-  system_.realize(s, SimTK::Stage::Acceleration);
+  realize(s, SimTK::Stage::Acceleration);
   ++stats_.realizations;
   const SimTK::Vector& qdot = s.getQDot();
   const SimTK::Vector& udot = s.getUDot();
@@ -303,11 +296,21 @@ double EventStepper::kinkCrossing(SimTK::State& s, double t, double h, double ti
 double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
   ++stats_.witness_evaluations;
   loadState(s, t, y);
-  system_.realize(s, handlers_[handler]->getRequiredStage());
+  realize(s, handlers_[handler]->getRequiredStage());
   return handlers_[handler]->witness(s);
 }
 
-StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
+void EventStepper::realize(const SimTK::State& s, SimTK::Stage stage) const { system_.realize(s, stage); }
+
+double EventStepper::constraintError(const SimTK::State& s) const {
+  realize(s, SimTK::Stage::Velocity);
+  double worst = 0;
+  for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::fabs(s.getQErr()[i]));
+  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::fabs(s.getUErr()[i]));
+  return worst;
+}
+
+void EventStepper::prepare(const SimTK::State& s, const StepperSettings& set) {
   nq_ = s.getNQ();
   nu_ = s.getNU();
   n_ = nq_ + nu_;
@@ -321,185 +324,218 @@ StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const
   w0_.assign(nh, 0.0);
   w1_.assign(nh, 0.0);
   stats_ = StepperStats{};
+  memory_.reset(handlers_.size());
+  kink_ = KinkRetry{};
+}
+
+EventStepper::WitnessesReadHere::WitnessesReadHere(std::vector<WitnessedEvent*>& handlers)
+    : handlers_(handlers) {
+  for (auto* e : handlers_) e->readBySimbody(false);
+}
+
+EventStepper::WitnessesReadHere::~WitnessesReadHere() {
+  for (auto* e : handlers_) e->readBySimbody(true);
+}
+
+void EventStepper::restart(SimTK::State& s, double t) {
+  readState(s, y0_);
+  derivative(s, t, y0_, k_[0]);
+  for (int j = 0; j < static_cast<int>(handlers_.size()); ++j) w0_[j] = handlers_[j]->witness(s);
+}
+
+void EventStepper::startSampling(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
+  clock_ = SampleClock{&sampler, set.sample_interval, s.getTime(), 0};
+  if (sampler && set.sample_interval > 0) {
+    realize(s, SimTK::Stage::Velocity);
+    sampler(s);
+    clock_.index = 1;
+  }
+}
+
+void EventStepper::sampleThrough(SimTK::State& s, double t0, double h, double t_stop) {
+  const Sampler& sampler = *clock_.sampler;
+  if (!sampler || clock_.interval <= 0) return;
+  for (;;) {
+    const double ts = clock_.t_start + clock_.index * clock_.interval;
+    if (ts > t_stop + 1e-15) break;
+    prepareDenseOutput(s, t0, h);
+    interpolate(std::clamp((ts - t0) / h, 0.0, 1.0), ytmp_);
+    loadState(s, ts, ytmp_);
+    realize(s, SimTK::Stage::Velocity);
+    sampler(s);
+    ++clock_.index;
+  }
+}
+
+void EventStepper::PhaseStepMemory::reset(std::size_t handlers) {
+  steps.assign(handlers, {});
+  recording.assign(handlers, {});
+  event = -1;
+  step = 0;
+}
+
+void EventStepper::PhaseStepMemory::record(double h) {
+  if (event < 0) return;
+  recording[event].push_back(h);
+  ++step;
+}
+
+double EventStepper::PhaseStepMemory::cap(double h) const {
+  if (event >= 0 && step < steps[event].size() && steps[event][step] > 0)
+    return std::min(h, steps[event][step]);
+  return h;
+}
+
+void EventStepper::PhaseStepMemory::begin(int fired, double& h) {
+  if (event >= 0) {
+    steps[event].swap(recording[event]);
+    recording[event].clear();
+  }
+  event = fired;
+  step = 0;
+  if (!steps[fired].empty() && steps[fired][0] > 0) h = steps[fired][0];
+}
+
+std::optional<StepperStop> EventStepper::guardStep(double t, double& h, const StepperSettings& set) {
+  const bool last = t + h >= set.t_end;
+  if (last) h = set.t_end - t;
+  // Checked before every step, not only after a rejection: a step this
+  // short is pure rounding (t + h can equal t), and the last step to
+  // t_end may be shorter by right.
+  else if (h < minStepSize(t))
+    return StepperStop::StepSizeTooSmall;
+  if (set.max_steps_per_phase > 0 && stats_.phase_steps >= set.max_steps_per_phase)
+    return StepperStop::TooManySteps;
+  ++stats_.phase_steps;
+  return std::nullopt;
+}
+
+double EventStepper::retryAcrossKink(SimTK::State& s, double t, double h, double err, double time_tol) {
+  ++stats_.rejected;
+  // A step that fails across a kink is retried to just past it, where
+  // the kink is located on its interpolant: a step that straddles a
+  // kink by dt errs by about the jump in the derivative times dt^2, so
+  // halving onto it takes many rejections (up to 20 measured after an
+  // XTSLIP takeoff), and a step that ends short of it is followed by
+  // another that straddles it. The rejected step's interpolant places
+  // the kink to within tens of microseconds; a retry that still fails
+  // places it again on its own, far better, interpolant.
+  const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
+  // A kink at the very start (the step before ended within rounding
+  // short of it) is no reason to shorten the step.
+  const bool aim = to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h && kink_.aims < kMaxKinkAims;
+  if (aim && kink_.h_past == 0) kink_.h_past = h;
+  kink_.aims = aim ? kink_.aims + 1 : 0;
+  return aim ? to_kink : h * stepFactor(err);
+}
+
+void EventStepper::acceptStep(double h, double err, const StepperSettings& set) {
+  ++stats_.steps;
+  // A step aimed at a kink says nothing of the size the phase needs: 0.
+  if (memory_.event >= 0) memory_.record(kink_.aims == 0 ? std::min(set.max_step, h * stepFactor(err)) : 0.0);
+  kink_.aims = 0;
+}
+
+EventStepper::EventInStep EventStepper::firstEventInStep(SimTK::State& s, double t, double h,
+                                                         double time_tol) {
+  const int nh = static_cast<int>(handlers_.size());
+  EventInStep event{-1, t + h};
+  // The FSAL evaluation left (t + h, y1) realized in the state.
+  for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
+  // The likeliest first (by the linear interpolation of the witness)
+  // is located on the whole step; every other crossing only if its
+  // witness has already crossed at the event found so far (a flight step
+  // past the touchdown sees the hip cross the ground as well).
+  crossings_.clear();
+  for (int j = 0; j < nh; ++j)
+    if (crossed(j, w0_[j], w1_[j])) crossings_.push_back({w0_[j] / (w0_[j] - w1_[j]), j});
+  std::sort(crossings_.begin(), crossings_.end());
+  for (const auto& [linear, j] : crossings_) {
+    double hi = t + h, whi = w1_[j];
+    if (event.handler >= 0) {
+      prepareDenseOutput(s, t, h);
+      interpolate((event.t - t) / h, ytmp_);
+      whi = witness(s, j, event.t, ytmp_);
+      if (!crossed(j, w0_[j], whi)) continue;
+      hi = event.t;
+    }
+    event.t = locateCrossing(s, j, t, h, hi, w0_[j], whi, time_tol);
+    event.handler = j;
+  }
+  return event;
+}
+
+void EventStepper::advance(SimTK::State& s, double& t, double& h, double err, const StepperSettings& set) {
+  sampleThrough(s, t, h, t + h);
+  t += h;
+  y0_.swap(y1_);
+  k_[0].swap(k_[fsal_]);
+  w0_.swap(w1_);
+  loadState(s, t, y0_);
+  // An enabled holonomic constraint (XTSLIP's stance) drifts under
+  // integration of its acceleration form: once its position or velocity
+  // error exceeds the projection accuracy, project the state back onto
+  // it and restart the FSAL stage from there. Most steps drift less and
+  // keep their FSAL stage.
+  if (s.getNQErr() > 0 && constraintError(s) > kProjectionAccuracy) {
+    system_.project(s, kProjectionAccuracy);
+    restart(s, t);
+  }
+  h = std::min(set.max_step, h * stepFactor(err));
+  h = memory_.cap(h);
+  if (set.after_step) set.after_step();
+}
+
+bool EventStepper::fireEvent(SimTK::State& s, double& t, double& h, const EventInStep& event,
+                             const StepperSettings& set) {
+  // The state at the event from the accepted step's interpolant.
+  sampleThrough(s, t, h, event.t);
+  prepareDenseOutput(s, t, h);
+  interpolate((event.t - t) / h, y1_);
+  t = event.t;
+  loadState(s, t, y1_);
+  WitnessedEvent& handler = *handlers_[event.handler];
+  realize(s, handler.getRequiredStage());
+  bool terminate = false;
+  handler.handleEvent(s, set.accuracy, terminate);
+  ++stats_.events;
+  if (!handler.marksKink()) stats_.phase_steps = 0;
+  if (set.after_step) set.after_step();
+  if (terminate) return true;
+  restart(s, t);
+  if (handler.marksKink()) {
+    if (kink_.h_past > 0) h = kink_.h_past;
+  } else {
+    memory_.begin(event.handler, h);
+  }
+  kink_.h_past = 0;
+  return false;
+}
+
+StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
+  prepare(s, set);
   // Simbody's own evaluation of the witnesses on every realize is unused
   // here; it is switched back on for a TimeStepper however this run ends.
-  struct WitnessesReadHere {
-    std::vector<WitnessedEvent*>& handlers;
-    explicit WitnessesReadHere(std::vector<WitnessedEvent*>& h) : handlers(h) {
-      for (auto* e : handlers) e->readBySimbody(false);
-    }
-    ~WitnessesReadHere() {
-      for (auto* e : handlers) e->readBySimbody(true);
-    }
-  } witnesses_read_here(handlers_);
-  const double acc = set.accuracy;
-  const double time_tol = std::min(1e-10, acc * 1e-3);
-
+  const WitnessesReadHere witnesses_read_here(handlers_);
+  const double time_tol = std::min(1e-10, set.accuracy * 1e-3);
   double t = s.getTime();
-  // (Re)starts after the initial state or an event: f(t, y0) and witnesses.
-  auto restart = [&]() {
-    readState(s, y0_);
-    derivative(s, t, y0_, k_[0]);
-    for (int j = 0; j < nh; ++j) w0_[j] = handlers_[j]->witness(s);
-  };
-  restart();
-  // Sampler bookkeeping: samples at t_start + k * interval.
-  const double t_start = t;
-  long sample_index = 0;
-  // Samples in (t0, t_stop] of the step [t0, t0 + h] from its interpolant.
-  auto sampleThrough = [&](double t0, double h, double t_stop) {
-    if (!sampler || set.sample_interval <= 0) return;
-    for (;;) {
-      const double ts = t_start + sample_index * set.sample_interval;
-      if (ts > t_stop + 1e-15) break;
-      prepareDenseOutput(s, t0, h);
-      interpolate(std::clamp((ts - t0) / h, 0.0, 1.0), ytmp_);
-      loadState(s, ts, ytmp_);
-      system_.realize(s, SimTK::Stage::Velocity);
-      sampler(s);
-      ++sample_index;
-    }
-  };
-  if (sampler && set.sample_interval > 0) {
-    system_.realize(s, SimTK::Stage::Velocity);
-    sampler(s);
-    sample_index = 1;
-  }
-
-  double h = initialStep(s, t, set.max_step, acc);
-  // Hops repeat nearly: the phase after an event (not a kink) takes the
-  // steps it took the last time, each the size its error called for
-  // (h 0.9 err^(-1/8); 0 for a step aimed at a kink, which says nothing).
-  // The first step of a phase starts from there, rather than from the last
-  // step of the phase that just ended (a flight's step in a stance gets
-  // rejected), and no later step is proposed larger than its counterpart
-  // (the step-size control cannot see late stance get harder, and was
-  // rejected there once a hop). phase_steps[j] is the phase after event j
-  // the last time, recording[j] the one under way.
-  std::vector<std::vector<double>> phase_steps(nh), recording(nh);
-  int phase_event = -1;        // the event the current phase began with; -1: none yet
-  std::size_t phase_step = 0;  // accepted steps in it so far
-  int kink_aims = 0;           // consecutive retries aimed at a kink
-  // The step size tried before the first aim at a kink: the dynamics are
-  // as smooth past the kink as before it, so the step after it goes on
-  // from there rather than from the short aimed step.
-  double h_past_kink = 0;
+  restart(s, t);
+  startSampling(s, set, sampler);
+  double h = initialStep(s, t, set.max_step, set.accuracy);
   while (t < set.t_end) {
-    const bool last = t + h >= set.t_end;
-    if (last) h = set.t_end - t;
-    // Checked before every step, not only after a rejection: a step this
-    // short is pure rounding (t + h can equal t), and the last step to
-    // t_end may be shorter by right.
-    else if (h < minStepSize(t))
-      return StepperStop::StepSizeTooSmall;
-    if (set.max_steps_per_phase > 0 && stats_.phase_steps >= set.max_steps_per_phase)
-      return StepperStop::TooManySteps;
-    ++stats_.phase_steps;
-    const double err = rkStep(s, t, h, acc);
+    if (const std::optional<StepperStop> stop = guardStep(t, h, set)) return *stop;
+    const double err = rkStep(s, t, h, set.accuracy);
     if (!allFinite(y1_)) return StepperStop::NonFinite;
     if (err > 1.0) {
-      ++stats_.rejected;
-      // A step that fails across a kink is retried to just past it, where
-      // the kink is located on its interpolant: a step that straddles a
-      // kink by dt errs by about the jump in the derivative times dt^2, so
-      // halving onto it takes many rejections (up to 20 measured after an
-      // XTSLIP takeoff), and a step that ends short of it is followed by
-      // another that straddles it. The rejected step's interpolant places
-      // the kink to within tens of microseconds; a retry that still fails
-      // places it again on its own, far better, interpolant.
-      const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
-      // A kink at the very start (the step before ended within rounding
-      // short of it) is no reason to shorten the step.
-      const bool aim =
-          to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h && kink_aims < kMaxKinkAims;
-      if (aim && h_past_kink == 0) h_past_kink = h;
-      h = aim ? to_kink : h * stepFactor(err);
-      kink_aims = aim ? kink_aims + 1 : 0;
+      h = retryAcrossKink(s, t, h, err, time_tol);
       continue;
     }
-    ++stats_.steps;
-    if (phase_event >= 0) {
-      recording[phase_event].push_back(kink_aims == 0 ? std::min(set.max_step, h * stepFactor(err)) : 0.0);
-      ++phase_step;
-    }
-    kink_aims = 0;
-
-    // Earliest triggered witness in this step, located on the interpolant.
-    int fired = -1;
-    double t_event = t + h;
-    // The FSAL evaluation left (t + h, y1) realized in the state.
-    for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
-    // The likeliest first (by the linear interpolation of the witness)
-    // is located on the whole step; every other crossing only if its
-    // witness has already crossed at the event found so far (a flight step
-    // past the touchdown sees the hip cross the ground as well).
-    crossings_.clear();
-    for (int j = 0; j < nh; ++j)
-      if (crossed(j, w0_[j], w1_[j])) crossings_.push_back({w0_[j] / (w0_[j] - w1_[j]), j});
-    std::sort(crossings_.begin(), crossings_.end());
-    for (const auto& [linear, j] : crossings_) {
-      double hi = t + h, whi = w1_[j];
-      if (fired >= 0) {
-        prepareDenseOutput(s, t, h);
-        interpolate((t_event - t) / h, ytmp_);
-        whi = witness(s, j, t_event, ytmp_);
-        if (!crossed(j, w0_[j], whi)) continue;
-        hi = t_event;
-      }
-      t_event = locateCrossing(s, j, t, h, hi, w0_[j], whi, time_tol);
-      fired = j;
-    }
-
-    if (fired < 0) {
-      sampleThrough(t, h, t + h);
-      t += h;
-      y0_.swap(y1_);
-      k_[0].swap(k_[fsal_]);
-      w0_.swap(w1_);
-      loadState(s, t, y0_);
-      // An enabled holonomic constraint (XTSLIP's stance) drifts under
-      // integration of its acceleration form: once its position or velocity
-      // error exceeds the projection accuracy, project the state back onto
-      // it and restart the FSAL stage from there. Most steps drift less and
-      // keep their FSAL stage.
-      if (s.getNQErr() > 0 && constraintError(system_, s) > kProjectionAccuracy) {
-        system_.project(s, kProjectionAccuracy);
-        restart();
-      }
-      h = std::min(set.max_step, h * stepFactor(err));
-      if (phase_event >= 0 && phase_step < phase_steps[phase_event].size() &&
-          phase_steps[phase_event][phase_step] > 0)
-        h = std::min(h, phase_steps[phase_event][phase_step]);
-      if (set.after_step) set.after_step();
-      continue;
-    }
-
-    // The state at the event from the accepted step's interpolant.
-    sampleThrough(t, h, t_event);
-    prepareDenseOutput(s, t, h);
-    interpolate((t_event - t) / h, y1_);
-    t = t_event;
-    loadState(s, t, y1_);
-    system_.realize(s, handlers_[fired]->getRequiredStage());
-    bool terminate = false;
-    handlers_[fired]->handleEvent(s, acc, terminate);
-    ++stats_.events;
-    if (!handlers_[fired]->marksKink()) stats_.phase_steps = 0;
-    if (set.after_step) set.after_step();
-    if (terminate) return StepperStop::Terminated;
-    restart();
-    if (handlers_[fired]->marksKink()) {
-      if (h_past_kink > 0) h = h_past_kink;
-    } else {
-      if (phase_event >= 0) {
-        phase_steps[phase_event].swap(recording[phase_event]);
-        recording[phase_event].clear();
-      }
-      phase_event = fired;
-      phase_step = 0;
-      if (!phase_steps[fired].empty() && phase_steps[fired][0] > 0) h = phase_steps[fired][0];
-    }
-    h_past_kink = 0;
+    acceptStep(h, err, set);
+    const EventInStep event = firstEventInStep(s, t, h, time_tol);
+    if (event.handler < 0)
+      advance(s, t, h, err, set);
+    else if (fireEvent(s, t, h, event, set))
+      return StepperStop::Terminated;
   }
   return StepperStop::TimeLimit;
 }

@@ -5,8 +5,8 @@
 // witnesses are read only by it (WitnessedEvent::readBySimbody(false)).
 //
 // Why not Simbody's TimeStepper: on this machine class its integrators spend
-// most of a hop copying States and localising events (DESIGN.md, "Simbody
-// 3.7 pitfalls"); this loop works in one State, in place, with no copies and
+// most of a hop copying States and localising events (docs/architecture.md,
+// "Simbody 3.7 pitfalls"); this loop works in one State, in place, with no copies and
 // no allocation per step. The same handlers also run under TimeStepper
 // (Integrator::SimbodyMerson / SimbodyCpodes), which the tests use as an
 // independent second integration of the same model.
@@ -52,7 +52,9 @@
 // 45.6 -> 25.4 witness evaluations per TSLIP hop.
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -116,6 +118,10 @@ class EventStepper {
   const StepperStats& stats() const { return stats_; }
 
  private:
+  // The model equations, the one seam to the dynamics (issue 17 puts a
+  // second engine behind it): every realize() goes through realize(), and
+  // derivative() is f(t, y).
+  void realize(const SimTK::State& s, SimTK::Stage stage) const;
   void derivative(SimTK::State& s, double t, const std::vector<double>& y, std::vector<double>& dy);
   void loadState(SimTK::State& s, double t, const std::vector<double>& y) const;
   void readState(const SimTK::State& s, std::vector<double>& y) const;
@@ -148,6 +154,87 @@ class EventStepper {
   // The time just past the first kink (WitnessedEvent::marksKink) in the
   // rejected step [t, t + h], or t + h for none.
   double kinkCrossing(SimTK::State& s, double t, double h, double time_tol);
+  // The largest position and velocity constraint error of a state.
+  double constraintError(const SimTK::State& s) const;
+
+  // The steps of run().
+  // Sizes the work arrays for s and the method, and clears the statistics.
+  void prepare(const SimTK::State& s, const StepperSettings& set);
+  // (Re)starts after the initial state or an event: f(t, y0) and the witnesses.
+  void restart(SimTK::State& s, double t);
+  // Samples the initial state and starts the sample clock.
+  void startSampling(SimTK::State& s, const StepperSettings& set, const Sampler& sampler);
+  // Samples in (t0, t_stop] of the step [t0, t0 + h] from its interpolant.
+  void sampleThrough(SimTK::State& s, double t0, double h, double t_stop);
+  // Before a step of size h from t: shortens the last step to t_end, or
+  // stops the run (a step too short, too many steps in the phase).
+  std::optional<StepperStop> guardStep(double t, double& h, const StepperSettings& set);
+  // The size to retry a rejected step with: just past a kink it crosses, or
+  // as the error calls for.
+  double retryAcrossKink(SimTK::State& s, double t, double h, double err, double time_tol);
+  // Counts an accepted step and records its size for the phase's next time.
+  void acceptStep(double h, double err, const StepperSettings& set);
+  struct EventInStep {
+    int handler;  // -1: none
+    double t;     // its time, t + h for none
+  };
+  // The earliest triggered witness in the accepted step [t, t + h],
+  // located on the interpolant.
+  EventInStep firstEventInStep(SimTK::State& s, double t, double h, double time_tol);
+  // Moves to the end of an accepted step with no event (projecting onto an
+  // enabled constraint) and proposes the next step size.
+  void advance(SimTK::State& s, double& t, double& h, double err, const StepperSettings& set);
+  // Moves to the event in the accepted step and handles it; true when the
+  // handler ends the run.
+  bool fireEvent(SimTK::State& s, double& t, double& h, const EventInStep& event, const StepperSettings& set);
+
+  // While a run is under way, its witnesses are read by it alone.
+  class WitnessesReadHere {
+   public:
+    explicit WitnessesReadHere(std::vector<WitnessedEvent*>& handlers);
+    ~WitnessesReadHere();
+    WitnessesReadHere(const WitnessesReadHere&) = delete;
+    WitnessesReadHere& operator=(const WitnessesReadHere&) = delete;
+
+   private:
+    std::vector<WitnessedEvent*>& handlers_;
+  };
+  // Samples at t_start + index * interval.
+  struct SampleClock {
+    const Sampler* sampler = nullptr;
+    double interval = 0;
+    double t_start = 0;
+    long index = 0;
+  };
+  // Hops repeat nearly: the phase after an event (not a kink) takes the
+  // steps it took the last time, each the size its error called for
+  // (h 0.9 err^(-1/8); 0 for a step aimed at a kink, which says nothing).
+  // The first step of a phase starts from there, rather than from the last
+  // step of the phase that just ended (a flight's step in a stance gets
+  // rejected), and no later step is proposed larger than its counterpart
+  // (the step-size control cannot see late stance get harder, and was
+  // rejected there once a hop). steps[j] is the phase after event j the
+  // last time, recording[j] the one under way.
+  struct PhaseStepMemory {
+    std::vector<std::vector<double>> steps, recording;
+    int event = -1;        // the event the current phase began with; -1: none yet
+    std::size_t step = 0;  // accepted steps in it so far
+    void reset(std::size_t handlers);
+    // An accepted step's size for the phase's next time.
+    void record(double h);
+    // h, but no larger than the counterpart of the next step.
+    double cap(double h) const;
+    // A phase begins with event `fired`; h becomes its remembered first step.
+    void begin(int fired, double& h);
+  };
+  // Rejected steps retried to just past a kink.
+  struct KinkRetry {
+    int aims = 0;  // consecutive retries aimed at a kink
+    // The step size tried before the first aim at a kink: the dynamics are
+    // as smooth past the kink as before it, so the step after it goes on
+    // from there rather than from the short aimed step.
+    double h_past = 0;
+  };
 
   const SimTK::MultibodySystem& system_;
   std::vector<WitnessedEvent*> handlers_;
@@ -162,6 +249,9 @@ class EventStepper {
   std::vector<double> w0_, w1_;                    // witness values at step ends
   std::vector<std::pair<double, int>> crossings_;  // (linear estimate, handler) in a step
   StepperStats stats_;
+  SampleClock clock_;
+  PhaseStepMemory memory_;
+  KinkRetry kink_;
 };
 
 }  // namespace vppsim

@@ -169,12 +169,7 @@ TrajectorySample Hopper::sample(const SimTK::State& s) const {
 RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   SimTK::State s = default_state_;
   HopLog& log = context_->log;
-  log.reset(settings.hops);
-  const double gamma0 = std::isnan(settings.initial_vpp_angle)
-                            ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
-                            : settings.initial_vpp_angle;
-  model_->setApex(s, initial, gamma0);
-  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
+  startRun(s, initial, settings);
 
   RunResult result;
   // on_apex learns of hops by looking at the log after every step of vppsim's
@@ -185,87 +180,11 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
     if (!settings.on_apex) return;
     while (apexes_reported < log.apexes.size()) settings.on_apex(log.apexes[apexes_reported++]);
   };
-  const Direction2 d = flightFootDirection(*context_, s);
-  if (fallMargin(*model_, s) <= 0.0) {
-    result.outcome = Outcome::Fell;
-    result.reason = "the initial apex is already fallen: trunk horizontal or hip on the ground";
-  } else if (model_->flightFoot(s, d.x, d.y).y <= 0.0) {
-    result.outcome = Outcome::NoTouchdown;
-    result.reason = "at the initial apex the leg placement puts the foot below the ground";
-  } else if (settings.integrator == Integrator::Dop853 || settings.integrator == Integrator::Dopri5) {
-    StepperSettings ss;
-    ss.method = settings.integrator == Integrator::Dop853 ? RkMethod::Dop853 : RkMethod::Dopri5;
-    ss.accuracy = settings.accuracy;
-    ss.t_end = settings.max_time;
-    ss.max_steps_per_phase = settings.max_steps_per_phase;
-    const bool trajectory = settings.trajectory_interval > 0;
-    ss.sample_interval = trajectory ? settings.trajectory_interval : 0.0;
-    if (settings.on_apex) ss.after_step = report_apexes;
-    EventStepper::Sampler sampler;
-    if (trajectory)
-      sampler = [&](const SimTK::State& st) {
-        keepSample(result, sample(st), settings);
-        if (settings.observer) settings.observer(st);
-      };
-    StepperStop stop;
-    std::string simbody_error, law_error;
-    try {
-      stop = stepper_->run(s, ss, sampler);
-    } catch (const LawFailure& e) {
-      // A law that cannot compute its output here ends this run as an
-      // outcome (a non-finite state is named as such), like Simbody below.
-      law_error = e.what();
-      stop = StepperStop::Terminated;
-    } catch (const SimTK::Exception::Base& e) {
-      // Simbody refuses states it cannot evaluate (a NaN in an inertia, a
-      // singular configuration): that ends this run, never the program or
-      // the sweep around it. Our own logic errors are not caught here.
-      simbody_error = e.getMessageText();
-      stop = stateIsFinite(s) ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
-    }
-    result.stats = stepper_->stats();
-    result.t_end = s.getTime();
-    switch (stop) {
-      case StepperStop::Terminated:
-        result.outcome = log.outcome;
-        break;
-      case StepperStop::TimeLimit:
-        result.outcome = Outcome::TimeLimit;
-        break;
-      case StepperStop::StepSizeTooSmall:
-        result.outcome = Outcome::IntegratorFailure;
-        result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) +
-                        " s at t = " + std::to_string(s.getTime()) + " s";
-        break;
-      case StepperStop::TooManySteps:
-        result.outcome = Outcome::IntegratorFailure;
-        result.reason = "more than " + std::to_string(settings.max_steps_per_phase) +
-                        " integration steps in the " + phaseName(model_->phase(s)) + " of hop " +
-                        std::to_string(log.hops_done + 1) + " (t = " + std::to_string(s.getTime()) +
-                        " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
-                        " (a very small mass or inertia?)";
-        break;
-      case StepperStop::NonFinite:
-        result.outcome = Outcome::NonFinite;
-        result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
-        break;
-    }
-    if (!simbody_error.empty()) result.reason += "; Simbody: " + simbody_error;
-    if (!law_error.empty()) endByLawFailure(result, s, law_error);
-  } else {
-    RunResult stepped;
-    try {
-      stepped = runWithTimeStepper(s, settings, report_apexes);
-    } catch (const LawFailure& e) {
-      stepped.t_end = s.getTime();
-      endByLawFailure(stepped, s, e.what());
-    }
-    result.outcome = stepped.outcome;
-    result.reason = stepped.reason;
-    result.trajectory = stepped.trajectory;
-    result.trajectory_samples = stepped.trajectory_samples;
-    result.t_end = stepped.t_end;
-    result.stats = stepped.stats;
+  if (!initialFailure(s, result)) {
+    if (settings.integrator == Integrator::Dop853 || settings.integrator == Integrator::Dopri5)
+      runWithEventStepper(s, settings, report_apexes, result);
+    else
+      runWithSimbody(s, settings, report_apexes, result);
   }
   if (result.outcome == Outcome::TimeLimit)
     result.reason = "max_time " + std::to_string(settings.max_time) + " s reached after " +
@@ -276,6 +195,117 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
   result.apexes = log.apexes;
   result.events = log.events;
   return result;
+}
+
+void Hopper::startRun(SimTK::State& s, const ApexState& initial, const RunSettings& settings) {
+  HopLog& log = context_->log;
+  log.reset(settings.hops);
+  const double gamma0 = std::isnan(settings.initial_vpp_angle)
+                            ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
+                            : settings.initial_vpp_angle;
+  model_->setApex(s, initial, gamma0);
+  log.apexes.push_back({0, 0.0, initial, gamma0, kNaN, kNaN});
+}
+
+bool Hopper::initialFailure(const SimTK::State& s, RunResult& result) const {
+  const Direction2 d = flightFootDirection(*context_, s);
+  if (fallMargin(*model_, s) <= 0.0) {
+    result.outcome = Outcome::Fell;
+    result.reason = "the initial apex is already fallen: trunk horizontal or hip on the ground";
+    return true;
+  }
+  if (model_->flightFoot(s, d.x, d.y).y <= 0.0) {
+    result.outcome = Outcome::NoTouchdown;
+    result.reason = "at the initial apex the leg placement puts the foot below the ground";
+    return true;
+  }
+  return false;
+}
+
+void Hopper::runWithEventStepper(SimTK::State& s, const RunSettings& settings,
+                                 const std::function<void()>& report_apexes, RunResult& result) {
+  StepperSettings ss;
+  ss.method = settings.integrator == Integrator::Dop853 ? RkMethod::Dop853 : RkMethod::Dopri5;
+  ss.accuracy = settings.accuracy;
+  ss.t_end = settings.max_time;
+  ss.max_steps_per_phase = settings.max_steps_per_phase;
+  const bool trajectory = settings.trajectory_interval > 0;
+  ss.sample_interval = trajectory ? settings.trajectory_interval : 0.0;
+  if (settings.on_apex) ss.after_step = report_apexes;
+  EventStepper::Sampler sampler;
+  if (trajectory)
+    sampler = [&](const SimTK::State& st) {
+      keepSample(result, sample(st), settings);
+      if (settings.observer) settings.observer(st);
+    };
+  StepperStop stop;
+  std::string simbody_error, law_error;
+  try {
+    stop = stepper_->run(s, ss, sampler);
+  } catch (const LawFailure& e) {
+    // A law that cannot compute its output here ends this run as an
+    // outcome (a non-finite state is named as such), like Simbody below.
+    law_error = e.what();
+    stop = StepperStop::Terminated;
+  } catch (const SimTK::Exception::Base& e) {
+    // Simbody refuses states it cannot evaluate (a NaN in an inertia, a
+    // singular configuration): that ends this run, never the program or
+    // the sweep around it. Our own logic errors are not caught here.
+    simbody_error = e.getMessageText();
+    stop = stateIsFinite(s) ? StepperStop::StepSizeTooSmall : StepperStop::NonFinite;
+  }
+  result.stats = stepper_->stats();
+  result.t_end = s.getTime();
+  outcomeOfStop(stop, s, settings, result);
+  if (!simbody_error.empty()) result.reason += "; Simbody: " + simbody_error;
+  if (!law_error.empty()) endByLawFailure(result, s, law_error);
+}
+
+void Hopper::outcomeOfStop(StepperStop stop, const SimTK::State& s, const RunSettings& settings,
+                           RunResult& result) const {
+  const HopLog& log = context_->log;
+  switch (stop) {
+    case StepperStop::Terminated:
+      result.outcome = log.outcome;
+      break;
+    case StepperStop::TimeLimit:
+      result.outcome = Outcome::TimeLimit;
+      break;
+    case StepperStop::StepSizeTooSmall:
+      result.outcome = Outcome::IntegratorFailure;
+      result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) +
+                      " s at t = " + std::to_string(s.getTime()) + " s";
+      break;
+    case StepperStop::TooManySteps:
+      result.outcome = Outcome::IntegratorFailure;
+      result.reason = "more than " + std::to_string(settings.max_steps_per_phase) +
+                      " integration steps in the " + phaseName(model_->phase(s)) + " of hop " +
+                      std::to_string(log.hops_done + 1) + " (t = " + std::to_string(s.getTime()) +
+                      " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
+                      " (a very small mass or inertia?)";
+      break;
+    case StepperStop::NonFinite:
+      result.outcome = Outcome::NonFinite;
+      result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
+      break;
+  }
+}
+
+void Hopper::runWithSimbody(SimTK::State& s, const RunSettings& settings,
+                            const std::function<void()>& report_apexes, RunResult& result) {
+  RunResult stepped;
+  try {
+    stepped = runWithTimeStepper(s, settings, report_apexes);
+  } catch (const LawFailure& e) {
+    stepped.t_end = s.getTime();
+    endByLawFailure(stepped, s, e.what());
+  }
+  result.outcome = stepped.outcome;
+  result.reason = stepped.reason;
+  result.trajectory = stepped.trajectory;
+  result.trajectory_samples = stepped.trajectory_samples;
+  result.t_end = stepped.t_end;
+  result.stats = stepped.stats;
 }
 
 RunResult Hopper::runWithTimeStepper(SimTK::State& s, const RunSettings& settings,

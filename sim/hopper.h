@@ -1,5 +1,6 @@
-// One controlled hopper, built once and run many times: the TSLIP model, its
-// force elements, the four control laws and the hop events, assembled into
+// One controlled hopper, built once and run many times: the TSLIP or XTSLIP
+// model, its force elements, the laws of the five control slots
+// (controllers/law_entry.h) and the hop events, assembled into
 // one Simbody system. A run starts from an apex state and produces the apex
 // sequence, the event log, an optional trajectory and an outcome. Nothing
 // is rebuilt between runs, so the apex return map (one hop from a given
@@ -91,7 +92,23 @@ class Hopper {
   TrajectorySample sample(const SimTK::State& s) const;
 
  private:
-  // report_apexes passes the hops logged so far to RunSettings::on_apex.
+  // The steps of run(). report_apexes passes the hops logged so far to
+  // RunSettings::on_apex.
+  // Sets the initial apex and the first VPP angle, and logs the apex.
+  void startRun(SimTK::State& s, const ApexState& initial, const RunSettings& settings);
+  // Whether the run cannot start from s (fallen, or the foot below the
+  // ground); sets the outcome then.
+  bool initialFailure(const SimTK::State& s, RunResult& result) const;
+  // vppsim's integrator (DOP853, DOPRI5), with a law's failure and a Simbody
+  // exception as outcomes.
+  void runWithEventStepper(SimTK::State& s, const RunSettings& settings,
+                           const std::function<void()>& report_apexes, RunResult& result);
+  // The outcome and reason of the event stepper's stop.
+  void outcomeOfStop(StepperStop stop, const SimTK::State& s, const RunSettings& settings,
+                     RunResult& result) const;
+  // A Simbody integrator (TimeStepper), with a law's failure as an outcome.
+  void runWithSimbody(SimTK::State& s, const RunSettings& settings,
+                      const std::function<void()>& report_apexes, RunResult& result);
   RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
                                const std::function<void()>& report_apexes);
 
