@@ -2,6 +2,7 @@
 // leg-mass family of [P1] 3.2.1 and the checks that relate several
 // parameters. Formulas and the reading of 3.2.1 are in parameters.h.
 #include "bodies/parameters.h"
+#include "bodies/geometry.h"
 #include "bodies/units.h"
 
 #include <cmath>
@@ -268,13 +269,13 @@ double apexFootHeight(const ModelParams& p, const ApexState& apex, double placem
   const double l0 = p.leg.rest_length;
   if (p.type == ModelType::Tslip)
     return apex.y - p.trunk.hip_to_com * std::sin(apex.phi) + l0 * placement_dir_y;
-  // Whole-body CoM = trunk CoM - (m_l / m)(r_CoM e_t + r_leg e_l), hip =
-  // trunk CoM - r_CoM e_t, foot = hip - l_0 e_l (bodies/xtslip_model.cpp).
+  // The hip as the hopper starts from this apex (bodies/geometry.h), foot =
+  // hip - l_0 e_l.
   const double w = p.leg.mass / p.totalMass();
-  const double st = std::sin(apex.phi), sl = std::sin(apex.phi_leg);
-  const double hip_y =
-      apex.y + w * (p.trunk.hip_to_com * st + p.leg.hip_to_com * sl) - p.trunk.hip_to_com * st;
-  return hip_y - l0 * sl;
+  const Point2 trunk_axis{std::cos(apex.phi), std::sin(apex.phi)};
+  const Point2 leg_axis{std::cos(apex.phi_leg), std::sin(apex.phi_leg)};
+  const Point2 hip = hipFromCom({0.0, apex.y}, w, p.trunk.hip_to_com, trunk_axis, p.leg.hip_to_com, leg_axis);
+  return hip.y - l0 * leg_axis.y;
 }
 
 }  // namespace vppsim

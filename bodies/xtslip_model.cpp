@@ -123,11 +123,12 @@ void XtslipModel::setApex(SimTK::State& s, const ApexState& apex, double gamma) 
   const double cl = std::cos(apex.phi_leg), sl = std::sin(apex.phi_leg);
   // CoM = trunk CoM - (m_l/m)(r_t e_t + r_leg e_l): solve for the trunk CoM.
   const double w = ml / m;
+  const Point2 trunk_com = trunkComOffset(w, rt, {ct, st}, rl, {cl, sl});
   SimTK::Vector& q = s.updQ();
   SimTK::Vector& u = s.updU();
   q[0] = apex.phi;
-  q[1] = w * (rt * ct + rl * cl);
-  q[2] = apex.y + w * (rt * st + rl * sl);
+  q[1] = trunk_com.x;
+  q[2] = apex.y + trunk_com.y;
   q[3] = apex.phi_leg - apex.phi;
   u[0] = apex.phidot;
   u[1] = apex.vx + w * (-rt * apex.phidot * st - rl * apex.phi_leg_rate * sl);

@@ -13,6 +13,7 @@
 
 #include "analysis/apex_map.h"
 #include "sim/hopper.h"
+#include "bodies/geometry.h"
 #include "bodies/xtslip_model.h"
 #include "forces/hip_torque.h"
 #include "forces/xtslip_forces.h"
@@ -50,6 +51,26 @@ ApexState perturbed() {
   a.phi_leg = 80 * kDeg;
   a.phi_leg_rate = -1.0;
   return a;
+}
+
+// The one hip-from-CoM formula (bodies/geometry.h) is the hip of the model
+// set to an apex, and apexFootHeight's foot is the model's flight foot.
+TEST(XtslipApex, HipFromComIsTheModelsHip) {
+  const ModelParams p = defaultXtslipParams();
+  XtslipModel model(p);
+  SimTK::State s = model.system().realizeTopology();
+  model.system().realizeModel(s);
+  const ApexState a = perturbed();
+  model.setApex(s, a, 0.0);
+  model.system().realize(s, SimTK::Stage::Velocity);
+  const double w = p.leg.mass / p.totalMass();
+  const Point2 hip =
+      hipFromCom({model.comX(s), a.y}, w, p.trunk.hip_to_com, {std::cos(a.phi), std::sin(a.phi)},
+                 p.leg.hip_to_com, {std::cos(a.phi_leg), std::sin(a.phi_leg)});
+  EXPECT_NEAR(hip.x, model.hipX(s), 1e-14);
+  EXPECT_NEAR(hip.y, model.hipY(s), 1e-14);
+  EXPECT_NEAR(model.comY(s), a.y, 1e-14);
+  EXPECT_NEAR(apexFootHeight(p, a, 0.0), model.flightFoot(s, 0, 0).y, 1e-14);
 }
 
 // The impact alone, on the bare model: a state with the foot on the ground,
