@@ -28,6 +28,41 @@ const LinearDesign& designOf(const ControlSelection& control, Slot slot) {
 Eigen::VectorXd toVector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
+// B_gamma = dF/dgamma at the fixed point by central differences; false,
+// with the failure, when a hop did not complete.
+bool inputColumn(const ApexMap& map, double gamma_star, double gamma_step, LqrDesign& d) {
+  const InputMap with_gamma = [&map](const Eigen::VectorXd& x,
+                                     double gamma) -> std::optional<Eigen::VectorXd> {
+    const ApexStep step = map.withVppAngle(x, gamma);
+    if (!step.ok) return std::nullopt;
+    return step.next;
+  };
+  const std::optional<Eigen::VectorXd> b =
+      centralDifferenceInput(with_gamma, d.fixed_point, gamma_star, gamma_step);
+  if (!b) {
+    d.failure = "B_gamma by central differences failed: a hop with gamma* +- " + std::to_string(gamma_step) +
+                " rad did not complete";
+    return false;
+  }
+  d.B_full = *b;
+  return true;
+}
+
+// A and B of eq. 9 over the states X (the height y dropped, eq. 7), the
+// largest dropped coupling, and eig(A).
+void reduceToX(int y, LqrDesign& d) {
+  const Eigen::Index m = static_cast<Eigen::Index>(d.states.size());
+  d.A.resize(m, m);
+  d.B.resize(m, 1);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    d.B(i, 0) = d.B_full[d.states[i]];
+    for (Eigen::Index j = 0; j < m; ++j) d.A(i, j) = d.A_full(d.states[i], d.states[j]);
+    d.dropped_coupling = std::max(
+        {d.dropped_coupling, std::abs(d.A_full(y, d.states[i])), std::abs(d.A_full(d.states[i], y))});
+  }
+  d.dropped_coupling = std::max(d.dropped_coupling, std::abs(d.B_full[y]));
+  d.open_loop = eigenvaluesOf(d.A);
+}
 }  // namespace
 
 Eigen::VectorXd defaultLqrWeights(const ApexLayout& layout) { return toVector(lqrDefaultWeights(layout)); }
@@ -102,32 +137,8 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, c
   d.residual = s.residual;
   d.A_full = s.jacobian;
 
-  const double gamma_star = hopper.nominalGamma();
-  const InputMap with_gamma = [&map](const Eigen::VectorXd& x,
-                                     double gamma) -> std::optional<Eigen::VectorXd> {
-    const ApexStep step = map.withVppAngle(x, gamma);
-    if (!step.ok) return std::nullopt;
-    return step.next;
-  };
-  const std::optional<Eigen::VectorXd> b =
-      centralDifferenceInput(with_gamma, d.fixed_point, gamma_star, settings.gamma_step);
-  if (!b) {
-    d.failure = "B_gamma by central differences failed: a hop with gamma* +- " +
-                std::to_string(settings.gamma_step) + " rad did not complete";
-    return d;
-  }
-  d.B_full = *b;
-
-  d.A.resize(m, m);
-  d.B.resize(m, 1);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    d.B(i, 0) = d.B_full[d.states[i]];
-    for (Eigen::Index j = 0; j < m; ++j) d.A(i, j) = d.A_full(d.states[i], d.states[j]);
-    d.dropped_coupling = std::max(
-        {d.dropped_coupling, std::abs(d.A_full(y, d.states[i])), std::abs(d.A_full(d.states[i], y))});
-  }
-  d.dropped_coupling = std::max(d.dropped_coupling, std::abs(d.B_full[y]));
-  d.open_loop = eigenvaluesOf(d.A);
+  if (!inputColumn(map, hopper.nominalGamma(), settings.gamma_step, d)) return d;
+  reduceToX(y, d);
 
   d.Q = w.asDiagonal();
   d.Q = d.Q.transpose() * d.Q;
