@@ -57,6 +57,8 @@ std::vector<LawEntry> legPlacementLaws() {
   return {vbla, fixed_angle};
 }
 
+std::vector<LawEntry> hipSpringLaws();
+
 std::vector<LawEntry> hipTorqueLaws() {
   LawEntry none = entry("none", "no hip torque", NoHipTorque::kSensors);
   none.make = Factory<HipTorqueLaw>(
@@ -97,6 +99,13 @@ std::vector<LawEntry> hipTorqueLaws() {
   });
   evppc.nominal_vpp_angle = vppc.nominal_vpp_angle;
   evppc.draws = vppc.draws;
+  std::vector<LawEntry> laws = {none, vppc, hzd, evppc};
+  for (LawEntry& e : hipSpringLaws()) laws.push_back(std::move(e));
+  return laws;
+}
+
+// The passive hip laws of [P2].
+std::vector<LawEntry> hipSpringLaws() {
   // [P2] eqs. 8-9; signs, eq. 9's reading and the defaults in hip_springs.h.
   const auto springParams = [](double k, double psi1, double psi2, double d) {
     return std::vector<ParamSpec>{
@@ -139,7 +148,7 @@ std::vector<LawEntry> hipTorqueLaws() {
                                                               c.model.leg.rest_length, p.at("force_norm"));
     return std::make_unique<ForceModulatedHip>(springs, p.at("force_norm"));
   });
-  return {none, vppc, hzd, evppc, compliant, modulated};
+  return {compliant, modulated};
 }
 
 // The lists of the lqr law (weights of W, an explicit gain K, the reference
