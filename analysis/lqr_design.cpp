@@ -100,6 +100,7 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, c
     return d;
   }
   const LinearDesign& design = designOf(control, *slot);
+  d.summary_key = design.summary_key;
   ControlSelection fp = control;
   fp[*slot] = {design.baseline_law, {}};
   Hopper hopper(model, fp);

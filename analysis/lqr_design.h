@@ -44,6 +44,7 @@ struct LqrDesignSettings {
 struct LqrDesign {
   bool ok = false;
   std::string failure;
+  std::string summary_key;      // the law's LinearDesign::summary_key ("lqr"): its name in the results
   Eigen::VectorXd fixed_point;  // S* of the VPPC-FP map
   double residual = 0;          // max |F(S*) - S*|
   std::vector<int> states;      // indices of X in S

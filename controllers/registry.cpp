@@ -79,9 +79,9 @@ std::vector<LawEntry> hipTorqueLaws() {
       entry("hzd", "hybrid zero dynamics: feedback-linearised trunk angle, [P1] 3.1.3", Hzd::kSensors);
   hzd.params = {
       {"kp", Unit::PerSecond2, 400.0, Range::closed(0.0, 1e6),
-       "stiffness of the trunk-angle error dynamics (1/s^2); ours, [P1] gives none"},
+       "stiffness of the trunk-angle error dynamics; ours, [P1] gives none"},
       {"kd", Unit::PerSecond, 40.0, Range::closed(0.0, 1e4),
-       "damping of the trunk-angle error dynamics (1/s); ours, [P1] gives none"},
+       "damping of the trunk-angle error dynamics; ours, [P1] gives none"},
       {"phi_ref", Unit::Radian, kPi / 2, Range::open(0.0, kPi),
        "desired trunk angle phi_ref, counter-clockwise from +x; 90deg is upright"},
   };
@@ -300,5 +300,15 @@ std::string lawNames(Slot slot) {
   for (const auto& e : lawsOf(slot)) names += (names.empty() ? "" : ", ") + e.name;
   return names;
 }
+
+std::string exampleParameterPath() {
+  const Slot slot = Slot::LegPlacement;
+  const LawEntry* law = findLaw(slot, defaultLawName(slot));
+  return std::string("control/") + slotName(slot) + "/" + law->name + "@" + law->params.front().name;
+}
+
+std::string exampleLawElement() { return "<vppc r_vpp=\"0.08\"/>"; }
+
+std::string exampleListAttribute() { return "weights=\"8 1 1\""; }
 
 }  // namespace vppsim

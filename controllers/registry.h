@@ -21,6 +21,15 @@ const LawEntry* findLaw(Slot slot, const std::string& name);
 // "none, vppc" for error messages.
 std::string lawNames(Slot slot);
 
+// The examples that messages and the generated reference show, taken from
+// the registry so that no file outside controllers/ names a law: the path
+// of the default leg-placement law's first parameter
+// ("control/leg_placement/vbla@mu"), and a law element with one attribute
+// (<vppc r_vpp="0.08"/>) and a list attribute (weights="8 1 1").
+std::string exampleParameterPath();
+std::string exampleLawElement();
+std::string exampleListAttribute();
+
 // A chosen law: its registered name and every declared parameter, with the
 // defaults filled in; one per slot.
 struct LawSelection {

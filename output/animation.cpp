@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +20,8 @@
 #include "output/output_files.h"
 #include "output/output_folder.h"
 #include "output/results.h"
+#include "bodies/geometry.h"
+#include "controllers/registry.h"
 #include "scenario/text_rules.h"
 
 namespace vppsim {
@@ -79,6 +83,27 @@ double jsonNumber(const nlohmann::json& run, std::initializer_list<const char*> 
   return j->get<double>();
 }
 
+// The distance from the trunk CoM to the VPP that the run's hip-torque law
+// draws (LawEntry::draws), from the law's name and parameters in
+// summary.json; nullopt for a law without one or a name not registered.
+std::optional<double> vppDistanceOf(const nlohmann::json& run, const fs::path& file) {
+  const nlohmann::json& law = member(member(run, "control"), "hip_torque");
+  const nlohmann::json& name = member(law, "law");
+  if (!name.is_string()) return std::nullopt;
+  const LawEntry* entry = findLaw(Slot::HipTorque, name.get<std::string>());
+  if (!entry || !entry->draws) return std::nullopt;
+  ParamValues params;
+  for (const auto& [key, value] : member(law, "params").items())
+    if (value.is_number()) params[key] = value.get<double>();
+  for (const ParamSpec& spec : entry->params)
+    if (!spec.list && !spec.optional && params.count(spec.name) == 0)
+      throw std::invalid_argument(file.string() + ": control.hip_torque.params has no number " + spec.name);
+  const std::optional<double> distance = entry->draws(params).vpp_distance;
+  if (distance && !std::isfinite(*distance))
+    throw std::invalid_argument(file.string() + ": control.hip_torque's VPP distance is not a finite number");
+  return distance;
+}
+
 AnimationBody bodyOf(const nlohmann::json& run, const fs::path& file) {
   AnimationBody b;
   b.trunk_mass = jsonNumber(run, {"model", "trunk", "mass"}, file);
@@ -87,9 +112,7 @@ AnimationBody bodyOf(const nlohmann::json& run, const fs::path& file) {
   b.leg_mass = jsonNumber(run, {"model", "leg", "mass"}, file);
   b.leg_hip_to_com = jsonNumber(run, {"model", "leg", "hip_to_com"}, file);
   b.gravity = jsonNumber(run, {"model", "gravity"}, file);
-  // A hip-torque law with an r_vpp parameter (vppc, evppc) has a VPP.
-  if (member(member(member(run, "control"), "hip_torque"), "params").contains("r_vpp"))
-    b.r_vpp = jsonNumber(run, {"control", "hip_torque", "params", "r_vpp"}, file);
+  b.r_vpp = vppDistanceOf(run, file).value_or(std::numeric_limits<double>::quiet_NaN());
   if (!(b.trunk_mass > 0 && b.trunk_inertia > 0 && b.gravity > 0 && b.leg_mass >= 0))
     throw std::invalid_argument(file.string() + ": model masses, inertia and gravity must be positive");
   return b;
@@ -168,8 +191,7 @@ AnimationFrame frameGeometry(const AnimationSample& s, const AnimationBody& body
   f.t = s.t;
   f.stance = s.stance;
   f.com = {s.x, s.y};
-  f.hip = plus(plus(f.com, -body.trunk_mass * body.trunk_hip_to_com / m, trunk_axis),
-               body.leg_mass * body.leg_hip_to_com / m, leg_axis);
+  f.hip = hipFromCom(f.com, body.leg_mass / m, body.trunk_hip_to_com, trunk_axis, body.leg_hip_to_com, leg_axis);
   f.trunk_com = plus(f.hip, body.trunk_hip_to_com, trunk_axis);
   f.trunk_tail = plus(f.trunk_com, -0.5 * body.trunkLength(), trunk_axis);
   f.trunk_head = plus(f.trunk_com, 0.5 * body.trunkLength(), trunk_axis);

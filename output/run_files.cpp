@@ -182,7 +182,7 @@ nlohmann::json runJson(const StudyRun& run) {
     j["integration"] = {{"steps", run.run.stats.steps},
                         {"rejected_steps", run.run.stats.rejected},
                         {"realizations", run.run.stats.realizations}};
-  if (run.lqr) j["lqr"] = lqrJson(*run.lqr);
+  if (run.lqr) j[run.lqr->summary_key] = lqrJson(*run.lqr);
   if (run.stability) j["stability"] = stabilityJson(*run.stability);
   if (run.robustness) j["robustness"] = robustnessJson(*run.robustness);
   if (run.vpp_estimate) {

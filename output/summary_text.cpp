@@ -41,7 +41,9 @@ std::string settleText(const Metrics& m, const char* name) {
 // The gain of a successful LQR design and the closed loop's lambda_max.
 void lqrText(std::ostringstream& os, const LqrDesign& lqr) {
   const Eigen::MatrixXd& K = lqr.lqr.K;
-  os << "lqr       K = [";
+  // The design's name, in the 10 columns of the summary's labels.
+  os << lqr.summary_key << std::string(lqr.summary_key.size() < 10 ? 10 - lqr.summary_key.size() : 1, ' ')
+     << "K = [";
   for (Eigen::Index i = 0; i < K.cols(); ++i) {
     char value[32];
     std::snprintf(value, sizeof value, "%.6g", K(0, i));

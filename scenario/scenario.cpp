@@ -10,7 +10,6 @@
 #include "analysis/robustness.h"
 #include "bodies/apex_layout.h"
 #include "bodies/units.h"
-#include "controllers/vpp_adaptation.h"
 #include "events/outcome.h"
 #include "scenario/text_rules.h"
 
@@ -347,9 +346,7 @@ class Reader {
       o = parseOverride(path + "=" + value);
     } catch (const ScenarioError&) {
       failAttr(e, "path",
-               "got " + inQuotes(path) +
-                   "; expected path@attribute, e.g. "
-                   "control/leg_placement/vbla@mu");
+               "got " + inQuotes(path) + "; expected path@attribute, e.g. " + exampleParameterPath());
     }
     o.origin = where(e) + ": <set path=" + inQuotes(path) + " value=" + inQuotes(value) + ">";
     return o;
@@ -1115,9 +1112,8 @@ class Reader {
       parseOverride(p.path + "=0");
     } catch (const ScenarioError&) {
       failAttr(e, "path",
-               "got " + inQuotes(p.path) +
-                   "; expected path@attribute as for --set, e.g. "
-                   "control/leg_placement/vbla@mu");
+               "got " + inQuotes(p.path) + "; expected path@attribute as for --set, e.g. " +
+                   exampleParameterPath());
     }
     if (const char* list = e->Attribute("values")) {
       if (e->Attribute("from") || e->Attribute("to") || e->Attribute("steps"))
@@ -1275,8 +1271,8 @@ Override parseOverride(const std::string& text) {
   }
   if (!ok)
     throw ScenarioError("--set " + quotedForMessage(text) +
-                        ": malformed override; expected path@attribute=value, e.g. "
-                        "control/leg_placement/vbla@mu=0.3 or @name=x for <scenario> itself");
+                        ": malformed override; expected path@attribute=value, e.g. " +
+                        exampleParameterPath() + "=0.3 or @name=x for <scenario> itself");
   return o;
 }
 
@@ -1430,8 +1426,7 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   Scenario scenario = reader.read(root);
   if (const XMLElement* compare = root->FirstChildElement("compare"))
     for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
-      scenario.variants.push_back(
-          {v->Attribute("name"), readVariant(reader, root, v, name_for_messages)});
+      scenario.variants.push_back({v->Attribute("name"), readVariant(reader, root, v, name_for_messages)});
   SweepOptions& sweep = scenario.sweep;
   if (!sweep.parameters.empty()) {
     // Each grid point is a whole scenario, read and kept before anything

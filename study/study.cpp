@@ -1,11 +1,13 @@
 // One scenario's LQR design, simulation and analyses; see study.h.
 #include "study/study.h"
-#include "bodies/units.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
+
+#include "bodies/units.h"
+#include "study/outcomes.h"
 
 namespace vppsim {
 namespace {
@@ -89,8 +91,8 @@ StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress) {
 }
 
 std::string StudyRun::outcome() const {
-  if (!setup_failure.empty()) return "lqr_design_failed";
-  if (!simulated) return "analysed";
+  if (!setup_failure.empty()) return setup_outcome;
+  if (!simulated) return studyOutcomeName(StudyOutcome::Analysed);
   return outcomeName(run.outcome);
 }
 
@@ -110,7 +112,9 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
     return Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
   double y0 = sc.initial.y;
   const LawSelection& height = sc.control.at(Slot::Height);
-  if (height.params.count("apex_height")) y0 = height.params.at("apex_height");
+  const LawEntry* height_law = findLaw(Slot::Height, height.name);
+  if (height_law && height_law->apex_height_target)
+    if (const std::optional<double> target = height_law->apex_height_target(height.params)) y0 = *target;
   ApexState upright;
   upright.y = y0;
   upright.phi = kPi / 2;
@@ -161,11 +165,13 @@ namespace {
 // the designed law.
 bool applyDesignStep(const Scenario& sc, const Eigen::VectorXd& start, StudyRun& out,
                      ControlSelection& control) {
-  const LawSelection& adaptation = sc.control.at(Slot::VppAdaptation);
-  if (adaptation.name == "lqr" && adaptation.params.list("gain").empty()) {
-    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(adaptation));
+  const std::optional<Slot> slot = designStepSlot(control);
+  if (slot) {
+    const LawSelection& law = control.at(*slot);
+    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(law));
     if (!out.lqr->ok) {
       out.setup_failure = out.lqr->failure;
+      out.setup_outcome = linearDesignOf(law, *slot)->failure_outcome;
       return false;
     }
     control = withDesignedGain(control, *out.lqr);

@@ -56,8 +56,8 @@ class TrajectorySink {
 };
 // Makes the sink of one run, before it starts: variant is the run's index in
 // <compare> (none without <compare>), variant_name its name.
-using TrajectorySinks =
-    std::function<std::unique_ptr<TrajectorySink>(std::optional<std::size_t> variant, const std::string& variant_name)>;
+using TrajectorySinks = std::function<std::unique_ptr<TrajectorySink>(std::optional<std::size_t> variant,
+                                                                      const std::string& variant_name)>;
 
 struct StudyOptions {
   bool simulate = true;
@@ -80,7 +80,8 @@ StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress = Progre
 struct StudyRun {
   std::string name;           // the variant's name; the scenario's name without <compare>
   Scenario scenario;          // the configuration studied
-  std::string setup_failure;  // the LQR design failed: nothing was simulated or analysed
+  std::string setup_failure;  // the design step failed: nothing was simulated or analysed
+  std::string setup_outcome;  // its outcome name (LinearDesign::failure_outcome)
   std::optional<LqrDesign> lqr;
   bool simulated = false;
   RunResult run;
@@ -89,8 +90,8 @@ struct StudyRun {
   std::optional<VppEstimate> vpp_estimate;
   Metrics metrics;
 
-  // "lqr_design_failed", or the run's outcome name, or "analysed" when the
-  // study did not simulate.
+  // The design step's failure outcome ("lqr_design_failed"), or the run's
+  // outcome name, or "analysed" when the study did not simulate.
   std::string outcome() const;
   std::string reason() const;
   // A run that ended at its hop or time limit, and no setup failure.

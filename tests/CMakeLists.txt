@@ -6,6 +6,7 @@ add_executable(vppsim_tests ${test_sources})
 target_link_libraries(vppsim_tests PRIVATE vppsim_output GTest::gtest GTest::gtest_main)
 target_compile_definitions(vppsim_tests PRIVATE
   VPPSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  VPPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VPPSIM_BINARY="$<TARGET_FILE:vppsim>")
 add_dependencies(vppsim_tests vppsim)
 gtest_discover_tests(vppsim_tests DISCOVERY_TIMEOUT 60)
@@ -42,9 +43,13 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
-# Every include points down the layers (docs/architecture.md); the check
-# refuses a fixture tree whose study/ includes from output/.
+# Every include points down the layers (docs/architecture.md), and the plain
+# ones reach no Simbody; the check refuses a fixture tree whose study/
+# includes from output/, and one whose scenario/ reaches Simbody.
 add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layers.refuses_upward_include
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_upward)
 set_tests_properties(layers.refuses_upward_include PROPERTIES WILL_FAIL TRUE)
+add_test(NAME layers.refuses_simbody_in_the_reader
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_simbody)
+set_tests_properties(layers.refuses_simbody_in_the_reader PROPERTIES WILL_FAIL TRUE)

@@ -255,12 +255,13 @@ TEST(AnimationInput, TrajectoryErrorsNameFileLineAndColumn) {
             std::string::npos);
 }
 
-// A summary.json with the parts the animation reads.
-std::string runJson(double trunk_mass, const std::string& hip_law_params) {
+// A summary.json with the parts the animation reads: the model, and the
+// hip-torque law, whose registry entry says what VPP it draws.
+std::string runJson(double trunk_mass, const std::string& hip_law, const std::string& hip_law_params) {
   std::ostringstream j;
   j << "{\"model\": {\"gravity\": 9.81, \"leg\": {\"mass\": 0, \"hip_to_com\": 0}, "
     << "\"trunk\": {\"mass\": " << trunk_mass << ", \"inertia\": 10.5, \"hip_to_com\": 0.075}}, "
-    << "\"control\": {\"hip_torque\": {\"law\": \"x\", \"params\": " << hip_law_params << "}}}";
+    << "\"control\": {\"hip_torque\": {\"law\": \"" << hip_law << "\", \"params\": " << hip_law_params << "}}}";
   return j.str();
 }
 
@@ -268,8 +269,8 @@ TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
   const fs::path dir = scratchDir("animation-compare");
   std::ofstream(dir / "summary.json")
       << "{\"scenario\": {\"name\": \"cmp\"}, \"variants\": ["
-      << "{\"name\": \"A\", \"folder\": \"variants/1-a\", " << runJson(70, "{\"r_vpp\": 0.1}").substr(1)
-      << ", {\"name\": \"B\", \"folder\": \"variants/2-b\", " << runJson(60, "{}").substr(1) << "]}";
+      << "{\"name\": \"A\", \"folder\": \"variants/1-a\", " << runJson(70, "vppc", "{\"r_vpp\": 0.1, \"gamma\": 0}").substr(1)
+      << ", {\"name\": \"B\", \"folder\": \"variants/2-b\", " << runJson(60, "none", "{}").substr(1) << "]}";
   fs::create_directories(dir / "variants/1-a");
   fs::create_directories(dir / "variants/2-b");
   const AnimationSource first = findAnimationSource(dir.string());
@@ -281,7 +282,26 @@ TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
   const AnimationSource second = findAnimationSource((dir / "variants/2-b/").string());
   EXPECT_EQ(second.gif_path, (dir / "variants/2-b/animation.gif").string());
   EXPECT_EQ(second.body.trunk_mass, 60);
-  EXPECT_TRUE(std::isnan(second.body.r_vpp)) << "a law without r_vpp draws no VPP";
+  EXPECT_TRUE(std::isnan(second.body.r_vpp)) << "a law without a VPP draws none";
+}
+
+// The VPP drawn is the one the law's registry entry names (LawEntry::draws),
+// read from its parameters; a law that is not registered draws none, and a
+// registered one whose parameters were cut from summary.json is refused.
+TEST(AnimationInput, TheVppDrawnComesFromTheLawsRegistryEntry) {
+  const fs::path dir = scratchDir("animation-draws");
+  std::ofstream(dir / "summary.json") << runJson(70, "evppc", "{\"r_vpp\": 0.2, \"gamma\": 0.1}");
+  EXPECT_EQ(findAnimationSource(dir.string()).body.r_vpp, 0.2);
+  std::ofstream(dir / "summary.json") << runJson(70, "unknown_law", "{\"r_vpp\": 0.2}");
+  EXPECT_TRUE(std::isnan(findAnimationSource(dir.string()).body.r_vpp));
+  std::ofstream(dir / "summary.json") << runJson(70, "vppc", "{\"r_vpp\": 0.2}");
+  try {
+    findAnimationSource(dir.string());
+    ADD_FAILURE() << "a vppc without gamma was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control.hip_torque.params has no number gamma"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
@@ -322,7 +342,7 @@ TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find((dir / "summary.json").string() + ": not found"), std::string::npos) << r.output;
 
-  std::ofstream(dir / "summary.json") << runJson(80, "{}");
+  std::ofstream(dir / "summary.json") << runJson(80, "none", "{}");
   r = runVppsim("animate " + dir.string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find((dir / "trajectory.csv").string() + ": not found"), std::string::npos) << r.output;
@@ -331,7 +351,7 @@ TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
 
 TEST(AnimationCli, WithoutGnuplotExitsFourAndWritesNothing) {
   const fs::path dir = scratchDir("animation-no-gnuplot");
-  std::ofstream(dir / "summary.json") << runJson(80, "{\"r_vpp\": 0.08}");
+  std::ofstream(dir / "summary.json") << runJson(80, "vppc", "{\"r_vpp\": 0.08, \"gamma\": 0}");
   std::ofstream(dir / "trajectory.csv")
       << kTrajectoryHeader << "0,flight_descent,0,1.1,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n"
       << "0.1,flight_descent,0,1.05,1.57,0,0,0,1,1.57,0,0,0,0,0,1,0,880\n";

@@ -39,5 +39,33 @@ for layer in "${layers[@]}"; do
     done < <(grep -no '^#include "[^"]*/[^"]*"' "$file" | sed 's/#include "\(.*\)"/\1/')
   done
 done
-if ((status == 0)); then echo "layers: every include points down (${layers[*]})"; fi
+# The plain parts: the scenario reader, and the law interface a plugin law
+# implements (controllers/*.h), reach no Simbody header through any chain of
+# vppsim includes.
+reaches_simbody() {  # FILE: prints the include chain to Simbody, if any
+  local file=$1 chain=$2 target
+  [[ -n ${seen[$file]:-} ]] && return 1
+  seen[$file]=1
+  if grep -q '^#include <\(Simbody\|SimTK\)' "$root/$file"; then
+    echo "$chain$file"
+    return 0
+  fi
+  for target in $(grep -o '^#include "[^"]*/[^"]*"' "$root/$file" | sed 's/#include "\(.*\)"/\1/'); do
+    [[ -e $root/$target ]] || continue
+    reaches_simbody "$target" "$chain$file -> " && return 0
+  done
+  return 1
+}
+for file in "$root"/scenario/*.h "$root"/scenario/*.cpp "$root"/controllers/*.h; do
+  [[ -e $file ]] || continue
+  declare -A seen=()
+  if path=$(reaches_simbody "${file#"$root"/}" ""); then
+    echo "${file#"$root"/}: reaches Simbody, which the plain layers must not: $path"
+    status=1
+  fi
+  unset seen
+done
+if ((status == 0)); then
+  echo "layers: every include points down (${layers[*]}); scenario/ and the law headers reach no Simbody"
+fi
 exit $status
