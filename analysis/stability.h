@@ -7,8 +7,8 @@
 // (m, rad, m/s, rad/s). The map is integrated at accuracy 1e-10, so its
 // value carries an error of order 1e-10 that is nearly the same for
 // neighbouring starts; the truncation error of central differences is
-// O(h^2) F''' ~ 1e-8 for the smooth hop. tests/test_stability.cpp checks the
-// choice with a step-size study (1e-2 ... 1e-6): the Jacobian entries agree
+// O(h^2) F''' ~ 1e-8 for the smooth hop. tests/test_analysis.cpp checks the
+// choice (AnalysisStability.StepSizeStudyJustifiesTheDefaultSteps, 1e-2 ... 1e-7): the Jacobian entries agree
 // across 1e-3 ... 1e-5 to the accuracy stated there.
 #pragma once
 
