@@ -61,14 +61,8 @@ double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
 }
 
 Eigen::VectorXd apexVector(const ApexState& a, const ApexLayout& l) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(l.size()));
-  v[l.y] = a.y;
-  v[l.phi] = a.phi;
-  v[l.vx] = a.vx;
-  v[l.phidot] = a.phidot;
-  if (l.phi_leg >= 0) v[l.phi_leg] = a.phi_leg;
-  if (l.phi_leg_rate >= 0) v[l.phi_leg_rate] = a.phi_leg_rate;
-  return v;
+  const std::vector<double> v = apexValues(a, l);
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 ApexState apexFromVector(const Eigen::VectorXd& v, const ApexLayout& l) {
