@@ -78,7 +78,8 @@ std::vector<std::string> literalsOf(const std::string& line) {
 // in a scenario path or element (vbla@mu, @mu=, <vppc ...).
 bool namesLaw(const std::string& literal, const std::string& name) {
   if (literal == name) return true;
-  if (literal.find(name) == std::string::npos || literal.find_first_of("@<") == std::string::npos) return false;
+  if (literal.find(name) == std::string::npos || literal.find_first_of("@<") == std::string::npos)
+    return false;
   const std::regex in_path("(^|[</ ])" + name + "(@|[ />=]|$)|@" + name + "(=|$)");
   return std::regex_search(literal, in_path);
 }
@@ -117,6 +118,39 @@ TEST(LawNames, TheCheckRecognisesALawNameAndAScenarioPath) {
   EXPECT_FALSE(namesLaw("no fixed point found", "fixed"));
   EXPECT_FALSE(namesLaw("leg damping ratio", "damping"));
   EXPECT_EQ(literalsOf(R"(f("lqr", '"', "a\"b"); // "vppc")"), (std::vector<std::string>{"lqr", "a\\\"b"}));
+}
+
+std::string trimmed(const std::string& line) {
+  const std::size_t first = line.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return line.substr(first, line.find_last_not_of(" \t") - first + 1);
+}
+
+// docs/adding-a-law.md quotes the code of its example law; each line of its
+// C++ blocks is a line of controllers/, so the walk-through stays the code.
+TEST(AddingALaw, TheWalkThroughQuotesTheCodeAsItIs) {
+  const fs::path root = VPPSIM_SOURCE_DIR;
+  std::set<std::string> code;
+  for (const auto& entry : fs::directory_iterator(root / "controllers")) {
+    std::ifstream in(entry.path());
+    for (std::string line; std::getline(in, line);) code.insert(trimmed(line));
+  }
+  std::ifstream doc(root / "docs" / "adding-a-law.md");
+  ASSERT_TRUE(doc) << "docs/adding-a-law.md";
+  bool in_cpp = false;
+  int quoted = 0;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.rfind("```", 0) == 0) {
+      in_cpp = line == "```cpp";
+      continue;
+    }
+    if (!in_cpp || trimmed(line).empty()) continue;
+    ++quoted;
+    EXPECT_EQ(code.count(trimmed(line)), 1u)
+        << "docs/adding-a-law.md quotes a line that controllers/ does not have:\n"
+        << line;
+  }
+  EXPECT_GT(quoted, 10);
 }
 
 }  // namespace
