@@ -1,5 +1,6 @@
 #include "output/sweep_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -101,7 +102,45 @@ std::string fileStem(const std::string& m) {
 }
 
 double axisShown(const SweepParameter& a, double v) { return a.angle ? v * kDegPerRad : v; }
-std::string axisLabel(const SweepParameter& a) { return a.path + (a.angle ? " (deg)" : ""); }
+std::string axisLabel(const SweepParameter& a) {
+  if (!a.label.empty()) return a.label;
+  return a.path + (a.angle ? " (deg)" : "");
+}
+
+// The cell each value of an axis fills on a heat map: from the midpoint to
+// the next smaller value to the midpoint to the next larger one; an end cell
+// reaches as far out as it reaches in. One cell per grid point, so that a
+// colour is a point's value, never an average of neighbours.
+std::vector<std::pair<double, double>> cellsOf(const SweepParameter& a) {
+  std::vector<double> shown;
+  for (double v : a.values) shown.push_back(axisShown(a, v));
+  std::vector<double> sorted = shown;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::vector<std::pair<double, double>> cells;
+  for (double v : shown) {
+    const std::size_t k =
+        static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin());
+    if (sorted.size() == 1) {
+      cells.push_back({v - 0.5, v + 0.5});
+      continue;
+    }
+    const double below = k > 0 ? 0.5 * (v - sorted[k - 1]) : 0.5 * (sorted[k + 1] - v);
+    const double above = k + 1 < sorted.size() ? 0.5 * (sorted[k + 1] - v) : 0.5 * (v - sorted[k - 1]);
+    cells.push_back({v - below, v + above});
+  }
+  return cells;
+}
+
+// The failure outcomes of a sweep's points in order of first appearance;
+// each is drawn with its own hatching and named in the key.
+std::vector<std::string> failureOutcomes(const SweepResult& r) {
+  std::vector<std::string> outcomes;
+  for (const SweepPoint& p : r.points)
+    if (!isOkOutcome(p.outcome) && std::find(outcomes.begin(), outcomes.end(), p.outcome) == outcomes.end())
+      outcomes.push_back(p.outcome);
+  return outcomes;
+}
 
 // The value plotted for metric m at point p: NaN for a failed point.
 double shown(const SweepPoint& p, const std::string& m) {
@@ -109,14 +148,27 @@ double shown(const SweepPoint& p, const std::string& m) {
   return p.metrics.at(m) * metricScale(m);
 }
 
+// The heat map's data, a row per grid point, in blocks of the first axis
+// (as splot reads a grid, for the |lambda_max| = 1 contour): x, y, the
+// value, the cell (x from, x to, y from, y to) and the failure: 0 for a
+// point that has values, k for the k-th of failureOutcomes.
 std::string gridData(const SweepResult& r, const std::string& m) {
   const SweepParameter& ax = r.axes[0];
   const SweepParameter& ay = r.axes[1];
+  const std::vector<std::pair<double, double>> xs = cellsOf(ax), ys = cellsOf(ay);
+  const std::vector<std::string> failures = failureOutcomes(r);
   std::ostringstream os;
   for (std::size_t i = 0; i < ax.values.size(); ++i) {
-    for (std::size_t j = 0; j < ay.values.size(); ++j)
+    for (std::size_t j = 0; j < ay.values.size(); ++j) {
+      const SweepPoint& p = r.points[i * ay.values.size() + j];
+      const std::size_t failure =
+          isOkOutcome(p.outcome)
+              ? 0
+              : std::find(failures.begin(), failures.end(), p.outcome) - failures.begin() + 1;
       os << plotNum(axisShown(ax, ax.values[i])) << ' ' << plotNum(axisShown(ay, ay.values[j])) << ' '
-         << plotNum(shown(r.points[i * ay.values.size() + j], m)) << '\n';
+         << plotNum(shown(p, m)) << ' ' << plotNum(xs[i].first) << ' ' << plotNum(xs[i].second) << ' '
+         << plotNum(ys[j].first) << ' ' << plotNum(ys[j].second) << ' ' << failure << '\n';
+    }
     os << '\n';
   }
   return os.str();
@@ -130,27 +182,51 @@ std::string lineData(const SweepResult& r, const std::string& m) {
   return os.str();
 }
 
+// The extent of an axis's cells: "[from:to]".
+std::string rangeOf(const std::vector<std::pair<double, double>>& cells) {
+  double from = cells.front().first, to = cells.front().second;
+  for (const auto& [a, b] : cells) {
+    from = std::min(from, a);
+    to = std::max(to, b);
+  }
+  return "[" + plotNum(from) + ":" + plotNum(to) + "]";
+}
+
+// A heat map of metric m: one filled cell per grid point in the colour of its
+// value (colour bar labelled with the metric and its unit), each failed
+// point's cell hatched and its outcome named in the key, and for lambda_max
+// the |lambda_max| = 1 contour, the unit-circle boundary whatever the sign
+// of the dominant eigenvalue.
 std::string heatMapScript(const SweepResult& r, const std::string& m, const std::string& data,
                           const std::string& png) {
+  const std::vector<std::string> failures = failureOutcomes(r);
+  const bool contour = m == "lambda_max";
   std::ostringstream g;
   g << "reset\n"
        "set terminal pngcairo size 900,700 noenhanced font ',10'\n"
        "set output "
-    << gpString(png) << "\nset view map\nset pm3d at b\nunset surface\nunset key\n"
-    << "set autoscale xfix\nset autoscale yfix\n"
-    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(axisLabel(r.axes[1]))
-    << "\n";
-  if (m == "lambda_max") {
-    // The contour is drawn on |lambda_max| so that it is the unit-circle
-    // boundary whatever the sign of the dominant eigenvalue.
-    g << "set title " << gpString(metricTitle(m) + ", black line: |lambda_max| = 1") << "\n"
-      << "set contour base\nset cntrparam levels discrete 1\nset cntrlabel onecolor\n"
-      << "splot " << gpString(data) << " using 1:2:3 with pm3d nocontour, \\\n      " << gpString(data)
-      << " using 1:2:(abs($3)) with lines lw 2 lc rgb 'black' nosurface\n";
-  } else {
-    g << "set title " << gpString(metricTitle(m)) << "\n"
-      << "splot " << gpString(data) << " using 1:2:3 with pm3d\n";
-  }
+    << gpString(png) << "\nset xrange " << rangeOf(cellsOf(r.axes[0])) << "\nset yrange "
+    << rangeOf(cellsOf(r.axes[1])) << "\nset xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel "
+    << gpString(axisLabel(r.axes[1])) << "\nset cblabel " << gpString(metricTitle(m)) << "\nset title "
+    << gpString(metricTitle(m) + ", one cell per grid point") << "\n"
+    << "set style fill solid 1.0 noborder\nset tics out\n";
+  if (failures.empty() && !contour)
+    g << "unset key\n";
+  else
+    g << "set key outside bottom center horizontal\nset bmargin 6\n";
+  if (contour)
+    g << "set contour base\nset cntrparam levels discrete 1\nunset surface\nset view map\n"
+      << "set table $unit_circle\nsplot " << gpString(data) << " using 1:2:(abs($3))\nunset table\n"
+      << "unset contour\n";
+  g << "plot " << gpString(data) << " using 1:2:4:5:6:7:3 with boxxy fc palette notitle";
+  for (std::size_t k = 0; k < failures.size(); ++k)
+    g << ", \\\n     " << gpString(data) << " using ($8 == " << k + 1
+      << " ? $1 : NaN):2:4:5:6:7 with boxxy fs pattern " << k % 7 + 1 << " lc rgb 'gray30' title "
+      << gpString("failed: " + failures[k]);
+  if (contour)
+    g << ", \\\n     $unit_circle using 1:2 with lines lw 2 lc rgb 'black' title "
+      << gpString("|lambda_max| = 1");
+  g << "\n";
   return g.str();
 }
 

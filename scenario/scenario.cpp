@@ -1259,6 +1259,55 @@ const std::vector<ParamSpec>& robustnessSpecs() {
   return specs;
 }
 
+std::optional<ParamSpec> declarationAt(const std::string& path, ModelType type) {
+  const std::size_t at = path.find('@');
+  if (at == std::string::npos) return std::nullopt;
+  const std::string element = path.substr(0, at), attribute = path.substr(at + 1);
+  const std::vector<ParamSpec>* specs = nullptr;
+  std::vector<ParamSpec> law_specs;
+  if (element == "model/trunk")
+    specs = &trunkParamSpecs(type);
+  else if (element == "model/leg")
+    specs = &legParamSpecs(type);
+  else if (element == "model/gravity")
+    specs = &gravityParamSpecs();
+  else if (element == "apex")
+    specs = &apexSpecs(type);
+  else if (element == "simulate")
+    specs = &simulateSpecs();
+  else if (element == "analysis/robustness")
+    specs = &robustnessSpecs();
+  else if (element.rfind("control/", 0) == 0) {
+    const std::string rest = element.substr(8);
+    const std::size_t slash = rest.find('/');
+    const std::optional<Slot> slot = slotFromName(rest.substr(0, slash));
+    if (slot && slash != std::string::npos)
+      if (const LawEntry* law = findLaw(*slot, rest.substr(slash + 1))) specs = &law->params;
+  }
+  if (!specs) return std::nullopt;
+  for (const ParamSpec& s : *specs)
+    if (s.name == attribute) return s;
+  return std::nullopt;
+}
+
+namespace {
+// "<vppc> r_vpp [m]": the attribute's element (the last of the path), its
+// name and the unit its values are plotted in.
+std::string axisLabelOf(const SweepParameter& p, ModelType type) {
+  const std::optional<ParamSpec> spec = declarationAt(p.path, type);
+  if (!spec) return p.path;
+  const std::string element = p.path.substr(0, p.path.find('@'));
+  const std::size_t slash = element.rfind('/');
+  std::string label =
+      "<" + (slash == std::string::npos ? element : element.substr(slash + 1)) + "> " + spec->name;
+  std::string unit = unitSymbol(spec->unit);
+  if (spec->unit == Unit::Radian) unit = p.angle ? "deg" : "rad";
+  if (spec->unit == Unit::RadianPerSecond) unit = p.angle ? "deg/s" : "rad/s";
+  if (spec->unit != Unit::None && spec->unit != Unit::Count) label += " [" + unit + "]";
+  return label;
+}
+}  // namespace
+
 Override parseOverride(const std::string& text) {
   const std::size_t at = text.find('@');
   const std::size_t eq = at == std::string::npos ? std::string::npos : text.find('=', at);
@@ -1446,6 +1495,7 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
                           std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
                           ": <sweep> grid of " + shape + " points: more than " +
                           std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
+    for (SweepParameter& p : sweep.parameters) p.label = axisLabelOf(p, scenario.model.type);
     std::vector<std::size_t> index(sweep.parameters.size(), 0);
     for (std::size_t k = 0; k < total; ++k) {
       std::size_t rest = k;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,6 +83,10 @@ struct SweepParameter {
   // from/to/steps: from as written for the first value, the others in SI.
   std::vector<std::string> texts;
   bool angle = false;  // written in degrees
+  // The axis label of plots, from the attribute's declaration: element,
+  // attribute and unit ("<vbla> mu", "<vppc> r_vpp [m]", "<trunk> mass
+  // [kg]"); the path for an attribute declared otherwise.
+  std::string label;
 };
 
 // The largest <sweep> grid the reader accepts, a 316 x 316 map. Every point
@@ -152,6 +157,12 @@ struct Override {
   std::string origin;  // where it came from when not the command line ("file:12: <set>")
 };
 Override parseOverride(const std::string& text);  // throws ScenarioError
+
+// The declaration an override path points at in a model of this type
+// ("control/leg_placement/vbla@mu", "model/trunk@mass", "apex@vx",
+// "simulate@accuracy", "analysis/robustness@vx"); nullopt for an attribute
+// that is not declared as a number.
+std::optional<ParamSpec> declarationAt(const std::string& path, ModelType type);
 
 // The bytes of a scenario file: only a regular file (not a FIFO, which would
 // block, nor a device such as /dev/zero, which never ends) of at most

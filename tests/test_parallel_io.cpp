@@ -9,6 +9,7 @@
 // %.17g of decimal constants, CSV quoting) or closed forms evaluated
 // independently of the code under test; no tolerance is needed except where
 // stated, because every compared value is an exact string or integer.
+#include <array>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -413,26 +414,101 @@ TEST(SweepOutput, HeatMapsWithGridDataAndContour) {
   EXPECT_TRUE(havePng(dir / "sweep_dphi_max.png"));
 
   // Grid format: 16 blocks (one per mu) of 5 lines, each followed by a blank
-  // line; z in degrees; the failed point (mu = 0.28, r_vpp = 0.12) is NaN.
+  // line; z in degrees; each row has its cell and failure index; the failed
+  // point (mu = 0.28, r_vpp = 0.12) is NaN and failure 1.
   const std::vector<std::string> grid = lines(dir / "sweep_grid_dphi_max.dat");
   ASSERT_EQ(grid.size(), 16u * 6u);
   for (std::size_t b = 0; b < 16; ++b) EXPECT_EQ(grid[b * 6 + 5], "") << b;
-  double x, y, z;
-  ASSERT_EQ(std::sscanf(grid[6 + 2].c_str(), "%lf %lf %lf", &x, &y, &z), 3);
+  double x, y, z, x0, x1, y0, y1;
+  int failure;
+  ASSERT_EQ(std::sscanf(grid[6 + 2].c_str(), "%lf %lf %lf %lf %lf %lf %lf %d", &x, &y, &z, &x0, &x1, &y0, &y1,
+                        &failure),
+            8);
   EXPECT_EQ(x, 0.2 + 0.02 * 1);
   EXPECT_EQ(y, 0.08);
   // (0.1 + 0.22 * 0.08) rad = 0.1176 rad = 6.73798 deg; the two sides differ
   // by the rounding of 180 / pi vs. 180 then / pi (~1e-15 deg), so 1e-12.
   EXPECT_NEAR(z, (0.1 + 0.22 * 0.08) * 180 / kPi, 1e-12);
-  EXPECT_EQ(grid[4 * 6 + 3], "0.28000000000000003 0.12 NaN");
+  EXPECT_NEAR(x0, 0.21, 1e-15);
+  EXPECT_NEAR(x1, 0.23, 1e-15);
+  EXPECT_NEAR(y0, 0.065, 1e-15);  // halfway to r_vpp 0.05 and to 0.12
+  EXPECT_NEAR(y1, 0.10, 1e-15);
+  EXPECT_EQ(failure, 0);
+  EXPECT_EQ(grid[4 * 6 + 3].rfind("0.28000000000000003 0.12 NaN ", 0), 0u) << grid[4 * 6 + 3];
+  EXPECT_EQ(grid[4 * 6 + 3].back(), '1') << grid[4 * 6 + 3];
 
   std::ifstream in(dir / "sweep_plots.gp");
   std::stringstream script;
   script << in.rdbuf();
-  for (const char* needle : {"set contour base", "set cntrparam levels discrete 1", "set view map",
-                             "with pm3d", "abs($3)", "nosurface"})
+  for (const char* needle : {"set contour base", "set cntrparam levels discrete 1", "abs($3)",
+                             "using 1:2:4:5:6:7:3 with boxxy fc palette", "title 'failed: fell'",
+                             "set cblabel 'lambda_max (-)'", "set cblabel 'dphi_max (deg)'",
+                             "set xlabel 'control/leg_placement/vbla@mu'"})
     EXPECT_NE(script.str().find(needle), std::string::npos) << needle;
+  EXPECT_EQ(script.str().find("pm3d"), std::string::npos) << "pm3d averages the corners of a cell";
   EXPECT_EQ(script.str().find("dgrid3d"), std::string::npos);
+}
+
+// [16] 1: a 2 x 4 map whose metric depends on the first axis only. Each
+// grid point is a cell of its own, coloured by its own value: the cells of
+// one first-axis value all carry that value, the cells tile the plot with
+// no gap or overlap, and the script colours cells from the value column
+// (pm3d's corner averaging drew 1 x 3 cells, bands without the first axis).
+TEST(SweepOutput, HeatMapDrawsOneCellPerGridPoint) {
+  SweepResult r;
+  SweepParameter leg{"model/leg@mass", {4, 8}, {}, false};
+  leg.label = "<leg> mass [kg]";
+  SweepParameter mu{"control/leg_placement/vbla@mu", {0.2, 0.3, 0.4, 0.6}, {}, false};
+  r.axes = {leg, mu};
+  r.metrics = {"hops"};
+  for (double m : leg.values)
+    for (double u : mu.values) {
+      SweepPoint p;
+      p.values = {m, u};
+      p.outcome = "ok";
+      p.metrics["hops"] = m;  // the first axis only
+      r.points.push_back(p);
+    }
+  const fs::path dir = fs::temp_directory_path() / "vppsim-sweep-cells-test";
+  fs::remove_all(dir);
+  const std::string problem = writeSweepPlots(dir.string(), r);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) EXPECT_EQ(problem, "");
+  std::vector<std::array<double, 7>> cells;
+  for (const std::string& line : lines(dir / "sweep_grid_hops.dat")) {
+    if (line.empty()) continue;
+    std::array<double, 7> c;
+    int failure;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf %lf %lf %lf %lf %d", &c[0], &c[1], &c[2], &c[3], &c[4],
+                          &c[5], &c[6], &failure),
+              8)
+        << line;
+    cells.push_back(c);
+  }
+  ASSERT_EQ(cells.size(), 8u);
+  double area = 0;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const auto& c = cells[k];
+    EXPECT_EQ(c[0], leg.values[k / 4]);
+    EXPECT_EQ(c[1], mu.values[k % 4]);
+    EXPECT_EQ(c[2], leg.values[k / 4]) << "a cell's colour is its own point's value";
+    EXPECT_TRUE(c[3] < c[0] && c[0] < c[4] && c[5] < c[1] && c[1] < c[6]) << "the point lies in its cell";
+    area += (c[4] - c[3]) * (c[6] - c[5]);
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto& d = cells[j];
+      const bool apart = c[4] <= d[3] || d[4] <= c[3] || c[6] <= d[5] || d[6] <= c[5];
+      EXPECT_TRUE(apart) << "cells " << j << " and " << k << " overlap";
+    }
+  }
+  // Together the cells fill the box from the outer cell edges: x in [2, 10],
+  // mu in [0.15, 0.7].
+  EXPECT_NEAR(area, 8.0 * 0.55, 1e-12);
+  std::ifstream in(dir / "sweep_plots.gp");
+  std::stringstream script;
+  script << in.rdbuf();
+  EXPECT_NE(script.str().find("using 1:2:4:5:6:7:3 with boxxy fc palette"), std::string::npos) << script.str();
+  EXPECT_NE(script.str().find("set xrange [2:10]"), std::string::npos) << script.str();
+  EXPECT_EQ(script.str().find("pm3d"), std::string::npos);
+  EXPECT_NE(script.str().find("set xlabel '<leg> mass [kg]'"), std::string::npos) << "the reader's label";
 }
 
 TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {

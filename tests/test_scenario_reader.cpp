@@ -572,6 +572,21 @@ TEST(ScenarioSweep, GridInOrderWithEveryPointRead) {
   EXPECT_TRUE(s.expects[1].at_all);
 }
 
+// The plots' axis labels come from the attributes' declarations: element,
+// name, and the unit the values are plotted in (degrees as written).
+TEST(ScenarioSweep, AxisLabelsFromTheDeclarations) {
+  const Scenario s = readScenarioText(kSweep, "m.xml");
+  EXPECT_EQ(s.sweep.parameters[0].label, "<vbla> mu");
+  EXPECT_EQ(s.sweep.parameters[1].label, "<vppc> gamma [deg]");
+  EXPECT_EQ(declarationAt("control/hip_torque/vppc@r_vpp", ModelType::Tslip)->unit, Unit::Meter);
+  EXPECT_EQ(declarationAt("model/trunk@mass", ModelType::Tslip)->unit, Unit::Kilogram);
+  EXPECT_EQ(declarationAt("model/leg@mass", ModelType::Xtslip)->unit, Unit::Kilogram);
+  EXPECT_FALSE(declarationAt("model/leg@mass", ModelType::Tslip)) << "a TSLIP leg has no mass";
+  EXPECT_EQ(declarationAt("apex@vx", ModelType::Tslip)->unit, Unit::MeterPerSecond);
+  EXPECT_FALSE(declarationAt("control/hip_torque/nolaw@r_vpp", ModelType::Tslip));
+  EXPECT_FALSE(declarationAt("control/hip_torque/vppc", ModelType::Tslip));
+}
+
 TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
   const auto replaced = [](const std::string& from, const std::string& to) {
     return errorOfReplaced(kSweep, from, to);
