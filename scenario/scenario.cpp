@@ -1210,6 +1210,11 @@ class Reader {
 };
 }  // namespace
 
+std::vector<SettingsTable> scenarioSettingsTables(ModelType type) {
+  return {{"apex", apexSpecs(type)},     {"simulate", simulateSpecs()},   {"output", outputSpecs()},
+          {"analysis", analysisSpecs()}, {"stability", stabilitySpecs()}, {"sweep", sweepSpecs()}};
+}
+
 // The defaults are those of RobustnessSettings, the owner of the
 // robustness settings ([P1] 2.5).
 const std::vector<ParamSpec>& robustnessSpecs() {

@@ -147,6 +147,15 @@ struct SweepGridPoint {
 // The attributes of <robustness>, with units, defaults and ranges.
 const std::vector<ParamSpec>& robustnessSpecs();
 
+// The numeric attributes of the scenario's own elements, as the reader
+// declares them (<apex> of this model type, <simulate>, <output>,
+// <analysis>, <stability>, <sweep>), for the reference.
+struct SettingsTable {
+  std::string element;
+  std::vector<ParamSpec> attributes;
+};
+std::vector<SettingsTable> scenarioSettingsTables(ModelType type);
+
 // A command-line override "path@attr=value", e.g.
 // "control/leg_placement/vbla@mu=0.3" (path relative to <scenario>).
 struct Override {

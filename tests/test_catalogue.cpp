@@ -13,6 +13,7 @@
 #include "bodies/signals.h"
 #include "controllers/registry.h"
 #include "scenario/catalogue.h"
+#include "scenario/scenario.h"
 
 namespace vppsim {
 namespace {
@@ -62,6 +63,20 @@ TEST(Catalogue, EveryLawWithItsSensorsAndAttributes) {
     EXPECT_TRUE(contains(md, "| `" + p.name + "` | ")) << p.name;
   EXPECT_TRUE(contains(md, "| `leg_mass_ratio` | "));
   EXPECT_TRUE(contains(md, "| `horizon` | count | 100 | [1, 100000] |"));
+}
+
+// [16] 7: the scenario's own elements are in the reference too, every
+// numeric attribute the reader declares for them.
+TEST(Catalogue, ScenarioSettingsWithEveryDeclaredAttribute) {
+  const std::string md = catalogueMarkdown();
+  EXPECT_TRUE(contains(md, "## Scenario settings"));
+  for (const SettingsTable& t : scenarioSettingsTables(ModelType::Xtslip)) {
+    EXPECT_TRUE(contains(md, "#### `<" + t.element + ">`")) << t.element;
+    for (const ParamSpec& p : t.attributes) EXPECT_TRUE(contains(md, "| `" + p.name + "` | ")) << p.name;
+  }
+  EXPECT_TRUE(contains(md, "| `hops` | count | 20 | [1, 1000000] |"));
+  EXPECT_TRUE(contains(md, "| `trajectory_interval` | s | 0.005 | [0, 10] s |"));
+  EXPECT_TRUE(contains(catalogueText(), "<simulate>"));
 }
 
 TEST(Catalogue, RangesKeepOpenAndClosedEndsAndDefaultsTheirUnits) {
