@@ -29,6 +29,9 @@ const std::vector<std::string>& settlingSignalNames();
 // settling_time.{trunk_angle,vx,trunk_rate} (5 %), mean_hop_period,
 // steps_per_hop: the names computeMetrics() provides, for validating <expect>.
 const std::vector<std::string>& metricNames();
+// The first of metricNames, which every run that ended normally has as a
+// finite number (a settling time, a hop period may be undefined).
+const std::vector<std::string>& alwaysFiniteRunMetricNames();
 
 // Metrics of the analyses (<analysis>): lambda_max from <stability/>,
 // dvx_max, dphi_max, dphidot_max from <robustness/>.

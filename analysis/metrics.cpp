@@ -1,4 +1,5 @@
 #include "analysis/metrics.h"
+#include "bodies/name_table.h"
 #include "bodies/units.h"
 
 #include <cmath>
@@ -22,26 +23,17 @@ double deviation(const ApexState& s, SettlingSignal signal) {
 }
 }  // namespace
 
-const char* settlingSignalName(SettlingSignal s) {
-  for (const auto& [signal, name] : kSettlingSignalNames)
-    if (signal == s) return name;
-  return "?";
-}
+const char* settlingSignalName(SettlingSignal s) { return nameIn(kSettlingSignalNames, s); }
 
 SettlingSignal settlingSignalFromName(const std::string& name) {
-  for (const auto& [signal, signal_name] : kSettlingSignalNames)
-    if (name == signal_name) return signal;
+  if (const std::optional<SettlingSignal> signal = valueIn(kSettlingSignalNames, name)) return *signal;
   std::string allowed;
   for (const std::string& n : settlingSignalNames()) allowed += (allowed.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown signal '" + name + "'; allowed: " + allowed);
 }
 
 const std::vector<std::string>& settlingSignalNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> list;
-    for (const auto& entry : kSettlingSignalNames) list.push_back(entry.second);
-    return list;
-  }();
+  static const std::vector<std::string> names = namesIn(kSettlingSignalNames);
   return names;
 }
 
@@ -59,19 +51,25 @@ double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal
   return apexes.front().t;
 }
 
-const std::vector<std::string>& metricNames() {
+const std::vector<std::string>& alwaysFiniteRunMetricNames() {
   static const std::vector<std::string> names = {"hops",
                                                  "t_end",
                                                  "final_apex.y",
                                                  "final_apex.phi",
                                                  "final_apex.vx",
                                                  "final_apex.phidot",
-                                                 "max_trunk_deviation",
-                                                 "settling_time.trunk_angle",
-                                                 "settling_time.vx",
-                                                 "settling_time.trunk_rate",
-                                                 "mean_hop_period",
-                                                 "steps_per_hop"};
+                                                 "max_trunk_deviation"};
+  return names;
+}
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = alwaysFiniteRunMetricNames();
+    for (const char* name : {"settling_time.trunk_angle", "settling_time.vx", "settling_time.trunk_rate",
+                             "mean_hop_period", "steps_per_hop"})
+      all.emplace_back(name);
+    return all;
+  }();
   return names;
 }
 

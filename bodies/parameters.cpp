@@ -3,6 +3,7 @@
 // parameters. Formulas and the reading of 3.2.1 are in parameters.h.
 #include "bodies/parameters.h"
 #include "bodies/geometry.h"
+#include "bodies/name_table.h"
 #include "bodies/units.h"
 
 #include <cmath>
@@ -76,8 +77,9 @@ std::string formatValue(const ParamSpec& spec, double value) {
 }
 
 std::string ParamSpec::rangeText() const {
-  std::string text = std::string(range.min_bound == Bound::Closed ? "[" : "(") + formatValue(*this, range.min) +
-                     ", " + formatValue(*this, range.max) + (range.max_bound == Bound::Closed ? "]" : ")");
+  std::string text = std::string(range.min_bound == Bound::Closed ? "[" : "(") +
+                     formatValue(*this, range.min) + ", " + formatValue(*this, range.max) +
+                     (range.max_bound == Bound::Closed ? "]" : ")");
   if (!isAngular(unit) && unit != Unit::None && unit != Unit::Count)
     text += std::string(" ") + unitSymbol(unit);
   return text;
@@ -95,23 +97,11 @@ double stiffnessFromRelative(double relative_stiffness, const ModelParams& p) {
   return relative_stiffness * p.totalMass() * p.gravity / p.leg.rest_length;
 }
 
-const char* modelTypeName(ModelType type) {
-  for (const auto& [t, name] : kModelTypeNames)
-    if (t == type) return name;
-  return "?";
-}
+const char* modelTypeName(ModelType type) { return nameIn(kModelTypeNames, type); }
 
-std::optional<ModelType> modelTypeFromName(const std::string& name) {
-  for (const auto& [t, type_name] : kModelTypeNames)
-    if (name == type_name) return t;
-  return std::nullopt;
-}
+std::optional<ModelType> modelTypeFromName(const std::string& name) { return valueIn(kModelTypeNames, name); }
 
-std::vector<std::string> modelTypeNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : kModelTypeNames) names.push_back(entry.second);
-  return names;
-}
+std::vector<std::string> modelTypeNames() { return namesIn(kModelTypeNames); }
 
 ModelParams defaultTslipParams() {
   ModelParams p;
@@ -185,8 +175,8 @@ const std::vector<ParamSpec>& legParamSpecs(ModelType type) {
   };
   static const std::vector<ParamSpec> xtslip_specs = [] {
     std::vector<ParamSpec> specs = tslip_specs;
-    specs.push_back(
-        {"mass", Unit::Kilogram, kXtslip.leg_mass, Range::openClosed(0.0, 1e4), "leg mass m_l ([P1] Table 1)"});
+    specs.push_back({"mass", Unit::Kilogram, kXtslip.leg_mass, Range::openClosed(0.0, 1e4),
+                     "leg mass m_l ([P1] Table 1)"});
     specs.push_back({"inertia", Unit::KilogramMeter2, kXtslip.leg_inertia, Range::openClosed(0.0, 1e4),
                      "leg moment of inertia J_l about the leg CoM"});
     specs.push_back({"hip_to_com", Unit::Meter, kXtslip.leg_hip_to_com, Range::open(0.0, 10.0),
@@ -205,10 +195,7 @@ const std::vector<ParamSpec>& gravityParamSpecs() {
 
 const ParamSpec& legMassRatioSpec() {
   static const ParamSpec spec{
-      "leg_mass_ratio",
-      Unit::None,
-      kNoDefault,
-      Range::openClosed(0.0, 0.5),
+      "leg_mass_ratio", Unit::None, kNoDefault, Range::openClosed(0.0, 0.5),
       "p = m_l / m: the XTSLIP model of the leg-mass family ([P1] 3.2.1) replaces masses, "
       "inertias and trunk hip_to_com; p = 0 is <model type=\"tslip\">"};
   return spec;

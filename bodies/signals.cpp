@@ -1,6 +1,8 @@
 // Sensor and phase names, and the error raised when a law reads an undeclared signal.
 #include "bodies/signals.h"
 
+#include "bodies/name_table.h"
+
 #include <stdexcept>
 #include <utility>
 
@@ -20,17 +22,9 @@ constexpr std::pair<Phase, const char*> kPhaseNames[] = {
 };
 }  // namespace
 
-const char* phaseName(Phase p) {
-  for (const auto& [phase, name] : kPhaseNames)
-    if (phase == p) return name;
-  return "?";
-}
+const char* phaseName(Phase p) { return nameIn(kPhaseNames, p); }
 
-std::optional<Phase> phaseFromName(const std::string& name) {
-  for (const auto& [phase, phase_name] : kPhaseNames)
-    if (name == phase_name) return phase;
-  return std::nullopt;
-}
+std::optional<Phase> phaseFromName(const std::string& name) { return valueIn(kPhaseNames, name); }
 
 const std::vector<Phase>& allPhases() {
   static const std::vector<Phase> phases = [] {

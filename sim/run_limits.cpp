@@ -3,6 +3,8 @@
 
 #include <utility>
 
+#include "bodies/name_table.h"
+
 namespace vppsim {
 namespace {
 constexpr std::pair<Integrator, const char*> kIntegratorNames[] = {
@@ -13,22 +15,12 @@ constexpr std::pair<Integrator, const char*> kIntegratorNames[] = {
 };
 }  // namespace
 
-const char* integratorName(Integrator integrator) {
-  for (const auto& [kind, name] : kIntegratorNames)
-    if (kind == integrator) return name;
-  return "?";
-}
+const char* integratorName(Integrator integrator) { return nameIn(kIntegratorNames, integrator); }
 
 std::optional<Integrator> integratorFromName(const std::string& name) {
-  for (const auto& [kind, known] : kIntegratorNames)
-    if (name == known) return kind;
-  return std::nullopt;
+  return valueIn(kIntegratorNames, name);
 }
 
-std::vector<std::string> integratorNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : kIntegratorNames) names.push_back(entry.second);
-  return names;
-}
+std::vector<std::string> integratorNames() { return namesIn(kIntegratorNames); }
 
 }  // namespace vppsim

@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "analysis/metric_names.h"
 #include "study/outcomes.h"
 #include "scenario/text_rules.h"
 
@@ -162,17 +163,14 @@ std::string readAll(int fd, const std::string& path) {
 // the metrics that an ok point always has.
 std::string recordProblem(const JournalRecord& r) {
   const std::vector<std::string>& outcomes = sweepPointOutcomeNames();
-  // Every ok run has these (analysis/metrics.cpp; lambda_max only when the
-  // stability analysis succeeded, else the point is no_stability); the
-  // others, a settling time or a robustness limit, may be undefined (NaN).
-  static const std::vector<std::string> always_finite = {"hops",
-                                                         "t_end",
-                                                         "final_apex.y",
-                                                         "final_apex.phi",
-                                                         "final_apex.vx",
-                                                         "final_apex.phidot",
-                                                         "max_trunk_deviation",
-                                                         "lambda_max"};
+  // Every ok run has these, and lambda_max (the stability analysis
+  // succeeded, else the point is no_stability); the others, a settling time
+  // or a robustness limit, may be undefined (NaN).
+  static const std::vector<std::string> always_finite = [] {
+    std::vector<std::string> names = alwaysFiniteRunMetricNames();
+    for (const std::string& n : stabilityMetricNames()) names.push_back(n);
+    return names;
+  }();
   const auto& p = r.point;
   bool known = false;
   for (const std::string& o : outcomes) known = known || o == p.outcome;

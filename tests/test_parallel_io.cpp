@@ -268,8 +268,8 @@ TEST(Progress, QuietPrintsNothing) {
 
 SweepResult smallSweep() {
   SweepResult r;
-  r.axes = {{"control/leg_placement/vbla@mu", {0.2, 0.25}, {}, false},
-            {"initial/apex@trunk_angle", {1.5, 2.0}, {}, true}};
+  r.axes = {{"control/leg_placement/vbla@mu", {0.2, 0.25}, {}, false, ""},
+            {"initial/apex@trunk_angle", {1.5, 2.0}, {}, true, ""}};
   r.metrics = {"lambda_max", "settling_time.vx"};
   r.points = {
       {{0.2, 1.5}, "ok", "", {{"lambda_max", 0.5}, {"settling_time.vx", 1.25}}},
@@ -345,9 +345,9 @@ std::vector<std::string> lines(const fs::path& p) {
 // failed point, and an angle metric shown in degrees.
 SweepResult mapSweep() {
   SweepResult r;
-  SweepParameter mu{"control/leg_placement/vbla@mu", {}, {}, false};
+  SweepParameter mu{"control/leg_placement/vbla@mu", {}, {}, false, ""};
   for (int i = 0; i <= 15; ++i) mu.values.push_back(0.2 + 0.02 * i);
-  SweepParameter rv{"control/hip_torque/vppc@r_vpp", {0.02, 0.05, 0.08, 0.12, 0.20}, {}, false};
+  SweepParameter rv{"control/hip_torque/vppc@r_vpp", {0.02, 0.05, 0.08, 0.12, 0.20}, {}, false, ""};
   r.axes = {mu, rv};
   r.metrics = {"lambda_max", "dphi_max"};
   for (double m : mu.values)
@@ -456,9 +456,9 @@ TEST(SweepOutput, HeatMapsWithGridDataAndContour) {
 // (pm3d's corner averaging drew 1 x 3 cells, bands without the first axis).
 TEST(SweepOutput, HeatMapDrawsOneCellPerGridPoint) {
   SweepResult r;
-  SweepParameter leg{"model/leg@mass", {4, 8}, {}, false};
+  SweepParameter leg{"model/leg@mass", {4, 8}, {}, false, ""};
   leg.label = "<leg> mass [kg]";
-  SweepParameter mu{"control/leg_placement/vbla@mu", {0.2, 0.3, 0.4, 0.6}, {}, false};
+  SweepParameter mu{"control/leg_placement/vbla@mu", {0.2, 0.3, 0.4, 0.6}, {}, false, ""};
   r.axes = {leg, mu};
   r.metrics = {"hops"};
   for (double m : leg.values)
@@ -472,7 +472,9 @@ TEST(SweepOutput, HeatMapDrawsOneCellPerGridPoint) {
   const fs::path dir = fs::temp_directory_path() / "vppsim-sweep-cells-test";
   fs::remove_all(dir);
   const std::string problem = writeSweepPlots(dir.string(), r);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) EXPECT_EQ(problem, "");
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(problem, "");
+  }
   std::vector<std::array<double, 7>> cells;
   for (const std::string& line : lines(dir / "sweep_grid_hops.dat")) {
     if (line.empty()) continue;
@@ -516,7 +518,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   const fs::path dir = fs::temp_directory_path() / "vppsim-sweep-line-test";
   fs::remove_all(dir);
   SweepResult r;
-  r.axes = {{"control/hip_torque/vppc@gamma", {-0.2, -0.1, 0.0, 0.1, 0.2}, {}, true}};
+  r.axes = {{"control/hip_torque/vppc@gamma", {-0.2, -0.1, 0.0, 0.1, 0.2}, {}, true, ""}};
   r.metrics = {"settling_time.trunk_angle", "hops"};
   for (double g : r.axes[0].values) {
     SweepPoint p{{g}, "ok", "", {{"settling_time.trunk_angle", 2 + 10 * g * g}, {"hops", std::nan("")}}};
@@ -536,7 +538,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);       // %.17g reads back exactly
 
   SweepResult three;
-  three.axes = {{"a@x", {1}, {}, false}, {"b@y", {2}, {}, false}, {"c@z", {3}, {}, false}};
+  three.axes = {{"a@x", {1}, {}, false, ""}, {"b@y", {2}, {}, false, ""}, {"c@z", {3}, {}, false, ""}};
   three.points = {{{1, 2, 3}, "ok", "", {}}};
   const fs::path none = fs::temp_directory_path() / "vppsim-sweep-three-test";
   fs::remove_all(none);
