@@ -57,6 +57,27 @@ void lqrText(std::ostringstream& os, const LqrDesign& lqr) {
   os << tail;
 }
 
+// The first and last apex, angles in degrees; XTSLIP adds the leg's apex
+// angle and rate (bodies/apex_layout.h phi_leg, phi_leg_rate).
+std::string apexTable(const ApexState& a, const ApexState& f, bool leg_columns) {
+  std::string text = leg_columns
+                         ? "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]  phi_leg [deg]  "
+                           "phi_leg_rate [deg/s]\n"
+                         : "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
+  for (const auto& [label, s] : {std::pair{"first", &a}, std::pair{"last", &f}}) {
+    char line[200];
+    if (leg_columns)
+      std::snprintf(line, sizeof line, "  %-7s %-10.5f %-11.4f %-11.5f %-15.4f %-14.4f %.4f\n", label, s->y,
+                    s->phi * 180 / kPi, s->vx, s->phidot * 180 / kPi, s->phi_leg * 180 / kPi,
+                    s->phi_leg_rate * 180 / kPi);
+    else
+      std::snprintf(line, sizeof line, "  %-7s %-10.5f %-11.4f %-11.5f %-11.4f\n", label, s->y,
+                    s->phi * 180 / kPi, s->vx, s->phidot * 180 / kPi);
+    text += line;
+  }
+  return text;
+}
+
 // Hops, the first and last apex and the settling times of a simulated run.
 void simulationText(std::ostringstream& os, const StudyRun& run) {
   const Metrics& m = run.metrics;
@@ -64,15 +85,8 @@ void simulationText(std::ostringstream& os, const StudyRun& run) {
   os << "hops      " << static_cast<int>(m.at("hops")) << " in " << r.t_end << " s, " << m.at("steps_per_hop")
      << " integration steps per hop\n";
   if (!r.apexes.empty()) {
-    const ApexState& a = r.apexes.front().state;
-    const ApexState& f = r.apexes.back().state;
-    os << "apex      y [m]      phi [deg]   vx [m/s]    phidot [deg/s]\n";
-    char line[160];
-    std::snprintf(line, sizeof line, "  first   %-10.5f %-11.4f %-11.5f %-11.4f\n", a.y, a.phi * 180 / kPi,
-                  a.vx, a.phidot * 180 / kPi);
-    os << line;
-    std::snprintf(line, sizeof line, "  last    %-10.5f %-11.4f %-11.5f %-11.4f\n", f.y, f.phi * 180 / kPi,
-                  f.vx, f.phidot * 180 / kPi);
+    const std::string line = apexTable(r.apexes.front().state, r.apexes.back().state,
+                                       run.scenario.model.type == ModelType::Xtslip);
     os << line;
   }
   os << "settling  (5 % of the initial deviation, at apexes) trunk angle " << settleText(m, "trunk_angle")
