@@ -191,7 +191,8 @@ AnimationFrame frameGeometry(const AnimationSample& s, const AnimationBody& body
   f.t = s.t;
   f.stance = s.stance;
   f.com = {s.x, s.y};
-  f.hip = hipFromCom(f.com, body.leg_mass / m, body.trunk_hip_to_com, trunk_axis, body.leg_hip_to_com, leg_axis);
+  f.hip =
+      hipFromCom(f.com, body.leg_mass / m, body.trunk_hip_to_com, trunk_axis, body.leg_hip_to_com, leg_axis);
   f.trunk_com = plus(f.hip, body.trunk_hip_to_com, trunk_axis);
   f.trunk_tail = plus(f.trunk_com, -0.5 * body.trunkLength(), trunk_axis);
   f.trunk_head = plus(f.trunk_com, 0.5 * body.trunkLength(), trunk_axis);
@@ -325,7 +326,54 @@ FramePlan planFrames(double t_first, double t_last, const AnimationOptions& o) {
   return plan;
 }
 
-AnimationSource findAnimationSource(const std::string& dir) {
+std::vector<std::size_t> parseFrameList(const std::string& text) {
+  std::vector<std::size_t> frames;
+  const std::string quoted = "--frames \"" + quotedForMessage(text) + "\"";
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    // At most 9 digits: a frame number, not a count of anything larger.
+    if (item.empty() || item.size() > 9 ||
+        !std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      throw std::invalid_argument(quoted +
+                                  ": expected frame numbers such as 0,25,45 (whole numbers from 0, "
+                                  "separated by commas)");
+    const std::size_t k = std::stoul(item);
+    if (std::find(frames.begin(), frames.end(), k) != frames.end())
+      throw std::invalid_argument(quoted + ": frame " + item + " is given twice");
+    frames.push_back(k);
+    if (frames.size() > kMaxStillFrames)
+      throw std::invalid_argument(quoted + ": at most " + std::to_string(kMaxStillFrames) + " frames");
+    if (comma == text.size()) return frames;
+    start = comma + 1;
+  }
+}
+
+std::string stillFrameName(std::size_t k) { return "frame_" + std::to_string(k) + ".png"; }
+
+namespace {
+// The variant of a comparison's summary to animate: the one named, or the
+// first; an unknown name is refused with the names there are.
+const nlohmann::json& chosenVariant(const nlohmann::json& summary, const std::string& variant,
+                                    const fs::path& file) {
+  const auto& variants = summary["variants"];
+  if (!variants.is_array() || variants.empty())
+    throw std::invalid_argument(file.string() + ": no entry variants/0/folder");
+  if (variant.empty()) return variants[0];
+  std::string names;
+  for (const auto& v : variants) {
+    const nlohmann::json& name = member(v, "name");
+    if (name.is_string() && name.get<std::string>() == variant) return v;
+    if (name.is_string())
+      names += (names.empty() ? "\"" : ", \"") + quotedForMessage(name.get<std::string>()) + "\"";
+  }
+  throw std::invalid_argument("--variant \"" + quotedForMessage(variant) + "\": " + file.string() +
+                              " has no such variant; its variants: " + names);
+}
+}  // namespace
+
+AnimationSource findAnimationSource(const std::string& dir, const std::string& variant) {
   fs::path d = fs::path(dir).lexically_normal();
   if (d.filename().empty()) d = d.parent_path();
   if (!fs::is_directory(d)) throw std::invalid_argument(dir + ": no such folder");
@@ -338,18 +386,22 @@ AnimationSource findAnimationSource(const std::string& dir) {
           summary_file.string() +
           ": a sweep has no trajectory to animate; animate a run of one of its points");
     if (summary.contains("variants")) {
-      const auto& variants = summary["variants"];
-      if (!variants.is_array() || variants.empty() || !variants[0].is_object() ||
-          !variants[0].contains("folder") || !variants[0]["folder"].is_string())
-        throw std::invalid_argument(summary_file.string() + ": no entry variants/0/folder");
-      const nlohmann::json& first = variants[0];
-      const std::string variant =
-          first.contains("name") ? checkedName(first["name"], "variants/0/name", summary_file) : "variant 1";
-      return sourceOfRun(first, summary_file, checkedVariantFolder(d, first["folder"], summary_file),
-                         name + " — " + variant);
+      const nlohmann::json& chosen = chosenVariant(summary, variant, summary_file);
+      if (!chosen.is_object() || !chosen.contains("folder") || !chosen["folder"].is_string())
+        throw std::invalid_argument(summary_file.string() + ": a variant has no folder");
+      const std::string title =
+          chosen.contains("name") ? checkedName(chosen["name"], "variant name", summary_file) : "variant 1";
+      return sourceOfRun(chosen, summary_file, checkedVariantFolder(d, chosen["folder"], summary_file),
+                         name + " — " + title);
     }
+    if (!variant.empty())
+      throw std::invalid_argument("--variant \"" + quotedForMessage(variant) +
+                                  "\": " + summary_file.string() + " is a single run, not a comparison");
     return sourceOfRun(summary, summary_file, d, name);
   }
+  if (!variant.empty())
+    throw std::invalid_argument("--variant \"" + quotedForMessage(variant) + "\": " + dir +
+                                " is not a comparison's output folder (it has no " + files::kSummary + ")");
   // A variant folder: its parameters are in the comparison's summary.json.
   const fs::path compare_dir = d.parent_path().parent_path();
   const fs::path compare_summary = (compare_dir.empty() ? fs::path(".") : compare_dir) / files::kSummary;
@@ -371,7 +423,7 @@ AnimationSource findAnimationSource(const std::string& dir) {
 
 std::string animationScript(const std::vector<AnimationFrame>& frames, const AnimationSource& source,
                             const AnimationOptions& options, const FramePlan& plan,
-                            const std::string& output_name) {
+                            const std::string& output_name, const std::vector<std::size_t>& still_frames) {
   double y_top = 0;
   for (const AnimationFrame& f : frames)
     for (const Point2& p : {f.trunk_head, f.trunk_tail, f.hip, f.vpp})
@@ -381,10 +433,15 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   const double width = kViewAspect * (y_top - y_bottom);
   const bool has_vpp = !std::isnan(source.body.r_vpp);
   std::ostringstream g;
-  g << "# vppsim animate: " << frames.size() << " frames of " << gpString(source.trajectory_path) << "\n"
-    << "set terminal gif animate delay " << plan.delay_centiseconds << " size 640,480 noenhanced font ',10'\n"
-    << "set output " << gpString(output_name) << "\n"
-    << "# t, trunk tail x y, trunk head x y, hip x y, foot x y, CoM x y, VPP x y, GRF tip x y (m)\n"
+  const bool stills = !still_frames.empty();
+  g << "# vppsim animate: " << frames.size() << " frames of " << gpString(source.trajectory_path) << "\n";
+  if (stills)
+    g << "set terminal pngcairo size 640,480 noenhanced font ',10'\n";
+  else
+    g << "set terminal gif animate delay " << plan.delay_centiseconds
+      << " size 640,480 noenhanced font ',10'\n"
+      << "set output " << gpString(output_name) << "\n";
+  g << "# t, trunk tail x y, trunk head x y, hip x y, foot x y, CoM x y, VPP x y, GRF tip x y (m)\n"
     << "$frames << EOD\n";
   for (const AnimationFrame& f : frames) {
     g << text(f.t);
@@ -398,6 +455,13 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   for (std::size_t k = 0; k < frames.size(); ++k)
     g << "frame_time[" << k + 1 << "] = " << text(frames[k].t) << "; view_centre[" << k + 1
       << "] = " << text(frames[k].com.x) << "\n";
+  // The still frames' indices (from 0) and files, drawn to their temporary names.
+  if (stills)
+    g << "array still_frame[" << still_frames.size() << "]\narray still_file[" << still_frames.size()
+      << "]\n";
+  for (std::size_t j = 0; j < still_frames.size(); ++j)
+    g << "still_frame[" << j + 1 << "] = " << still_frames[j] << "; still_file[" << j + 1
+      << "] = " << gpString(plotTemporary(stillFrameName(still_frames[j]))) << "\n";
   const std::string speed =
       options.speed == 1 ? std::string("real time") : text(options.speed) + " x real time";
   g << "set title " << gpString(source.title + " (" + speed + ")") << "\n"
@@ -406,7 +470,9 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
     << "set key top right opaque\n"
     << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black' back\n"
-    << "do for [i=0:" << frames.size() - 1 << "] {\n"
+    << (stills ? "do for [j=1:" + std::to_string(still_frames.size()) +
+                     "] {\n  i = still_frame[j]\n  set output still_file[j]\n"
+               : "do for [i=0:" + std::to_string(frames.size() - 1) + "] {\n")
     << "  set xrange [view_centre[i+1] - " << text(width / 2) << ":view_centre[i+1] + " << text(width / 2)
     << "]\n"
     << "  set label 1 sprintf('t = %.3f s', frame_time[i+1]) at graph 0.03, graph 0.93 front\n"
@@ -427,10 +493,23 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
   return g.str();
 }
 
+namespace {
+// Each still frame asked for must be a frame of the plan.
+void checkStillFrames(const std::vector<std::size_t>& stills, const FramePlan& plan) {
+  for (std::size_t k : stills)
+    if (k >= plan.times.size())
+      throw std::invalid_argument("--frames: frame " + std::to_string(k) + " is beyond the last frame, " +
+                                  std::to_string(plan.times.size() - 1) + " (t = " + text(plan.times.back()) +
+                                  " s; frame k is at t = " + text(plan.times.front()) + " + k * " +
+                                  text(plan.times.size() > 1 ? plan.times[1] - plan.times[0] : 0.0) + " s)");
+}
+}  // namespace
+
 AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& options) {
-  const AnimationSource source = findAnimationSource(dir);
+  const AnimationSource source = findAnimationSource(dir, options.variant);
   const std::vector<AnimationSample> samples = readTrajectoryCsv(source.trajectory_path);
   const FramePlan plan = planFrames(samples.front().t, samples.back().t, options);
+  checkStillFrames(options.frames, plan);
   std::vector<AnimationFrame> frames;
   frames.reserve(plan.times.size());
   for (double t : plan.times)
@@ -443,17 +522,25 @@ AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& o
   // Drawn in the staging folder of the run's folder and added to its results.
   const fs::path gif(source.gif_path);
   const fs::path folder = gif.parent_path().empty() ? fs::path(".") : gif.parent_path();
-  const std::string name = gif.filename().string();
+  const bool stills = !options.frames.empty();
+  std::vector<std::string> drawn;
+  for (std::size_t k : options.frames) drawn.push_back(stillFrameName(k));
+  if (!stills) drawn.push_back(gif.filename().string());
   OutputFolder output = OutputFolder::claim(folder.string(), false, OutputFolder::Kind::Addition);
-  const std::string script = animationScript(frames, source, options, plan, plotTemporary(name));
+  const std::string script =
+      animationScript(frames, source, options, plan, plotTemporary(gif.filename().string()), options.frames);
   const std::string problem =
-      runGnuplot(output.staging(), files::kAnimationScript, script, {name}, folder.string());
+      runGnuplot(output.staging(), stills ? files::kFramesScript : files::kAnimationScript, script, drawn,
+                 folder.string());
   if (!problem.empty()) throw std::runtime_error(problem);
   output.commit();
 
   AnimationReport report;
-  report.gif_path = source.gif_path;
-  report.frames = frames.size();
+  if (stills)
+    for (const std::string& f : drawn) report.frame_paths.push_back((folder / f).string());
+  else
+    report.gif_path = source.gif_path;
+  report.frames = stills ? drawn.size() : frames.size();
   report.from = plan.times.front();
   report.to = plan.times.back();
   if (plan.capped)

@@ -36,12 +36,19 @@
 // there, and the report says how far it got.
 //
 // What is animated: DIR is the output folder of a run (trajectory.csv,
-// summary.json), of a comparison (its first variant is animated), or a
-// variant folder DIR/variants/<k>-<name>/ of a comparison (its parameters
-// are in ../../summary.json). The GIF goes next to the trajectory it shows,
-// as animation.gif; the gnuplot script animation.gp is kept beside it for
-// restyling. The GIF is written to a temporary name and renamed when gnuplot
-// has finished, so a reader never sees half an animation.
+// summary.json), of a comparison (its first variant is animated, or the one
+// named by `--variant NAME`), or a variant folder DIR/variants/<k>-<name>/ of
+// a comparison (its parameters are in ../../summary.json). The GIF goes next
+// to the trajectory it shows, as animation.gif; the gnuplot script
+// animation.gp is kept beside it for restyling. The GIF is written to a
+// temporary name and renamed when gnuplot has finished, so a reader never
+// sees half an animation.
+//
+// Still frames (`--frames 0,25,45`): instead of the GIF, the frames with
+// those indices of the same frame plan (frame k is at t = from + k Δ, the
+// k-th picture of the GIF the same options would draw, counted from 0) as
+// 640 x 480 PNGs frame_<k>.png beside the trajectory, and their script
+// frames.gp; written through the output folder's staging folder like the GIF.
 #pragma once
 
 #include <cstddef>
@@ -104,7 +111,17 @@ struct AnimationOptions {
   double to = std::numeric_limits<double>::quiet_NaN();    // end (s); NaN: the last sample
   double grf_scale = 0.5;                                  // arrow length per body weight (m); [0, 10]
   std::size_t max_frames = 3000;
+  std::string variant;              // the variant of a comparison to animate; "": the first
+  std::vector<std::size_t> frames;  // PNG frames to draw instead of the GIF (indices); empty: the GIF
 };
+
+// The frame indices of `--frames`: decimal whole numbers separated by ',',
+// at most kMaxStillFrames of them, none twice. Throws std::invalid_argument
+// quoting the text.
+inline constexpr std::size_t kMaxStillFrames = 100;
+std::vector<std::size_t> parseFrameList(const std::string& text);
+// The file of still frame k: frame_<k>.png.
+std::string stillFrameName(std::size_t k);
 
 struct FramePlan {
   std::vector<double> times;   // simulated time of each frame (s)
@@ -124,24 +141,30 @@ struct AnimationSource {
   AnimationBody body;
 };
 
-// Resolves DIR as described above. Throws std::invalid_argument naming the
-// missing file or summary.json entry (a sweep folder has no trajectory).
-AnimationSource findAnimationSource(const std::string& dir);
+// Resolves DIR as described above; variant names the variant of a
+// comparison ("": the first). Throws std::invalid_argument naming the
+// missing file or summary.json entry (a sweep folder has no trajectory), or
+// an unknown variant with the list of those there are.
+AnimationSource findAnimationSource(const std::string& dir, const std::string& variant = "");
 
 // The gnuplot script: a data block with one row per frame, then one plot per
-// frame, written to output_name (relative to the script's folder).
+// frame, written to output_name (relative to the script's folder). With
+// still_frames (indices into frames), only those are drawn, each to the
+// temporary name of its stillFrameName (plotTemporary), and output_name is unused.
 std::string animationScript(const std::vector<AnimationFrame>& frames, const AnimationSource& source,
                             const AnimationOptions& options, const FramePlan& plan,
-                            const std::string& output_name);
+                            const std::string& output_name,
+                            const std::vector<std::size_t>& still_frames = {});
 
 struct AnimationReport {
-  std::string gif_path;
+  std::string gif_path;                  // "" when still frames were drawn
+  std::vector<std::string> frame_paths;  // the still frames drawn
   std::size_t frames = 0;
   double from = 0, to = 0;  // simulated time of the first and last frame (s)
   std::string note;         // set when the frame limit cut the animation short
 };
 
-// Reads DIR, renders the GIF and renames it into place. Throws
+// Reads DIR, renders the GIF (or the still frames) and renames it into place. Throws
 // std::invalid_argument for bad input (nothing written) and
 // std::runtime_error when gnuplot is missing (nothing written) or fails.
 AnimationReport writeAnimation(const std::string& dir, const AnimationOptions& options);

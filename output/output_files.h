@@ -20,6 +20,7 @@ inline constexpr const char* kVariants = "variants";  // a comparison's folder o
 inline constexpr const char* kPlotScript = "plots.gp";
 inline constexpr const char* kAnimation = "animation.gif";
 inline constexpr const char* kAnimationScript = "animation.gp";
+inline constexpr const char* kFramesScript = "frames.gp";  // still frames frame_<k>.png (output/animation.h)
 inline constexpr const char* kTimeResponsePlot = "time_response.png";
 inline constexpr const char* kApexSequencePlot = "apex_sequence.png";
 inline constexpr const char* kHipTorqueAnglePlot = "hip_torque_angle.png";

@@ -109,6 +109,11 @@ bool isResultEntryName(const std::string& name) {
     return name.size() > suffix.size() &&
            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
+  // The still frames of `vppsim animate --frames`: frame_<k>.png, k decimal, and their frames.gp.
+  if (name == files::kFramesScript) return true;
+  if (name.rfind("frame_", 0) == 0 && endsWith(".png"))
+    return name.size() > 10 && name.size() <= 19 &&
+           std::all_of(name.begin() + 6, name.end() - 4, [](char c) { return c >= '0' && c <= '9'; });
   if (name.rfind("sweep_", 0) != 0) return false;
   if (!(endsWith(".png") || endsWith(".dat") || endsWith(".gp"))) return false;
   const std::string stem = name.substr(6, name.rfind('.') - 6);

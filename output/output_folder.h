@@ -23,7 +23,8 @@ namespace vppsim {
 
 // Whether name is a top-level entry vppsim writes into an output folder:
 // the fixed result names (summary.json, apex.csv, variants, ...) and a
-// map's sweep_<stem>.png / .dat and sweep_plots.gp. The one list, used to
+// map's sweep_<stem>.png / .dat and sweep_plots.gp, and the still frames
+// frame_<k>.png and frames.gp of `vppsim animate --frames`. The one list, used to
 // validate a manifest and to decide what a commit may move.
 bool isResultEntryName(const std::string& name);
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "output/animation.h"
+#include "output/output_folder.h"
 #include "bodies/units.h"
 
 namespace vppsim {
@@ -261,7 +262,8 @@ std::string runJson(double trunk_mass, const std::string& hip_law, const std::st
   std::ostringstream j;
   j << "{\"model\": {\"gravity\": 9.81, \"leg\": {\"mass\": 0, \"hip_to_com\": 0}, "
     << "\"trunk\": {\"mass\": " << trunk_mass << ", \"inertia\": 10.5, \"hip_to_com\": 0.075}}, "
-    << "\"control\": {\"hip_torque\": {\"law\": \"" << hip_law << "\", \"params\": " << hip_law_params << "}}}";
+    << "\"control\": {\"hip_torque\": {\"law\": \"" << hip_law << "\", \"params\": " << hip_law_params
+    << "}}}";
   return j.str();
 }
 
@@ -269,7 +271,8 @@ TEST(AnimationInput, ComparisonAnimatesTheFirstVariantOrTheVariantGiven) {
   const fs::path dir = scratchDir("animation-compare");
   std::ofstream(dir / "summary.json")
       << "{\"scenario\": {\"name\": \"cmp\"}, \"variants\": ["
-      << "{\"name\": \"A\", \"folder\": \"variants/1-a\", " << runJson(70, "vppc", "{\"r_vpp\": 0.1, \"gamma\": 0}").substr(1)
+      << "{\"name\": \"A\", \"folder\": \"variants/1-a\", "
+      << runJson(70, "vppc", "{\"r_vpp\": 0.1, \"gamma\": 0}").substr(1)
       << ", {\"name\": \"B\", \"folder\": \"variants/2-b\", " << runJson(60, "none", "{}").substr(1) << "]}";
   fs::create_directories(dir / "variants/1-a");
   fs::create_directories(dir / "variants/2-b");
@@ -315,6 +318,53 @@ TEST(AnimationInput, SweepAndMissingEntriesAreRejected) {
             std::string::npos);
 }
 
+TEST(AnimationInput, TheVariantIsChosenByNameOrRefusedWithTheList) {
+  const fs::path dir = scratchDir("animation-variant");
+  std::ofstream(dir / "summary.json") << "{\"scenario\": {\"name\": \"cmp\"}, \"variants\": ["
+                                      << "{\"name\": \"A\", \"folder\": \"variants/1-a\", "
+                                      << runJson(70, "vppc", "{\"r_vpp\": 0.1, \"gamma\": 0}").substr(1)
+                                      << ", {\"name\": \"B b\", \"folder\": \"variants/2-b-b\", "
+                                      << runJson(60, "none", "{}").substr(1) << "]}";
+  fs::create_directories(dir / "variants/1-a");
+  fs::create_directories(dir / "variants/2-b-b");
+  const AnimationSource b = findAnimationSource(dir.string(), "B b");
+  EXPECT_EQ(b.gif_path, (dir / "variants/2-b-b/animation.gif").string());
+  EXPECT_EQ(b.body.trunk_mass, 60);
+  EXPECT_EQ(b.title, "cmp — B b");
+  EXPECT_EQ(invalidArgumentMessage([&] { findAnimationSource(dir.string(), "C\n"); }),
+            "--variant \"C\\x0A\": " + (dir / "summary.json").string() +
+                " has no such variant; its variants: \"A\", \"B b\"");
+  const fs::path single = scratchDir("animation-variant-single");
+  std::ofstream(single / "summary.json") << runJson(80, "none", "{}");
+  EXPECT_EQ(invalidArgumentMessage([&] { findAnimationSource(single.string(), "A"); }),
+            "--variant \"A\": " + (single / "summary.json").string() + " is a single run, not a comparison");
+}
+
+TEST(AnimationFrames, FrameListsAreWholeNumbersOnceEach) {
+  EXPECT_EQ(parseFrameList("0,25,45"), (std::vector<std::size_t>{0, 25, 45}));
+  EXPECT_EQ(parseFrameList("7"), (std::vector<std::size_t>{7}));
+  for (const char* bad :
+       {"", ",", "1,,2", "1,", "-1", "+1", "1.5", "2e3", "a", " 1", "1;touch x", "1234567890"})
+    EXPECT_EQ(invalidArgumentMessage([&] { parseFrameList(bad); }),
+              "--frames \"" + std::string(bad) +
+                  "\": expected frame numbers such as 0,25,45 (whole numbers from 0, separated by commas)")
+        << bad;
+  EXPECT_EQ(invalidArgumentMessage([] { parseFrameList("3,4,3"); }),
+            "--frames \"3,4,3\": frame 3 is given twice");
+  std::string many = "0";
+  for (int k = 1; k <= 100; ++k) many += "," + std::to_string(k);
+  const std::string too_many = invalidArgumentMessage([&] { parseFrameList(many); });
+  EXPECT_EQ(too_many.substr(too_many.size() - 20), ": at most 100 frames");
+  EXPECT_EQ(stillFrameName(25), "frame_25.png");
+  // Still frames are results an output folder may hold and --force remove; nothing else like them.
+  EXPECT_TRUE(isResultEntryName("frame_0.png"));
+  EXPECT_TRUE(isResultEntryName("frame_123456789.png"));
+  EXPECT_TRUE(isResultEntryName("frames.gp"));
+  for (const char* other : {"frame_.png", "frame_1a.png", "frame_-1.png", "frame_1.png.tmp",
+                            "frame_1234567890.png", "myframe_1.png", "frame_1.gif"})
+    EXPECT_FALSE(isResultEntryName(other)) << other;
+}
+
 TEST(AnimationCli, RunAndAnimateWriteGifs) {
   const fs::path out = scratchDir("animation-cli") / "out";
   const CommandResult run =
@@ -334,6 +384,61 @@ TEST(AnimationCli, RunAndAnimateWriteGifs) {
   EXPECT_EQ(std::string(header, sizeof header), "GIF89a");
   EXPECT_GT(fs::file_size(gif), 1000u);
   EXPECT_FALSE(fs::exists(out / "animation.gif.tmp"));
+}
+
+std::string pngMagic(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char header[8] = {};
+  in.read(header, sizeof header);
+  return std::string(header, sizeof header);
+}
+
+// --frames: the frames of the plan (0.05 s apart at 20 fps) as PNGs, and no GIF.
+TEST(AnimationCli, StillFramesArePngsOfTheFramesNamed) {
+  const fs::path out = scratchDir("animation-stills") / "out";
+  const CommandResult run =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                "/tslip-hop-in-place.xml --no-plots --set simulate@hops=1 --out " + out.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  CommandResult r = runVppsim("animate " + out.string() + " --fps 20 --frames 0,9");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frame     " + (out / "frame_0.png").string() + "\n"), std::string::npos)
+      << r.output;
+  for (const char* name : {"frame_0.png", "frame_9.png"}) {
+    EXPECT_EQ(pngMagic(out / name), "\x89PNG\r\n\x1a\n") << name;
+    EXPECT_GT(fs::file_size(out / name), 1000u);
+  }
+  EXPECT_FALSE(fs::exists(out / "animation.gif"));
+  const std::string script = readFile(out / "frames.gp");
+  EXPECT_NE(script.find("still_frame[2] = 9; still_file[2] = 'frame_9.png.tmp'"), std::string::npos);
+  // Frame 9 is at t = 9 * 0.05 s.
+  EXPECT_NE(script.find("frame_time[10] = 0.45;"), std::string::npos);
+
+  // The run's 1 hop lasts about 0.5 s: frame 999 would be at 49.95 s.
+  r = runVppsim("animate " + out.string() + " --fps 20 --frames 1,999");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--frames: frame 999 is beyond the last frame, "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "frame_1.png"));
+  r = runVppsim("animate " + out.string() + " --frames '1;touch x'");
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(AnimationCli, AVariantOfAComparisonByName) {
+  const fs::path dir = scratchDir("animation-cli-variant");
+  const CommandResult run =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                "/tslip-fig6-compare.xml --no-plots --set simulate@hops=1 --out " + (dir / "out").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  CommandResult r = runVppsim("animate " + (dir / "out").string() + " --variant 'VPPC-LQR mu 0.25' --to 0.2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out/variants/3-vppc-lqr-mu-0-25/animation.gif")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out/variants/1-vppc-fp-mu-0-36/animation.gif"));
+  r = runVppsim("animate " + (dir / "out").string() + " --variant 'LQR'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("has no such variant; its variants: \"VPPC-FP mu 0.36\", \"VPPC-LQR mu 0.36\", "
+                          "\"VPPC-LQR mu 0.25\""),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(AnimationCli, BadFolderExitsTwoNamingTheMissingFile) {
