@@ -2,6 +2,7 @@
 //
 //   vppsim                      run the bundled default scenario, print its summary
 //   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots] [--threads N] [--quiet]
+//                   [--plot-from T] [--plot-to T]
 //   vppsim sweep FILE ...       the same, for a scenario with a <sweep>; resumes from
 //                               DIR/sweep.journal, and spreads over processes under mpirun
 //   vppsim check FILE...        run scenarios and evaluate their <expect> elements
@@ -9,6 +10,7 @@
 //   vppsim list [--markdown]    every registered control law with its parameters, the model
 //                               attributes; --markdown: docs/scenario-reference.md
 //   vppsim animate DIR [--speed S] [--fps F] [--from T] [--to T]   DIR/animation.gif of a run
+//                  [--variant NAME] [--frames K,K,...]   a comparison's variant; PNG frames instead
 //   vppsim bench                milliseconds per hop at several accuracies
 //
 // Exit status: 0 success (outcome "completed" or "time_limit": the run
@@ -25,6 +27,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -113,9 +116,22 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
   return 0;
 }
 
+// --plot-from T and --plot-to T as overrides of <output plot_from/plot_to>: the
+// reader checks them as it checks the file, and its messages name the option.
+std::vector<Override> plotRangeOverrides(const std::string& from, const std::string& to) {
+  std::vector<Override> list;
+  for (const auto& [option, attribute, value] :
+       {std::tuple{"--plot-from", "plot_from", &from}, std::tuple{"--plot-to", "plot_to", &to}})
+    if (!value->empty())
+      list.push_back({"output", attribute, *value, "", std::string(option) + " " + quotedForMessage(*value)});
+  return list;
+}
+
 int runCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
-               bool plots, bool force, const SweepRunOptions& opt) {
-  const Scenario sc = readScenarioFile(file, parseOverrides(sets));
+               bool plots, bool force, const SweepRunOptions& opt, const std::vector<Override>& extra = {}) {
+  std::vector<Override> overrides = parseOverrides(sets);
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  const Scenario sc = readScenarioFile(file, overrides);
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   // A comparison writes variants/, which replaces the old one whole.
   const std::vector<std::string> folders_written =
@@ -208,6 +224,10 @@ int listCommand(bool markdown) {
 int animateCommand(const std::string& dir, const AnimationOptions& options) {
   const AnimationReport report = writeAnimation(dir, options);
   if (!report.note.empty()) std::cerr << "vppsim: " << report.note << "\n";
+  if (report.gif_path.empty()) {
+    for (const std::string& f : report.frame_paths) std::printf("frame     %s\n", f.c_str());
+    return 0;
+  }
   std::printf("animation %s (%zu frames, t = %.3f to %.3f s)\n", report.gif_path.c_str(), report.frames,
               report.from, report.to);
   return 0;
@@ -249,10 +269,12 @@ struct Cli {
   unsigned threads = 0;
   bool quiet = false;
   bool animate_run = false;
+  std::string plot_from, plot_to;  // as written; "" when not given
   std::vector<std::string> files;
   bool markdown = false;
   std::string animate_dir;
   AnimationOptions animation;
+  std::string still_frames;  // --frames as written
   int bench_hops = 200;
 
   CLI::App* run = nullptr;
@@ -273,6 +295,10 @@ void addRunCommand(CLI::App& app, Cli& cli) {
   run->add_flag("--force", cli.force, "replace the results already in the output folder");
   run->add_option("--threads", cli.threads, "worker threads of a sweep; 0: every core");
   run->add_flag("--quiet", cli.quiet, "no progress output");
+  run->add_option("--plot-from", cli.plot_from,
+                  "start of the time plots' time axis (s), overriding <output plot_from>");
+  run->add_option("--plot-to", cli.plot_to,
+                  "end of the time plots' time axis (s), overriding <output plot_to>");
   run->add_flag("--animate", cli.animate_run,
                 "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
   cli.run = run;
@@ -329,6 +355,11 @@ void addAnimateCommand(CLI::App& app, Cli& cli) {
   animate->add_option("--to", animation.to, "end time (s); default: the end of the run");
   animate->add_option("--grf-scale", animation.grf_scale, "GRF arrow length per body weight (m)")
       ->capture_default_str();
+  animate->add_option("--variant", animation.variant,
+                      "the variant of a comparison to animate; default: the first");
+  animate->add_option("--frames", cli.still_frames,
+                      "instead of the GIF, PNG frames frame_<k>.png of these frame numbers (k from 0, "
+                      "at t = from + k * speed / fps), e.g. 0,25,45");
   cli.animate = animate;
 }
 
@@ -349,8 +380,8 @@ int dispatch(const Cli& cli) {
     throw ScenarioError("only `vppsim sweep` runs on several MPI processes (this is one of " +
                         std::to_string(mpiLaunch().size) + ")");
   if (*cli.run) {
-    const int status =
-        runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force, sweep_options);
+    const int status = runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force,
+                                  sweep_options, plotRangeOverrides(cli.plot_from, cli.plot_to));
     return cli.animate_run ? std::max(status, animateCommand(cli.out_dir, cli.animation)) : status;
   }
   if (*cli.sweep)
@@ -358,7 +389,11 @@ int dispatch(const Cli& cli) {
   if (*cli.check) return checkCommand(cli.files, cli.sets, sweep_options);
   if (*cli.validate) return validateCommand(cli.files, cli.sets);
   if (*cli.list) return listCommand(cli.markdown);
-  if (*cli.animate) return animateCommand(cli.animate_dir, cli.animation);
+  if (*cli.animate) {
+    AnimationOptions options = cli.animation;
+    if (!cli.still_frames.empty()) options.frames = parseFrameList(cli.still_frames);
+    return animateCommand(cli.animate_dir, options);
+  }
   if (*cli.bench) return benchCommand(cli.bench_hops);
   return runCommand(kDefaultScenario, cli.out_dir, {}, true, cli.force, sweep_options);
 }

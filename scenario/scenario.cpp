@@ -110,6 +110,12 @@ const std::vector<ParamSpec>& outputSpecs() {
   static const std::vector<ParamSpec> specs = {
       {"trajectory_interval", Unit::Second, OutputOptions{}.trajectory_interval, Range::closed(0.0, 10.0),
        "time between trajectory.csv rows; 0: no trajectory"},
+      {"plot_from", Unit::Second, kNoDefault, Range::closed(0.0, 1e5),
+       "start of the time plots' time axis; default: the start of the run", false, true},
+      {"plot_to", Unit::Second, kNoDefault, Range::openClosed(0.0, 1e5),
+       "end of the time plots' time axis; default: the end of the run", false, true},
+      {"grf_hops", Unit::Count, static_cast<double>(OutputOptions{}.grf_hops), Range::closed(1, 1000),
+       "grf_vpp.png draws the stances of this many last gait cycles"},
   };
   return specs;
 }
@@ -321,7 +327,7 @@ class Reader {
     s.initial = initial(find(c, "initial"), s.model.type);
     checkInitialFoot(root, find(c, "initial"), s);
     s.simulate = simulate(find(c, "simulate"));
-    s.output = output(find(c, "output"));
+    s.output = output(find(c, "output"), s.simulate.max_time);
     s.analysis = analysis(find(c, "analysis"), s.model.type);
     std::vector<std::string> variant_names;
     if (const XMLElement* compare = find(c, "compare")) {
@@ -974,9 +980,21 @@ class Reader {
     return o;
   }
 
-  OutputOptions output(const XMLElement* e) const {
+  // The plot range must overlap the run: plot_from before max_time, plot_to after plot_from.
+  OutputOptions output(const XMLElement* e, double max_time) const {
     const Values v = read(e, outputSpecs(), {flagSpec("plots", OutputOptions{}.plots)});
-    return {v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true"};
+    OutputOptions o{v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true",
+                    v.numbers.at("plot_from"), v.numbers.at("plot_to"),
+                    static_cast<int>(v.numbers.at("grf_hops"))};
+    if (o.plot_from >= o.plot_to)
+      failAttr(e, "plot_to",
+               "must be after plot_from (" + formatNumber(o.plot_from) + " s), got " +
+                   formatNumber(o.plot_to) + " s");
+    if (o.plot_from >= max_time)
+      failAttr(e, "plot_from",
+               "must be before <simulate> max_time (" + formatNumber(max_time) + " s), got " +
+                   formatNumber(o.plot_from) + " s");
+    return o;
   }
 
   std::vector<Expectation> expects(const XMLElement* e, const std::vector<std::string>& variant_names,

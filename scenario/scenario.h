@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +30,10 @@ class ScenarioError : public std::runtime_error {
 struct OutputOptions {
   double trajectory_interval = 0.005;  // s between trajectory.csv rows; 0: none
   bool plots = true;
+  // The time axis of the time plots (s); NaN: the start or the end of the run.
+  double plot_from = std::numeric_limits<double>::quiet_NaN();
+  double plot_to = std::numeric_limits<double>::quiet_NaN();
+  int grf_hops = 1;  // grf_vpp.png draws the stances of the last grf_hops gait cycles
 };
 
 // One <expect> entry. kind: "outcome", "near", "less", "greater",
