@@ -344,8 +344,8 @@ void addAnimateCommand(CLI::App& app, Cli& cli) {
   auto* animate = app.add_subcommand("animate", "draw a run's output folder as an animated GIF");
   animate
       ->add_option("DIR", cli.animate_dir,
-                   "output folder of `vppsim run` (of a comparison: its first variant), or a "
-                   "variant's folder; animation.gif goes next to the trajectory.csv drawn")
+                   "output folder of `vppsim run` (of a comparison: its first variant, or --variant), "
+                   "or a variant's folder; animation.gif goes next to the trajectory.csv drawn")
       ->required();
   AnimationOptions& animation = cli.animation;
   animate->add_option("--speed", animation.speed, "playback speed: 1 real time, 0.25 four times slower")

@@ -255,6 +255,7 @@ class PlotScript {
   void gaitCycle();
   void cyclePanel(const std::string& column, const char* ylabel);
   void grfVpp();
+  std::string grfRanges() const;
   bool grfData(std::size_t k);
 
   std::string dir_;
@@ -266,6 +267,7 @@ class PlotScript {
   bool ranges_from_whole_ = false;
   double from_ = -kInf, to_ = kInf;  // the plotted time
   std::map<std::size_t, TrajectoryTable> tables_;
+  Span grf_x_, grf_y_;  // what grf_vpp.png draws: the GRF vectors and the VPPs
   bool xtslip_ = true;
   ModelType apex_type_ = ModelType::Tslip;
   std::ostringstream g_;
@@ -409,16 +411,35 @@ bool PlotScript::grfData(std::size_t k) {
     const double com_y = t.at(i, "y") + share * (m.trunk.hip_to_com * sn + m.leg.hip_to_com * std::sin(leg));
     const double cx = t.at(i, "foot_x") - com_x, cy = -com_y, fx = t.at(i, "grf_x"), fy = t.at(i, "grf_y");
     constexpr double kScale = 0.4 / 1000;
-    g_ << num(t.at(i, "t")) << "," << num(cx * sn - cy * cs) << "," << num(cx * cs + cy * sn) << ","
-       << num(kScale * (fx * sn - fy * cs)) << "," << num(kScale * (fx * cs + fy * sn)) << "\n";
+    const double forward = cx * sn - cy * cs, along = cx * cs + cy * sn;
+    const double f_forward = kScale * (fx * sn - fy * cs), f_along = kScale * (fx * cs + fy * sn);
+    g_ << num(t.at(i, "t")) << "," << num(forward) << "," << num(along) << "," << num(f_forward) << ","
+       << num(f_along) << "\n";
+    for (double x : {forward, forward + f_forward}) grf_x_.add(x);
+    for (double y : {along, along + f_along}) grf_y_.add(y);
     gamma = t.at(i, "vpp_angle");
   }
   g_ << "EOD\n";
   const double r = lawVppDistance(runs_[k].scenario);
   if (!std::isfinite(r) || !std::isfinite(gamma)) return false;
+  grf_x_.add(-r * std::sin(gamma));
+  grf_y_.add(r * std::cos(gamma));
   g_ << "vpp_forward" << k + 1 << " = " << num(-r * std::sin(gamma)) << "\nvpp_along" << k + 1 << " = "
      << num(r * std::cos(gamma)) << "\n";
   return true;
+}
+
+// The ranges of grf_vpp.png: what it draws, with a margin, and at least 0.6
+// times as wide as high, so that the nearly vertical forces of hopping in
+// place do not squeeze the picture to a line (the axes have equal scales).
+std::string PlotScript::grfRanges() const {
+  if (grf_x_.empty() || grf_y_.empty()) return "";
+  const double width = std::max(grf_x_.hi - grf_x_.lo, 0.6 * (grf_y_.hi - grf_y_.lo));
+  const double centre = 0.5 * (grf_x_.lo + grf_x_.hi);
+  Span x;
+  x.add(centre - width / 2);
+  x.add(centre + width / 2);
+  return "set xrange " + x.range() + "\nset yrange " + grf_y_.range() + "\n";
 }
 
 // [P2] Fig. 5: the GRF vectors of the last gait cycle (<output grf_hops>)
@@ -430,7 +451,11 @@ void PlotScript::grfVpp() {
   for (std::size_t k = 0; k < sources_.size(); ++k) marked.push_back(grfData(k));
   const int hops = sc_.output.grf_hops;
   const std::string cycles = hops == 1 ? "last gait cycle" : "last " + std::to_string(hops) + " gait cycles";
-  g_ << output(files::kGrfVppPlot) << "set size ratio -1\nset key outside top right\nset title "
+  for (const StudyRun& r : runs_)
+    if (r.vpp_estimate && r.vpp_estimate->ok && r.scenario.model.leg.mass == 0)
+      grf_x_.add(-r.vpp_estimate->across), grf_y_.add(r.vpp_estimate->along);
+  g_ << output(files::kGrfVppPlot) << grfRanges()
+     << "set size ratio -1\nset key outside top right\nset title "
      << gpString(title_ + " — GRF of the " + cycles + " in the trunk frame at the trunk CoM (1 kN = 0.4 m)")
      << "\nset xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nplot ";
   bool first = true;
@@ -451,7 +476,7 @@ void PlotScript::grfVpp() {
           " pt 6 ps 2.5 lw 2 title " + gpString("VPP estimate, " + sources_[k].title));
   }
   if (first) g_ << "NaN notitle";
-  g_ << "\nset size noratio\nset key inside top right\n";
+  g_ << "\nset size noratio\nset key inside top right\nset autoscale xy\n";
 }
 
 std::string apexPlotScript(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,

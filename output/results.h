@@ -37,8 +37,11 @@ std::string variantFolder(std::size_t k, const std::string& name);
 // Renders the PNG plots with gnuplot from the CSV files in dir, overlaid
 // over the variants of a comparison (the key names them): time response and
 // apex sequence (XTSLIP adds the leg angle, and the hip angle or leg rate),
-// hip torque against hip angle, the last gait cycle, GRF vectors with the
-// VPP. Angles in degrees. Returns an explanation when plotting was not
+// hip torque against hip angle, the last gait cycle, the GRF vectors of the
+// last <output grf_hops> cycles with the law's VPP. Angles in degrees; the
+// time axis over <output plot_from/plot_to>; line styles from output/plots.h.
+// Reads back the trajectory.csv files in dir (axis ranges when a variant
+// failed, the GRF data). Returns an explanation when plotting was not
 // possible.
 // shown_dir is the folder named in messages (the output folder, when dir is
 // its staging folder: output/output_folder.h); "" for dir.

@@ -226,7 +226,8 @@ TEST(PlotRanges, WithoutAFailedVariantGnuplotScalesThem) {
       runVppsim("run " + writeScenario(dir, xml).string() + " --quiet --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string script = readFile(dir / "out/plots.gp");
-  EXPECT_EQ(script.find("yrange"), std::string::npos);
+  for (const char* png : {"time_response.png", "hip_torque_angle.png"})
+    EXPECT_EQ(page(script, png).find("yrange"), std::string::npos) << png;
   EXPECT_EQ(script.find("fell at"), std::string::npos);
 }
 
@@ -293,6 +294,22 @@ TEST(PlotGrfVpp, GrfHopsChoosesHowManyLastCycles) {
               trajectory.number(i, "t") >= t0;
   EXPECT_EQ(dataBlock(script, "$grf1").size(), stance);
   EXPECT_NE(script.find("GRF of the last 3 gait cycles"), std::string::npos);
+}
+
+// Hopping in place the forces are vertical: the picture keeps a width of at
+// least 0.6 times its height instead of shrinking to a line.
+TEST(PlotGrfVpp, VerticalForcesKeepAWidth) {
+  const fs::path out = scratchDir("plots-grf-width") / "out";
+  const CommandResult r =
+      runVppsim(std::string("run ") + VPPSIM_SCENARIO_DIR +
+                "/tslip-hop-in-place.xml --quiet --set simulate@hops=2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string grf = page(readFile(out / "plots.gp"), "grf_vpp.png");
+  const auto [x0, x1] = rangeOf(grf, "xrange");
+  const auto [y0, y1] = rangeOf(grf, "yrange");
+  EXPECT_NEAR(x1 - x0, 0.6 * (y1 - y0), 1e-9) << grf.substr(0, 300);
+  EXPECT_NEAR(x0 + x1, 0, 1e-6) << "centred on the vertical forces under the CoM";
+  EXPECT_GT(y1, 0.08) << "the VPP 0.08 m above the CoM is inside";
 }
 
 TEST(SummaryText, XtslipApexTableHasTheLegAngleAndRate) {
