@@ -96,16 +96,14 @@ std::pair<double, double> rangeOf(const std::string& text, const std::string& wh
           std::stod(text.substr(colon + 1, close - colon - 1))};
 }
 
-// The comparison with one falling variant, run once for the tests below.
-const fs::path& fallRun() {
-  static const fs::path out = [] {
-    const fs::path dir = scratchDir("plots-fall");
-    const CommandResult r = runVppsim("run " + writeScenario(dir, kFallCompare).string() + " --quiet --out " +
-                                      (dir / "out").string());
-    EXPECT_EQ(r.status, 3) << r.output;  // the second variant fell
-    return dir / "out";
-  }();
-  return out;
+// The comparison with one falling variant, run into a folder of each test's
+// own (ctest runs the tests in parallel processes).
+fs::path fallRun(const std::string& name) {
+  const fs::path dir = scratchDir("plots-fall-" + name);
+  const CommandResult r = runVppsim("run " + writeScenario(dir, kFallCompare).string() + " --quiet --out " +
+                                    (dir / "out").string());
+  EXPECT_EQ(r.status, 3) << r.output;  // the second variant fell
+  return dir / "out";
 }
 
 TEST(PlotRange, TheTimeAxisSpansTheRangeAndTheDataStayComplete) {
@@ -162,7 +160,7 @@ TEST(PlotRange, ABadRangeExitsTwoNamingTheOptionAndWritesNothing) {
 }
 
 TEST(PlotPalette, EveryCurveHasAnOkabeItoStyleOfItsOwn) {
-  const std::string script = readFile(fallRun() / "plots.gp");
+  const std::string script = readFile(fallRun("palette") / "plots.gp");
   // Okabe and Ito (2008), the eight colours.
   const std::set<std::string> okabe_ito = {"#000000", "#E69F00", "#56B4E9", "#009E73",
                                            "#F0E442", "#0072B2", "#D55E00", "#CC79A7"};
@@ -189,14 +187,15 @@ TEST(PlotPalette, EveryCurveHasAnOkabeItoStyleOfItsOwn) {
 }
 
 TEST(PlotFailedVariant, IsLabelledAndTheOthersSetTheRanges) {
-  const std::string script = readFile(fallRun() / "plots.gp");
+  const fs::path out = fallRun("ranges");
+  const std::string script = readFile(out / "plots.gp");
   const std::string time_page = page(script, "time_response.png");
   EXPECT_NE(time_page.find("title 'no torque (fell at 1.3 s)'"), std::string::npos) << time_page;
   // It is drawn until it fell: its trajectory ends there.
-  const Csv fell = readCsv(fallRun() / "variants/2-no-torque/trajectory.csv");
+  const Csv fell = readCsv(out / "variants/2-no-torque/trajectory.csv");
   EXPECT_NEAR(fell.number(fell.rows.size() - 1, "t"), 1.3, 0.01);
   // The trunk-angle panel's range: VPPC's trunk angle in degrees, 5 % margin.
-  const Csv vppc = readCsv(fallRun() / "variants/1-vppc/trajectory.csv");
+  const Csv vppc = readCsv(out / "variants/1-vppc/trajectory.csv");
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t i = 0; i < vppc.rows.size(); ++i) {
     lo = std::min(lo, vppc.number(i, "phi") * 180 / M_PI);
@@ -243,9 +242,10 @@ std::vector<std::vector<std::string>> dataBlock(const std::string& script, const
 }
 
 TEST(PlotGrfVpp, DrawsTheLastGaitCyclesStancesAndTheLawsVpp) {
-  const std::string script = readFile(fallRun() / "plots.gp");
-  const Csv apex = readCsv(fallRun() / "variants/1-vppc/apex.csv");
-  const Csv trajectory = readCsv(fallRun() / "variants/1-vppc/trajectory.csv");
+  const fs::path out = fallRun("grf");
+  const std::string script = readFile(out / "plots.gp");
+  const Csv apex = readCsv(out / "variants/1-vppc/apex.csv");
+  const Csv trajectory = readCsv(out / "variants/1-vppc/trajectory.csv");
   const double t0 = apex.number(apex.rows.size() - 2, "t"), t1 = apex.number(apex.rows.size() - 1, "t");
   std::vector<std::size_t> stance;  // the rows of the last stance
   for (std::size_t i = 0; i < trajectory.rows.size(); ++i)
