@@ -3,6 +3,7 @@
 #include "bodies/units.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -10,18 +11,41 @@ namespace vppsim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double deviation(const ApexState& s, SettlingSignal signal) {
+double deviation(const ApexState& s, SettlingSignal signal, const ApexState& reference) {
   switch (signal) {
     case SettlingSignal::TrunkAngle:
-      return std::fabs(s.phi - kPi / 2);
+      return std::fabs(s.phi - reference.phi);
     case SettlingSignal::Vx:
-      return std::fabs(s.vx);
+      return std::fabs(s.vx - reference.vx);
     case SettlingSignal::TrunkRate:
-      return std::fabs(s.phidot);
+      return std::fabs(s.phidot - reference.phidot);
   }
   return kNaN;
 }
+
+// A time in a reason, to the millisecond as the summary prints settling
+// times ("3.2", "150"); analysis/ has no access to scenario/'s formatters.
+std::string secondsText(double t) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.3f", t);
+  std::string text = buf;
+  if (text.find('.') != std::string::npos) {
+    while (text.back() == '0') text.pop_back();
+    if (text.back() == '.') text.pop_back();
+  }
+  return text;
+}
+
+SettlingTime none(std::string reason) {
+  SettlingTime s;
+  s.reason = std::move(reason);
+  return s;
+}
 }  // namespace
+
+std::string SettlingReference::description() const {
+  return own_fixed_point ? "the gait's fixed point S*" : "the hop in place";
+}
 
 const char* settlingSignalName(SettlingSignal s) { return nameIn(kSettlingSignalNames, s); }
 
@@ -37,18 +61,45 @@ const std::vector<std::string>& settlingSignalNames() {
   return names;
 }
 
-double settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal, double fraction) {
-  if (apexes.empty()) return kNaN;
-  const double band = fraction * deviation(apexes.front().state, signal);
-  if (band == 0.0) return 0.0;
+SettlingTime settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal signal, double fraction,
+                          const ApexState& reference) {
+  if (apexes.empty()) return none("no apex");
+  const double initial = deviation(apexes.front().state, signal, reference);
+  if (!(initial >= kSettlingFloor)) return none("starts at the reference");
+  const double band = fraction * initial;
   // Walk back from the end to the last apex outside the band.
   for (std::size_t k = apexes.size(); k-- > 0;) {
-    if (deviation(apexes[k].state, signal) > band) {
-      if (k + 1 == apexes.size()) return kNaN;  // still outside at the end
-      return apexes[k + 1].t;
+    if (deviation(apexes[k].state, signal, reference) > band) {
+      if (k + 1 == apexes.size()) return none("not settled by t = " + secondsText(apexes.back().t) + " s");
+      SettlingTime s;
+      s.t = apexes[k + 1].t;
+      return s;
     }
   }
-  return apexes.front().t;
+  return none("starts at the reference");  // unreachable: apexes[0] is outside its own band
+}
+
+SettlingTime settlingTime(const RunResult& run, SettlingSignal signal, double fraction,
+                          const SettlingReference& reference) {
+  if (run.outcome != Outcome::Completed && run.outcome != Outcome::TimeLimit)
+    return none(run.outcome == Outcome::Fell ? "the run fell at t = " + secondsText(run.t_end) + " s"
+                                             : std::string("the run ended ") + outcomeName(run.outcome) +
+                                                   " at t = " + secondsText(run.t_end) + " s");
+  if (!reference.failure.empty()) return none(reference.failure);
+  return settlingTime(run.apexes, signal, fraction, reference.point);
+}
+
+Settling computeSettling(const RunResult& run, const SettlingReference& reference) {
+  Settling s;
+  s.reference = reference;
+  for (const auto& [signal, name] : kSettlingSignalNames)
+    s.times.emplace_back(signal, settlingTime(run, signal, kSettlingFraction, reference));
+  return s;
+}
+
+void putSettlingMetrics(const Settling& settling, Metrics& metrics) {
+  for (const auto& [signal, time] : settling.times)
+    metrics[std::string("settling_time.") + settlingSignalName(signal)] = time.t;
 }
 
 const std::vector<std::string>& alwaysFiniteRunMetricNames() {
@@ -98,7 +149,7 @@ const std::vector<std::string>& allMetricNames() {
   return names;
 }
 
-Metrics computeMetrics(const RunResult& r) {
+Metrics computeMetrics(const RunResult& r, const SettlingReference& reference) {
   Metrics m;
   for (const auto& name : metricNames()) m[name] = kNaN;
   const int hops = r.apexes.empty() ? 0 : static_cast<int>(r.apexes.size()) - 1;
@@ -113,8 +164,7 @@ Metrics computeMetrics(const RunResult& r) {
     double worst = 0;
     for (const auto& a : r.apexes) worst = std::max(worst, std::fabs(a.state.phi - kPi / 2));
     m["max_trunk_deviation"] = worst;
-    for (const auto& [s, name] : kSettlingSignalNames)
-      m[std::string("settling_time.") + name] = settlingTime(r.apexes, s, 0.05);
+    putSettlingMetrics(computeSettling(r, reference), m);
   }
   if (hops > 0) {
     m["mean_hop_period"] = (r.apexes.back().t - r.apexes.front().t) / hops;

@@ -170,14 +170,33 @@ nlohmann::json configJson(const Scenario& sc) {
   return j;
 }
 
+// "settling_time": the reference and each signal's {"t": seconds} or
+// {"reason": why there is none} (docs/conventions.md, "Settling time").
+nlohmann::json settlingJson(const Settling& settling) {
+  const SettlingReference& ref = settling.reference;
+  nlohmann::json j = {{"fraction", kSettlingFraction},
+                      {"against", ref.own_fixed_point ? "own_fixed_point" : "hop_in_place"}};
+  if (ref.failure.empty())
+    j["reference_point"] = {{"phi", ref.point.phi}, {"vx", ref.point.vx}, {"phidot", ref.point.phidot}};
+  for (const auto& [signal, time] : settling.times)
+    j[settlingSignalName(signal)] =
+        time.defined() ? nlohmann::json{{"t", time.t}} : nlohmann::json{{"reason", time.reason}};
+  return j;
+}
+
 // One run's part of summary.json: outcome, configuration, metrics, analyses.
+// A settling time that does not exist is left out of "metrics"; its reason
+// is under "settling_time".
 nlohmann::json runJson(const StudyRun& run) {
   nlohmann::json j = configJson(run.scenario);
   j["outcome"] = run.outcome();
   j["reason"] = run.reason();
   nlohmann::json m = nlohmann::json::object();
   for (const auto& [name, value] : run.metrics) m[name] = jsonNumber(value);
+  for (const auto& [signal, time] : run.settling.times)
+    if (!time.defined()) m.erase(std::string("settling_time.") + settlingSignalName(signal));
   j["metrics"] = m;
+  if (run.simulated) j["settling_time"] = settlingJson(run.settling);
   if (run.simulated)
     j["integration"] = {{"steps", run.run.stats.steps},
                         {"rejected_steps", run.run.stats.rejected},

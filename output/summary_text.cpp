@@ -3,6 +3,7 @@
 // analyses, a few lines per run.
 #include "output/results.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -13,7 +14,8 @@
 namespace vppsim {
 namespace {
 
-std::string num(double v) { return formatNumber(v); }
+// Console numbers: 6 significant digits (text_rules.h), never float noise.
+std::string num(double v) { return formatForPeople(v); }
 
 // An apex vector with its component names and units, angles in degrees.
 std::string apexText(const std::vector<std::string>& names, const Eigen::VectorXd& x) {
@@ -33,9 +35,32 @@ std::string apexText(const std::vector<std::string>& names, const Eigen::VectorX
   return os.str();
 }
 
-std::string settleText(const Metrics& m, const char* name) {
-  const double t = m.at(std::string("settling_time.") + name);
-  return std::isfinite(t) ? num(std::round(t * 1000) / 1000) + " s" : std::string("not settled");
+// What settling is measured against, with the reference's values when it
+// is the gait's own fixed point.
+std::string referenceText(const SettlingReference& ref) {
+  std::string text = ref.description();
+  if (ref.own_fixed_point && ref.failure.empty())
+    text += " (trunk angle " + num(ref.point.phi * 180 / kPi) + " deg, vx " + num(ref.point.vx) +
+            " m/s, trunk rate " + num(ref.point.phidot * 180 / kPi) + " deg/s)";
+  return text;
+}
+
+// "trunk angle 105.733 s, vx: no settling time (starts at the reference),
+// ...", or one reason for all when they share it (a run that fell).
+std::string settleTimesText(const Settling& settling) {
+  bool same = !settling.times.empty();
+  for (const auto& [signal, time] : settling.times)
+    same = same && !time.defined() && time.reason == settling.times.front().second.reason;
+  if (same) return "no settling times (" + settling.times.front().second.reason + ")";
+  std::string text;
+  for (const auto& [signal, time] : settling.times) {
+    std::string name = settlingSignalName(signal);
+    std::replace(name.begin(), name.end(), '_', ' ');
+    text +=
+        (text.empty() ? "" : ", ") + name +
+        (time.defined() ? " " + formatSeconds(time.t) + " s" : ": no settling time (" + time.reason + ")");
+  }
+  return text;
 }
 
 // The gain of a successful LQR design and the closed loop's lambda_max.
@@ -61,8 +86,10 @@ void lqrText(std::ostringstream& os, const LqrDesign& lqr) {
 void simulationText(std::ostringstream& os, const StudyRun& run) {
   const Metrics& m = run.metrics;
   const RunResult& r = run.run;
-  os << "hops      " << static_cast<int>(m.at("hops")) << " in " << r.t_end << " s, " << m.at("steps_per_hop")
-     << " integration steps per hop\n";
+  const int hops = static_cast<int>(m.at("hops"));
+  os << "hops      " << hops << " in " << num(r.t_end) << " s";
+  if (hops > 0) os << ", " << num(m.at("steps_per_hop")) << " integration steps per hop";
+  os << "\n";
   if (!r.apexes.empty()) {
     const ApexState& a = r.apexes.front().state;
     const ApexState& f = r.apexes.back().state;
@@ -75,8 +102,8 @@ void simulationText(std::ostringstream& os, const StudyRun& run) {
                   f.vx, f.phidot * 180 / kPi);
     os << line;
   }
-  os << "settling  (5 % of the initial deviation, at apexes) trunk angle " << settleText(m, "trunk_angle")
-     << ", vx " << settleText(m, "vx") << ", trunk rate " << settleText(m, "trunk_rate") << "\n";
+  os << "settling  5 % of the initial deviation, at apexes, against " << referenceText(run.settling.reference)
+     << "\n          " << settleTimesText(run.settling) << "\n";
 }
 
 // The results of the analyses the scenario asked for.

@@ -2,6 +2,7 @@
 // result files (scenario/text_rules.h).
 #include "scenario/text_rules.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -104,9 +105,36 @@ std::string quotedForMessage(const std::string& text) {
 std::string formatNumber(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  char buf[32];  // the longest shortest form: "-2.2250738585072014e-308", 24 bytes
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string formatForPeople(double v, int significant) {
+  if (!std::isfinite(v)) return formatNumber(v);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
   return buf;
+}
+
+std::string formatAgainst(double v, double other) {
+  const std::string exact = formatNumber(v);
+  for (int digits = 6; digits < 17; ++digits) {
+    const std::string text = formatForPeople(v, digits);
+    if (text.size() >= exact.size()) break;
+    if (v == other || text != formatForPeople(other, digits)) return text;
+  }
+  return exact;
+}
+
+std::string formatSeconds(double t) {
+  if (!std::isfinite(t)) return formatNumber(t);
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.3f", t);
+  std::string text = buf;
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  return text;
 }
 
 }  // namespace vppsim

@@ -32,9 +32,22 @@ bool isValidUtf8(const std::string& text);
 // when it was cut. Not quoted: the caller adds quotes.
 std::string quotedForMessage(const std::string& text);
 
-// A number as the result files and the expectation reports write it: 17
-// significant digits (the same run gives the same bytes), "nan", "inf",
-// "-inf".
+// A number as the result files write it (CSV, the sweep journal, gnuplot
+// data; nlohmann::json writes summary.json's the same way): the shortest
+// text that reads back to the same double (std::to_chars), so 0.1 is
+// "0.1", 3 is "3", 1e-300 is "1e-300"; "nan", "inf", "-inf".
 std::string formatNumber(double v);
+// A number for a person (the console summary, <expect> messages): at most
+// `significant` significant digits (%g: 47.13, 0.990657, 1.2e-10), "nan",
+// "inf", "-inf".
+std::string formatForPeople(double v, int significant = 6);
+// v for a person next to `other` it is compared with: as formatForPeople,
+// with as many more digits as it takes (up to formatNumber's) for the two
+// to read differently when they differ, so a failed check never reads
+// "x = 1, expected < 1".
+std::string formatAgainst(double v, double other);
+// A time in seconds to the millisecond, trailing zeros dropped: "105.733",
+// "47.13", "150".
+std::string formatSeconds(double t);
 
 }  // namespace vppsim

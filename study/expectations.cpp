@@ -3,6 +3,7 @@
 #include "study/expectations.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "analysis/metrics.h"
@@ -11,7 +12,11 @@
 namespace vppsim {
 namespace {
 
+// What the scenario wrote (a bound, a tolerance) reads back as written
+// (0.1 as 0.1); a measured value reads to 6 significant digits, more when
+// that would hide its difference from the bound (text_rules.h).
 std::string num(double v) { return formatNumber(v); }
+std::string measured(double v, double bound) { return formatAgainst(v, bound); }
 
 // The run an expectation checks: its variant's, or the only one.
 const StudyRun& runFor(const Expectation& e, const std::vector<StudyRun>& runs) {
@@ -24,15 +29,32 @@ const StudyRun& runFor(const Expectation& e, const std::vector<StudyRun>& runs) 
 // near / less / greater against a value; false for an undefined value.
 bool compare(const Expectation& e, double v, std::ostringstream& d) {
   if (e.kind == "near") {
-    d << e.metric << " = " << num(v) << ", expected " << num(e.value) << " +- " << num(e.tolerance);
+    d << e.metric << " = " << measured(v, e.value) << ", expected " << num(e.value) << " +- "
+      << num(e.tolerance);
     return std::fabs(v - e.value) <= e.tolerance;
   }
   if (e.kind == "less") {
-    d << e.metric << " = " << num(v) << ", expected < " << num(e.value);
+    d << e.metric << " = " << measured(v, e.value) << ", expected < " << num(e.value);
     return v < e.value;
   }
-  d << e.metric << " = " << num(v) << ", expected > " << num(e.value);
+  d << e.metric << " = " << measured(v, e.value) << ", expected > " << num(e.value);
   return v > e.value;
+}
+
+// <settling_time>: a run without a settling time fails, with the reason.
+bool settlingExpectation(const Expectation& e, const StudyRun& run, std::ostringstream& d) {
+  const SettlingTime t =
+      run.simulated
+          ? settlingTime(run.run, settlingSignalFromName(e.signal), e.fraction, run.settling.reference)
+          : SettlingTime{std::numeric_limits<double>::quiet_NaN(), "the study did not simulate"};
+  d << "settling_time(" << e.signal << ", " << num(e.fraction) << ") ";
+  if (t.defined())
+    d << "= " << measured(t.t, t.t > e.below ? e.below : e.above) << " s";
+  else
+    d << "none (" << t.reason << ")";
+  d << " against " << run.settling.reference.description() << ", expected in [" << num(e.above) << ", "
+    << num(e.below) << "] s";
+  return t.defined() && t.t <= e.below && t.t >= e.above;
 }
 
 }  // namespace
@@ -55,11 +77,7 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const st
         if (!ok && !r.reason().empty()) d << " (" << r.reason() << ")";
       }
     } else if (e.kind == "settling_time") {
-      const double t = settlingTime(run.run.apexes, settlingSignalFromName(e.signal), e.fraction);
-      out.passed = std::isfinite(t) && t <= e.below && t >= e.above;
-      d << "settling_time(" << e.signal << ", " << e.fraction
-        << ") = " << (std::isfinite(t) ? num(t) + " s" : std::string("not settled by the end of the run"))
-        << ", expected in [" << e.above << ", " << e.below << "] s";
+      out.passed = settlingExpectation(e, run, d);
     } else {
       // The reader admits only names from allMetricNames(); a metric of an
       // analysis the scenario did not ask for is NaN and fails.

@@ -106,6 +106,10 @@ bool StudyRun::endedNormally() const {
   return !simulated || run.outcome == Outcome::Completed || run.outcome == Outcome::TimeLimit;
 }
 
+bool settlesAgainstOwnFixedPoint(const Scenario& sc) {
+  return !sc.analysis.fixed_point.empty() || !sc.analysis.hold.empty();
+}
+
 Eigen::VectorXd nominalFixedPoint(const Scenario& sc) {
   const std::vector<double>& given = sc.analysis.fixed_point;
   if (!given.empty())
@@ -231,6 +235,7 @@ void simulateStep(const Scenario& sc, const StudyOptions& options, const std::st
   progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
   out.simulated = true;
   for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
+  out.settling = computeSettling(out.run, SettlingReference());
 }
 
 // The VPP estimate from the stance samples after vpp_skip_hops.
@@ -272,25 +277,48 @@ void stabilityStep(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& st
   if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
 }
 
+// Newton from the nominal start at the analysis accuracy; nullopt when it
+// does not converge.
+std::optional<Eigen::VectorXd> searchedFixedPoint(const Scenario& sc, Hopper& hopper,
+                                                  const Eigen::VectorXd& start) {
+  ApexMapSettings fs;
+  fs.accuracy = sc.analysis.accuracy;
+  const ApexMap fixed_point_map(hopper, fs);
+  const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
+                                             defaultJacobianSteps(static_cast<std::size_t>(start.size())),
+                                             newtonSettingsFor(fixed_point_map));
+  if (!fp.converged) return std::nullopt;
+  return fp.x;
+}
+
 // The fixed point the robustness search perturbs: the one the stability
-// analysis found; without one, searched the same way (Newton from the
-// nominal start, at the analysis accuracy) unless the scenario gives S* as
-// exact.
+// analysis found; without one, searched the same way unless the scenario
+// gives S* as exact.
 Eigen::VectorXd robustnessFixedPoint(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start,
                                      const StudyRun& out) {
-  Eigen::VectorXd fixed_point = start;
-  if (out.stability && out.stability->ok) {
-    fixed_point = out.stability->fixed_point;
-  } else if (sc.analysis.refine) {
-    ApexMapSettings fs;
-    fs.accuracy = sc.analysis.accuracy;
-    const ApexMap fixed_point_map(hopper, fs);
-    const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
-                                               defaultJacobianSteps(static_cast<std::size_t>(start.size())),
-                                               newtonSettingsFor(fixed_point_map));
-    if (fp.converged) fixed_point = fp.x;
-  }
-  return fixed_point;
+  if (out.stability && out.stability->ok) return out.stability->fixed_point;
+  if (!sc.analysis.refine) return start;
+  return searchedFixedPoint(sc, hopper, start).value_or(start);
+}
+
+// A running gait's settling times, against its own S*
+// (settlesAgainstOwnFixedPoint).
+void ownFixedPointSettling(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start, StudyRun& out) {
+  SettlingReference reference;
+  reference.own_fixed_point = true;
+  std::optional<Eigen::VectorXd> fixed_point = start;
+  if (out.stability)
+    fixed_point =
+        out.stability->ok ? std::optional<Eigen::VectorXd>(out.stability->fixed_point) : std::nullopt;
+  else if (sc.analysis.refine)
+    fixed_point = searchedFixedPoint(sc, hopper, start);
+  if (fixed_point)
+    reference.point = apexFromVector(*fixed_point, hopper.model().apexLayout());
+  else
+    reference.failure = "the gait's fixed point was not found" +
+                        (out.stability ? ": " + out.stability->failure : std::string());
+  out.settling = computeSettling(out.run, reference);
+  putSettlingMetrics(out.settling, out.metrics);
 }
 
 // The robustness search around fixed_point, with its progress: the unit is
@@ -344,6 +372,7 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   if (options.simulate) simulateStep(sc, options, name, hopper, out, stance);
   if (options.vpp_estimate && out.simulated) vppEstimateStep(sc, stance, out);
   if (options.stability) stabilityStep(sc, hopper, start, out);
+  if (out.simulated && settlesAgainstOwnFixedPoint(sc)) ownFixedPointSettling(sc, hopper, start, out);
   if (options.robustness)
     robustnessStep(sc, options, hopper, robustnessFixedPoint(sc, hopper, start, out), out);
   return out;

@@ -88,6 +88,7 @@ struct StudyRun {
   std::optional<StabilityResult> stability;
   std::optional<RobustnessResult> robustness;
   std::optional<VppEstimate> vpp_estimate;
+  Settling settling;  // of the simulation, against its reference (settlingReferenceOf)
   Metrics metrics;
 
   // The design step's failure outcome ("lqr_design_failed"), or the run's
@@ -99,6 +100,13 @@ struct StudyRun {
 };
 
 Eigen::VectorXd nominalFixedPoint(const Scenario& sc);
+// What a run's settling times are measured against (analysis/metrics.h): a
+// scenario that names its gait (<analysis fixed_point>, or a fixed-point
+// search that holds a component, a running gait chosen by its speed) is
+// measured against that gait's S*: the stability analysis' when it ran, else
+// the given point (refine="false") or the one searched from it; the
+// upright hop in place otherwise.
+bool settlesAgainstOwnFixedPoint(const Scenario& sc);
 RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory);
 RobustnessSettings robustnessSettingsOf(const Scenario& sc);
 

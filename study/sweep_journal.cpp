@@ -22,9 +22,12 @@
 
 namespace vppsim {
 namespace {
-// Bumped whenever the line format or the fingerprint's contents change, so
-// that an old journal is refused rather than misread.
-constexpr const char* kFormat = "vppsim-sweep-journal 1";
+// Bumped whenever the line format, the fingerprint's contents or the
+// meaning of a value change, so that an old journal is refused rather than
+// misread or mixed in. 2: the shortest number text, and settling times
+// absent at a fallen point and measured against a running gait's own fixed
+// point (analysis/metrics.h).
+constexpr const char* kFormat = "vppsim-sweep-journal 2";
 
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash = 14695981039346656037ull) {
   for (unsigned char c : bytes) {
@@ -40,11 +43,9 @@ std::string hex16(std::uint64_t v) {
   return buf;
 }
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// The result files' number text (scenario/text_rules.h): strtod reads it
+// back to the same double.
+std::string number(double v) { return formatNumber(v); }
 
 bool parseNumber(const std::string& text, double& v) {
   if (text.empty()) return false;

@@ -8,8 +8,9 @@
 // Why text lines with a checksum: a write cut short by the kill leaves a
 // torn last line, which the checksum (or the missing newline) exposes, so it
 // is dropped; every line before it was fsync'ed whole. Numbers are written
-// with %.17g, which strtod reads back to the same double, so a resumed map
-// writes the same sweep.csv bytes as an uninterrupted one.
+// as the result files write them (formatNumber: the shortest text that
+// strtod reads back to the same double), so a resumed map writes the same
+// sweep.csv bytes as an uninterrupted one.
 //
 // The journal is tied to its sweep by a fingerprint of everything that
 // decides the results (the scenario file's bytes, the --set overrides, the

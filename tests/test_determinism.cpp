@@ -86,7 +86,7 @@ TEST(Determinism, StabilityMapWithAFailedPointIsThreadIndependent) {
   EXPECT_EQ(one, sweepOnThreads(base, map, "2"));
   // Six damping ratios and the header; at 0.3 no fixed point is found.
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7) << one;
-  EXPECT_NE(one.find("0.29999999999999999,no_stability,,"), std::string::npos) << one;
+  EXPECT_NE(one.find("\n0.3,no_stability,,"), std::string::npos) << one;
 }
 
 // Run metrics over mu x initial trunk angle: points that fall or miss the

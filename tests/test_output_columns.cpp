@@ -26,7 +26,8 @@ TEST(OutputColumns, HeadersAreTheFilesHeaders) {
 
 TEST(OutputColumns, RowsUseTheResultNumberFormat) {
   ApexRecord a{3, 0.5, {1.125, 1.5, 0.25, -0.125}, 0.1, 1.0, 2.0};
-  EXPECT_EQ(csvRow(apexColumns(ModelType::Tslip), a), "3,0.5,1.125,1.5,0.25,-0.125,0.10000000000000001,1\n");
+  // 0.1 as 0.1: the shortest text that reads back to the same double.
+  EXPECT_EQ(csvRow(apexColumns(ModelType::Tslip), a), "3,0.5,1.125,1.5,0.25,-0.125,0.1,1\n");
   const EventRecord e{1.25, "touchdown", 2};
   EXPECT_EQ(csvRow(eventColumns(), e), "1.25,touchdown,2\n");
 }

@@ -6,7 +6,7 @@
 // text of a hand-made result, grid validation, gnuplot data and PNGs).
 //
 // Expectations are hand-computed (ETA = elapsed * (total - done) / done,
-// %.17g of decimal constants, CSV quoting) or closed forms evaluated
+// the shortest text of decimal constants, CSV quoting) or closed forms evaluated
 // independently of the code under test; no tolerance is needed except where
 // stated, because every compared value is an exact string or integer.
 #include <array>
@@ -281,13 +281,15 @@ SweepResult smallSweep() {
 }
 
 TEST(SweepOutput, CsvExactText) {
-  // 0.2 and 1.1 are not binary fractions: %.17g shows their nearest doubles.
+  // 0.2 and 1.1 are not binary fractions: the shortest text that reads back
+  // to their nearest doubles is "0.2" and "1.1" (%.17g wrote
+  // 0.20000000000000001 and 1.1000000000000001).
   EXPECT_EQ(sweepCsv(smallSweep()),
             "control/leg_placement/vbla@mu,initial/apex@trunk_angle,outcome,lambda_max,"
             "settling_time.vx,reason\n"
-            "0.20000000000000001,1.5,ok,0.5,1.25,\n"
-            "0.20000000000000001,2,fell,,,\"trunk angle 3.2 rad, below \"\"limit\"\"\"\n"
-            "0.25,1.5,ok,1.1000000000000001,nan,\n"
+            "0.2,1.5,ok,0.5,1.25,\n"
+            "0.2,2,fell,,,\"trunk angle 3.2 rad, below \"\"limit\"\"\"\n"
+            "0.25,1.5,ok,1.1,nan,\n"
             "0.25,2,no_touchdown,,,no touchdown within 2 s\n");
 }
 
@@ -434,7 +436,8 @@ TEST(SweepOutput, HeatMapsWithGridDataAndContour) {
   EXPECT_NEAR(y0, 0.065, 1e-15);  // halfway to r_vpp 0.05 and to 0.12
   EXPECT_NEAR(y1, 0.10, 1e-15);
   EXPECT_EQ(failure, 0);
-  EXPECT_EQ(grid[4 * 6 + 3].rfind("0.28000000000000003 0.12 NaN ", 0), 0u) << grid[4 * 6 + 3];
+  // 0.2 + 0.02 * 4 is the double nearest 0.28 (%.17g wrote 0.28000000000000003).
+  EXPECT_EQ(grid[4 * 6 + 3].rfind("0.28 0.12 NaN ", 0), 0u) << grid[4 * 6 + 3];
   EXPECT_EQ(grid[4 * 6 + 3].back(), '1') << grid[4 * 6 + 3];
 
   std::ifstream in(dir / "sweep_plots.gp");
@@ -535,7 +538,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   double x, y;
   ASSERT_EQ(std::sscanf(data[0].c_str(), "%lf %lf", &x, &y), 2);
   EXPECT_NEAR(x, -0.2 * 180 / kPi, 1e-13);  // one rounding apart at most
-  EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);       // %.17g reads back exactly
+  EXPECT_EQ(y, 2 + 10 * -0.2 * -0.2);       // the shortest text reads back exactly
 
   SweepResult three;
   three.axes = {{"a@x", {1}, {}, false, ""}, {"b@y", {2}, {}, false, ""}, {"c@z", {3}, {}, false, ""}};
