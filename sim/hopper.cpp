@@ -22,21 +22,22 @@ bool stateIsFinite(const SimTK::State& s) {
   return true;
 }
 
-// The outcome of a run whose control law threw LawFailure in state s:
-// non_finite when the state itself is no longer finite (the law only saw it
-// first), law_failure with the law's message otherwise.
-void endByLawFailure(RunResult& result, const SimTK::State& s, const std::string& message) {
-  result.outcome = stateIsFinite(s) ? Outcome::LawFailure : Outcome::NonFinite;
-  result.reason = message + " (near t = " + std::to_string(s.getTime()) + " s)";
-}
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // A number for a reason, as short as it prints ("1e-08").
 std::string shortNumber(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
 }
+
+// The outcome of a run whose control law threw LawFailure in state s:
+// non_finite when the state itself is no longer finite (the law only saw it
+// first), law_failure with the law's message otherwise.
+void endByLawFailure(RunResult& result, const SimTK::State& s, const std::string& message) {
+  result.outcome = stateIsFinite(s) ? Outcome::LawFailure : Outcome::NonFinite;
+  result.reason = message + " (near t = " + shortNumber(s.getTime()) + " s)";
+}
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
   const auto it = control.find(slot);
@@ -187,7 +188,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
       runWithSimbody(s, settings, report_apexes, result);
   }
   if (result.outcome == Outcome::TimeLimit)
-    result.reason = "max_time " + std::to_string(settings.max_time) + " s reached after " +
+    result.reason = "max_time " + shortNumber(settings.max_time) + " s reached after " +
                     std::to_string(log.hops_done) + " of " + std::to_string(settings.hops) + " hops, in " +
                     phaseName(model_->phase(s));
   if (result.reason.empty()) result.reason = log.reason;
@@ -274,19 +275,19 @@ void Hopper::outcomeOfStop(StepperStop stop, const SimTK::State& s, const RunSet
     case StepperStop::StepSizeTooSmall:
       result.outcome = Outcome::IntegratorFailure;
       result.reason = "step size fell below " + shortNumber(minStepSize(s.getTime())) +
-                      " s at t = " + std::to_string(s.getTime()) + " s";
+                      " s at t = " + shortNumber(s.getTime()) + " s";
       break;
     case StepperStop::TooManySteps:
       result.outcome = Outcome::IntegratorFailure;
       result.reason = "more than " + std::to_string(settings.max_steps_per_phase) +
                       " integration steps in the " + phaseName(model_->phase(s)) + " of hop " +
-                      std::to_string(log.hops_done + 1) + " (t = " + std::to_string(s.getTime()) +
+                      std::to_string(log.hops_done + 1) + " (t = " + shortNumber(s.getTime()) +
                       " s): the dynamics are too stiff for accuracy " + shortNumber(settings.accuracy) +
                       " (a very small mass or inertia?)";
       break;
     case StepperStop::NonFinite:
       result.outcome = Outcome::NonFinite;
-      result.reason = "the state became NaN or infinite near t = " + std::to_string(s.getTime()) + " s";
+      result.reason = "the state became NaN or infinite near t = " + shortNumber(s.getTime()) + " s";
       break;
   }
 }

@@ -48,7 +48,7 @@ TEST(FailureOutcomes, EachEndingHasItsOutcomeReasonAndExitStatus) {
       {"completed", scenario("", "", vppc, dead_beat, "vx=\"0\"", "hops=\"3\""), 0, "completed", ""},
       // 1 s of simulated time is two hops.
       {"time_limit", scenario("", "", vppc, dead_beat, "vx=\"1\"", "hops=\"20\" max_time=\"1\""), 0,
-       "time_limit", "max_time 1.000000 s reached after"},
+       "time_limit", "max_time 1 s reached after"},
       // No posture control and a tilted trunk: it falls over.
       {"fell", scenario("", "", "<none/>", "<none/>", "vx=\"0.5\" trunk_angle=\"100deg\"", "hops=\"20\""), 3,
        "fell", "the trunk turned horizontal"},
