@@ -41,6 +41,15 @@ bool compare(const Expectation& e, double v, std::ostringstream& d) {
   return v > e.value;
 }
 
+// Why the run has no value of metric when it is a settling time without
+// one ("starts at the reference"), else "".
+std::string settlingReason(const StudyRun& run, const std::string& metric) {
+  for (const auto& [signal, time] : run.settling.times)
+    if (!time.defined() && metric == std::string("settling_time.") + settlingSignalName(signal))
+      return time.reason;
+  return "";
+}
+
 // <settling_time>: a run without a settling time fails, with the reason.
 bool settlingExpectation(const Expectation& e, const StudyRun& run, std::ostringstream& d) {
   const SettlingTime t =
@@ -82,6 +91,8 @@ std::vector<ExpectationResult> evaluateExpectations(const Scenario& sc, const st
       // The reader admits only names from allMetricNames(); a metric of an
       // analysis the scenario did not ask for is NaN and fails.
       out.passed = compare(e, run.metrics.at(e.metric), d);
+      const std::string why = settlingReason(run, e.metric);
+      if (!why.empty()) d << " (no settling time: " << why << ")";
     }
     out.description = d.str();
     results.push_back(out);

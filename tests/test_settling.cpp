@@ -257,6 +257,7 @@ const char* const kHopInPlace = R"(<scenario name="in-place">
   <expect>
     <settling_time signal="vx" below="10"/>
     <settling_time signal="trunk_angle" below="100"/>
+    <less metric="settling_time.trunk_rate" than="10"/>
   </expect>
 </scenario>)";
 
@@ -270,11 +271,15 @@ TEST(SettlingOutputs, ASignalStartingAtTheReferenceFailsItsExpectation) {
   const std::vector<StudyRun> runs = runScenario(sc, studyOptionsOf(sc));
   ASSERT_EQ(runs.front().outcome(), "completed");
   const std::vector<ExpectationResult> ex = evaluateExpectations(sc, runs);
-  ASSERT_EQ(ex.size(), 2u);
+  ASSERT_EQ(ex.size(), 3u);
   EXPECT_FALSE(ex[0].passed);
   EXPECT_EQ(ex[0].description,
             "settling_time(vx, 0.05) none (starts at the reference) against the hop in place, expected in "
             "[0, 10] s");
+  // A bound on the metric itself fails too, and says why there is none.
+  EXPECT_FALSE(ex[2].passed);
+  EXPECT_EQ(ex[2].description,
+            "settling_time.trunk_rate = nan, expected < 10 (no settling time: starts at the reference)");
   const SettlingTime& angle = runs.front().settling.times[0].second;
   ASSERT_TRUE(angle.defined()) << angle.reason;
   EXPECT_TRUE(ex[1].passed) << ex[1].description;
