@@ -3,6 +3,7 @@
 // them, and analysis/metrics.h computes them (it includes this header).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,5 +43,14 @@ const std::vector<std::string>& vppEstimateMetricNames();
 // Run metrics followed by the analysis metrics: every name <expect> and
 // <sweep metrics> accept.
 const std::vector<std::string>& allMetricNames();
+
+// The magnitudes of the return map's eigenvalues at S*, sorted descending,
+// the neutral one left out when excluded (eig_abs_1 = lambda_max): asked for
+// in <sweep metrics> by the group name, one column each (eig_abs_1..n).
+inline constexpr const char* kEigenvalueMetricGroup = "eig_abs";
+// "eig_abs_1" ... "eig_abs_<n>".
+std::vector<std::string> eigenvalueMetricNames(std::size_t n);
+// k >= 1 for "eig_abs_<k>", 0 for any other name.
+std::size_t eigenvalueMetricIndex(const std::string& name);
 
 }  // namespace vppsim

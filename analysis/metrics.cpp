@@ -98,6 +98,21 @@ const std::vector<std::string>& allMetricNames() {
   return names;
 }
 
+std::vector<std::string> eigenvalueMetricNames(std::size_t n) {
+  std::vector<std::string> names;
+  for (std::size_t k = 1; k <= n; ++k)
+    names.push_back(std::string(kEigenvalueMetricGroup) + "_" + std::to_string(k));
+  return names;
+}
+
+std::size_t eigenvalueMetricIndex(const std::string& name) {
+  const std::string prefix = std::string(kEigenvalueMetricGroup) + "_";
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() || name.size() > prefix.size() + 3) return 0;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits[0] == '0') return 0;
+  return static_cast<std::size_t>(std::stoul(digits));
+}
+
 Metrics computeMetrics(const RunResult& r) {
   Metrics m;
   for (const auto& name : metricNames()) m[name] = kNaN;

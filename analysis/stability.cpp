@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 
 namespace vppsim {
@@ -172,6 +173,22 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
   if (settings.exclude_neutral && !r.eigen.values.empty()) excludeNeutral(r);
   r.ok = true;
   return r;
+}
+
+std::vector<double> sortedEigenvalueMagnitudes(const StabilityResult& r) {
+  std::vector<double> magnitudes;
+  if (!r.ok) return magnitudes;
+  bool neutral_left_out = !r.neutral_excluded;
+  for (const std::complex<double>& v : r.eigen.values) {
+    // The neutral eigenvalue once (a complex pair holds two equal |v|).
+    if (!neutral_left_out && v == r.neutral) {
+      neutral_left_out = true;
+      continue;
+    }
+    magnitudes.push_back(std::abs(v));
+  }
+  std::sort(magnitudes.begin(), magnitudes.end(), std::greater<double>());
+  return magnitudes;
 }
 
 }  // namespace vppsim

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -65,5 +66,9 @@ struct StabilityResult {
 
 StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
                                  const StabilitySettings& settings);
+
+// |lambda_j| of the analysed Jacobian, largest first, without the neutral
+// eigenvalue when it was excluded: the first is lambda_max. Empty unless ok.
+std::vector<double> sortedEigenvalueMagnitudes(const StabilityResult& result);
 
 }  // namespace vppsim

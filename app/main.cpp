@@ -4,6 +4,7 @@
 //   vppsim run FILE [--out DIR] [--set path@attr=value ...] [--no-plots] [--threads N] [--quiet]
 //   vppsim sweep FILE ...       the same, for a scenario with a <sweep>; resumes from
 //                               DIR/sweep.journal, and spreads over processes under mpirun
+//   vppsim run FILE --base      only the base point of a <sweep> scenario (and its variants)
 //   vppsim check FILE...        run scenarios and evaluate their <expect> elements
 //   vppsim validate FILE...     read and validate only
 //   vppsim list [--markdown]    every registered control law with its parameters, the model
@@ -113,9 +114,21 @@ int sweepRun(const Scenario& sc, const std::string& out_dir, bool plots, bool fo
   return 0;
 }
 
+// The base point of a sweep scenario (`run --base`): the file without its
+// <sweep>, and without the <expect>s, which name grid points; its variants
+// (a <compare>, or the laws of a law axis) stay, as a comparison.
+Scenario basePoint(Scenario sc) {
+  if (sc.sweep.parameters.empty())
+    throw ScenarioError(sc.file + ": has no <sweep>; --base runs the base point of a sweep scenario");
+  sc.sweep = SweepOptions{};
+  sc.expects.clear();
+  return sc;
+}
+
 int runCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
-               bool plots, bool force, const SweepRunOptions& opt) {
-  const Scenario sc = readScenarioFile(file, parseOverrides(sets));
+               bool plots, bool force, const SweepRunOptions& opt, bool base = false) {
+  Scenario sc = readScenarioFile(file, parseOverrides(sets));
+  if (base) sc = basePoint(std::move(sc));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   // A comparison writes variants/, which replaces the old one whole.
   const std::vector<std::string> folders_written =
@@ -249,6 +262,7 @@ struct Cli {
   unsigned threads = 0;
   bool quiet = false;
   bool animate_run = false;
+  bool base = false;
   std::vector<std::string> files;
   bool markdown = false;
   std::string animate_dir;
@@ -273,6 +287,8 @@ void addRunCommand(CLI::App& app, Cli& cli) {
   run->add_flag("--force", cli.force, "replace the results already in the output folder");
   run->add_option("--threads", cli.threads, "worker threads of a sweep; 0: every core");
   run->add_flag("--quiet", cli.quiet, "no progress output");
+  run->add_flag("--base", cli.base,
+                "of a scenario with a <sweep>: run only its base point (and its variants)");
   run->add_flag("--animate", cli.animate_run,
                 "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
   cli.run = run;
@@ -350,7 +366,7 @@ int dispatch(const Cli& cli) {
                         std::to_string(mpiLaunch().size) + ")");
   if (*cli.run) {
     const int status =
-        runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force, sweep_options);
+        runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force, sweep_options, cli.base);
     return cli.animate_run ? std::max(status, animateCommand(cli.out_dir, cli.animation)) : status;
   }
   if (*cli.sweep)

@@ -1,6 +1,7 @@
 #include "output/sweep_output.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include "output/output_files.h"
 #include "output/output_folder.h"
 #include "output/results.h"
+#include "analysis/metric_names.h"
 #include "bodies/units.h"
 
 namespace vppsim {
@@ -41,17 +43,23 @@ void validate(const SweepResult& r) {
     if (a.values.empty()) throw std::invalid_argument("sweep result: axis '" + a.path + "' has no values");
     count *= a.values.size();
   }
-  if (r.points.size() != count)
+  const std::size_t blocks = std::max<std::size_t>(1, r.variants.size());
+  if (r.points.size() != count * blocks)
     throw std::invalid_argument("sweep result: " + std::to_string(r.points.size()) +
-                                " points for a grid of " + std::to_string(count));
+                                " points for a grid of " + std::to_string(count) +
+                                (r.variants.empty() ? "" : " x " + std::to_string(blocks) + " variants"));
   for (std::size_t i = 0; i < r.points.size(); ++i) {
     const SweepPoint& p = r.points[i];
     const std::string where = "sweep result: point " + std::to_string(i);
+    const std::string variant = r.variants.empty() ? "" : r.variants[i / count];
+    if (p.variant != variant)
+      throw std::invalid_argument(where + " is of variant '" + p.variant + "', grid order needs '" + variant +
+                                  "'");
     if (p.values.size() != r.axes.size())
       throw std::invalid_argument(where + " has " + std::to_string(p.values.size()) + " values for " +
                                   std::to_string(r.axes.size()) + " axes");
     // Grid order, first axis slowest: the last axis is the fastest digit.
-    std::size_t rest = i;
+    std::size_t rest = i % count;
     for (std::size_t a = r.axes.size(); a-- > 0;) {
       const std::vector<double>& values = r.axes[a].values;
       const double expected = values[rest % values.size()];
@@ -78,7 +86,8 @@ double metricScale(const std::string& m) {
 }
 
 std::string metricTitle(const std::string& m) {
-  if (m == "lambda_max" || m == "hops" || m == "steps_per_hop") return m + " (-)";
+  if (m == "lambda_max" || m == "hops" || m == "steps_per_hop" || eigenvalueMetricIndex(m) > 0)
+    return m + " (-)";
   if (m == "dvx_max" || m == "final_apex.vx") return m + " (m/s)";
   if (m == "final_apex.y") return m + " (m)";
   if (isAngleMetric(m)) return m + " (deg)";
@@ -197,19 +206,36 @@ std::string rangeOf(const std::vector<std::pair<double, double>>& cells) {
 // point's cell hatched and its outcome named in the key, and for lambda_max
 // the |lambda_max| = 1 contour, the unit-circle boundary whatever the sign
 // of the dominant eigenvalue.
+// How a heat map is titled and coloured: a metric's own map, one variant's,
+// or the difference of two variants (a diverging palette, symmetric about 0).
+struct HeatStyle {
+  std::string title;
+  std::string cblabel;
+  bool diverging = false;
+  double range = 0;  // diverging: the colour bar spans [-range, range]
+};
+
+HeatStyle metricStyle(const std::string& m, const std::string& variant = "") {
+  return {metricTitle(m) + (variant.empty() ? "" : " of " + variant) + ", one cell per grid point",
+          metricTitle(m), false, 0};
+}
+
 std::string heatMapScript(const SweepResult& r, const std::string& m, const std::string& data,
-                          const std::string& png) {
+                          const std::string& png, const HeatStyle& style) {
   const std::vector<std::string> failures = failureOutcomes(r);
-  const bool contour = m == "lambda_max";
+  const bool contour = m == "lambda_max" && !style.diverging;
   std::ostringstream g;
   g << "reset\n"
        "set terminal pngcairo size 900,700 noenhanced font ',10'\n"
        "set output "
     << gpString(png) << "\nset xrange " << rangeOf(cellsOf(r.axes[0])) << "\nset yrange "
     << rangeOf(cellsOf(r.axes[1])) << "\nset xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel "
-    << gpString(axisLabel(r.axes[1])) << "\nset cblabel " << gpString(metricTitle(m)) << "\nset title "
-    << gpString(metricTitle(m) + ", one cell per grid point") << "\n"
+    << gpString(axisLabel(r.axes[1])) << "\nset cblabel " << gpString(style.cblabel) << "\nset title "
+    << gpString(style.title) << "\n"
     << "set style fill solid 1.0 noborder\nset tics out\n";
+  if (style.diverging)
+    g << "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\nset cbrange [" << num(-style.range)
+      << ":" << num(style.range) << "]\n";
   if (failures.empty() && !contour)
     g << "unset key\n";
   else
@@ -226,6 +252,39 @@ std::string heatMapScript(const SweepResult& r, const std::string& m, const std:
   if (contour)
     g << ", \\\n     $unit_circle using 1:2 with lines lw 2 lc rgb 'black' title "
       << gpString("|lambda_max| = 1");
+  g << "\n";
+  return g.str();
+}
+
+// A 1-axis sweep with variants: one line per variant, from the blocks of
+// its data file (gnuplot's index k), named in the key.
+std::string variantLineData(const SweepResult& r, const std::string& m) {
+  const SweepParameter& ax = r.axes[0];
+  std::ostringstream os;
+  for (std::size_t k = 0; k < r.variants.size(); ++k) {
+    if (k > 0) os << "\n\n";
+    for (std::size_t i = 0; i < ax.values.size(); ++i)
+      os << plotNum(axisShown(ax, ax.values[i])) << ' '
+         << plotNum(shown(r.points[k * ax.values.size() + i], m)) << '\n';
+  }
+  return os.str();
+}
+
+std::string variantLineScript(const SweepResult& r, const std::string& m, const std::string& data,
+                              const std::string& png) {
+  std::ostringstream g;
+  g << "reset\n"
+       "set terminal pngcairo size 900,600 noenhanced font ',10'\n"
+       "set output "
+    << gpString(png) << "\nset grid\nset key outside right top\n"
+    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(metricTitle(m))
+    << "\nset title " << gpString(metricTitle(m) + " per variant") << "\nplot ";
+  // Okabe-Ito: distinguishable for colour-blind readers.
+  static const char* const colours[] = {"#E69F00", "#56B4E9", "#009E73", "#0072B2",
+                                        "#D55E00", "#CC79A7", "#F0E442", "#000000"};
+  for (std::size_t k = 0; k < r.variants.size(); ++k)
+    g << (k ? ", \\\n     " : "") << gpString(data) << " index " << k << " using 1:2 with linespoints pt "
+      << 7 + k % 6 << " lw 2 lc rgb '" << colours[k % 8] << "' title " << gpString(r.variants[k]);
   g << "\n";
   return g.str();
 }
@@ -247,11 +306,14 @@ std::string lineScript(const SweepResult& r, const std::string& m, const std::st
 std::string sweepCsv(const SweepResult& r) {
   validate(r);
   std::ostringstream os;
+  const bool variants = !r.variants.empty();
+  if (variants) os << "variant,";
   for (const SweepParameter& a : r.axes) os << csvField(a.path) << ',';
   os << "outcome";
   for (const std::string& m : r.metrics) os << ',' << csvField(m);
   os << ",reason\n";
   for (const SweepPoint& p : r.points) {
+    if (variants) os << csvField(p.variant) << ',';
     for (double v : p.values) os << num(v) << ',';
     os << csvField(p.outcome);
     const bool ok = isOkOutcome(p.outcome);
@@ -265,6 +327,98 @@ void writeSweepCsv(const std::string& dir, const SweepResult& r) {
   const std::string text = sweepCsv(r);
   createFolder(dir);
   writeFileAtomically((std::filesystem::path(dir) / files::kSweep).string(), text);
+}
+
+// Variant k's points as a sweep of their own.
+SweepResult variantSlice(const SweepResult& r, std::size_t k) {
+  SweepResult slice = r;
+  slice.variants.clear();
+  const std::size_t n = r.points.size() / r.variants.size();
+  slice.points.assign(r.points.begin() + static_cast<std::ptrdiff_t>(k * n),
+                      r.points.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+  for (SweepPoint& p : slice.points) p.variant.clear();
+  return slice;
+}
+
+// Metric m of the second variant minus the first, point by point; a point
+// failed in either keeps that failure.
+SweepResult differenceSlice(const SweepResult& r, const std::string& m) {
+  const SweepResult a = variantSlice(r, 0), b = variantSlice(r, 1);
+  SweepResult d = a;
+  d.metrics = {m};
+  for (std::size_t i = 0; i < d.points.size(); ++i) {
+    SweepPoint& p = d.points[i];
+    if (isOkOutcome(p.outcome)) p.outcome = b.points[i].outcome;
+    p.metrics.clear();
+    if (isOkOutcome(p.outcome)) p.metrics[m] = b.points[i].metrics.at(m) - a.points[i].metrics.at(m);
+  }
+  return d;
+}
+
+// The file-name part of each variant: its name with characters other than
+// letters, digits, '-' and '_' as '_', or v1, v2, ... when two would be equal.
+std::vector<std::string> variantStems(const std::vector<std::string>& variants) {
+  std::vector<std::string> stems;
+  for (const std::string& v : variants) {
+    std::string s;
+    for (char c : v) s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+    stems.push_back(s);
+  }
+  std::vector<std::string> sorted = stems;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    for (std::size_t k = 0; k < stems.size(); ++k) stems[k] = "v" + std::to_string(k + 1);
+  return stems;
+}
+
+bool anyValue(const SweepResult& r, const std::string& m) {
+  for (const SweepPoint& p : r.points)
+    if (std::isfinite(shown(p, m))) return true;
+  return false;
+}
+
+// The plots of one metric, into script and outputs: one line per variant
+// (1 axis), or a heat map per variant and the difference of the first two
+// (2 axes). Returns what could not be drawn.
+std::string variantPlots(const std::filesystem::path& d, const SweepResult& r, const std::string& m,
+                         const std::string& stem, std::string& script, std::vector<std::string>& outputs) {
+  if (r.axes.size() == 1) {
+    const std::string data = "sweep_line_" + stem + ".dat", png = "sweep_" + stem + ".png";
+    writeFileAtomically((d / data).string(), variantLineData(r, m));
+    outputs.push_back(png);
+    script += variantLineScript(r, m, data, plotTemporary(png));
+    return "";
+  }
+  std::vector<std::pair<SweepResult, std::string>> maps;
+  std::vector<HeatStyle> styles;
+  const std::vector<std::string> stems = variantStems(r.variants);
+  for (std::size_t k = 0; k < r.variants.size(); ++k) {
+    maps.push_back({variantSlice(r, k), stems[k]});
+    styles.push_back(metricStyle(m, r.variants[k]));
+  }
+  if (r.variants.size() >= 2) {
+    maps.push_back({differenceSlice(r, m), "diff"});
+    const std::string which = r.variants[1] + " minus " + r.variants[0];
+    HeatStyle diff{metricTitle(m) + ": " + which + ", one cell per grid point",
+                   m + "(" + r.variants[1] + ") - " + m + "(" + r.variants[0] + ")", true, 0};
+    for (const SweepPoint& p : maps.back().first.points)
+      if (isOkOutcome(p.outcome)) diff.range = std::max(diff.range, std::fabs(shown(p, m)));
+    if (!(diff.range > 0)) diff.range = 1;
+    styles.push_back(diff);
+  }
+  std::string skipped;
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    if (!anyValue(maps[k].first, m)) {
+      skipped += (skipped.empty() ? "" : ", ") + m + " of " + maps[k].second;
+      continue;
+    }
+    const std::string data = "sweep_grid_" + stem + "_" + maps[k].second + ".dat";
+    const std::string png = "sweep_" + stem + "_" + maps[k].second + ".png";
+    writeFileAtomically((d / data).string(), gridData(maps[k].first, m));
+    outputs.push_back(png);
+    script += heatMapScript(maps[k].first, m, data, plotTemporary(png), styles[k]);
+  }
+  return skipped;
 }
 
 std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const std::string& shown_dir) {
@@ -285,19 +439,22 @@ std::string writeSweepPlots(const std::string& dir, const SweepResult& r, const 
   std::string skipped;
   for (std::size_t k = 0; k < r.metrics.size(); ++k) {
     const std::string& m = r.metrics[k];
-    bool any = false;
-    for (const SweepPoint& p : r.points) any = any || std::isfinite(shown(p, m));
     // gnuplot stops the whole script at a plot with no defined point.
-    if (!any) {
+    if (!anyValue(r, m)) {
       skipped += (skipped.empty() ? "" : ", ") + m;
+      continue;
+    }
+    if (!r.variants.empty()) {
+      const std::string missing = variantPlots(d, r, m, stems[k], script, outputs);
+      if (!missing.empty()) skipped += (skipped.empty() ? "" : ", ") + missing;
       continue;
     }
     const std::string data = (heat ? "sweep_grid_" : "sweep_line_") + stems[k] + ".dat";
     const std::string png = "sweep_" + stems[k] + ".png";
     writeFileAtomically((d / data).string(), heat ? gridData(r, m) : lineData(r, m));
     outputs.push_back(png);
-    script +=
-        heat ? heatMapScript(r, m, data, plotTemporary(png)) : lineScript(r, m, data, plotTemporary(png));
+    script += heat ? heatMapScript(r, m, data, plotTemporary(png), metricStyle(m))
+                   : lineScript(r, m, data, plotTemporary(png));
   }
   const std::string note = skipped.empty() ? "" : "no plot for " + skipped + ": no point has a value";
   if (script.empty()) return note;

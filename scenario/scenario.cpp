@@ -281,6 +281,14 @@ std::optional<double> sweepValue(const std::string& text) {
   return *v * scale;
 }
 
+// A sweep path with "*" for the law of a law axis ("control/hip_torque/*@r_vpp")
+// as the path into `law`; any other path as it is.
+std::string withLaw(const std::string& path, const std::string& law) {
+  const std::size_t star = path.find("/*@");
+  if (star == std::string::npos) return path;
+  return path.substr(0, star + 1) + law + path.substr(star + 2);
+}
+
 struct Values {
   ParamValues numbers;
   std::map<std::string, std::string> texts;
@@ -324,12 +332,20 @@ class Reader {
     s.output = output(find(c, "output"));
     s.analysis = analysis(find(c, "analysis"), s.model.type);
     std::vector<std::string> variant_names;
-    if (const XMLElement* compare = find(c, "compare")) {
-      if (find(c, "sweep"))
-        failElem(root, "has both <compare> and <sweep>; a scenario is a comparison or a map", compare);
+    if (const XMLElement* compare = find(c, "compare"))
       for (const XMLElement* v : variants(compare)) variant_names.push_back(v->Attribute("name"));
+    if (const XMLElement* sw = find(c, "sweep")) {
+      s.sweep = sweep(sw, s.model.type, s.analysis);
+      // One variant dimension: the <compare>'s variants or the law axis.
+      if (s.sweep.law_slot && !variant_names.empty())
+        failElem(sw,
+                 "has a law axis, and the scenario a <compare>: a sweep crosses its grid with one of them",
+                 find(c, "compare"));
+      if (s.sweep.law_slot)
+        variant_names = s.sweep.variants;
+      else
+        s.sweep.variants = variant_names;
     }
-    if (const XMLElement* sw = find(c, "sweep")) s.sweep = sweep(sw);
     s.expects = expects(find(c, "expect"), variant_names, s.sweep);
     return s;
   }
@@ -385,40 +401,124 @@ class Reader {
   }
 
   // A <sweep>'s attributes and parameters; the grid points are read later.
-  SweepOptions sweep(const XMLElement* e) const {
+  SweepOptions sweep(const XMLElement* e, ModelType type, const AnalysisOptions& analysis) const {
     checkAttributes(e, {"metrics", "threads"});
     checkNoText(e);
     SweepOptions o;
     o.threads = static_cast<unsigned>(number(e, sweepSpecs()[0]).value_or(0.0));
-    const std::string metrics = text(e, {"metrics", true, "", {}});
-    for (const std::string& m : words(metrics)) {
-      bool known = false;
-      for (const auto& name : allMetricNames()) known = known || name == m;
-      if (!known)
-        failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
-      o.metrics.push_back(m);
-    }
-    if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
+    o.metrics = sweepMetrics(e, type, analysis);
     std::set<std::string> paths;
+    std::vector<const XMLElement*> numeric;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
       if (std::strcmp(p->Name(), "parameter") != 0)
         failElem(e, "unknown element <" + quotedForMessage(p->Name()) + ">; allowed: parameter", p);
+      if (p->Attribute("slot")) {
+        lawAxis(p, type, o);
+        continue;
+      }
       o.parameters.push_back(sweepParameter(p));
+      numeric.push_back(p);
       if (!paths.insert(o.parameters.back().path).second) failAttr(p, "path", "this path is already swept");
     }
-    if (o.parameters.empty()) failElem(e, "needs at least one <parameter>");
+    if (o.parameters.empty())
+      failElem(e, std::string("needs at least one <parameter> with a path") +
+                      (o.law_slot ? " besides the law axis" : ""));
+    for (std::size_t a = 0; a < numeric.size(); ++a) checkLawPath(numeric[a], o.parameters[a].path, o);
     return o;
   }
 
+  // metrics="...": known names, and the group eig_abs as eig_abs_1..n, n the
+  // apex map's dimension without the neutral eigenvalue when it is excluded
+  // (so that eig_abs_1 is lambda_max).
+  std::vector<std::string> sweepMetrics(const XMLElement* e, ModelType type,
+                                        const AnalysisOptions& analysis) const {
+    std::vector<std::string> list;
+    const std::string metrics = text(e, {"metrics", true, "", {}});
+    for (const std::string& m : words(metrics)) {
+      if (m == kEigenvalueMetricGroup) {
+        const std::size_t n = apexLayoutOf(type).size() - (analysis.exclude_neutral ? 1 : 0);
+        for (const std::string& name : eigenvalueMetricNames(n)) list.push_back(name);
+        continue;
+      }
+      bool known = false;
+      for (const auto& name : allMetricNames()) known = known || name == m;
+      if (!known)
+        failAttr(e, "metrics",
+                 "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()) + ", " +
+                     kEigenvalueMetricGroup + " (eig_abs_1..n)");
+      list.push_back(m);
+    }
+    if (list.empty()) failAttr(e, "metrics", "empty; name at least one metric");
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k)
+        if (list[k] == list[i]) failAttr(e, "metrics", inQuotes(list[i]) + " is named twice");
+    return list;
+  }
+
+  // <parameter slot="..." laws="..."/>: the laws of a slot as the sweep's
+  // variant dimension; each law must be registered for the slot, and the
+  // model's checks apply when each variant is read.
+  void lawAxis(const XMLElement* p, ModelType type, SweepOptions& o) const {
+    checkAttributes(p, {"slot", "laws"});
+    children(p, {});
+    if (o.law_slot) failElem(p, "a second law axis; a sweep has at most one");
+    const std::string name = text(p, {"slot", true, "", {}});
+    const std::optional<Slot> slot = slotFromName(name);
+    std::vector<std::string> slots;
+    for (Slot s : allSlots()) slots.push_back(slotName(s));
+    if (!slot) failAttr(p, "slot", "unknown slot " + inQuotes(name) + "; slots: " + join(slots));
+    if (*slot == Slot::FlightHip && type == ModelType::Tslip)
+      failAttr(p, "slot", "flight_hip applies to <model type=\"xtslip\">");
+    for (const std::string& law : words(text(p, {"laws", true, "", {}}))) {
+      if (!findLaw(*slot, law))
+        failAttr(p, "laws", "unknown " + name + " law " + inQuotes(law) + "; registered: " + lawNames(*slot));
+      if (std::find(o.variants.begin(), o.variants.end(), law) != o.variants.end())
+        failAttr(p, "laws", inQuotes(law) + " is named twice");
+      o.variants.push_back(law);
+    }
+    if (o.variants.empty()) failAttr(p, "laws", "empty; name at least one law");
+    o.law_slot = slot;
+  }
+
+  // A path into the law axis's slot must be control/<slot>/*@attr, the
+  // attribute of whichever law the point has, declared by every law of the
+  // axis; "*" needs that law axis.
+  void checkLawPath(const XMLElement* p, const std::string& path, const SweepOptions& o) const {
+    const bool wildcard = path.find("/*@") != std::string::npos;
+    const std::string into = o.law_slot ? "control/" + std::string(slotName(*o.law_slot)) + "/" : "";
+    if (!o.law_slot || path.rfind(into, 0) != 0) {
+      if (wildcard)
+        failAttr(p, "path",
+                 "\"*\" stands for the law of a law axis; it needs <parameter slot=\"...\" laws=\"...\"/> "
+                 "for that slot in this <sweep>");
+      return;
+    }
+    if (!wildcard || path.find('@') != into.size() + 1)
+      failAttr(p, "path",
+               "the law axis sets this slot's law; write " + into +
+                   "*@attribute for a parameter of "
+                   "whichever law a point has");
+    const std::string attribute = path.substr(path.find('@') + 1);
+    for (const std::string& law : o.variants) {
+      bool declared = false;
+      for (const ParamSpec& spec : findLaw(*o.law_slot, law)->params)
+        declared = declared || spec.name == attribute;
+      if (!declared)
+        failAttr(p, "path", "<" + law + "> of the law axis has no attribute " + inQuotes(attribute));
+    }
+  }
+
   // One grid point's overrides, named after the <parameter> in messages.
+  // law: the point's law of the law axis, for the paths "control/<slot>/*@attr".
   std::vector<Override> pointOverrides(const XMLElement* sweep_element, const SweepOptions& o,
-                                       const std::vector<std::size_t>& index) const {
+                                       const std::vector<std::size_t>& index, const std::string& law) const {
     std::vector<Override> list;
     const XMLElement* p = sweep_element->FirstChildElement("parameter");
     for (std::size_t a = 0; a < o.parameters.size(); ++a, p = p->NextSiblingElement("parameter")) {
+      while (p->Attribute("slot")) p = p->NextSiblingElement("parameter");
       const SweepParameter& axis = o.parameters[a];
       const std::string& value = axis.texts[index[a]];
-      Override ov = parseOverride(axis.path + "=" + value);
+      Override ov = parseOverride(withLaw(axis.path, law) + "=" + value);
       ov.origin =
           where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
       list.push_back(ov);
@@ -500,6 +600,35 @@ class Reader {
     for (const XMLNode* c = src->FirstChild(); c; c = c->NextSibling())
       copy->InsertEndChild(adopt(base, c, doc));
     return copy;
+  }
+
+  // Puts `law` into the slot of the document `root`: the slot's law element
+  // renamed, keeping the attributes the new law declares (so r_vpp and gamma
+  // carry over between hip-torque laws), the others dropped; defaults for
+  // what it does not give. A new element when the slot has no law.
+  void putLaw(XMLElement* root, Slot slot, const std::string& law) {
+    XMLElement* control = root->FirstChildElement("control");
+    if (!control) control = root->InsertEndChild(root->GetDocument()->NewElement("control"))->ToElement();
+    XMLElement* holder = control->FirstChildElement(slotName(slot));
+    if (!holder)
+      holder = control->InsertEndChild(root->GetDocument()->NewElement(slotName(slot)))->ToElement();
+    XMLElement* element = holder->FirstChildElement();
+    if (!element) {
+      holder->InsertEndChild(root->GetDocument()->NewElement(law.c_str()));
+      return;
+    }
+    element->SetName(law.c_str());
+    const std::vector<ParamSpec>& declared = findLaw(slot, law)->params;
+    std::vector<std::string> dropped;
+    for (const auto* a = element->FirstAttribute(); a; a = a->Next()) {
+      bool known = false;
+      for (const ParamSpec& spec : declared) known = known || spec.name == a->Name();
+      if (!known) dropped.push_back(a->Name());
+    }
+    for (const std::string& name : dropped) {
+      element->DeleteAttribute(name.c_str());
+      set_by_.erase({element, name});
+    }
   }
 
   // Deletes a node of this reader's document, and the records of it.
@@ -1017,6 +1146,14 @@ class Reader {
                    (x.variant.empty() ? std::string("required in a comparison")
                                       : "unknown variant " + inQuotes(x.variant)) +
                        "; variants: " + join(variant_names));
+        // A sweep's points are in blocks of one variant each.
+        if (x.at_point >= 0 && !sweep_options.parameters.empty()) {
+          std::size_t grid = 1;
+          for (const SweepParameter& a : sweep_options.parameters) grid *= a.values.size();
+          const std::size_t v =
+              std::find(variant_names.begin(), variant_names.end(), x.variant) - variant_names.begin();
+          x.at_point += static_cast<int>(v * grid);
+        }
       }
       list.push_back(x);
     }
@@ -1109,7 +1246,8 @@ class Reader {
     SweepParameter p;
     p.path = text(e, {"path", true, "", {}});
     try {
-      parseOverride(p.path + "=0");
+      // "*" for the law of a law axis (checkLawPath) is checked as a name.
+      parseOverride(withLaw(p.path, "law") + "=0");
     } catch (const ScenarioError&) {
       failAttr(e, "path",
                "got " + inQuotes(p.path) + "; expected path@attribute as for --set, e.g. " +
@@ -1298,11 +1436,15 @@ std::optional<ParamSpec> declarationAt(const std::string& path, ModelType type) 
 namespace {
 // "<vppc> r_vpp [m]": the attribute's element (the last of the path), its
 // name and the unit its values are plotted in.
-std::string axisLabelOf(const SweepParameter& p, ModelType type) {
-  const std::optional<ParamSpec> spec = declarationAt(p.path, type);
+// A path into the law of a law axis ("*") is declared by its first law and
+// labelled "<hip_torque/*> r_vpp [m]".
+std::string axisLabelOf(const SweepParameter& p, ModelType type, const std::string& first_law) {
+  const std::optional<ParamSpec> spec = declarationAt(withLaw(p.path, first_law), type);
   if (!spec) return p.path;
   const std::string element = p.path.substr(0, p.path.find('@'));
-  const std::size_t slash = element.rfind('/');
+  std::size_t slash = element.rfind('/');
+  if (element.size() > 2 && element.compare(element.size() - 2, 2, "/*") == 0)
+    slash = element.rfind('/', element.size() - 3);
   std::string label =
       "<" + (slash == std::string::npos ? element : element.substr(slash + 1)) + "> " + spec->name;
   std::string unit = unitSymbol(spec->unit);
@@ -1430,11 +1572,11 @@ void checkRawText(const std::string& xml, const std::string& name) {
 // The scenario of one <variant>: a copy of the base document (with the
 // command-line overrides applied) with the variant's <control> slots in
 // place of the base's and its <set>s applied after the overrides.
-Scenario readVariant(const Reader& base, const XMLElement* root, const XMLElement* variant,
-                     const std::string& name) {
-  XMLDocument doc;
-  Reader reader(name);
-  XMLElement* copy = reader.adoptBase(base, root, doc);
+// Puts a <variant>'s <control> slots into copy (a document of reader) in
+// place of the base's; returns its <set>s, to apply after the overrides.
+std::vector<Override> applyVariant(Reader& reader, const Reader& base, const XMLElement* variant,
+                                   XMLElement* copy) {
+  XMLDocument& doc = *copy->GetDocument();
   std::vector<Override> sets;
   std::vector<const XMLElement*> slots;
   for (const XMLElement* c = variant->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -1452,19 +1594,65 @@ Scenario readVariant(const Reader& base, const XMLElement* root, const XMLElemen
     if (XMLElement* old = control->FirstChildElement(slot->Name())) reader.remove(old);
     control->InsertEndChild(reader.adopt(base, slot, doc));
   }
+  return sets;
+}
+
+// The <variant> elements of the document's <compare>, in order.
+std::vector<const XMLElement*> variantElements(const XMLElement* root) {
+  std::vector<const XMLElement*> list;
+  if (const XMLElement* compare = root->FirstChildElement("compare"))
+    for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
+      list.push_back(v);
+  return list;
+}
+
+// The scenario of variant k of the sweep's variant dimension (k < 0: the
+// base), with `after` applied last: a <variant>'s slots and its <set>s, or
+// the law axis's law k put into its slot (Reader::putLaw).
+Scenario readVariantOf(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
+                       const std::vector<Override>& after, const std::string& name) {
+  XMLDocument doc;
+  Reader reader(name);
+  XMLElement* copy = reader.adoptBase(base, root, doc);
+  std::vector<Override> sets;
+  if (k >= 0 && sweep.law_slot)
+    reader.putLaw(copy, *sweep.law_slot, sweep.variants[static_cast<std::size_t>(k)]);
+  else if (k >= 0)
+    sets = applyVariant(reader, base, variantElements(root)[static_cast<std::size_t>(k)], copy);
+  sets.insert(sets.end(), after.begin(), after.end());
   reader.applyOverrides(copy, sets);
   return reader.read(copy);
 }
 
-// The scenario at one grid point of the <sweep>: a copy of the base
-// document with the point's values applied after the overrides.
-Scenario readSweepPoint(const Reader& base, const XMLElement* root, const SweepOptions& sweep,
+// The scenario at one grid point of the <sweep> in variant k (k < 0: none):
+// the variant's document with the point's values applied last.
+Scenario readSweepPoint(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
                         const std::vector<std::size_t>& index, const std::string& name) {
-  XMLDocument doc;
-  Reader reader(name);
-  XMLElement* copy = reader.adoptBase(base, root, doc);
-  reader.applyOverrides(copy, base.pointOverrides(root->FirstChildElement("sweep"), sweep, index));
-  return reader.read(copy);
+  const std::string law = k >= 0 && sweep.law_slot ? sweep.variants[static_cast<std::size_t>(k)] : "";
+  return readVariantOf(base, root, sweep, k,
+                       base.pointOverrides(root->FirstChildElement("sweep"), sweep, index, law), name);
+}
+
+// Every grid point of the sweep, variant slowest (docs/conventions.md).
+void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions& sweep, std::size_t total,
+                     const std::string& name) {
+  const int variants = static_cast<int>(sweep.variants.size());
+  for (int v = variants > 0 ? 0 : -1; v < std::max(variants, 0); ++v) {
+    std::vector<std::size_t> index(sweep.parameters.size(), 0);
+    for (std::size_t k = 0; k < total; ++k) {
+      std::size_t rest = k;
+      for (std::size_t a = sweep.parameters.size(); a-- > 0;) {
+        index[a] = rest % sweep.parameters[a].values.size();
+        rest /= sweep.parameters[a].values.size();
+      }
+      SweepGridPoint point;
+      for (std::size_t a = 0; a < index.size(); ++a)
+        point.values.push_back(sweep.parameters[a].values[index[a]]);
+      point.variant = v >= 0 ? sweep.variants[static_cast<std::size_t>(v)] : "";
+      point.scenario = readSweepPoint(reader, root, sweep, v, index, name);
+      sweep.points.push_back(std::move(point));
+    }
+  }
 }
 }  // namespace
 
@@ -1478,16 +1666,27 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   Reader reader(name_for_messages);
   reader.applyOverrides(root, overrides);
   Scenario scenario = reader.read(root);
-  if (const XMLElement* compare = root->FirstChildElement("compare"))
-    for (const XMLElement* v = compare->FirstChildElement("variant"); v; v = v->NextSiblingElement("variant"))
-      scenario.variants.push_back({v->Attribute("name"), readVariant(reader, root, v, name_for_messages)});
   SweepOptions& sweep = scenario.sweep;
+  // The variants of a <compare>, or of a law axis: `run --base` compares them.
+  if (sweep.law_slot)
+    for (std::size_t k = 0; k < sweep.variants.size(); ++k)
+      scenario.variants.push_back({sweep.variants[k], readVariantOf(reader, root, sweep, static_cast<int>(k),
+                                                                    {}, name_for_messages)});
+  const std::vector<const XMLElement*> variant_elements = variantElements(root);
+  for (std::size_t k = 0; k < variant_elements.size(); ++k)
+    scenario.variants.push_back(
+        {variant_elements[k]->Attribute("name"),
+         readVariantOf(reader, root, sweep, static_cast<int>(k), {}, name_for_messages)});
   if (!sweep.parameters.empty()) {
     // Each grid point is a whole scenario, read and kept before anything
     // runs; the count is checked before each multiplication, so that it
     // cannot overflow.
     std::size_t total = 1;
     std::string shape;
+    if (!sweep.variants.empty()) {
+      shape = std::to_string(sweep.variants.size()) + " variants";
+      total = sweep.variants.size();
+    }
     for (const SweepParameter& p : sweep.parameters) {
       shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
       if (total > kMaxSweepPoints / p.values.size())
@@ -1500,20 +1699,10 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
                           std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
                           ": <sweep> grid of " + shape + " points: more than " +
                           std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
-    for (SweepParameter& p : sweep.parameters) p.label = axisLabelOf(p, scenario.model.type);
-    std::vector<std::size_t> index(sweep.parameters.size(), 0);
-    for (std::size_t k = 0; k < total; ++k) {
-      std::size_t rest = k;
-      for (std::size_t a = sweep.parameters.size(); a-- > 0;) {
-        index[a] = rest % sweep.parameters[a].values.size();
-        rest /= sweep.parameters[a].values.size();
-      }
-      SweepGridPoint point;
-      for (std::size_t a = 0; a < index.size(); ++a)
-        point.values.push_back(sweep.parameters[a].values[index[a]]);
-      point.scenario = readSweepPoint(reader, root, sweep, index, name_for_messages);
-      sweep.points.push_back(std::move(point));
-    }
+    for (SweepParameter& p : sweep.parameters)
+      p.label = axisLabelOf(p, scenario.model.type, sweep.variants.empty() ? "" : sweep.variants.front());
+    readSweepPoints(reader, root, sweep, total / std::max<std::size_t>(1, sweep.variants.size()),
+                    name_for_messages);
   }
   return scenario;
 }

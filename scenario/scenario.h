@@ -38,8 +38,8 @@ struct Expectation {
   std::string variant;  // <compare>: the variant it checks
   // <sweep>: the grid point it checks (index into sweep.points), or every
   // point when at_all.
-  std::string at;  // as written: "all" or "path@attr=value ..."
-  int at_point = -1;
+  std::string at;     // as written: "all" or "path@attr=value ..."
+  int at_point = -1;  // with variants: into the points of its variant
   bool at_all = false;
   std::string metric;      // metric name (near / less / greater)
   std::string outcome;     // expected outcome name (outcome)
@@ -76,7 +76,9 @@ struct SweepGridPoint;
 
 // <sweep>: one axis per <parameter>.
 struct SweepParameter {
-  std::string path;            // "control/leg_placement/vbla@mu"
+  // "control/leg_placement/vbla@mu"; "control/hip_torque/*@r_vpp" in a sweep
+  // with a law axis on that slot: the attribute of whichever law the point has.
+  std::string path;
   std::vector<double> values;  // SI
   // Each value as the grid point's reader sees it: a word of values= as
   // written ("10deg"), so that the attribute's own unit rules apply to it;
@@ -109,10 +111,19 @@ constexpr std::size_t kMaxScenarioBytes = 16u << 20;
 constexpr std::size_t kMaxAttributesPerElement = 64;
 
 struct SweepOptions {
-  std::vector<SweepParameter> parameters;  // empty: no sweep
+  std::vector<SweepParameter> parameters;  // the numeric axes; empty: no sweep
+  // The metrics as columns: a group name of metrics= expanded (eig_abs:
+  // eig_abs_1..n, n the apex map's dimension, analysis/metric_names.h).
   std::vector<std::string> metrics;
-  unsigned threads = 0;                // 0: every core
-  std::vector<SweepGridPoint> points;  // grid order, first parameter slowest
+  unsigned threads = 0;  // 0: every core
+  // The variant dimension, crossed with the grid: the <compare>'s variant
+  // names, or the laws of the law axis (<parameter slot=".." laws=".."/>);
+  // empty: none. The variant is the slowest index of points.
+  std::vector<std::string> variants;
+  std::optional<Slot> law_slot;        // the law axis's slot, when there is one
+  std::vector<SweepGridPoint> points;  // variant slowest, then the first parameter
+  // Points per variant: the product of the numeric axes' sizes.
+  std::size_t gridSize() const { return variants.empty() ? points.size() : points.size() / variants.size(); }
 };
 
 struct Scenario {
@@ -141,6 +152,7 @@ struct Variant {
 // with them (validated like any scenario before anything is simulated).
 struct SweepGridPoint {
   std::vector<double> values;
+  std::string variant;  // its variant's name ("" without a variant dimension)
   Scenario scenario;
 };
 

@@ -76,11 +76,14 @@ std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc, con
   for (const Expectation& e : sc.expects) {
     ExpectationResult out;
     std::ostringstream d;
+    if (!e.variant.empty()) d << "[" << e.variant << "] ";
     if (e.at_all) {
       out.passed = true;
-      std::size_t bad = 0;
+      std::size_t bad = 0, checked = 0;
       std::ostringstream first;
       for (const SweepPoint& p : sweep.points) {
+        if (p.variant != e.variant) continue;  // a sweep with variants: only the expectation's
+        ++checked;
         std::ostringstream one;
         const bool ok = compare(e, p.metrics.count(e.metric) ? p.metrics.at(e.metric) : std::nan(""), one);
         if (!ok && bad++ == 0) {
@@ -90,7 +93,7 @@ std::vector<ExpectationResult> evaluateSweepExpectations(const Scenario& sc, con
         }
         out.passed = out.passed && ok;
       }
-      d << e.metric << " at all " << sweep.points.size() << " grid points: "
+      d << e.metric << " at all " << checked << " grid points: "
         << (bad ? std::to_string(bad) + " fail, first: " + first.str() : std::string("all pass"));
     } else if (e.at_point < 0) {
       out.passed = false;

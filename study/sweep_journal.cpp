@@ -176,6 +176,8 @@ std::string recordProblem(const JournalRecord& r) {
   for (const std::string& o : outcomes) known = known || o == p.outcome;
   if (!known) return "unknown outcome \"" + quotedForMessage(p.outcome) + "\"";
   if (const std::string problem = freeTextProblem(p.reason); !problem.empty()) return "reason: " + problem;
+  if (!p.variant.empty())
+    if (const std::string problem = nameProblem(p.variant); !problem.empty()) return "variant: " + problem;
   for (double v : p.values)
     if (!std::isfinite(v)) return "a parameter value is not finite";
   if (!isOkOutcome(p.outcome)) {
@@ -219,6 +221,12 @@ std::string sweepFingerprint(const Scenario& sc, const std::vector<std::string>&
     add(std::to_string(p.values.size()));
     for (double v : p.values) add(number(v));
   }
+  // Only with variants, so that a sweep without them keeps its fingerprint
+  // (and resumes its journal) as before.
+  if (!sc.sweep.variants.empty()) {
+    add("variants " + std::to_string(sc.sweep.variants.size()));
+    for (const std::string& v : sc.sweep.variants) add(v);
+  }
   return hex16(hash);
 }
 
@@ -228,8 +236,11 @@ std::string journalLine(const JournalRecord& r) {
   std::string metrics;
   for (const auto& [name, v] : r.point.metrics)
     metrics += (metrics.empty() ? "" : ",") + name + "=" + number(v);
-  return sealed(std::to_string(r.index) + '\t' + values + '\t' + r.point.outcome + '\t' + metrics + '\t' +
-                escape(r.point.reason));
+  // The variant, when there is one, after the index: the key of a job is
+  // (variant, point); a line without it is one of a sweep without variants.
+  const std::string variant = r.point.variant.empty() ? "" : escape(r.point.variant) + '\t';
+  return sealed(std::to_string(r.index) + '\t' + variant + values + '\t' + r.point.outcome + '\t' + metrics +
+                '\t' + escape(r.point.reason));
 }
 
 bool parseJournalLine(const std::string& line_in, JournalRecord& r) {
@@ -237,13 +248,19 @@ bool parseJournalLine(const std::string& line_in, JournalRecord& r) {
   if (!line.empty() && line.back() == '\n') line.pop_back();
   std::string text;
   if (!unseal(line, text)) return false;
-  const std::vector<std::string> fields = split(text, '\t');
+  std::vector<std::string> fields = split(text, '\t');
+  std::string variant;
+  if (fields.size() == 6) {
+    if (fields[1].empty() || !unescape(fields[1], variant)) return false;
+    fields.erase(fields.begin() + 1);
+  }
   if (fields.size() != 5) return false;
   const std::string& index = fields[0];
   if (index.empty() || index.size() > 18 || index.find_first_not_of("0123456789") != std::string::npos)
     return false;
   JournalRecord parsed;
   parsed.index = std::stoull(index);
+  parsed.point.variant = variant;
   for (const std::string& v : split(fields[1], ',')) {
     double value;
     if (!parseNumber(v, value)) return false;

@@ -29,19 +29,23 @@ namespace vppsim {
 
 // 16 lowercase hex digits: FNV-1a (64 bit) of the journal format version,
 // the bytes of scenario.file, each override as written, in order, the
-// metric names and every axis (path and values). Throws std::invalid_argument
+// metric names, every axis (path and values) and, when there are some, the
+// variant names. Throws std::invalid_argument
 // when the scenario was not read from a file, ScenarioError when the file
 // cannot be read.
 std::string sweepFingerprint(const Scenario& scenario, const std::vector<std::string>& overrides);
 
 // One finished grid point as it is journaled and sent between MPI ranks.
 struct JournalRecord {
-  std::size_t index = 0;  // grid index, first axis slowest
+  std::size_t index = 0;  // index into the sweep's points: variant slowest, then the first axis
   SweepPoint point;
 };
 
 // The line of a record, '\n' included:
 //   index TAB values TAB outcome TAB metrics TAB reason TAB checksum
+// and, in a sweep with variants (<compare> or a law axis), the point's
+// variant after the index (escaped as the reason):
+//   index TAB variant TAB values TAB outcome TAB metrics TAB reason TAB checksum
 // values "v1,v2" and metrics "name=v,name=v" in %.17g ("nan", "inf" for
 // those), metrics empty for a failed point; the reason with backslash,
 // tab, CR and LF escaped as \\ \t \r \n; the checksum is FNV-1a 64 of

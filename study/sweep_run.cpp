@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "analysis/metric_names.h"
 #include "study/outcomes.h"
 #include "study/parallel.h"
 #include "study/study.h"
@@ -33,8 +35,10 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
   options.trajectory = options.vpp_estimate;
   options.simulate = options.vpp_estimate || anyOf(metrics, metricNames());
   options.stability = anyOf(metrics, stabilityMetricNames());
+  for (const std::string& m : metrics) options.stability = options.stability || eigenvalueMetricIndex(m) > 0;
   options.robustness = anyOf(metrics, robustnessMetricNames());
   SweepPoint point;
+  point.variant = grid.variant;
   point.values = grid.values;
   point.outcome = studyOutcomeName(StudyOutcome::Ok);
   StudyRun run;
@@ -54,8 +58,16 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
     point.outcome = studyOutcomeName(StudyOutcome::NoStability);
     point.reason = run.stability->failure;
   }
-  if (isOkOutcome(point.outcome))
-    for (const auto& m : metrics) point.metrics[m] = run.metrics.at(m);
+  if (!isOkOutcome(point.outcome)) return point;
+  const std::vector<double> magnitudes =
+      run.stability ? sortedEigenvalueMagnitudes(*run.stability) : std::vector<double>{};
+  for (const auto& m : metrics) {
+    const std::size_t k = eigenvalueMetricIndex(m);
+    if (k == 0)
+      point.metrics[m] = run.metrics.at(m);
+    else
+      point.metrics[m] = k <= magnitudes.size() ? magnitudes[k - 1] : std::nan("");
+  }
   return point;
 }
 
@@ -71,8 +83,8 @@ void checkAgainstGrid(const JournalRecord& r, const SweepOptions& sweep, const s
   if (r.index >= sweep.points.size())
     throw ScenarioError(at + " is outside the " + std::to_string(sweep.points.size()) +
                         " points of the sweep");
-  if (r.point.values != sweep.points[r.index].values)
-    throw ScenarioError(at + " has other parameter values than the grid");
+  if (r.point.values != sweep.points[r.index].values || r.point.variant != sweep.points[r.index].variant)
+    throw ScenarioError(at + " has other parameter values or another variant than the grid");
   if (!isOkOutcome(r.point.outcome)) return;
   bool same = r.point.metrics.size() == sweep.metrics.size();
   for (const std::string& m : sweep.metrics) same = same && r.point.metrics.count(m) == 1;
@@ -87,6 +99,7 @@ class SweepState {
   SweepState(const Scenario& sc, const SweepRunOptions& options, unsigned threads) : sweep_(sc.sweep) {
     result_.axes = sweep_.parameters;
     result_.metrics = sweep_.metrics;
+    result_.variants = sweep_.variants;
     result_.threads = threads;
     result_.points.resize(sweep_.points.size());
     done_.assign(sweep_.points.size(), false);

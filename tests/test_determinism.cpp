@@ -79,14 +79,22 @@ std::string sweepOnThreads(const fs::path& base, const std::string& file, const 
   return readFile(out / "sweep.csv");
 }
 
+// The Fig. 12 file: its three <compare> variants crossed with two damping
+// ratios, six (variant, point) jobs, in variant blocks on any thread count.
 TEST(Determinism, StabilityMapWithAFailedPointIsThreadIndependent) {
   const fs::path base = scratchDir("determinism-sweep-stability");
-  const std::string map = std::string(VPPSIM_SCENARIO_DIR) + "/xtslip-fig12-damping-fp.xml";
+  const std::string map =
+      std::string(VPPSIM_SCENARIO_DIR) + "/xtslip-fig12-damping.xml --set 'sweep/parameter@values=0.2 0.3'";
   const std::string one = sweepOnThreads(base, map, "1");
   EXPECT_EQ(one, sweepOnThreads(base, map, "2"));
-  // Six damping ratios and the header; at 0.3 no fixed point is found.
+  // Three variants x two damping ratios and the header; at 0.3 no fixed point is found.
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7) << one;
-  EXPECT_NE(one.find("0.29999999999999999,no_stability,,"), std::string::npos) << one;
+  EXPECT_EQ(one.rfind("variant,model/leg@damping_ratio,outcome,lambda_max,", 0), 0u) << one;
+  EXPECT_NE(one.find("\navppc,0.20000000000000001,ok,"), std::string::npos) << one;
+  EXPECT_NE(one.find("\nevppc,0.20000000000000001,ok,"), std::string::npos) << one;
+  EXPECT_NE(one.find("\nfp,0.29999999999999999,no_stability,,"), std::string::npos) << one;
+  EXPECT_LT(one.find("\navppc,"), one.find("\nevppc,"));
+  EXPECT_LT(one.find("\nevppc,"), one.find("\nfp,"));
 }
 
 // Run metrics over mu x initial trunk angle: points that fall or miss the

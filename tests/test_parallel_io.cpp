@@ -272,10 +272,10 @@ SweepResult smallSweep() {
             {"initial/apex@trunk_angle", {1.5, 2.0}, {}, true, ""}};
   r.metrics = {"lambda_max", "settling_time.vx"};
   r.points = {
-      {{0.2, 1.5}, "ok", "", {{"lambda_max", 0.5}, {"settling_time.vx", 1.25}}},
-      {{0.2, 2.0}, "fell", "trunk angle 3.2 rad, below \"limit\"", {}},
-      {{0.25, 1.5}, "ok", "", {{"lambda_max", 1.1}, {"settling_time.vx", std::nan("")}}},
-      {{0.25, 2.0}, "no_touchdown", "no touchdown within 2 s", {}},
+      {{0.2, 1.5}, "ok", "", {{"lambda_max", 0.5}, {"settling_time.vx", 1.25}}, ""},
+      {{0.2, 2.0}, "fell", "trunk angle 3.2 rad, below \"limit\"", {}, ""},
+      {{0.25, 1.5}, "ok", "", {{"lambda_max", 1.1}, {"settling_time.vx", std::nan("")}}, ""},
+      {{0.25, 2.0}, "no_touchdown", "no touchdown within 2 s", {}, ""},
   };
   return r;
 }
@@ -440,10 +440,10 @@ TEST(SweepOutput, HeatMapsWithGridDataAndContour) {
   std::ifstream in(dir / "sweep_plots.gp");
   std::stringstream script;
   script << in.rdbuf();
-  for (const char* needle : {"set contour base", "set cntrparam levels discrete 1", "abs($3)",
-                             "using 1:2:4:5:6:7:3 with boxxy fc palette", "title 'failed: fell'",
-                             "set cblabel 'lambda_max (-)'", "set cblabel 'dphi_max (deg)'",
-                             "set xlabel 'control/leg_placement/vbla@mu'"})
+  for (const char* needle :
+       {"set contour base", "set cntrparam levels discrete 1", "abs($3)",
+        "using 1:2:4:5:6:7:3 with boxxy fc palette", "title 'failed: fell'", "set cblabel 'lambda_max (-)'",
+        "set cblabel 'dphi_max (deg)'", "set xlabel 'control/leg_placement/vbla@mu'"})
     EXPECT_NE(script.str().find(needle), std::string::npos) << needle;
   EXPECT_EQ(script.str().find("pm3d"), std::string::npos) << "pm3d averages the corners of a cell";
   EXPECT_EQ(script.str().find("dgrid3d"), std::string::npos);
@@ -507,7 +507,8 @@ TEST(SweepOutput, HeatMapDrawsOneCellPerGridPoint) {
   std::ifstream in(dir / "sweep_plots.gp");
   std::stringstream script;
   script << in.rdbuf();
-  EXPECT_NE(script.str().find("using 1:2:4:5:6:7:3 with boxxy fc palette"), std::string::npos) << script.str();
+  EXPECT_NE(script.str().find("using 1:2:4:5:6:7:3 with boxxy fc palette"), std::string::npos)
+      << script.str();
   EXPECT_NE(script.str().find("set xrange [2:10]"), std::string::npos) << script.str();
   EXPECT_EQ(script.str().find("pm3d"), std::string::npos);
   EXPECT_NE(script.str().find("set xlabel '<leg> mass [kg]'"), std::string::npos) << "the reader's label";
@@ -521,8 +522,8 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
   r.axes = {{"control/hip_torque/vppc@gamma", {-0.2, -0.1, 0.0, 0.1, 0.2}, {}, true, ""}};
   r.metrics = {"settling_time.trunk_angle", "hops"};
   for (double g : r.axes[0].values) {
-    SweepPoint p{{g}, "ok", "", {{"settling_time.trunk_angle", 2 + 10 * g * g}, {"hops", std::nan("")}}};
-    if (g == 0.1) p = SweepPoint{{g}, "fell", "fell", {}};
+    SweepPoint p{{g}, "ok", "", {{"settling_time.trunk_angle", 2 + 10 * g * g}, {"hops", std::nan("")}}, ""};
+    if (g == 0.1) p = SweepPoint{{g}, "fell", "fell", {}, ""};
     r.points.push_back(p);
   }
   // hops is undefined everywhere: gnuplot cannot plot it, and says so.
@@ -539,7 +540,7 @@ TEST(SweepOutput, LinePlotForOneAxisAndNoPlotsForThree) {
 
   SweepResult three;
   three.axes = {{"a@x", {1}, {}, false, ""}, {"b@y", {2}, {}, false, ""}, {"c@z", {3}, {}, false, ""}};
-  three.points = {{{1, 2, 3}, "ok", "", {}}};
+  three.points = {{{1, 2, 3}, "ok", "", {}, ""}};
   const fs::path none = fs::temp_directory_path() / "vppsim-sweep-three-test";
   fs::remove_all(none);
   EXPECT_EQ(writeSweepPlots(none.string(), three),

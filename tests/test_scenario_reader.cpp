@@ -601,7 +601,8 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "t.xml:7: <sweep> metrics: unknown metric \"lambda\"; known: hops, t_end, final_apex.y, "
             "final_apex.phi, final_apex.vx, final_apex.phidot, max_trunk_deviation, "
             "settling_time.trunk_angle, settling_time.vx, settling_time.trunk_rate, mean_hop_period, "
-            "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss");
+            "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss, "
+            "eig_abs (eig_abs_1..n)");
   // A point the grid does not have is not a reading error (a --set may have
   // changed the grid); the expectation fails when checked.
   EXPECT_EQ(
@@ -617,8 +618,9 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "and a check at a failed point fails");
   EXPECT_EQ(replaced("values=\"0deg 5deg\"", "values=\"0deg 5deg\" from=\"0\""),
             "t.xml:9: <parameter> values: give either values or from/to/steps, not both");
+  // A <compare> crosses the grid with its variants ([16] 5): each check names its variant.
   EXPECT_EQ(replaced("<analysis>", "<compare><variant name=\"a\"/></compare><analysis>"),
-            "t.xml:6: <scenario> has both <compare> and <sweep>; a scenario is a comparison or a map");
+            "t.xml:12: <less> variant: required in a comparison; variants: a");
 }
 
 // XTSLIP models ([P1] 2.1.2, Table 1, 3.2.1): the type's defaults, each
