@@ -434,10 +434,18 @@ class Reader {
                                         const AnalysisOptions& analysis) const {
     std::vector<std::string> list;
     const std::string metrics = text(e, {"metrics", true, "", {}});
+    const std::size_t n = apexLayoutOf(type).size() - (analysis.exclude_neutral ? 1 : 0);
     for (const std::string& m : words(metrics)) {
       if (m == kEigenvalueMetricGroup) {
-        const std::size_t n = apexLayoutOf(type).size() - (analysis.exclude_neutral ? 1 : 0);
         for (const std::string& name : eigenvalueMetricNames(n)) list.push_back(name);
+        continue;
+      }
+      if (const std::size_t k = eigenvalueMetricIndex(m); k > 0) {
+        if (k > n)
+          failAttr(e, "metrics",
+                   inQuotes(m) + ": the apex map has " + std::to_string(n) +
+                       " eigenvalues here, eig_abs_1.." + "eig_abs_" + std::to_string(n));
+        list.push_back(m);
         continue;
       }
       bool known = false;

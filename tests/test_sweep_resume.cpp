@@ -492,6 +492,58 @@ TEST(SweepDistributed, ThreeProcessesOverQueuesGiveTheThreadedMap) {
   EXPECT_EQ(sweepCsv(*distributed), sweepCsv(runSweep(sc, threaded)));
 }
 
+// A <compare> crossed with the grid ([16] 5): the (variant, point) jobs,
+// handed out over three processes, give the threaded map.
+TEST(SweepDistributed, VariantsOverThreeProcessesGiveTheThreadedMap) {
+  const ScratchDir scratch("variants");
+  const fs::path file = scratch.path() / "variants.xml";
+  std::ofstream(file) << R"(<scenario name="variants">
+  <control>
+    <leg_placement><vbla mu="0.36"/></leg_placement>
+    <hip_torque><vppc r_vpp="0.08" gamma="0"/></hip_torque>
+    <height><rest_length_at_mlc apex_height="1.125"/></height>
+  </control>
+  <initial><apex height="1.125" vx="0.2"/></initial>
+  <simulate hops="4" max_time="5"/>
+  <compare>
+    <variant name="a"/>
+    <variant name="b"><set path="control/hip_torque/vppc@r_vpp" value="0.1"/></variant>
+  </compare>
+  <sweep metrics="final_apex.vx">
+    <parameter path="control/leg_placement/vbla@mu" values="0.3 0.36 0.4"/>
+  </sweep>
+</scenario>
+)";
+  SweepRunOptions options = quietOptions(scratch.path() / "out");
+  options.overrides.clear();
+  const Scenario sc = readScenarioFile(file.string());
+  const int size = 3;
+  Hub hub(size);
+  std::vector<std::thread> workers;
+  for (int rank = 1; rank < size; ++rank)
+    workers.emplace_back([&, rank] {
+      ThreadTransport t(hub, rank, size);
+      EXPECT_FALSE(runDistributedSweep(sc, options, t).has_value());
+    });
+  ThreadTransport coordinator(hub, 0, size);
+  const std::optional<SweepResult> distributed = runDistributedSweep(sc, options, coordinator);
+  for (auto& w : workers) w.join();
+  ASSERT_TRUE(distributed.has_value());
+  ASSERT_EQ(distributed->points.size(), 6u);
+  EXPECT_EQ(distributed->points[3].variant, "b");
+
+  SweepRunOptions threaded = options;
+  threaded.journal_dir.clear();
+  threaded.threads = 2;
+  const std::string csv = sweepCsv(*distributed);
+  EXPECT_EQ(csv, sweepCsv(runSweep(sc, threaded)));
+  EXPECT_EQ(
+      csv.rfind("variant,control/leg_placement/vbla@mu,outcome,final_apex.vx,reason\na,0.29999999999999999,",
+                0),
+      0u)
+      << csv;
+}
+
 TEST(SweepDistributed, WorkerWithAnotherScenarioFailsTheRunWithoutHanging) {
   const ScratchDir scratch("mismatch");
   const SweepRunOptions options = quietOptions(scratch.path());
