@@ -324,6 +324,7 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
                 {"threads", sweep.threads},
                 {"seconds", sweep.seconds},
                 {"file", files::kSweep}};
+  if (!sweep.variants.empty()) j["sweep"]["variants"] = sweep.variants;
   j["base"] = configJson(sc);
   j["expectations"] = expectationsJson(expectations);
   j["units"] = "SI, angles in radians";
