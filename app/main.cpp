@@ -5,6 +5,7 @@
 //                   [--plot-from T] [--plot-to T]
 //   vppsim sweep FILE ...       the same, for a scenario with a <sweep>; resumes from
 //                               DIR/sweep.journal, and spreads over processes under mpirun
+//   vppsim run FILE --base      only the base point of a <sweep> scenario (and its variants)
 //   vppsim check FILE...        run scenarios and evaluate their <expect> elements
 //   vppsim validate FILE...     read and validate only
 //   vppsim list [--markdown]    every registered control law with its parameters, the model
@@ -128,10 +129,12 @@ std::vector<Override> plotRangeOverrides(const std::string& from, const std::str
 }
 
 int runCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
-               bool plots, bool force, const SweepRunOptions& opt, const std::vector<Override>& extra = {}) {
+               bool plots, bool force, const SweepRunOptions& opt, const std::vector<Override>& extra = {},
+               bool base = false) {
   std::vector<Override> overrides = parseOverrides(sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  const Scenario sc = readScenarioFile(file, overrides);
+  Scenario sc = readScenarioFile(file, overrides);
+  if (base) sc = basePoint(std::move(sc));
   if (!sc.sweep.parameters.empty()) return sweepRun(sc, out_dir, plots, force, opt);
   // A comparison writes variants/, which replaces the old one whole.
   const std::vector<std::string> folders_written =
@@ -270,6 +273,7 @@ struct Cli {
   bool quiet = false;
   bool animate_run = false;
   std::string plot_from, plot_to;  // as written; "" when not given
+  bool base = false;
   std::vector<std::string> files;
   bool markdown = false;
   std::string animate_dir;
@@ -299,6 +303,8 @@ void addRunCommand(CLI::App& app, Cli& cli) {
                   "start of the time plots' time axis (s), overriding <output plot_from>");
   run->add_option("--plot-to", cli.plot_to,
                   "end of the time plots' time axis (s), overriding <output plot_to>");
+  run->add_flag("--base", cli.base,
+                "of a scenario with a <sweep>: run only its base point (and its variants)");
   run->add_flag("--animate", cli.animate_run,
                 "also draw animation.gif, as `vppsim animate DIR` (a run or a comparison)");
   cli.run = run;
@@ -381,7 +387,7 @@ int dispatch(const Cli& cli) {
                         std::to_string(mpiLaunch().size) + ")");
   if (*cli.run) {
     const int status = runCommand(cli.run_file, cli.out_dir, cli.sets, !cli.no_plots, cli.force,
-                                  sweep_options, plotRangeOverrides(cli.plot_from, cli.plot_to));
+                                  sweep_options, plotRangeOverrides(cli.plot_from, cli.plot_to), cli.base);
     return cli.animate_run ? std::max(status, animateCommand(cli.out_dir, cli.animation)) : status;
   }
   if (*cli.sweep)
