@@ -1,3 +1,5 @@
+// The run metrics and the settling rule (analysis/metrics.h), and the
+// metric name tables (analysis/metric_names.h).
 #include "analysis/metrics.h"
 #include "bodies/name_table.h"
 #include "bodies/units.h"
@@ -67,16 +69,14 @@ SettlingTime settlingTime(const std::vector<ApexRecord>& apexes, SettlingSignal 
   const double initial = deviation(apexes.front().state, signal, reference);
   if (!(initial >= kSettlingFloor)) return none("starts at the reference");
   const double band = fraction * initial;
-  // Walk back from the end to the last apex outside the band.
-  for (std::size_t k = apexes.size(); k-- > 0;) {
-    if (deviation(apexes[k].state, signal, reference) > band) {
-      if (k + 1 == apexes.size()) return none("not settled by t = " + secondsText(apexes.back().t) + " s");
-      SettlingTime s;
-      s.t = apexes[k + 1].t;
-      return s;
-    }
-  }
-  return none("starts at the reference");  // unreachable: apexes[0] is outside its own band
+  // Walk back from the end to the last apex outside the band; apex 0 is
+  // (fraction < 1).
+  std::size_t k = apexes.size() - 1;
+  while (k > 0 && deviation(apexes[k].state, signal, reference) <= band) --k;
+  if (k + 1 == apexes.size()) return none("not settled by t = " + secondsText(apexes.back().t) + " s");
+  SettlingTime s;
+  s.t = apexes[k + 1].t;
+  return s;
 }
 
 SettlingTime settlingTime(const RunResult& run, SettlingSignal signal, double fraction,

@@ -1,5 +1,5 @@
 // The column tables of the run's CSV files (output/columns.h). Numbers are
-// written by formatNumber, 17 significant digits, integers as integers.
+// written by formatNumber: the shortest text that reads back, integers as integers.
 #include "output/columns.h"
 
 #include <stdexcept>
