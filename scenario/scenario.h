@@ -39,7 +39,7 @@ struct Expectation {
   // <sweep>: the grid point it checks (index into sweep.points), or every
   // point when at_all.
   std::string at;     // as written: "all" or "path@attr=value ..."
-  int at_point = -1;  // with variants: into the points of its variant
+  int at_point = -1;  // index into sweep.points (variant blocks included)
   bool at_all = false;
   std::string metric;      // metric name (near / less / greater)
   std::string outcome;     // expected outcome name (outcome)

@@ -356,6 +356,8 @@ TEST(SweepVariantJournal, ResumeGivesTheSameMap) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("3 of 6 points done"), std::string::npos) << resumed.output;
   EXPECT_EQ(readFile(fs::path(out) / "sweep.csv"), whole);
+  const std::string summary = readFile(fs::path(out) / "summary.json");
+  EXPECT_NE(summary.find("\"variants\": [\n      \"a\",\n      \"b\"\n    ]"), std::string::npos) << summary;
 }
 
 TEST(SweepVariantCli, RunBaseRunsTheVariantsAtTheBasePointOnly) {
