@@ -12,13 +12,15 @@ namespace vppsim {
 
 // sweep.csv: one column per axis headed by its path, then `outcome`, then one
 // column per metric, then `reason`; one row per point in grid order (first
-// axis slowest). Numbers are %.17g (SI, radians; an undefined metric of a
+// axis slowest). With variants (SweepResult::variants) a first column
+// `variant` and one block of rows per variant, in their order; without, no
+// such column. Numbers are %.17g (SI, radians; an undefined metric of a
 // point that ran is "nan"); a failed point (outcome other than "ok") has its
 // outcome name and empty metric cells. A cell with a comma, a double quote or
 // a line break is quoted CSV-style ("" for a quote).
 // Throws std::invalid_argument unless the result is a full grid: at least
-// one axis, every axis with values, one point per combination with exactly
-// the axis values in grid order, a non-empty outcome, and every metric on
+// one axis, every axis with values, one point per combination (and
+// variant) with exactly the axis values and variant in grid order, a non-empty outcome, and every metric on
 // each "ok" point.
 std::string sweepCsv(const SweepResult& result);
 // Writes dir/sweep.csv atomically, creating dir.
@@ -33,6 +35,11 @@ void writeSweepCsv(const std::string& dir, const SweepResult& result);
 //     contour line (the stability boundary of the apex map).
 //   1 axis: a line plot per metric against the axis, broken at failed points.
 //   3+ axes: no plots; the returned text says so.
+//   With variants: for 1 axis one line per variant in sweep_<metric>.png
+//     (its data in blocks, gnuplot's index k); for 2 axes a heat map per
+//     variant, sweep_<metric>_<variant>.png, and sweep_<metric>_diff.png,
+//     the second variant's value minus the first's in a diverging palette
+//     symmetric about 0 (no |lambda_max| = 1 contour there).
 // Angle axes and the angle metrics (dphi_max, dphidot_max, final_apex.phi,
 // final_apex.phidot, max_trunk_deviation) are shown in deg and deg/s; the
 // title is the metric name with its unit where known. The plot data files

@@ -504,8 +504,7 @@ class Reader {
     if (!wildcard || path.find('@') != into.size() + 1)
       failAttr(p, "path",
                "the law axis sets this slot's law; write " + into +
-                   "*@attribute for a parameter of "
-                   "whichever law a point has");
+                   "*@attribute for a parameter of whichever law a point has");
     const std::string attribute = path.substr(path.find('@') + 1);
     for (const std::string& law : o.variants) {
       bool declared = false;
@@ -1577,9 +1576,6 @@ void checkRawText(const std::string& xml, const std::string& name) {
   }
 }
 
-// The scenario of one <variant>: a copy of the base document (with the
-// command-line overrides applied) with the variant's <control> slots in
-// place of the base's and its <set>s applied after the overrides.
 // Puts a <variant>'s <control> slots into copy (a document of reader) in
 // place of the base's; returns its <set>s, to apply after the overrides.
 std::vector<Override> applyVariant(Reader& reader, const Reader& base, const XMLElement* variant,
@@ -1615,8 +1611,10 @@ std::vector<const XMLElement*> variantElements(const XMLElement* root) {
 }
 
 // The scenario of variant k of the sweep's variant dimension (k < 0: the
-// base), with `after` applied last: a <variant>'s slots and its <set>s, or
-// the law axis's law k put into its slot (Reader::putLaw).
+// base): a copy of the base document (with the command-line overrides
+// applied) with a <variant>'s slots in place of the base's and its <set>s
+// applied after the overrides, or with the law axis's law k put into its
+// slot (Reader::putLaw); `after` (a grid point's values) is applied last.
 Scenario readVariantOf(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
                        const std::vector<Override>& after, const std::string& name) {
   XMLDocument doc;
