@@ -20,8 +20,8 @@ namespace vppsim {
 // a line break is quoted CSV-style ("" for a quote).
 // Throws std::invalid_argument unless the result is a full grid: at least
 // one axis, every axis with values, one point per combination (and
-// variant) with exactly the axis values and variant in grid order, a non-empty outcome, and every metric on
-// each "ok" point.
+// variant) with exactly the axis values and variant in grid order, a
+// non-empty outcome, and every metric on each "ok" point.
 std::string sweepCsv(const SweepResult& result);
 // Writes dir/sweep.csv atomically, creating dir.
 void writeSweepCsv(const std::string& dir, const SweepResult& result);
