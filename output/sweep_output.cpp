@@ -282,9 +282,17 @@ std::string variantLineScript(const SweepResult& r, const std::string& m, const 
   // Okabe-Ito: distinguishable for colour-blind readers.
   static const char* const colours[] = {"#E69F00", "#56B4E9", "#009E73", "#0072B2",
                                         "#D55E00", "#CC79A7", "#F0E442", "#000000"};
-  for (std::size_t k = 0; k < r.variants.size(); ++k)
+  const std::size_t n = r.axes[0].values.size();
+  for (std::size_t k = 0; k < r.variants.size(); ++k) {
+    // A line broken at failed points says so in the key.
+    std::size_t failed = 0;
+    for (std::size_t i = 0; i < n; ++i) failed += isOkOutcome(r.points[k * n + i].outcome) ? 0 : 1;
+    const std::string title =
+        r.variants[k] +
+        (failed ? " (" + std::to_string(failed) + " of " + std::to_string(n) + " failed)" : "");
     g << (k ? ", \\\n     " : "") << gpString(data) << " index " << k << " using 1:2 with linespoints pt "
-      << 7 + k % 6 << " lw 2 lc rgb '" << colours[k % 8] << "' title " << gpString(r.variants[k]);
+      << 7 + k % 6 << " lw 2 lc rgb '" << colours[k % 8] << "' title " << gpString(title);
+  }
   g << "\n";
   return g.str();
 }

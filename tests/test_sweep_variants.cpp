@@ -281,7 +281,8 @@ TEST(SweepVariantOutput, OneLinePerVariantForOneAxis) {
   const std::string script = readFile(dir / "sweep_plots.gp");
   EXPECT_NE(script.find("index 0 using 1:2 with linespoints"), std::string::npos) << script;
   EXPECT_NE(script.find("index 1 using 1:2 with linespoints"), std::string::npos) << script;
-  EXPECT_NE(script.find("title 'q r'"), std::string::npos) << script;
+  EXPECT_NE(script.find("title 'p', "), std::string::npos) << script;
+  EXPECT_NE(script.find("title 'q r (1 of 2 failed)'"), std::string::npos) << script;
 }
 
 // The value column (third) of a grid data file, row by row.
