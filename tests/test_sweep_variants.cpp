@@ -281,7 +281,8 @@ TEST(SweepVariantOutput, OneLinePerVariantForOneAxis) {
   const std::string script = readFile(dir / "sweep_plots.gp");
   EXPECT_NE(script.find("index 0 using 1:2 with linespoints"), std::string::npos) << script;
   EXPECT_NE(script.find("index 1 using 1:2 with linespoints"), std::string::npos) << script;
-  EXPECT_NE(script.find("title 'q r'"), std::string::npos) << script;
+  EXPECT_NE(script.find("title 'p', "), std::string::npos) << script;
+  EXPECT_NE(script.find("title 'q r (1 of 2 failed)'"), std::string::npos) << script;
 }
 
 // The value column (third) of a grid data file, row by row.
@@ -356,6 +357,8 @@ TEST(SweepVariantJournal, ResumeGivesTheSameMap) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("3 of 6 points done"), std::string::npos) << resumed.output;
   EXPECT_EQ(readFile(fs::path(out) / "sweep.csv"), whole);
+  const std::string summary = readFile(fs::path(out) / "summary.json");
+  EXPECT_NE(summary.find("\"variants\": [\n      \"a\",\n      \"b\"\n    ]"), std::string::npos) << summary;
 }
 
 TEST(SweepVariantCli, RunBaseRunsTheVariantsAtTheBasePointOnly) {
