@@ -23,7 +23,8 @@
 namespace vppsim {
 
 // Physical unit of a parameter. Angles and angular rates are radians inside
-// the code; a scenario may write them in degrees with a `deg` / `deg/s` suffix.
+// the code; a scenario writes a non-zero one with its unit, `rad` or `deg`,
+// `rad/s` or `deg/s` (docs/conventions.md, "Units").
 enum class Unit {
   None,
   Meter,
@@ -62,8 +63,9 @@ inline constexpr UnitInfo kUnits[] = {
     {Unit::NewtonPerMeter, "N/m", ""},
     {Unit::MeterPerSecond2, "m/s^2", ""},
     {Unit::MeterPerSecond, "m/s", ""},
-    {Unit::Radian, "rad", "a number in rad, or in degrees with suffix deg (e.g. 110deg)"},
-    {Unit::RadianPerSecond, "rad/s", "a number in rad/s, or in degrees with suffix deg/s (e.g. 50deg/s)"},
+    {Unit::Radian, "rad", "a number with suffix rad or deg (e.g. 1.92rad or 110deg); 0 may be bare"},
+    {Unit::RadianPerSecond, "rad/s",
+     "a number with suffix rad/s or deg/s (e.g. 0.87rad/s or 50deg/s); 0 may be bare"},
     {Unit::Second, "s", ""},
     {Unit::NewtonMeter, "N m", ""},
     {Unit::NewtonMeterPerRadian, "N m/rad", ""},

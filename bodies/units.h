@@ -1,5 +1,5 @@
-// The one pi of vppsim, and the degree in radians. Scenario files give some
-// angles in degrees (docs/conventions.md); everything inside is radians.
+// The one pi of vppsim, and the degree in radians. Scenario files write
+// angles in rad or deg (docs/conventions.md, "Units"); everything inside is radians.
 #pragma once
 
 namespace vppsim {

@@ -25,8 +25,16 @@ namespace vppsim {
 // The five places a law can sit in ([P1] Fig. 2), in the order of LawFactory.
 enum class Slot { LegPlacement, HipTorque, VppAdaptation, Height, FlightHip };
 const char* slotName(Slot slot);  // the XML element name: "leg_placement", ..., "flight_hip"
-// The law a scenario gets when it leaves the slot out.
+// The law of a hopper built without one for the slot; a scenario that
+// leaves out a slot that is not required gets it.
 const char* defaultLawName(Slot slot);
+// Whether a scenario must name the slot's law (leg_placement, hip_torque).
+bool slotRequired(Slot slot);
+// Whether a model of this type has the slot (flight_hip: XTSLIP only).
+bool slotApplies(Slot slot, ModelType type);
+// The slots of a model type, in slot order: what a scenario of that type
+// holds and its summary lists.
+std::vector<Slot> slotsOf(ModelType type);
 // The slot of an XML element name; nullopt for none.
 std::optional<Slot> slotFromName(const std::string& name);
 const std::vector<Slot>& allSlots();
@@ -114,6 +122,11 @@ struct LawEntry {
   std::function<std::optional<double>(const ParamValues&)> nominal_vpp_angle;
   // The apex height a height law steers to, m.
   std::function<std::optional<double>(const ParamValues&)> apex_height_target;
+  // The model types the law is for; empty: every type. On another type the
+  // reader refuses it with the text of wrong_model, which says what to
+  // write instead.
+  std::vector<ModelType> models;
+  std::string wrong_model;
   // A design step before the run.
   std::optional<LinearDesign> design;
   std::function<DrawHints(const ParamValues&)> draws;

@@ -97,6 +97,12 @@ std::vector<LawEntry> hipTorqueLaws() {
   evppc.make = Factory<HipTorqueLaw>([](const ParamValues& p, const LawContext& c) {
     return std::make_unique<Evppc>(p.at("r_vpp"), c.model);
   });
+  // On TSLIP the leg is massless, there is no constraint force and eVPPC is
+  // VPPC ([P1] App. B): a scenario says vppc.
+  evppc.models = {ModelType::Xtslip};
+  evppc.wrong_model =
+      "the TSLIP leg is massless, so the exact VPPC is the approximate one ([P1] App. B); write <" +
+      vppc.name + "> instead";
   evppc.nominal_vpp_angle = vppc.nominal_vpp_angle;
   evppc.draws = vppc.draws;
   std::vector<LawEntry> laws = {none, vppc, hzd, evppc};

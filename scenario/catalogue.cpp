@@ -22,6 +22,8 @@ struct ElementTable {
   bool is_law = false;
   std::vector<std::string> sensors;  // laws only
   std::vector<ParamSpec> attributes;
+  std::vector<TextSpec> texts;
+  std::string meaning;  // of a scenario element; empty otherwise
 };
 
 struct Section {
@@ -47,8 +49,10 @@ std::string introduction() {
          "\n"
          "A test fails while this file differs from that output.\n"
          "\n"
-         "Values are SI. An angle (unit rad) may be written in degrees with a `deg` suffix, an angular "
-         "rate (rad/s) with `deg/s`; defaults and ranges of angles are shown in degrees. In a range a "
+         "Values are SI. A non-zero angle (unit rad) carries its unit, `rad` or `deg` (`1.92rad`, "
+         "`110deg`), an angular rate (rad/s) `rad/s` or `deg/s`; zero may be bare, and a bare non-zero "
+         "value is an error. A unit with rad in it, such as N m/rad, is written as a plain number. "
+         "Defaults and ranges of angles are shown in degrees. In a range a "
          "square bracket includes the end and a round one excludes it. A list attribute takes numbers "
          "separated by spaces (`" +
          exampleListAttribute() +
@@ -61,8 +65,11 @@ std::string introduction() {
 std::string lawsIntroduction() {
   return std::string() + "Each slot of `<control>` holds one law element, e.g. `<" +
          std::string(slotName(Slot::HipTorque)) + ">" + exampleLawElement() + "</" +
+         slotName(Slot::HipTorque) + ">`. `<" + slotName(Slot::LegPlacement) + ">` and `<" +
          slotName(Slot::HipTorque) +
-         ">`; a slot left out gets its default law. A law "
+         ">` must be given; a slot left out of the others gets its default law, and `<" +
+         slotName(Slot::FlightHip) +
+         ">` is for XTSLIP only. A law "
          "reads only the signals it declares (`bodies/signals.h`): reading any other one is an error, "
          "so the list below is what the controller must measure.\n";
 }
@@ -72,7 +79,11 @@ std::vector<Section> gatherSections() {
   for (Slot slot : allSlots()) {
     Section s;
     s.title = std::string("<") + slotName(slot) + ">";
-    s.default_law = defaultLawName(slot);
+    if (slotRequired(slot))
+      s.note = "Required: every scenario names its law";
+    else
+      s.default_law = defaultLawName(slot);
+    if (!slotApplies(slot, ModelType::Tslip)) s.note = "XTSLIP only";
     for (const LawEntry& law : lawsOf(slot)) {
       ElementTable t;
       t.element = law.name;
@@ -89,25 +100,23 @@ std::vector<Section> gatherSections() {
     s.title = std::string("<model type=\"") + type_name + "\">";
     s.note = type == ModelType::Tslip ? "Defaults: [P1] Table 1, TSLIP column, with k~ = 20"
                                       : "Defaults: [P1] Table 1, XTSLIP column, with k~ = 20";
-    if (type == ModelType::Xtslip) s.tables.push_back({"model", "", false, {}, {legMassRatioSpec()}});
-    s.tables.push_back({"trunk", "", false, {}, trunkParamSpecs(type)});
-    s.tables.push_back({"leg", "", false, {}, legParamSpecs(type)});
-    s.tables.push_back({"gravity", "", false, {}, gravityParamSpecs()});
+    s.tables.push_back({"trunk", "", false, {}, trunkParamSpecs(type), {}, ""});
+    s.tables.push_back({"leg", "", false, {}, legParamSpecs(type), {}, ""});
+    s.tables.push_back({"gravity", "", false, {}, gravityParamSpecs(), {}, ""});
     sections.push_back(s);
   }
   Section settings;
   settings.title = "<scenario>";
   settings.note =
-      "The numeric attributes of the scenario's own elements; the apex of an XTSLIP model also has leg_angle "
-      "and "
-      "leg_rate";
+      "Every element of a scenario besides the laws and the model, with every attribute it accepts; the "
+      "apex of a TSLIP model has no leg_angle and leg_rate";
   for (const SettingsTable& t : scenarioSettingsTables(ModelType::Xtslip))
-    settings.tables.push_back({t.element, "", false, {}, t.attributes});
+    settings.tables.push_back({t.element, "", false, {}, t.attributes, t.texts, t.meaning});
   sections.push_back(settings);
   Section analysis;
   analysis.title = "<analysis>";
   analysis.note = "The robustness search of [P1] Definition 1 (docs/conventions.md, item (i))";
-  analysis.tables.push_back({"robustness", "", false, {}, robustnessSpecs()});
+  analysis.tables.push_back({"robustness", "", false, {}, robustnessSpecs(), {}, ""});
   sections.push_back(analysis);
   return sections;
 }
@@ -119,6 +128,25 @@ std::vector<std::string> attributeCells(const ParamSpec& p, const char* no_defau
   const bool has_default = !p.list && !p.optional && !std::isnan(p.default_value);
   const std::string range = (p.list ? "each in " : "") + p.rangeText();
   return {p.name, unit, has_default ? formatValue(p, p.default_value) : no_default, range, p.meaning};
+}
+
+// The cells of a text attribute: its kind stands in the unit column, its
+// choices in the range column.
+std::vector<std::string> textCells(const TextSpec& t, const char* no_default) {
+  std::string choices;
+  for (const std::string& c : t.choices) choices += (choices.empty() ? "" : ", ") + (c.empty() ? "\"\"" : c);
+  const std::string kind = t.list ? "words" : t.choices.empty() ? "text" : "choice";
+  const std::string range = t.choices.empty() ? "any text" : (t.list ? "each one of " : "") + choices;
+  const std::string fallback = t.required ? std::string("required") : no_default;
+  return {t.name, kind, t.default_value.empty() ? fallback : t.default_value, range, t.meaning};
+}
+
+// Every row of a table: the numbers, then the texts.
+std::vector<std::vector<std::string>> rowsOf(const ElementTable& t, const char* no_default) {
+  std::vector<std::vector<std::string>> rows;
+  for (const ParamSpec& p : t.attributes) rows.push_back(attributeCells(p, no_default));
+  for (const TextSpec& x : t.texts) rows.push_back(textCells(x, no_default));
+  return rows;
 }
 
 // Markdown table cell: a '|' would end the cell; '*', '_' pairs and '~'
@@ -153,33 +181,36 @@ std::string catalogueText() {
     return line + cells.back() + "\n";
   };
   std::ostringstream os;
-  os << "Control laws by slot, model, scenario and analysis attributes. Values are SI; angles may be "
-        "written\n"
-        "with a deg or deg/s suffix and are shown in degrees. [ ] includes the end of a range, ( )\n"
+  os << "Control laws by slot, model, scenario and analysis attributes. Values are SI; a non-zero angle\n"
+        "carries rad or deg, a rate rad/s or deg/s (0 may be bare); angles are shown in degrees.\n"
+        "[ ] includes the end of a range, ( )\n"
         "excludes it; '-': no default (the meaning says what then). Markdown: vppsim list --markdown.\n";
   for (const Section& s : sections) {
     // Columns as wide as their widest cell in the section, so that a slot's laws line up.
     for (std::size_t c = 0; c < width.size(); ++c) width[c] = heading[c].size();
     for (const ElementTable& t : s.tables)
-      for (const ParamSpec& p : t.attributes) {
-        const auto cells = attributeCells(p, "-");
+      for (const auto& cells : rowsOf(t, "-"))
         for (std::size_t c = 0; c < width.size(); ++c) width[c] = std::max(width[c], cells[c].size());
-      }
     os << "\n"
-       << s.title << "  " << (s.default_law.empty() ? s.note : "(default: " + s.default_law + ")") << "\n";
+       << s.title << "  "
+       << (s.default_law.empty() ? s.note
+                                 : "(default: " + s.default_law + ")" + (s.note.empty() ? "" : "  " + s.note))
+       << "\n";
     for (const ElementTable& t : s.tables) {
-      os << "  <" << t.element << ">" << (t.summary.empty() ? "" : "  " + t.summary) << "\n";
+      os << "  <" << t.element << ">" << (t.summary.empty() ? "" : "  " + t.summary)
+         << (t.meaning.empty() ? "" : "  " + t.meaning) << "\n";
       if (t.is_law) {
         std::string sensors;
         for (const std::string& n : t.sensors) sensors += (sensors.empty() ? "" : ", ") + n;
         os << "      senses: " << (sensors.empty() ? "nothing" : sensors) << "\n";
       }
-      if (t.attributes.empty()) {
+      const auto rows = rowsOf(t, "-");
+      if (rows.empty()) {
         os << "      no attributes\n";
         continue;
       }
       os << row(heading);
-      for (const ParamSpec& p : t.attributes) os << row(attributeCells(p, "-"));
+      for (const auto& cells : rows) os << row(cells);
     }
   }
   return os.str();
@@ -206,23 +237,27 @@ std::string catalogueMarkdown() {
       analysis_started = true;
     }
     md << "\n### `" << s.title << "`\n\n"
-       << (s.default_law.empty() ? markdownText(s.note) : "Default law: `" + s.default_law + "`") << ".\n";
+       << (s.default_law.empty()
+               ? markdownText(s.note)
+               : "Default law: `" + s.default_law + "`" + (s.note.empty() ? "" : ". " + markdownText(s.note)))
+       << ".\n";
     for (const ElementTable& t : s.tables) {
       md << "\n#### `<" << t.element << ">`";
       if (!t.summary.empty()) md << ": " << markdownText(t.summary);
       md << "\n\n";
+      if (!t.meaning.empty()) md << markdownText(t.meaning) << ".\n\n";
       if (t.is_law) {
         std::string sensors;
         for (const std::string& n : t.sensors) sensors += (sensors.empty() ? "" : ", ") + ("`" + n + "`");
         md << "Senses: " << (sensors.empty() ? "nothing" : sensors) << ".\n\n";
       }
-      if (t.attributes.empty()) {
+      const auto rows = rowsOf(t, "—");
+      if (rows.empty()) {
         md << "No attributes.\n";
         continue;
       }
       md << "| attribute | unit | default | range | meaning |\n|---|---|---|---|---|\n";
-      for (const ParamSpec& p : t.attributes) {
-        const auto cells = attributeCells(p, "—");
+      for (const auto& cells : rows) {
         md << "| `" << cells[0] << "` |";
         for (std::size_t c = 1; c < cells.size(); ++c) md << ' ' << markdownCell(cells[c]) << " |";
         md << "\n";

@@ -56,18 +56,9 @@ constexpr double kFinestJacobianStep = 1e-10;
 constexpr double kFinestRobustnessTolerance = 1e-6;
 constexpr double kFinestRobustnessStep = 1e-3;
 
-// A non-numeric attribute: any non-empty text when choices is empty, else
-// one of choices. Absent and not required: default_value.
-struct TextSpec {
-  std::string name;
-  bool required;
-  std::string default_value;
-  std::vector<std::string> choices;
-};
-
 // A true/false attribute whose default is the settings struct's.
-TextSpec flagSpec(const char* name, bool default_value) {
-  return {name, false, default_value ? "true" : "false", {"true", "false"}};
+TextSpec flagSpec(const char* name, bool default_value, const char* meaning) {
+  return {name, false, default_value ? "true" : "false", {"true", "false"}, meaning};
 }
 
 // The <apex> attributes: TSLIP [y, phi, xdot, phidot], XTSLIP adds the leg
@@ -102,7 +93,8 @@ const std::vector<ParamSpec>& simulateSpecs() {
 }
 
 const TextSpec& integratorSpec() {
-  static const TextSpec spec{"integrator", false, integratorName(RunLimits{}.integrator), integratorNames()};
+  static const TextSpec spec{"integrator", false, integratorName(RunLimits{}.integrator), integratorNames(),
+                             "integration method of the event stepper"};
   return spec;
 }
 
@@ -157,46 +149,174 @@ const std::vector<ParamSpec>& sweepSpecs() {
   return specs;
 }
 
-// One <expect> child: its numeric and text attributes.
-struct ExpectSchema {
-  std::string element;
-  std::vector<ParamSpec> numbers;
-  std::vector<TextSpec> texts;
-};
-
-const std::vector<ExpectSchema>& expectSchemas() {
-  static const TextSpec metric{"metric", true, "", allMetricNames()};
-  static const ParamSpec than{"than", Unit::None, kNoDefault, Range::open(-kInf, kInf),
-                              "bound on the metric"};
-  static const TextSpec variant{"variant", false, "", {}};
-  static const TextSpec at{"at", false, "", {}};
-  static const std::vector<ExpectSchema> schemas = {
-      {"near",
-       {{"value", Unit::None, kNoDefault, Range::open(-kInf, kInf), "expected value"},
-        {"tolerance", Unit::None, kNoDefault, Range::closedOpen(0.0, kInf), "allowed |error|"}},
-       {metric, variant, at}},
-      {"less", {than}, {metric, variant, at}},
-      {"greater", {than}, {metric, variant, at}},
-      {"settling_time",
-       {{"fraction", Unit::None, Expectation{}.fraction, Range::open(0.0, 1.0),
-         "settled: within this fraction of the initial deviation"},
-        {"below", Unit::Second, kNoDefault, Range::open(0.0, kInf), "upper bound"},
-        {"above", Unit::Second, Expectation{}.above, Range::closedOpen(0.0, kInf), "lower bound, 0: none"}},
-       {{"signal", true, "", settlingSignalNames()}, variant}},
-  };
-  return schemas;
-}
-
-// Input text for a message, in double quotes: at most kMaxQuotedLength
-// bytes, control characters and bytes that are not UTF-8 escaped.
-std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(text) + "\""; }
-
 std::string join(const std::vector<std::string>& names) {
   if (names.empty()) return "none";
   std::string text;
   for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
   return text;
 }
+
+// The <expect> children: their numeric and text attributes.
+const std::vector<SettingsTable>& expectSchemas() {
+  static const TextSpec metric{"metric", true, "", allMetricNames(), "the metric checked"};
+  static const ParamSpec than{"than", Unit::None, kNoDefault, Range::open(-kInf, kInf),
+                              "bound on the metric"};
+  static const TextSpec variant{
+      "variant", false, "", {}, "the <compare> variant checked; required in a comparison"};
+  static const TextSpec at{"at",
+                           false,
+                           "",
+                           {},
+                           "the <sweep> grid point checked: \"all\", or path@attr=value for every swept "
+                           "parameter, separated by blanks; required in a sweep"};
+  static const std::vector<SettingsTable> schemas = {
+      {"near",
+       {{"value", Unit::None, kNoDefault, Range::open(-kInf, kInf), "expected value"},
+        {"tolerance", Unit::None, kNoDefault, Range::closedOpen(0.0, kInf), "allowed |error|"}},
+       {metric, variant, at},
+       "the metric is within tolerance of value"},
+      {"less", {than}, {metric, variant, at}, "the metric is below than"},
+      {"greater", {than}, {metric, variant, at}, "the metric is above than"},
+      {"settling_time",
+       {{"fraction", Unit::None, Expectation{}.fraction, Range::open(0.0, 1.0),
+         "settled: within this fraction of the initial deviation"},
+        {"below", Unit::Second, kNoDefault, Range::open(0.0, kInf), "upper bound"},
+        {"above", Unit::Second, Expectation{}.above, Range::closedOpen(0.0, kInf), "lower bound, 0: none"}},
+       {{"signal", true, "", settlingSignalNames(), "the signal whose settling time is checked"}, variant},
+       "the signal settles within [above, below)"},
+  };
+  return schemas;
+}
+
+const std::vector<ParamSpec>& vppEstimateSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"min_force", Unit::Newton, AnalysisOptions{}.vpp_min_force, Range::closed(0.0, 1e6),
+       "GRFs weaker than this are left out"},
+      {"skip_hops", Unit::Count, static_cast<double>(AnalysisOptions{}.vpp_skip_hops), Range::closed(0, 1e6),
+       "stances of the first hops left out"},
+  };
+  return specs;
+}
+
+// The elements of a scenario in file order, each with every attribute it
+// accepts (scenarioSettingsTables).
+std::vector<SettingsTable> makeSettingsTables(ModelType type) {
+  std::vector<std::string> holdable = {""};
+  for (const auto& name : apexLayoutOf(ModelType::Xtslip).names) holdable.push_back(name);
+  std::vector<SettingsTable> tables = {
+      {"scenario",
+       {},
+       {{"name", true, "", {}, "titles the summary and the plots; no control characters, at most 100 bytes"}},
+       "the root element"},
+      {"description", {}, {}, "free text, kept in the summary; no attributes and no child elements"},
+      {"model",
+       {legMassRatioSpec()},
+       {{"type", false, modelTypeName(ModelType::Tslip), modelTypeNames(),
+         "tslip: massless leg ([P1] 2.1.1); xtslip: a leg with mass and inertia ([P1] 2.1.2)"}},
+       "holds <trunk>, <leg> and <gravity> (Model below)"},
+      {"control", {}, {}, "one element per slot (Control laws above), each holding one law element"},
+      {"initial", {}, {}, "holds <apex>"},
+      {"apex", apexSpecs(type), {}, "the initial apex state ([P1] eq. 1)"},
+      {"simulate", simulateSpecs(), {integratorSpec()}, "how long and how accurately to run"},
+      {"output",
+       outputSpecs(),
+       {flagSpec("plots", OutputOptions{}.plots, "draw the plots with gnuplot")},
+       "what the results folder holds"},
+      {"analysis",
+       analysisSpecs(),
+       {{"fixed_point",
+         false,
+         "",
+         {},
+         "S* (refine false) or the start of the search: one number per apex component [" +
+             join(apexLayoutOf(type).names) +
+             "] in m, rad, m/s, rad/s (angles and rates with their unit); default: in-place hopping"},
+        flagSpec("refine", AnalysisOptions{}.refine,
+                 "refine fixed_point by a Newton search on the apex map")},
+       "studies of the apex return map ([P1] 2.2.2, 2.5); holds <stability>, <robustness>, <vpp_estimate>"},
+      {"stability",
+       stabilitySpecs(),
+       {{"hold", false, "", holdable, "apex component held fixed in the fixed-point search; empty: none"},
+        flagSpec("exclude_neutral", AnalysisOptions{}.exclude_neutral,
+                 "leave the eigenvalue nearest 1 (the gait family's) out of lambda_max")},
+       "eigenvalues of the apex map's Jacobian at the fixed point"},
+      {"vpp_estimate",
+       vppEstimateSpecs(),
+       {},
+       "the VPP measured from the ground reaction forces ([P2] App. B)"},
+      {"compare", {}, {}, "holds one <variant> per compared run"},
+      {"variant",
+       {},
+       {{"name", true, "", {}, "unique in the <compare>; titles its plots and columns"}},
+       "the base scenario with its own <control> slots and <set>s"},
+      {"set",
+       {},
+       {{"path",
+         true,
+         "",
+         {},
+         "path@attribute relative to <scenario>, as for --set, e.g. " + exampleParameterPath()},
+        {"value", true, "", {}, "the value, written as in the file (angles with their unit)"}},
+       "one attribute of the variant; into a law the slot holds"},
+      {"sweep",
+       sweepSpecs(),
+       {{"metrics", true, "", allMetricNames(), "the metrics of sweep.csv", true}},
+       "a grid of scenarios, one axis per <parameter>"},
+      // The axis: helper C's slot and laws attributes belong here.
+      {"parameter",
+       {{"steps", Unit::Count, kNoDefault, Range::closed(1, 10000),
+         "grid points from from to to, evenly spaced"}},
+       {{"path",
+         true,
+         "",
+         {},
+         "the swept attribute, path@attribute as for --set, e.g. " + exampleParameterPath()},
+        {"values",
+         false,
+         "",
+         {},
+         "the values separated by blanks, each written as the attribute is; or from/to/steps"},
+        {"from", false, "", {}, "first value, written as the attribute is; with to and steps"},
+        {"to", false, "", {}, "last value, in the unit of from"}},
+       "one axis of the <sweep>"},
+      {"expect",
+       {},
+       {{"outcome", false, "", finalOutcomeNames(), "the final outcome of the run (not for a sweep)"}},
+       "checks of the result; holds <near>, <less>, <greater>, <settling_time>"},
+  };
+  for (const SettingsTable& t : expectSchemas()) tables.push_back(t);
+  return tables;
+}
+
+// The table of an element of a model of this type.
+const SettingsTable& tableOf(const std::string& element, ModelType type = ModelType::Xtslip) {
+  for (const SettingsTable& t : scenarioSettingsTables(type))
+    if (t.element == element) return t;
+  throw std::logic_error("no table for <" + element + ">");
+}
+
+const TextSpec& textOf(const SettingsTable& table, const std::string& name) {
+  for (const TextSpec& t : table.texts)
+    if (t.name == name) return t;
+  throw std::logic_error("<" + table.element + "> declares no text " + name);
+}
+
+const ParamSpec& numberOf(const SettingsTable& table, const std::string& name) {
+  for (const ParamSpec& p : table.attributes)
+    if (p.name == name) return p;
+  throw std::logic_error("<" + table.element + "> declares no number " + name);
+}
+
+std::vector<std::string> attributeNames(const SettingsTable& table) {
+  std::vector<std::string> names;
+  for (const ParamSpec& p : table.attributes) names.push_back(p.name);
+  for (const TextSpec& t : table.texts) names.push_back(t.name);
+  return names;
+}
+
+// Input text for a message, in double quotes: at most kMaxQuotedLength
+// bytes, control characters and bytes that are not UTF-8 escaped.
+std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(text) + "\""; }
 
 std::string componentList(ModelType type) { return "[" + join(apexLayoutOf(type).names) + "]"; }
 
@@ -266,19 +386,57 @@ std::vector<std::string> words(const std::string& text) {
   return list;
 }
 
-// A swept value: a plain number, or degrees with suffix deg or deg/s
-// (converted to radians); the scenario read at each grid point checks it
-// against the attribute it sets.
+// A number as written: the text before its unit suffix, and the suffix.
+// Angles carry rad or deg, angular rates rad/s or deg/s; zero may be bare
+// (docs/conventions.md, "Units").
+struct WrittenNumber {
+  std::string number;
+  std::string suffix;  // "", "rad", "deg", "rad/s" or "deg/s"
+};
+
+WrittenNumber splitUnit(const std::string& text) {
+  for (const char* suffix : {"rad/s", "deg/s", "rad", "deg"})
+    if (endsWith(text, suffix)) return {text.substr(0, text.size() - std::strlen(suffix)), suffix};
+  return {text, ""};
+}
+
+// rad per unit of the suffix: kDeg for deg and deg/s, 1 otherwise.
+double suffixScale(const std::string& suffix) { return suffix.rfind("deg", 0) == 0 ? kDeg : 1.0; }
+
+bool isAngular(Unit unit) { return unit == Unit::Radian || unit == Unit::RadianPerSecond; }
+
+// A value in a message, to 4 significant digits (2865, 57.3, 0.0573).
+std::string significant(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, std::fabs(v) >= 1e4 && std::fabs(v) < 1e15 ? "%.0f" : "%.4g", v);
+  return text;
+}
+
+// Why a bare non-zero angle or rate is refused, with both readings:
+// "50 has no unit: 50rad/s is 2865deg/s; write 50deg/s or 50rad/s".
+std::string bareAngleProblem(Unit unit, const std::string& written, double value) {
+  const bool rate = unit == Unit::RadianPerSecond;
+  const std::string rad = rate ? "rad/s" : "rad", deg = rate ? "deg/s" : "deg";
+  const std::string w = quotedForMessage(written);
+  return w + " has no unit: " + w + rad + " is " + significant(value * kRadToDeg) + deg + "; write " + w +
+         deg + " or " + w + rad;
+}
+
+// A swept value: a number with the suffix its attribute needs (the scenario
+// read at each grid point checks it against the attribute it sets), in SI.
 std::optional<double> sweepValue(const std::string& text) {
-  std::string t = text;
-  double scale = 1;
-  if (endsWith(t, "deg/s") || endsWith(t, "deg")) {
-    t.resize(t.size() - (endsWith(t, "deg/s") ? 5 : 3));
-    scale = kPi / 180.0;
-  }
-  const std::optional<double> v = parsePlain(t);
+  const WrittenNumber w = splitUnit(text);
+  const std::optional<double> v = parsePlain(w.number);
   if (!v) return std::nullopt;
-  return *v * scale;
+  return *v * suffixScale(w.suffix);
+}
+
+// The SI suffix of a value written like `written`: a grid point computed
+// in SI from a from="10deg" is written "0.2rad", so that it carries a unit.
+std::string siSuffixLike(const std::string& written) {
+  const std::string suffix = splitUnit(written).suffix;
+  if (suffix.empty()) return "";
+  return endsWith(suffix, "/s") ? "rad/s" : "rad";
 }
 
 struct Values {
@@ -302,7 +460,7 @@ class Reader {
   void applyOverrides(XMLElement* root, const std::vector<Override>& overrides) {
     for (const Override& o : overrides) {
       XMLElement* e = root;
-      for (const std::string& name : splitPath(o.path)) e = childFor(e, name, overrideText(o));
+      for (const std::string& name : splitPath(o.path)) e = childFor(e, name, o);
       e->SetAttribute(o.attribute.c_str(), o.value.c_str());
       set_by_[{e, o.attribute}] = overrideText(o);
     }
@@ -310,14 +468,15 @@ class Reader {
 
   Scenario read(const XMLElement* root) const {
     Scenario s;
-    checkAttributes(root, {"name"});
-    s.name = text(root, {"name", true, "", {}});
+    const SettingsTable& table = tableOf("scenario");
+    checkAttributes(root, table);
+    s.name = text(root, textOf(table, "name"));
     if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
     const Children c = children(root, {"description", "model", "control", "initial", "simulate", "output",
                                        "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
-    s.control = control(find(c, "control"), s.model.type);
+    s.control = control(root, find(c, "control"), s.model.type);
     s.initial = initial(find(c, "initial"), s.model.type);
     checkInitialFoot(root, find(c, "initial"), s);
     s.simulate = simulate(find(c, "simulate"));
@@ -337,10 +496,11 @@ class Reader {
   // A <set path="a/b@attr" value="v"/> of a <variant>, as an override that
   // names the <set> element in messages.
   Override setOverride(const XMLElement* e) const {
-    checkAttributes(e, {"path", "value"});
+    const SettingsTable& table = tableOf("set");
+    checkAttributes(e, table);
     children(e, {});
-    const std::string path = text(e, {"path", true, "", {}});
-    const std::string value = text(e, {"value", true, "", {}});
+    const std::string path = text(e, textOf(table, "path"));
+    const std::string value = text(e, textOf(table, "value"));
     Override o;
     try {
       o = parseOverride(path + "=" + value);
@@ -354,7 +514,7 @@ class Reader {
 
   // The <variant> elements of a <compare>, checked; their names are unique.
   std::vector<const XMLElement*> variants(const XMLElement* e) const {
-    checkAttributes(e, {});
+    checkAttributes(e, tableOf("compare"));
     checkNoText(e);
     std::vector<const XMLElement*> list;
     std::set<std::string> names;
@@ -366,9 +526,9 @@ class Reader {
             e,
             "has more than " + std::to_string(kMaxVariants) + " <variant>s, the most a comparison may have",
             v);
-      checkAttributes(v, {"name"});
+      checkAttributes(v, tableOf("variant"));
       checkNoText(v);
-      const std::string name = text(v, {"name", true, "", {}});
+      const std::string name = text(v, textOf(tableOf("variant"), "name"));
       if (const std::string problem = nameProblem(name); !problem.empty()) failAttr(v, "name", problem);
       if (!names.insert(name).second)
         failAttr(v, "name", "duplicate variant name " + inQuotes(name) + "; names must be unique");
@@ -386,19 +546,12 @@ class Reader {
 
   // A <sweep>'s attributes and parameters; the grid points are read later.
   SweepOptions sweep(const XMLElement* e) const {
-    checkAttributes(e, {"metrics", "threads"});
+    const SettingsTable& table = tableOf("sweep");
+    checkAttributes(e, table);
     checkNoText(e);
     SweepOptions o;
-    o.threads = static_cast<unsigned>(number(e, sweepSpecs()[0]).value_or(0.0));
-    const std::string metrics = text(e, {"metrics", true, "", {}});
-    for (const std::string& m : words(metrics)) {
-      bool known = false;
-      for (const auto& name : allMetricNames()) known = known || name == m;
-      if (!known)
-        failAttr(e, "metrics", "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()));
-      o.metrics.push_back(m);
-    }
-    if (o.metrics.empty()) failAttr(e, "metrics", "empty; name at least one metric");
+    o.threads = static_cast<unsigned>(number(e, numberOf(table, "threads")).value_or(0.0));
+    o.metrics = words(text(e, textOf(table, "metrics")));
     std::set<std::string> paths;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
       if (std::strcmp(p->Name(), "parameter") != 0)
@@ -529,18 +682,40 @@ class Reader {
       it = it->first.first == n ? set_by_.erase(it) : std::next(it);
   }
 
-  // The named child of an override's path, created if missing. A law slot
-  // holds one law, so naming another law replaces it.
-  XMLElement* childFor(XMLElement* parent, const std::string& name, const std::string& origin) {
+  // The named child of an override's path, created if missing. In a law
+  // slot the name must be the law the slot holds (checkLawHeld), unless the
+  // override chooses the law (a sweep's law axis): that replaces it.
+  XMLElement* childFor(XMLElement* parent, const std::string& name, const Override& o) {
     if (XMLElement* c = parent->FirstChildElement(name.c_str())) return c;
     if (isLawSlot(parent)) {
+      if (!o.chooses_law) checkLawHeld(parent, name, o);
       forgetChildren(parent);
       parent->DeleteChildren();
     }
     XMLElement* c = parent->GetDocument()->NewElement(name.c_str());
     parent->InsertEndChild(c);
-    created_by_.emplace(c, origin);
+    created_by_.emplace(c, overrideText(o));
     return c;
+  }
+
+  // An override into a law slot names the law the slot holds: its law
+  // element, or the default law when the slot is left out. Naming another
+  // law would silently switch the law (issue 16, item 4). A slot that is
+  // required and left out holds none yet: the override names it.
+  void checkLawHeld(const XMLElement* slot_element, const std::string& name, const Override& o) const {
+    const std::optional<Slot> slot = slotFromName(slot_element->Name());
+    if (!findLaw(*slot, name)) return;  // the reader names the unknown law
+    std::string held;
+    if (const XMLElement* law = slot_element->FirstChildElement())
+      held = "<" + quotedForMessage(law->Name()) + ">";
+    else if (created_by_.count(slot_element) && !slotRequired(*slot))
+      held = std::string("<") + defaultLawName(*slot) + "> (the default)";
+    if (held.empty()) return;
+    throw ScenarioError(overrideText(o) + ": <" + slotName(*slot) + "> holds " + held + ", not <" +
+                        quotedForMessage(name) +
+                        ">; a --set or <set> changes a parameter of the law the slot holds. "
+                        "To use another law, write it in the file's <" +
+                        slotName(*slot) + "> or in a <variant>'s <control>");
   }
 
   static bool isLawSlot(const XMLElement* e) {
@@ -585,6 +760,10 @@ class Reader {
   [[noreturn]] void failElem(const XMLElement* e, const std::string& what,
                              const XMLNode* at = nullptr) const {
     throw ScenarioError(where(at ? at : e) + ": <" + quotedForMessage(e->Name()) + "> " + what);
+  }
+
+  void checkAttributes(const XMLElement* e, const SettingsTable& table) const {
+    checkAttributes(e, attributeNames(table));
   }
 
   void checkAttributes(const XMLElement* e, const std::vector<std::string>& allowed) const {
@@ -638,41 +817,58 @@ class Reader {
     return values;
   }
 
-  // One number in the parameter's unit, degrees converted for angles.
+  // One number in the parameter's unit, degrees converted for angles. A
+  // non-zero angle or rate must carry its unit.
   double convert(const XMLElement* e, const ParamSpec& spec, const std::string& raw) const {
-    std::string text = raw;
     const std::string got = "got " + inQuotes(raw);
-    double scale = 1.0;
-    const bool deg_s = endsWith(text, "deg/s");
-    if (deg_s || endsWith(text, "deg")) {
-      if (spec.unit == Unit::Radian && deg_s)
-        failAttr(e, spec.name, got + "; an angle in degrees is written with suffix deg");
-      if (spec.unit == Unit::RadianPerSecond && !deg_s)
-        failAttr(e, spec.name, got + "; an angular rate in degrees is written with suffix deg/s");
-      if (spec.unit != Unit::Radian && spec.unit != Unit::RadianPerSecond)
-        failAttr(e, spec.name,
-                 got +
-                     ", but \"deg\" is allowed only on angles and angular rates; this value "
-                     "is in " +
-                     unitSymbol(spec.unit) + ", write " + unitWrittenAs(spec.unit));
-      text.resize(text.size() - (deg_s ? 5 : 3));
-      scale = kPi / 180.0;
-    }
-    if (const std::string problem = representationProblem(text); !problem.empty())
+    const WrittenNumber w = splitUnit(raw);
+    checkSuffix(e, spec, raw, w.suffix);
+    if (const std::string problem = representationProblem(w.number); !problem.empty())
       failAttr(e, spec.name, got + ": " + problem);
-    const std::optional<double> plain = parsePlain(text);
+    const std::optional<double> plain = parsePlain(w.number);
     if (!plain)
       failAttr(e, spec.name,
                "malformed number, " + got + "; expected " + unitWrittenAs(spec.unit) +
                    (spec.list ? ", or a list of them separated by blanks" : ""));
-    const double value = *plain * scale;
+    const double value = *plain * suffixScale(w.suffix);
+    if (w.suffix.empty() && isAngular(spec.unit) && value != 0)
+      failAttr(e, spec.name, bareAngleProblem(spec.unit, raw, value));
     if (spec.unit == Unit::Count && value != std::floor(value))
       failAttr(e, spec.name, "must be an integer, " + got);
     if (!spec.inRange(value))
       failAttr(e, spec.name,
                std::string(spec.list ? "each element " : "") + "must be in " + spec.rangeText() + ", got " +
-                   formatValue(spec, value));
+                   asWritten(spec, raw, w.suffix, value));
     return value;
+  }
+
+  // A unit suffix fits the parameter: rad or deg on an angle, rad/s or
+  // deg/s on an angular rate, none on anything else.
+  void checkSuffix(const XMLElement* e, const ParamSpec& spec, const std::string& raw,
+                   const std::string& suffix) const {
+    if (suffix.empty()) return;
+    const std::string got = "got " + inQuotes(raw);
+    const bool rate = endsWith(suffix, "/s");
+    if (spec.unit == Unit::Radian && rate)
+      failAttr(e, spec.name, got + "; an angle is written with suffix rad or deg");
+    if (spec.unit == Unit::RadianPerSecond && !rate)
+      failAttr(e, spec.name, got + "; an angular rate is written with suffix rad/s or deg/s");
+    if (!isAngular(spec.unit))
+      failAttr(e, spec.name,
+               got + ", but \"" + suffix +
+                   "\" is allowed only on angles and angular rates; this value is in " +
+                   unitSymbol(spec.unit) + ", write " + unitWrittenAs(spec.unit));
+  }
+
+  // An out-of-range value as it was written (a bare one is 0); one written
+  // in rad or rad/s is followed by its degrees, the unit of the range:
+  // "95rad (5443deg)".
+  static std::string asWritten(const ParamSpec& spec, const std::string& raw, const std::string& suffix,
+                               double value) {
+    if (!isAngular(spec.unit)) return formatValue(spec, value);
+    if (suffix.empty() || suffix.rfind("deg", 0) == 0) return quotedForMessage(raw);
+    return quotedForMessage(raw) + " (" + significant(value * kRadToDeg) +
+           (spec.unit == Unit::Radian ? "deg" : "deg/s") + ")";
   }
 
   std::string text(const XMLElement* e, const TextSpec& spec) const {
@@ -682,12 +878,18 @@ class Reader {
       if (spec.required) failAttr(e, spec.name, "required, allowed: " + allowed);
       return spec.default_value;
     }
-    bool ok = *raw != '\0';
-    if (!spec.choices.empty()) {
-      ok = false;
-      for (const auto& c : spec.choices) ok = ok || c == raw;
+    const auto allowedWord = [&](const std::string& word) {
+      return spec.choices.empty() ||
+             std::find(spec.choices.begin(), spec.choices.end(), word) != spec.choices.end();
+    };
+    if (spec.list) {
+      for (const std::string& word : words(raw))
+        if (!allowedWord(word)) failAttr(e, spec.name, inQuotes(word) + " is not one of: " + allowed);
+      if (words(raw).empty()) failAttr(e, spec.name, "empty; give at least one of: " + allowed);
+      return raw;
     }
-    if (!ok) failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed);
+    if (*raw == '\0' || !allowedWord(raw))
+      failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed);
     return raw;
   }
 
@@ -721,7 +923,7 @@ class Reader {
 
   std::string description(const XMLElement* e) const {
     if (!e) return "";
-    checkAttributes(e, {});
+    checkAttributes(e, tableOf("description"));
     std::string text;
     for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
       if (n->ToElement())
@@ -741,8 +943,9 @@ class Reader {
   ModelParams model(const XMLElement* e) const {
     ModelParams p = defaultTslipParams();
     if (!e) return p;
-    checkAttributes(e, {"type", "leg_mass_ratio"});
-    const std::string type = text(e, {"type", false, modelTypeName(ModelType::Tslip), modelTypeNames()});
+    const SettingsTable& table = tableOf("model");
+    checkAttributes(e, table);
+    const std::string type = text(e, textOf(table, "type"));
     p = defaultParams(*modelTypeFromName(type));
     if (e->Attribute("leg_mass_ratio")) {
       if (p.type != ModelType::Xtslip)
@@ -849,20 +1052,27 @@ class Reader {
              "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
   }
 
-  std::map<Slot, LawSelection> control(const XMLElement* e, ModelType type) const {
+  // One law per slot the model has; the required slots must be given.
+  std::map<Slot, LawSelection> control(const XMLElement* root, const XMLElement* e, ModelType type) const {
     Children c;
     if (e) {
-      checkAttributes(e, {});
+      checkAttributes(e, tableOf("control"));
       std::vector<std::string> names;
       for (Slot slot : allSlots()) names.push_back(slotName(slot));
       c = children(e, names);
     }
-    if (const XMLElement* flight = find(c, slotName(Slot::FlightHip)); flight && type == ModelType::Tslip)
-      failElem(flight,
-               "the TSLIP leg is massless and placed without a hip torque in flight; "
-               "flight_hip applies to <model type=\"xtslip\">");
+    for (Slot slot : allSlots())
+      if (const XMLElement* given = find(c, slotName(slot)); given && !slotApplies(slot, type))
+        failElem(given, std::string("the TSLIP leg is massless and placed without a hip torque in flight; ") +
+                            slotName(slot) + " applies to <model type=\"xtslip\">");
     std::map<Slot, LawSelection> laws;
-    for (Slot slot : allSlots()) laws[slot] = law(slot, find(c, slotName(slot)), type);
+    for (Slot slot : slotsOf(type)) {
+      const XMLElement* given = find(c, slotName(slot));
+      if (!given && slotRequired(slot))
+        failElem(e ? e : root, std::string(e ? "" : "has no <control>: ") + "needs <" + slotName(slot) +
+                                   "> with one law element; registered: " + lawNames(slot));
+      laws[slot] = law(slot, given, type);
+    }
     return laws;
   }
 
@@ -873,7 +1083,7 @@ class Reader {
         throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
       return {entry->name, read(nullptr, entry->params).numbers};
     }
-    checkAttributes(e, {});
+    checkAttributes(e, std::vector<std::string>{});
     checkNoText(e);
     const XMLElement* l = e->FirstChildElement();
     if (!l) failElem(e, "needs one law element; registered: " + lawNames(slot));
@@ -882,6 +1092,10 @@ class Reader {
     const LawEntry* entry = findLaw(slot, l->Name());
     if (!entry)
       failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
+    if (!entry->models.empty() &&
+        std::find(entry->models.begin(), entry->models.end(), type) == entry->models.end())
+      failElem(l,
+               std::string("is not for <model type=\"") + modelTypeName(type) + "\">: " + entry->wrong_model);
     const LawSelection choice{entry->name, read(l, entry->params).numbers};
     checkListLengths(l, *entry, choice, type);
     return choice;
@@ -948,14 +1162,14 @@ class Reader {
   ApexState initial(const XMLElement* e, ModelType type) const {
     const XMLElement* apex = nullptr;
     if (e) {
-      checkAttributes(e, {});
+      checkAttributes(e, tableOf("initial"));
       apex = find(children(e, {"apex"}), "apex");
     }
     if (apex && type == ModelType::Tslip)
       for (const char* name : {"leg_angle", "leg_rate"})
         if (apex->Attribute(name))
           failAttr(apex, name, "TSLIP has no leg state in flight; use <model type=\"xtslip\">");
-    const ParamValues v = read(apex, apexSpecs(type)).numbers;
+    const ParamValues v = read(apex, tableOf("apex", type).attributes).numbers;
     ApexState a{v.at("height"), v.at("trunk_angle"), v.at("vx"), v.at("trunk_rate")};
     if (type == ModelType::Xtslip) {
       a.phi_leg = v.at("leg_angle");
@@ -965,7 +1179,8 @@ class Reader {
   }
 
   RunLimits simulate(const XMLElement* e) const {
-    const Values v = read(e, simulateSpecs(), {integratorSpec()});
+    const SettingsTable& table = tableOf("simulate");
+    const Values v = read(e, table.attributes, table.texts);
     RunLimits o;
     o.hops = static_cast<int>(v.numbers.at("hops"));
     o.max_time = v.numbers.at("max_time");
@@ -975,7 +1190,8 @@ class Reader {
   }
 
   OutputOptions output(const XMLElement* e) const {
-    const Values v = read(e, outputSpecs(), {flagSpec("plots", OutputOptions{}.plots)});
+    const SettingsTable& table = tableOf("output");
+    const Values v = read(e, table.attributes, table.texts);
     return {v.numbers.at("trajectory_interval"), v.texts.at("plots") == "true"};
   }
 
@@ -983,9 +1199,9 @@ class Reader {
                                    const SweepOptions& sweep_options) const {
     std::vector<Expectation> list;
     if (!e) return list;
-    checkAttributes(e, {"outcome"});
+    checkAttributes(e, tableOf("expect"));
     checkNoText(e);
-    const std::string outcome = text(e, {"outcome", false, "", finalOutcomeNames()});
+    const std::string outcome = text(e, textOf(tableOf("expect"), "outcome"));
     if (!outcome.empty() && !sweep_options.parameters.empty())
       failAttr(e, "outcome",
                "not for a sweep: each grid point's outcome is in sweep.csv, and a "
@@ -1000,7 +1216,7 @@ class Reader {
     std::vector<std::string> allowed;
     for (const auto& s : expectSchemas()) allowed.push_back(s.element);
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const ExpectSchema* schema = nullptr;
+      const SettingsTable* schema = nullptr;
       for (const auto& s : expectSchemas())
         if (s.element == c->Name()) schema = &s;
       if (!schema)
@@ -1026,9 +1242,10 @@ class Reader {
   AnalysisOptions analysis(const XMLElement* e, ModelType type) const {
     AnalysisOptions o;
     if (!e) return o;
-    checkAttributes(e, {"accuracy", "fixed_point", "refine"});
-    o.accuracy = number(e, analysisSpecs()[0]).value_or(o.accuracy);
-    o.refine = text(e, flagSpec("refine", AnalysisOptions{}.refine)) == "true";
+    const SettingsTable& table = tableOf("analysis");
+    checkAttributes(e, table);
+    o.accuracy = number(e, numberOf(table, "accuracy")).value_or(o.accuracy);
+    o.refine = text(e, textOf(table, "refine")) == "true";
     const std::vector<ParamSpec> specs = apexComponentSpecs(type);
     if (const char* raw = e->Attribute("fixed_point")) {
       const std::vector<std::string> parts = words(raw);
@@ -1043,9 +1260,10 @@ class Reader {
       o.stability = true;
       std::vector<std::string> holdable = {""};
       for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
-      const Values v = read(
-          st, stabilitySpecs(),
-          {{"hold", false, "", holdable}, flagSpec("exclude_neutral", AnalysisOptions{}.exclude_neutral)});
+      const SettingsTable& table = tableOf("stability");
+      TextSpec hold = textOf(table, "hold");
+      hold.choices = holdable;
+      const Values v = read(st, table.attributes, {hold, textOf(table, "exclude_neutral")});
       o.steps = v.numbers.list("steps");
       o.hold = v.texts.at("hold");
       o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
@@ -1055,13 +1273,7 @@ class Reader {
                      componentList(type));
     }
     if (const XMLElement* ve = find(c, "vpp_estimate")) {
-      static const std::vector<ParamSpec> specs = {
-          {"min_force", Unit::Newton, AnalysisOptions{}.vpp_min_force, Range::closed(0.0, 1e6),
-           "GRFs weaker than this are left out"},
-          {"skip_hops", Unit::Count, static_cast<double>(AnalysisOptions{}.vpp_skip_hops),
-           Range::closed(0, 1e6), "stances of the first hops left out"},
-      };
-      const ParamValues v = read(ve, specs).numbers;
+      const ParamValues v = read(ve, tableOf("vpp_estimate").attributes).numbers;
       o.vpp_estimate = true;
       o.vpp_min_force = v.at("min_force");
       o.vpp_skip_hops = static_cast<int>(v.at("skip_hops"));
@@ -1104,10 +1316,11 @@ class Reader {
 
   // A <parameter> of a <sweep>: path@attr and either from/to/steps or values.
   SweepParameter sweepParameter(const XMLElement* e) const {
-    checkAttributes(e, {"path", "from", "to", "steps", "values"});
+    const SettingsTable& table = tableOf("parameter");
+    checkAttributes(e, table);
     children(e, {});
     SweepParameter p;
-    p.path = text(e, {"path", true, "", {}});
+    p.path = text(e, textOf(table, "path"));
     try {
       parseOverride(p.path + "=0");
     } catch (const ScenarioError&) {
@@ -1130,7 +1343,7 @@ class Reader {
     for (const std::string& word : words(list)) {
       const std::optional<double> v = sweepValue(word);
       if (!v) failAttr(e, "values", "malformed number " + inQuotes(word));
-      if (endsWith(word, "deg") || endsWith(word, "deg/s")) p.angle = true;
+      if (suffixScale(splitUnit(word).suffix) != 1.0) p.angle = true;
       p.values.push_back(*v);
       p.texts.push_back(word);
     }
@@ -1146,21 +1359,18 @@ class Reader {
       if (!v)
         failAttr(e, attr,
                  "malformed number, got " + inQuotes(raw) +
-                     "; expected a plain number, or degrees with suffix deg or deg/s");
-      if (endsWith(raw, "deg") || endsWith(raw, "deg/s")) p.angle = true;
+                     "; expected a number, with suffix rad, deg, rad/s or deg/s for an angle or rate");
+      if (suffixScale(splitUnit(raw).suffix) != 1.0) p.angle = true;
       return *v;
     };
     const double from = value("from");
     const double to = value("to");
     // Only the first point sees from as written (the others are computed, in
     // SI), so both ends must be in the same unit for its rules to cover all.
-    const auto suffix = [&](const char* attr) {
-      const std::string raw = e->Attribute(attr);
-      return endsWith(raw, "deg/s") ? "deg/s" : endsWith(raw, "deg") ? "deg" : "";
-    };
-    if (std::strcmp(suffix("from"), suffix("to")) != 0)
+    const auto suffix = [&](const char* attr) { return splitUnit(e->Attribute(attr)).suffix; };
+    if (suffix("from") != suffix("to"))
       failAttr(e, "to", "written in another unit than from; give both in the same unit");
-    const ParamSpec steps_spec{"steps", Unit::Count, kNoDefault, Range::closed(1, 10000), "grid points"};
+    const ParamSpec& steps_spec = numberOf(tableOf("parameter"), "steps");
     const std::optional<double> steps = number(e, steps_spec);
     if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
     const int n = static_cast<int>(*steps);
@@ -1169,12 +1379,12 @@ class Reader {
       p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
       char text[32];
       std::snprintf(text, sizeof text, "%.17g", p.values.back());
-      p.texts.push_back(k == 0 ? e->Attribute("from") : text);
+      p.texts.push_back(k == 0 ? e->Attribute("from") : text + siSuffixLike(e->Attribute("from")));
     }
   }
 
-  Expectation expectation(const XMLElement* e, const ExpectSchema& schema) const {
-    const Values v = read(e, schema.numbers, schema.texts);
+  Expectation expectation(const XMLElement* e, const SettingsTable& schema) const {
+    const Values v = read(e, schema.attributes, schema.texts);
     const ParamValues& n = v.numbers;
     Expectation x;
     x.kind = schema.element;
@@ -1191,7 +1401,7 @@ class Reader {
       x.below = n.at("below");
       x.above = n.at("above");
       // A window [above, below) that is empty can never be met.
-      const ParamSpec& above = schema.numbers.back();
+      const ParamSpec& above = numberOf(schema, "above");
       if (x.above >= x.below)
         failAttr(e, "above",
                  "must be less than below (" + formatValue(above, x.below) + " s), got " +
@@ -1210,9 +1420,10 @@ class Reader {
 };
 }  // namespace
 
-std::vector<SettingsTable> scenarioSettingsTables(ModelType type) {
-  return {{"apex", apexSpecs(type)},     {"simulate", simulateSpecs()},   {"output", outputSpecs()},
-          {"analysis", analysisSpecs()}, {"stability", stabilitySpecs()}, {"sweep", sweepSpecs()}};
+const std::vector<SettingsTable>& scenarioSettingsTables(ModelType type) {
+  static const std::vector<SettingsTable> tslip = makeSettingsTables(ModelType::Tslip);
+  static const std::vector<SettingsTable> xtslip = makeSettingsTables(ModelType::Xtslip);
+  return type == ModelType::Xtslip ? xtslip : tslip;
 }
 
 // The defaults are those of RobustnessSettings, the owner of the
@@ -1276,7 +1487,7 @@ std::optional<ParamSpec> declarationAt(const std::string& path, ModelType type) 
     specs = &legParamSpecs(type);
   else if (element == "model/gravity")
     specs = &gravityParamSpecs();
-  else if (element == "apex")
+  else if (element == "apex" || element == "initial/apex")
     specs = &apexSpecs(type);
   else if (element == "simulate")
     specs = &simulateSpecs();

@@ -147,14 +147,31 @@ struct SweepGridPoint {
 // The attributes of <robustness>, with units, defaults and ranges.
 const std::vector<ParamSpec>& robustnessSpecs();
 
-// The numeric attributes of the scenario's own elements, as the reader
-// declares them (<apex> of this model type, <simulate>, <output>,
-// <analysis>, <stability>, <sweep>), for the reference.
+// A non-numeric attribute: any non-empty text when choices is empty, else
+// one of choices (each word one of them for a list). Absent and not
+// required: default_value.
+struct TextSpec {
+  std::string name;
+  bool required;
+  std::string default_value;
+  std::vector<std::string> choices;
+  std::string meaning;
+  bool list = false;  // words separated by blanks
+};
+
+// One element of the scenario's own structure as the reader declares it:
+// what it holds, and every attribute it accepts, numeric and text. The
+// reader checks each element's attributes against its table, and the
+// reference lists the tables (the laws, the model and <robustness> have
+// their own declarations).
 struct SettingsTable {
   std::string element;
   std::vector<ParamSpec> attributes;
+  std::vector<TextSpec> texts;
+  std::string meaning;
 };
-std::vector<SettingsTable> scenarioSettingsTables(ModelType type);
+// The tables of a model of this type (the <apex> differs), in file order.
+const std::vector<SettingsTable>& scenarioSettingsTables(ModelType type);
 
 // A command-line override "path@attr=value", e.g.
 // "control/leg_placement/vbla@mu=0.3" (path relative to <scenario>).
@@ -164,11 +181,15 @@ struct Override {
   std::string value;
   std::string text;    // as written, for messages
   std::string origin;  // where it came from when not the command line ("file:12: <set>")
+  // Whether the path may name another law than its slot holds, replacing
+  // it (a sweep's law axis). Otherwise that is an error: a --set, a <set>
+  // or a swept parameter changes a parameter of the law the slot holds.
+  bool chooses_law = false;
 };
 Override parseOverride(const std::string& text);  // throws ScenarioError
 
 // The declaration an override path points at in a model of this type
-// ("control/leg_placement/vbla@mu", "model/trunk@mass", "apex@vx",
+// ("control/leg_placement/vbla@mu", "model/trunk@mass", "initial/apex@vx" or "apex@vx",
 // "simulate@accuracy", "analysis/robustness@vx"); nullopt for an attribute
 // that is not declared as a number.
 std::optional<ParamSpec> declarationAt(const std::string& path, ModelType type);

@@ -9,7 +9,7 @@
     <hip_torque><compliant_hip k1="350" k2="350" psi1="2deg" psi2="-2deg" damping="0.5"/></hip_torque>
     <height><none/></height>
   </control>
-  <initial><apex height="1.115106068" vx="3" trunk_angle="90deg" trunk_rate="-0.093538685"/></initial>
+  <initial><apex height="1.115106068" vx="3" trunk_angle="90deg" trunk_rate="-0.093538685rad/s"/></initial>
   <simulate hops="30" max_time="30" accuracy="1e-10"/>
   <output trajectory_interval="0.002" plots="true"/>
   <analysis fixed_point="1.1 90deg 3 0"><stability hold="vx" exclude_neutral="true"/><vpp_estimate/></analysis>

@@ -37,9 +37,11 @@ TEST(Catalogue, EveryLawWithItsSensorsAndAttributes) {
   const std::string text = catalogueText();
   const std::string md = catalogueMarkdown();
   for (Slot slot : allSlots()) {
-    EXPECT_TRUE(
-        contains(text, std::string("<") + slotName(slot) + ">  (default: " + defaultLawName(slot) + ")"))
-        << slotName(slot);
+    // [16] 4: leg placement and hip torque have no default; the reader requires them.
+    const std::string heading = std::string("<") + slotName(slot) + ">  " +
+                                (slotRequired(slot) ? std::string("Required: every scenario names its law")
+                                                    : "(default: " + std::string(defaultLawName(slot)) + ")");
+    EXPECT_TRUE(contains(text, heading)) << slotName(slot);
     EXPECT_TRUE(contains(md, std::string("### `<") + slotName(slot) + ">`")) << slotName(slot);
     for (const LawEntry& law : lawsOf(slot)) {
       EXPECT_TRUE(contains(text, "  <" + law.name + ">  " + law.summary)) << law.name;

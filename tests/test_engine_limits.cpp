@@ -38,17 +38,19 @@ TEST(EngineLimits, RobustnessOverTheProbeBudgetIsRefusedNamingTheAttribute) {
       << wide;
   // Each within the budget alone (6 000 and 4 014 scan points), together
   // over it; the larger is named.
-  const std::string both = errorOf(robustness("vx_step=\"0.001\" phidot_step=\"0.001\""));
+  const std::string both = errorOf(robustness("vx_step=\"0.001\" phidot_step=\"0.001rad/s\""));
   EXPECT_NE(both.find("<robustness> vx_step: the three searches could need"), std::string::npos) << both;
   // With a value from the command line: the element is named, as for any cross-attribute rule.
-  const std::string set = errorOf(robustness("vx_step=\"0.001\""), {"analysis/robustness@phidot_step=0.001"});
+  const std::string set =
+      errorOf(robustness("vx_step=\"0.001\""), {"analysis/robustness@phidot_step=0.001rad/s"});
   EXPECT_NE(set.find("t.xml:3: <robustness> vx_step: the three searches could need 10037"), std::string::npos)
       << set;
   // The defaults, one fine step and the finest tolerances fit.
   EXPECT_EQ(errorOf(robustness("")), "");
   EXPECT_EQ(errorOf(robustness("vx_step=\"0.001\"")), "");
-  EXPECT_EQ(errorOf(robustness("vx_tolerance=\"1e-6\" phi_tolerance=\"1e-6\" phidot_tolerance=\"1e-6\"")),
-            "");
+  EXPECT_EQ(
+      errorOf(robustness("vx_tolerance=\"1e-6\" phi_tolerance=\"1e-6rad\" phidot_tolerance=\"1e-6rad/s\"")),
+      "");
 }
 
 TEST(EngineLimits, AHipThatHitsTheGroundFellWhicheverEventSeesItFirst) {

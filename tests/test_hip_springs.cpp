@@ -272,7 +272,7 @@ TEST(HipSpringForceModulated, WholeRunStaysWithinTheAppendixABound) {
     <control><leg_placement><vbla mu="0.43"/></leg_placement>
       <hip_torque><force_modulated_hip vpp_distance="0.08" psi1="0" psi2="0" damping="0"/></hip_torque>
       <height><none/></height></control>
-    <initial><apex height="1.115106068" vx="3" trunk_angle="90deg" trunk_rate="-0.093538685"/></initial>
+    <initial><apex height="1.115106068" vx="3" trunk_angle="90deg" trunk_rate="-0.093538685rad/s"/></initial>
     <simulate hops="6" max_time="10" accuracy="1e-10"/>
     <output trajectory_interval="0.0005"/></scenario>)";
   const Scenario sc = readScenarioText(xml, "appendix-a.xml");

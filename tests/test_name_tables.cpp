@@ -41,7 +41,8 @@ TEST(NameTables, UnitWrittenAs) {
   EXPECT_EQ(unitWrittenAs(Unit::Meter), "a plain number in SI units (m)");
   EXPECT_EQ(unitWrittenAs(Unit::PerSecond2), "a plain number in SI units (1/s^2)");
   EXPECT_EQ(unitWrittenAs(Unit::PerSecond), "a plain number in SI units (1/s)");
-  EXPECT_EQ(unitWrittenAs(Unit::Radian), "a number in rad, or in degrees with suffix deg (e.g. 110deg)");
+  EXPECT_EQ(unitWrittenAs(Unit::Radian),
+            "a number with suffix rad or deg (e.g. 1.92rad or 110deg); 0 may be bare");
 }
 
 TEST(NameTables, ModelTypesRoundTrip) {
@@ -90,8 +91,9 @@ TEST(NameTables, HzdGainsHaveTheirUnits) {
 
 TEST(NameTables, HzdGainMessagesNameTheUnit) {
   const auto message = [](const std::string& kp) {
-    const std::string xml = "<scenario name=\"t\"><control><hip_torque><hzd kp=\"" + kp +
-                            "\"/></hip_torque></control></scenario>";
+    const std::string xml =
+        "<scenario name=\"t\"><control><leg_placement><vbla/></leg_placement><hip_torque><hzd kp=\"" + kp +
+        "\"/></hip_torque></control></scenario>";
     try {
       readScenarioText(xml, "t.xml");
     } catch (const ScenarioError& e) {

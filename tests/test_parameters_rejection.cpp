@@ -79,7 +79,7 @@ TEST(ParametersRejection, MuOutsideZeroToOne) {
 }
 
 TEST(ParametersRejection, VppAngleOutsideQuarterTurns) {
-  for (const char* gamma : {"90deg", "-90deg", "1.5708"})
+  for (const char* gamma : {"90deg", "-90deg", "1.5708rad"})
     EXPECT_REJECTED(
         scenarioWith({"<control>", std::string("<hip_torque><vppc gamma=\"") + gamma + "\"/></hip_torque>",
                       "</control>"}),

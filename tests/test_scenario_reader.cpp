@@ -64,7 +64,7 @@ TEST(ScenarioReader, FullScenarioInSiUnits) {
   EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.1);
   EXPECT_DOUBLE_EQ(s.model.gravity, 9.81);
 
-  ASSERT_EQ(s.control.size(), 5u);
+  ASSERT_EQ(s.control.size(), 4u);  // no flight_hip: the TSLIP leg has no flight state
   EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.25);
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
@@ -108,12 +108,14 @@ TEST(ScenarioReader, FullScenarioInSiUnits) {
   EXPECT_EQ(s.expects[4].line, 21);
 }
 
+// Everything but the name and the two required control slots.
 TEST(ScenarioReader, DefaultsForEverythingAbsent) {
-  const Scenario s = readScenarioText("<scenario name=\"min\"/>", "min.xml");
+  const Scenario s = readScenarioText(
+      std::string("<scenario name=\"min\">") + test_support::kRequiredControl + "</scenario>", "min.xml");
   EXPECT_DOUBLE_EQ(s.model.trunk.mass, 80.0);
   EXPECT_NEAR(s.model.leg.stiffness, 15696.0, 1e-9);
   EXPECT_DOUBLE_EQ(s.model.leg.damping_ratio, 0.0);
-  ASSERT_EQ(s.control.size(), 5u);
+  ASSERT_EQ(s.control.size(), 4u);
   EXPECT_EQ(s.control.at(Slot::LegPlacement).name, "vbla");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::LegPlacement).params.at("mu"), 0.36);
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "none");
@@ -285,7 +287,7 @@ TEST(ScenarioReaderErrors, DegreeSuffixMustMatchAngleOrRate) {
   expectContains(errorOf(scenarioWith({"<initial><apex trunk_rate=\"50deg\"/></initial>"})),
                  {"t.xml:2: <apex> trunk_rate:", "deg/s"});
   expectContains(errorOf(scenarioWith({"<initial><apex trunk_angle=\"90deg/s\"/></initial>"})),
-                 {"t.xml:2: <apex> trunk_angle:", "suffix deg"});
+                 {"t.xml:2: <apex> trunk_angle:", "suffix rad or deg"});
 }
 
 TEST(ScenarioReaderErrors, NonIntegerHops) {
@@ -356,15 +358,17 @@ TEST(ScenarioOverrides, ChangesValues) {
 }
 
 TEST(ScenarioOverrides, CreatesMissingElements) {
-  const Scenario s =
-      readScenarioText("<scenario name=\"min\"/>", "min.xml",
-                       {parseOverride("initial/apex@vx=2"), parseOverride("model/leg@stiffness=1e4")});
+  const Scenario s = readScenarioText(
+      std::string("<scenario name=\"min\">") + test_support::kRequiredControl + "</scenario>", "min.xml",
+      {parseOverride("initial/apex@vx=2"), parseOverride("model/leg@stiffness=1e4")});
   EXPECT_DOUBLE_EQ(s.initial.vx, 2.0);
   EXPECT_DOUBLE_EQ(s.model.leg.stiffness, 1e4);
 }
 
-TEST(ScenarioOverrides, SwitchesLaw) {
-  const std::string xml = scenarioWith({"<control><hip_torque><none/></hip_torque></control>"});
+// [16] 4: an override changes the law the slot holds; naming another law
+// is refused (test_scenario_reader_units.cpp, ScenarioSlots).
+TEST(ScenarioOverrides, ChangesTheLawTheSlotHolds) {
+  const std::string xml = scenarioWith({"<control><hip_torque><vppc r_vpp=\"0.2\"/></hip_torque></control>"});
   const Scenario s = readScenarioText(xml, "t.xml", {parseOverride("control/hip_torque/vppc@r_vpp=0.1")});
   EXPECT_EQ(s.control.at(Slot::HipTorque).name, "vppc");
   EXPECT_DOUBLE_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.1);
@@ -598,7 +602,7 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
             "t.xml:9: <parameter path=\"control/hip_torque/vppc@gamma\"> value 100deg: "
             "<vppc> gamma: must be in (-90deg, 90deg), got 100deg");
   EXPECT_EQ(replaced("metrics=\"lambda_max final_apex.y\"", "metrics=\"lambda\""),
-            "t.xml:7: <sweep> metrics: unknown metric \"lambda\"; known: hops, t_end, final_apex.y, "
+            "t.xml:7: <sweep> metrics: \"lambda\" is not one of: hops, t_end, final_apex.y, "
             "final_apex.phi, final_apex.vx, final_apex.phidot, max_trunk_deviation, "
             "settling_time.trunk_angle, settling_time.vx, settling_time.trunk_rate, mean_hop_period, "
             "steps_per_hop, lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss");
@@ -769,13 +773,14 @@ TEST(ScenarioXtslipErrors, ApexLegState) {
     return errorOf(scenarioWith({"<model type=\"xtslip\"/>", "<initial><apex " + attrs + "/></initial>"}));
   };
   EXPECT_EQ(apex("leg_angle=\"180deg\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 180deg");
-  EXPECT_EQ(apex("leg_angle=\"0\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 0deg");
+  EXPECT_EQ(apex("leg_angle=\"0\""), "t.xml:3: <apex> leg_angle: must be in (0deg, 180deg), got 0");
   EXPECT_EQ(apex("leg_rate=\"20deg\""),
-            "t.xml:3: <apex> leg_rate: got \"20deg\"; an angular rate in degrees is written with "
-            "suffix deg/s");
-  EXPECT_EQ(apex("leg_rate=\"60\""),
-            "t.xml:3: <apex> leg_rate: must be in [-2864.78897565deg/s, 2864.78897565deg/s], got "
-            "3437.74677078deg/s");
+            "t.xml:3: <apex> leg_rate: got \"20deg\"; an angular rate is written with suffix rad/s or "
+            "deg/s");
+  // 60 rad/s = 3437.7deg/s.
+  EXPECT_EQ(apex("leg_rate=\"60rad/s\""),
+            "t.xml:3: <apex> leg_rate: must be in [-2864.78897565deg/s, 2864.78897565deg/s], got 60rad/s "
+            "(3438deg/s)");
 }
 
 TEST(ScenarioXtslipErrors, FlightHipOnlyForALegWithMass) {

@@ -30,9 +30,10 @@ TEST(ScenarioReaderFuzzRegressions, GridSizeProductDoesNotWrapAround) {
 <parameter path="control/leg_placement/vbla@mu" from="0" to="1" steps="8192"/>
 <parameter path="initial/apex@vx" from="0" to="1" steps="8192"/>
 <parameter path="initial/apex@height" from="1.2" to="2" steps="8192"/>
-<parameter path="initial/apex@trunk_rate" from="0" to="1" steps="8192"/>
+<parameter path="initial/apex@trunk_rate" from="0rad/s" to="1rad/s" steps="8192"/>
 <parameter path="simulate@max_time" from="1" to="2" steps="8192"/>
 </sweep>
+<control><leg_placement><vbla/></leg_placement><hip_torque><none/></hip_torque></control>
 </scenario>
 )";
   const std::string message = errorOf(xml);
@@ -50,6 +51,7 @@ TEST(ScenarioReaderFuzzRegressions, GridJustOverTheLimitIsRejected) {
 <parameter path="control/leg_placement/vbla@mu" from="0" to="1" steps="317"/>
 <parameter path="initial/apex@vx" from="0" to="1" steps="316"/>
 </sweep>
+<control><leg_placement><vbla/></leg_placement><hip_torque><none/></hip_torque></control>
 </scenario>
 )";
   EXPECT_NE(errorOf(xml).find("<sweep> grid of 317 x 316 points: more than 100000"), std::string::npos)

@@ -105,17 +105,18 @@ TEST(ScenarioReaderHostile, NothingOfTheFileIsSilentlyIgnored) {
 
 TEST(ScenarioReaderHostile, NumbersADoubleCannotHoldAreRefusedNotRounded) {
   // strtod reads 1e-400 as 0 and 1e400 as infinity: a silently other value.
+  const std::string vppc = scenarioWith({"<control><hip_torque><vppc/></hip_torque></control>"});
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e-400"}),
                 "--set model/trunk@mass=1e-400: <trunk> mass: got \"1e-400\": too small for a double: it "
                 "would be read as 0");
   expectMessage(
-      errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=-1e-400deg"}),
+      errorOf(vppc, {"control/hip_torque/vppc@gamma=-1e-400deg"}),
       "--set control/hip_torque/vppc@gamma=-1e-400deg: <vppc> gamma: got \"-1e-400deg\": too small");
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=1e400"}),
                 "--set model/trunk@mass=1e400: <trunk> mass: got \"1e400\": too large for a double");
   expectMessage(errorOf(scenarioWith({}), {"model/trunk@mass=2e-308"}), "--set model/trunk@mass=2e-308",
                 {"a denormal"});
-  EXPECT_EQ(errorOf(scenarioWith({}), {"control/hip_torque/vppc@gamma=0"}), "");
+  EXPECT_EQ(errorOf(vppc, {"control/hip_torque/vppc@gamma=0"}), "");
   EXPECT_EQ(errorOf(scenarioWith({}), {"model/trunk@mass=2.3e-308"}), "");
 }
 
@@ -136,7 +137,9 @@ TEST(ScenarioReaderHostile, OnlyARegularFileOfBoundedSizeIsRead) {
   // At the limit it is read (and its padding refused as such, not ignored).
   fs::resize_file(big, kMaxScenarioBytes);
   expectMessage(errorOfFile(big.string()), big.string() + ":1: a NUL byte");
-  std::ofstream(big, std::ios::trunc) << "<scenario name=\"s\"/>" << std::string(kMaxScenarioBytes - 20, ' ');
+  const std::string control =
+      std::string("<scenario name=\"s\">") + test_support::kRequiredControl + "</scenario>";
+  std::ofstream(big, std::ios::trunc) << control << std::string(kMaxScenarioBytes - control.size(), ' ');
   ASSERT_EQ(fs::file_size(big), kMaxScenarioBytes);
   EXPECT_EQ(errorOfFile(big.string()), "");
 }
@@ -206,13 +209,13 @@ TEST(ScenarioReaderHostile, SweepValuesFollowTheAttributesUnitRules) {
       errorOf(scenarioWith({"<sweep metrics=\"hops\">",
                             "<parameter path=\"initial/apex@trunk_rate\" values=\"10deg\"/>", "</sweep>"})),
       "t.xml:3: <parameter path=\"initial/apex@trunk_rate\"> value 10deg: <apex> trunk_rate: got "
-      "\"10deg\"; an angular rate in degrees is written with suffix deg/s");
+      "\"10deg\"; an angular rate is written with suffix rad/s or deg/s");
   // Angles in degrees, from/to included, give the same SI values as before.
   const Scenario s = readScenarioText(
       scenarioWith(
           {"<sweep metrics=\"hops\">",
            "<parameter path=\"control/hip_torque/vppc@gamma\" from=\"-10deg\" to=\"10deg\" steps=\"3\"/>",
-           "</sweep>"}),
+           "</sweep>", "<control><hip_torque><vppc/></hip_torque></control>"}),
       "t.xml");
   ASSERT_EQ(s.sweep.points.size(), 3u);
   for (const SweepGridPoint& p : s.sweep.points)
