@@ -80,7 +80,9 @@ struct SweepParameter {
   std::vector<double> values;  // SI
   // Each value as the grid point's reader sees it: a word of values= as
   // written ("10deg"), so that the attribute's own unit rules apply to it;
-  // from/to/steps: from as written for the first value, the others in SI.
+  // from/to/steps: from as written for the first value, the others in SI,
+  // with suffix rad or rad/s when from has a unit (a bare non-zero angle is
+  // an error).
   std::vector<std::string> texts;
   bool angle = false;  // written in degrees
   // The axis label of plots, from the attribute's declaration: element,
