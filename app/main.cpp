@@ -128,6 +128,17 @@ std::vector<Override> plotRangeOverrides(const std::string& from, const std::str
   return list;
 }
 
+// The base point of a sweep scenario (`run --base`): the file without its
+// <sweep>, and without the <expect>s, which name grid points; its variants
+// (a <compare>, or the laws of a law axis) stay, as a comparison.
+Scenario basePoint(Scenario sc) {
+  if (sc.sweep.parameters.empty())
+    throw ScenarioError(sc.file + ": has no <sweep>; --base runs the base point of a sweep scenario");
+  sc.sweep = SweepOptions{};
+  sc.expects.clear();
+  return sc;
+}
+
 int runCommand(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
                bool plots, bool force, const SweepRunOptions& opt, const std::vector<Override>& extra = {},
                bool base = false) {

@@ -538,7 +538,7 @@ TEST(SweepDistributed, VariantsOverThreeProcessesGiveTheThreadedMap) {
   const std::string csv = sweepCsv(*distributed);
   EXPECT_EQ(csv, sweepCsv(runSweep(sc, threaded)));
   EXPECT_EQ(
-      csv.rfind("variant,control/leg_placement/vbla@mu,outcome,final_apex.vx,reason\na,0.29999999999999999,",
+      csv.rfind("variant,control/leg_placement/vbla@mu,outcome,final_apex.vx,reason\na,0.3,",
                 0),
       0u)
       << csv;

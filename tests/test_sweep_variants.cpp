@@ -326,7 +326,7 @@ TEST(SweepVariantJournal, TheVariantIsPartOfTheKey) {
   r.point.outcome = "ok";
   r.point.metrics = {{"lambda_max", 0.5}};
   const std::string line = journalLine(r);
-  EXPECT_EQ(line.rfind("4\tb\t0.35999999999999999\tok\tlambda_max=0.5\t\t", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("4\tb\t0.36\tok\tlambda_max=0.5\t\t", 0), 0u) << line;
   JournalRecord back;
   ASSERT_TRUE(parseJournalLine(line, back));
   EXPECT_EQ(back.index, 4u);
@@ -334,7 +334,7 @@ TEST(SweepVariantJournal, TheVariantIsPartOfTheKey) {
   EXPECT_EQ(back.point.values, r.point.values);
   // Without a variant the line keeps its five fields.
   r.point.variant.clear();
-  EXPECT_EQ(journalLine(r).rfind("4\t0.35999999999999999\tok\t", 0), 0u);
+  EXPECT_EQ(journalLine(r).rfind("4\t0.36\tok\t", 0), 0u);
 }
 
 // A resumed sweep with variants writes the same sweep.csv as a whole one,
