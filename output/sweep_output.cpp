@@ -12,6 +12,7 @@
 
 #include "output/output_files.h"
 #include "output/output_folder.h"
+#include "output/plots.h"
 #include "output/results.h"
 #include "analysis/metric_names.h"
 #include "bodies/units.h"
@@ -278,10 +279,8 @@ std::string variantLineScript(const SweepResult& r, const std::string& m, const 
        "set output "
     << gpString(png) << "\nset grid\nset key outside right top\n"
     << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(metricTitle(m))
-    << "\nset title " << gpString(metricTitle(m) + " per variant") << "\nplot ";
-  // Okabe-Ito: distinguishable for colour-blind readers.
-  static const char* const colours[] = {"#E69F00", "#56B4E9", "#009E73", "#0072B2",
-                                        "#D55E00", "#CC79A7", "#F0E442", "#000000"};
+    << "\nset title " << gpString(metricTitle(m) + " per variant") << "\n"
+    << paletteCommands() << "plot ";
   const std::size_t n = r.axes[0].values.size();
   for (std::size_t k = 0; k < r.variants.size(); ++k) {
     // A line broken at failed points says so in the key.
@@ -290,8 +289,8 @@ std::string variantLineScript(const SweepResult& r, const std::string& m, const 
     const std::string title =
         r.variants[k] +
         (failed ? " (" + std::to_string(failed) + " of " + std::to_string(n) + " failed)" : "");
-    g << (k ? ", \\\n     " : "") << gpString(data) << " index " << k << " using 1:2 with linespoints pt "
-      << 7 + k % 6 << " lw 2 lc rgb '" << colours[k % 8] << "' title " << gpString(title);
+    g << (k ? ", \\\n     " : "") << gpString(data) << " index " << k << " using 1:2 with linespoints lt "
+      << plotLineType(k) << " lw 2 title " << gpString(title);
   }
   g << "\n";
   return g.str();

@@ -17,6 +17,7 @@
 #include "analysis/metric_names.h"
 #include "analysis/stability.h"
 #include "cli_support.h"
+#include "output/plots.h"
 #include "output/sweep_output.h"
 #include "reader_support.h"
 #include "scenario/scenario.h"
@@ -283,6 +284,12 @@ TEST(SweepVariantOutput, OneLinePerVariantForOneAxis) {
   EXPECT_NE(script.find("index 1 using 1:2 with linespoints"), std::string::npos) << script;
   EXPECT_NE(script.find("title 'p', "), std::string::npos) << script;
   EXPECT_NE(script.find("title 'q r (1 of 2 failed)'"), std::string::npos) << script;
+  // The variants take the run plots' Okabe-Ito line types, in their order.
+  EXPECT_NE(script.find("set linetype 1 lc rgb '" + std::string(plotPalette()[0].colour) + "'"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("index 0 using 1:2 with linespoints lt 1 "), std::string::npos) << script;
+  EXPECT_NE(script.find("index 1 using 1:2 with linespoints lt 2 "), std::string::npos) << script;
 }
 
 // The value column (third) of a grid data file, row by row.
