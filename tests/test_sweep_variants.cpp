@@ -160,6 +160,23 @@ TEST(SweepVariants, LawAxisErrorsNameTheParameter) {
             "one of them");
 }
 
+// The <parameter> attributes of the two kinds of axis do not mix, and a law
+// axis names a slot the model has.
+TEST(SweepVariants, LawAxisAttributesBelongToALawAxis) {
+  std::string laws_on_a_path = lawAxisSweep("vppc evppc", "control/hip_torque/*@r_vpp");
+  laws_on_a_path.replace(laws_on_a_path.find("values=\"0.04"), 0, "laws=\"vppc\" ");
+  EXPECT_EQ(errorOf(laws_on_a_path),
+            "t.xml:12: <parameter> laws: belongs to a law axis, which names its slot=\"...\" and no path");
+  std::string path_on_a_law_axis = lawAxisSweep("vppc evppc", "model/leg@damping_ratio");
+  path_on_a_law_axis.replace(path_on_a_law_axis.find("slot="), 0, "path=\"model/leg@damping_ratio\" ");
+  EXPECT_EQ(errorOf(path_on_a_law_axis),
+            "t.xml:11: <parameter> path: unknown attribute; allowed: slot, laws");
+  std::string tslip = lawAxisSweep("pd", "model/leg@damping_ratio");
+  tslip.replace(tslip.find("xtslip"), 6, "tslip");
+  tslip.replace(tslip.find("slot=\"hip_torque\""), 17, "slot=\"flight_hip\"");
+  EXPECT_EQ(errorOf(tslip), "t.xml:11: <parameter> slot: flight_hip has no law on <model type=\"tslip\">");
+}
+
 // A hand-built Jacobian: eigenvalues 0.9, 0.5 +- 0.5i and -0.2.
 TEST(SweepEigenvalues, MagnitudesAreSortedAndTheFirstIsLambdaMax) {
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(4, 4);
