@@ -271,15 +271,18 @@ std::string variantLineData(const SweepResult& r, const std::string& m) {
   return os.str();
 }
 
+// The page of a one-axis plot of metric m: terminal, key, axis labels, title.
+std::string lineScriptPage(const SweepResult& r, const std::string& m, const std::string& png,
+                           const std::string& key, const std::string& title) {
+  return "reset\nset terminal pngcairo size 900,600 noenhanced font ',10'\nset output " + gpString(png) +
+         "\nset grid\n" + key + "\nset xlabel " + gpString(axisLabel(r.axes[0])) + "\nset ylabel " +
+         gpString(metricTitle(m)) + "\nset title " + gpString(title) + "\n";
+}
+
 std::string variantLineScript(const SweepResult& r, const std::string& m, const std::string& data,
                               const std::string& png) {
   std::ostringstream g;
-  g << "reset\n"
-       "set terminal pngcairo size 900,600 noenhanced font ',10'\n"
-       "set output "
-    << gpString(png) << "\nset grid\nset key outside right top\n"
-    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(metricTitle(m))
-    << "\nset title " << gpString(metricTitle(m) + " per variant") << "\n"
+  g << lineScriptPage(r, m, png, "set key outside right top", metricTitle(m) + " per variant")
     << paletteCommands() << "plot ";
   const std::size_t n = r.axes[0].values.size();
   for (std::size_t k = 0; k < r.variants.size(); ++k) {
@@ -298,15 +301,8 @@ std::string variantLineScript(const SweepResult& r, const std::string& m, const 
 
 std::string lineScript(const SweepResult& r, const std::string& m, const std::string& data,
                        const std::string& png) {
-  std::ostringstream g;
-  g << "reset\n"
-       "set terminal pngcairo size 900,600 noenhanced font ',10'\n"
-       "set output "
-    << gpString(png) << "\nset grid\nunset key\n"
-    << "set xlabel " << gpString(axisLabel(r.axes[0])) << "\nset ylabel " << gpString(metricTitle(m))
-    << "\nset title " << gpString(metricTitle(m)) << "\n"
-    << "plot " << gpString(data) << " using 1:2 with linespoints pt 7\n";
-  return g.str();
+  return lineScriptPage(r, m, png, "unset key", metricTitle(m)) + "plot " + gpString(data) +
+         " using 1:2 with linespoints pt 7\n";
 }
 }  // namespace
 

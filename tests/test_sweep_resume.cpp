@@ -468,10 +468,9 @@ SweepRunOptions quietOptions(const fs::path& dir) {
   return o;
 }
 
-TEST(SweepDistributed, ThreeProcessesOverQueuesGiveTheThreadedMap) {
-  const ScratchDir scratch("queues");
-  const SweepRunOptions options = quietOptions(scratch.path());
-  const Scenario sc = readScenarioFile(kMap, {parseOverride(options.overrides[0])});
+// The sweep spread over three in-process ranks (one coordinator, two
+// workers, as under mpirun -np 3); the coordinator's result.
+std::optional<SweepResult> sweepOverThreeProcesses(const Scenario& sc, const SweepRunOptions& options) {
   const int size = 3;
   Hub hub(size);
   std::vector<std::thread> workers;
@@ -481,8 +480,16 @@ TEST(SweepDistributed, ThreeProcessesOverQueuesGiveTheThreadedMap) {
       EXPECT_FALSE(runDistributedSweep(sc, options, t).has_value());
     });
   ThreadTransport coordinator(hub, 0, size);
-  const std::optional<SweepResult> distributed = runDistributedSweep(sc, options, coordinator);
+  std::optional<SweepResult> result = runDistributedSweep(sc, options, coordinator);
   for (auto& w : workers) w.join();
+  return result;
+}
+
+TEST(SweepDistributed, ThreeProcessesOverQueuesGiveTheThreadedMap) {
+  const ScratchDir scratch("queues");
+  const SweepRunOptions options = quietOptions(scratch.path());
+  const Scenario sc = readScenarioFile(kMap, {parseOverride(options.overrides[0])});
+  const std::optional<SweepResult> distributed = sweepOverThreeProcesses(sc, options);
   ASSERT_TRUE(distributed.has_value());
   EXPECT_EQ(distributed->threads, 3u);
 
@@ -517,17 +524,7 @@ TEST(SweepDistributed, VariantsOverThreeProcessesGiveTheThreadedMap) {
   SweepRunOptions options = quietOptions(scratch.path() / "out");
   options.overrides.clear();
   const Scenario sc = readScenarioFile(file.string());
-  const int size = 3;
-  Hub hub(size);
-  std::vector<std::thread> workers;
-  for (int rank = 1; rank < size; ++rank)
-    workers.emplace_back([&, rank] {
-      ThreadTransport t(hub, rank, size);
-      EXPECT_FALSE(runDistributedSweep(sc, options, t).has_value());
-    });
-  ThreadTransport coordinator(hub, 0, size);
-  const std::optional<SweepResult> distributed = runDistributedSweep(sc, options, coordinator);
-  for (auto& w : workers) w.join();
+  const std::optional<SweepResult> distributed = sweepOverThreeProcesses(sc, options);
   ASSERT_TRUE(distributed.has_value());
   ASSERT_EQ(distributed->points.size(), 6u);
   EXPECT_EQ(distributed->points[3].variant, "b");
