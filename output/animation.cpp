@@ -421,6 +421,37 @@ AnimationSource findAnimationSource(const std::string& dir, const std::string& v
                               ": not found (DIR must be an output folder of `vppsim run`)");
 }
 
+namespace {
+// The frames as a data block, each frame's time and view centre, and the
+// still frames' indices (from 0) and files, drawn to their temporary names.
+std::string frameData(const std::vector<AnimationFrame>& frames,
+                      const std::vector<std::size_t>& still_frames) {
+  std::ostringstream g;
+  g << "# t, trunk tail x y, trunk head x y, hip x y, foot x y, CoM x y, VPP x y, GRF tip x y (m)\n"
+    << "$frames << EOD\n";
+  for (const AnimationFrame& f : frames) {
+    g << text(f.t);
+    for (const Point2& p : {f.trunk_tail, f.trunk_head, f.hip, f.foot, f.com, f.vpp, f.grf_tip})
+      g << ' ' << text(p.x) << ' ' << text(p.y);
+    g << "\n";
+  }
+  g << "EOD\n";
+  // The time stamp and the view's centre (the CoM's x) of each frame.
+  g << "array frame_time[" << frames.size() << "]\narray view_centre[" << frames.size() << "]\n";
+  for (std::size_t k = 0; k < frames.size(); ++k)
+    g << "frame_time[" << k + 1 << "] = " << text(frames[k].t) << "; view_centre[" << k + 1
+      << "] = " << text(frames[k].com.x) << "\n";
+  if (!still_frames.empty())
+    g << "array still_frame[" << still_frames.size() << "]\narray still_file[" << still_frames.size()
+      << "]\n";
+  for (std::size_t j = 0; j < still_frames.size(); ++j)
+    g << "still_frame[" << j + 1 << "] = " << still_frames[j] << "; still_file[" << j + 1
+      << "] = " << gpString(plotTemporary(stillFrameName(still_frames[j]))) << "\n";
+  return g.str();
+}
+
+}  // namespace
+
 std::string animationScript(const std::vector<AnimationFrame>& frames, const AnimationSource& source,
                             const AnimationOptions& options, const FramePlan& plan,
                             const std::string& output_name, const std::vector<std::size_t>& still_frames) {
@@ -441,27 +472,7 @@ std::string animationScript(const std::vector<AnimationFrame>& frames, const Ani
     g << "set terminal gif animate delay " << plan.delay_centiseconds
       << " size 640,480 noenhanced font ',10'\n"
       << "set output " << gpString(output_name) << "\n";
-  g << "# t, trunk tail x y, trunk head x y, hip x y, foot x y, CoM x y, VPP x y, GRF tip x y (m)\n"
-    << "$frames << EOD\n";
-  for (const AnimationFrame& f : frames) {
-    g << text(f.t);
-    for (const Point2& p : {f.trunk_tail, f.trunk_head, f.hip, f.foot, f.com, f.vpp, f.grf_tip})
-      g << ' ' << text(p.x) << ' ' << text(p.y);
-    g << "\n";
-  }
-  g << "EOD\n";
-  // The time stamp and the view's centre (the CoM's x) of each frame.
-  g << "array frame_time[" << frames.size() << "]\narray view_centre[" << frames.size() << "]\n";
-  for (std::size_t k = 0; k < frames.size(); ++k)
-    g << "frame_time[" << k + 1 << "] = " << text(frames[k].t) << "; view_centre[" << k + 1
-      << "] = " << text(frames[k].com.x) << "\n";
-  // The still frames' indices (from 0) and files, drawn to their temporary names.
-  if (stills)
-    g << "array still_frame[" << still_frames.size() << "]\narray still_file[" << still_frames.size()
-      << "]\n";
-  for (std::size_t j = 0; j < still_frames.size(); ++j)
-    g << "still_frame[" << j + 1 << "] = " << still_frames[j] << "; still_file[" << j + 1
-      << "] = " << gpString(plotTemporary(stillFrameName(still_frames[j]))) << "\n";
+  g << frameData(frames, still_frames);
   const std::string speed =
       options.speed == 1 ? std::string("real time") : text(options.speed) + " x real time";
   g << "set title " << gpString(source.title + " (" + speed + ")") << "\n"
