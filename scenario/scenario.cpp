@@ -535,7 +535,7 @@ class Reader {
       else
         s.sweep.variants = variant_names;
     }
-    s.expects = expects(find(c, "expect"), variant_names, s.sweep);
+    s.expects = expects(find(c, "expect"), variant_names, s.sweep, s.model.type);
     return s;
   }
 
@@ -725,8 +725,22 @@ class Reader {
     return list;
   }
 
+  // A value of at="path@attr=value" in SI, written as the swept attribute
+  // is (an angle with its unit), so that it names the grid point meant.
+  double atValue(const XMLElement* e, const SweepOptions& o, std::size_t axis, const std::string& text,
+                 ModelType type) const {
+    const std::string law = o.law_slot ? o.variants.front() : "";
+    if (std::optional<ParamSpec> spec = declarationAt(withLaw(o.parameters[axis].path, law), type)) {
+      spec->name = "at";
+      return convert(e, *spec, text);
+    }
+    const std::optional<double> v = sweepValue(text);
+    if (!v) failAttr(e, "at", "malformed value " + inQuotes(text) + " for " + o.parameters[axis].path);
+    return *v;
+  }
+
   // An expectation's at="..." resolved to a grid point, or at="all".
-  void resolveAt(const XMLElement* e, Expectation& x, const SweepOptions& o) const {
+  void resolveAt(const XMLElement* e, Expectation& x, const SweepOptions& o, ModelType type) const {
     if (o.parameters.empty()) {
       if (!x.at.empty()) failAttr(e, "at", "only a scenario with a <sweep> has grid points");
       return;
@@ -756,9 +770,7 @@ class Reader {
         failAttr(
             e, "at",
             inQuotes(word) + " names no swept parameter; write path@attr=value with a path of the <sweep>");
-      const std::optional<double> v = sweepValue(word.substr(eq + 1));
-      if (!v) failAttr(e, "at", "malformed value in " + inQuotes(word));
-      wanted[a] = *v;
+      wanted[a] = atValue(e, o, a, word.substr(eq + 1), type);
     }
     // A grid changed by --set may no longer hold the point: then the
     // expectation fails when checked (at_point stays -1), it does not stop
@@ -1383,7 +1395,7 @@ class Reader {
   }
 
   std::vector<Expectation> expects(const XMLElement* e, const std::vector<std::string>& variant_names,
-                                   const SweepOptions& sweep_options) const {
+                                   const SweepOptions& sweep_options, ModelType type) const {
     std::vector<Expectation> list;
     if (!e) return list;
     checkAttributes(e, tableOf("expect"));
@@ -1409,7 +1421,7 @@ class Reader {
       if (!schema)
         failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
       Expectation x = expectation(c, *schema);
-      resolveAt(c, x, sweep_options);
+      resolveAt(c, x, sweep_options, type);
       if (variant_names.empty() && !x.variant.empty())
         failAttr(c, "variant", "only a scenario with a <compare> has variants");
       if (!variant_names.empty()) {

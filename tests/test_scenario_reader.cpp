@@ -615,6 +615,16 @@ TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
   EXPECT_EQ(replaced("gamma=5deg\"", "gama=5deg\""),
             "t.xml:12: <less> at: \"control/hip_torque/vppc@gama=5deg\" names no swept parameter; "
             "write path@attr=value with a path of the <sweep>");
+  // An at= value is written as the swept attribute is: a bare non-zero
+  // angle would name no point, silently (5 rad is not 5deg).
+  EXPECT_EQ(replaced("gamma=5deg\"", "gamma=5\""),
+            "t.xml:12: <less> at: 5 has no unit: 5rad is 286.5deg; write 5deg or 5rad");
+  EXPECT_EQ(replaced("gamma=5deg\"", "gamma=5deg/s\""),
+            "t.xml:12: <less> at: got \"5deg/s\"; an angle is written with suffix rad or deg");
+  EXPECT_EQ(readScenarioText(replacedText(kSweep, "gamma=5deg\"", "gamma=0.08726646259971647rad\""), "t.xml")
+                .expects[0]
+                .at_point,
+            3);
   EXPECT_EQ(replaced("at=\"all\" ", ""),
             "t.xml:13: <less> at: required in a sweep: \"all\" or path@attr=value for every parameter");
   EXPECT_EQ(replaced("<expect>", "<expect outcome=\"completed\">"),
