@@ -9,7 +9,8 @@
 // override it came from. Any other exception, a message without that
 // prefix, and whatever the sanitizers catch (memory errors, leaks,
 // undefined behaviour) abort, so libFuzzer reports them as crashes, and so
-// does an accepted <sweep> whose points are not its whole grid.
+// does an accepted <sweep> whose points are not its whole grid (once per
+// variant).
 // tools/fuzz.sh builds and runs it.
 #include <algorithm>
 #include <cctype>
@@ -33,8 +34,18 @@ const char* const kFileName = "fuzz.xml";
 // the sanitizers, so that a run tries many inputs instead of a few maps.
 constexpr double kMaxExpandedPoints = 2000;
 
+// The words of a blank-separated list.
+double wordCount(const char* list) {
+  double n = 0;
+  for (const char* c = list; *c; ++c)
+    if (!std::isspace(static_cast<unsigned char>(*c)) &&
+        (c == list || std::isspace(static_cast<unsigned char>(c[-1]))))
+      ++n;
+  return n;
+}
+
 // An upper estimate of the <sweep> grid the input asks for: the product
-// over <parameter>s of their value counts or steps, with the overrides
+// over <parameter>s of their value counts or steps, times the variants, with the overrides
 // applied as the reader applies them (a missing element is created). Only a
 // guard of the fuzzer's time: the reader itself counts and limits the grid.
 double requestedGridPoints(const std::string& xml, const std::vector<std::string>& sets) {
@@ -59,16 +70,22 @@ double requestedGridPoints(const std::string& xml, const std::vector<std::string
   }
   const tinyxml2::XMLElement* sweep = doc.RootElement()->FirstChildElement("sweep");
   if (!sweep) return 0;
+  // The grid is crossed with the variants: a <compare>'s, or a law axis's laws.
   double points = 1;
+  if (const tinyxml2::XMLElement* compare = doc.RootElement()->FirstChildElement("compare")) {
+    double variants = 0;
+    for (const tinyxml2::XMLElement* v = compare->FirstChildElement("variant"); v;
+         v = v->NextSiblingElement("variant"))
+      ++variants;
+    points = std::max(1.0, variants);
+  }
   for (const tinyxml2::XMLElement* p = sweep->FirstChildElement("parameter"); p;
        p = p->NextSiblingElement("parameter")) {
     double n = 1;
-    if (const char* values = p->Attribute("values")) {
-      n = 0;
-      for (const char* c = values; *c; ++c)
-        if (!std::isspace(static_cast<unsigned char>(*c)) &&
-            (c == values || std::isspace(static_cast<unsigned char>(c[-1]))))
-          ++n;
+    if (const char* laws = p->Attribute("laws")) {
+      n = wordCount(laws);
+    } else if (const char* values = p->Attribute("values")) {
+      n = wordCount(values);
     } else if (const char* steps = p->Attribute("steps")) {
       n = std::strtod(steps, nullptr);
     }
@@ -113,8 +130,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<vppsim::Override> overrides;
     for (const std::string& set : sets) overrides.push_back(vppsim::parseOverride(set));
     const vppsim::Scenario scenario = vppsim::readScenarioText(xml, kFileName, overrides);
-    // An accepted map holds every point of its grid, no more, no fewer.
-    double grid = 1;
+    // An accepted map holds every point of its grid, once per variant, no
+    // more, no fewer.
+    double grid = std::max<double>(1, static_cast<double>(scenario.sweep.variants.size()));
     for (const vppsim::SweepParameter& p : scenario.sweep.parameters) grid *= p.values.size();
     if (!scenario.sweep.parameters.empty() && static_cast<double>(scenario.sweep.points.size()) != grid)
       bug("accepted sweep with a wrong grid",
