@@ -1,6 +1,6 @@
 // Lookups in the name tables of vppsim's enums: one constexpr array of
 // {value, name} pairs per enum (Phase, ModelType, Integrator,
-// SettlingSignal, ...), read by these three functions so that each table is
+// SettlingSignal, ...), read by these functions so that each table is
 // the only place its names are written.
 #pragma once
 
@@ -36,6 +36,14 @@ std::vector<std::string> namesIn(const NameTable<E, N>& table) {
   std::vector<std::string> names;
   for (const auto& entry : table) names.emplace_back(entry.second);
   return names;
+}
+
+// Every value, in table order.
+template <class E, std::size_t N>
+std::vector<E> valuesIn(const NameTable<E, N>& table) {
+  std::vector<E> values;
+  for (const auto& entry : table) values.push_back(entry.first);
+  return values;
 }
 
 }  // namespace vppsim

@@ -27,11 +27,7 @@ const char* phaseName(Phase p) { return nameIn(kPhaseNames, p); }
 std::optional<Phase> phaseFromName(const std::string& name) { return valueIn(kPhaseNames, name); }
 
 const std::vector<Phase>& allPhases() {
-  static const std::vector<Phase> phases = [] {
-    std::vector<Phase> all;
-    for (const auto& row : kPhaseNames) all.push_back(row.first);
-    return all;
-  }();
+  static const std::vector<Phase> phases = valuesIn(kPhaseNames);
   return phases;
 }
 
