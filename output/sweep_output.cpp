@@ -361,15 +361,21 @@ SweepResult differenceSlice(const SweepResult& r, const std::string& m) {
 // The file-name part of each variant: its name with characters other than
 // letters, digits, '-' and '_' as '_', or v1, v2, ... when two would be equal.
 std::vector<std::string> variantStems(const std::vector<std::string>& variants) {
+  // The characters an output folder accepts in a map's file name
+  // (isResultEntryName: letters, digits, '_'), short enough for the longest
+  // metric's sweep_grid_<metric>_<variant>.dat; "diff" is the difference map's.
+  constexpr std::size_t kLongestStem = 40;
   std::vector<std::string> stems;
+  bool usable = true;
   for (const std::string& v : variants) {
     std::string s;
-    for (char c : v) s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+    for (char c : v) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    usable = usable && s.size() <= kLongestStem && s != "diff";
     stems.push_back(s);
   }
   std::vector<std::string> sorted = stems;
   std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  if (!usable || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     for (std::size_t k = 0; k < stems.size(); ++k) stems[k] = "v" + std::to_string(k + 1);
   return stems;
 }

@@ -17,6 +17,7 @@
 #include "analysis/metric_names.h"
 #include "analysis/stability.h"
 #include "cli_support.h"
+#include "output/output_folder.h"
 #include "output/plots.h"
 #include "output/sweep_output.h"
 #include "reader_support.h"
@@ -340,6 +341,27 @@ TEST(SweepVariantOutput, HeatMapPerVariantAndTheirDifference) {
       << script;
   EXPECT_NE(script.find("set cbrange [-1:1]"), std::string::npos) << script;
   EXPECT_NE(script.find("set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')"), std::string::npos);
+}
+
+// Variant names become file names an output folder keeps: a '-' (not
+// accepted there) is written '_', and a variant called "diff" (the
+// difference map's name) numbers the variants' files instead.
+TEST(SweepVariantOutput, EveryFileNameIsOneTheOutputFolderKeeps) {
+  SweepResult r = twoVariantResult(2);
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases = {
+      {{"vpp-above", "vpp-below"}, {"vpp_above", "vpp_below"}}, {{"diff", "p"}, {"v1", "v2"}}};
+  for (const auto& [names, stems] : cases) {
+    r.variants = names;
+    for (std::size_t k = 0; k < r.points.size(); ++k) r.points[k].variant = names[k / 4];
+    const fs::path dir = scratchDir("variant-file-names");
+    writeSweepPlots(dir.string(), r);
+    for (const std::string& stem : stems)
+      EXPECT_TRUE(fs::exists(dir / ("sweep_grid_lambda_max_" + stem + ".dat"))) << stem;
+    EXPECT_EQ(gridValues(dir / "sweep_grid_lambda_max_diff.dat"),
+              (std::vector<std::string>{"NaN", "1", "1", "1"}));
+    for (const auto& entry : fs::directory_iterator(dir))
+      EXPECT_TRUE(isResultEntryName(entry.path().filename().string())) << entry.path();
+  }
 }
 
 TEST(SweepVariantJournal, TheVariantIsPartOfTheKey) {
