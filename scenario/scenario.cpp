@@ -870,12 +870,12 @@ class Reader {
   }
 
   // The named child of an override's path, created if missing. In a law
-  // slot the name must be the law the slot holds (checkLawHeld), unless the
-  // override chooses the law (a sweep's law axis): that replaces it.
+  // slot the name must be the law the slot holds (checkLawHeld); a sweep's
+  // law axis puts its law in the slot first (putLaw), so its paths find it.
   XMLElement* childFor(XMLElement* parent, const std::string& name, const Override& o) {
     if (XMLElement* c = parent->FirstChildElement(name.c_str())) return c;
     if (isLawSlot(parent)) {
-      if (!o.chooses_law) checkLawHeld(parent, name, o);
+      checkLawHeld(parent, name, o);
       forgetChildren(parent);
       parent->DeleteChildren();
     }
@@ -908,9 +908,7 @@ class Reader {
   static bool isLawSlot(const XMLElement* e) {
     const XMLElement* parent = e->Parent() ? e->Parent()->ToElement() : nullptr;
     if (!parent || std::strcmp(parent->Name(), "control") != 0) return false;
-    for (Slot slot : allSlots())
-      if (std::strcmp(e->Name(), slotName(slot)) == 0) return true;
-    return false;
+    return slotFromName(e->Name()).has_value();
   }
 
   // Drops the records of the nodes below n before they are deleted:
@@ -1585,11 +1583,13 @@ class Reader {
     if (!steps) failAttr(e, "steps", "required with from/to, allowed: " + steps_spec.rangeText());
     const int n = static_cast<int>(*steps);
     if (n == 1 && from != to) failAttr(e, "steps", "1 step needs from = to");
+    // The last point is `to` itself: from + (to - from) can round one unit
+    // in the last place past it, out of the attribute's range ([0, 1] for a
+    // to of 1 from 0.23 in 8 steps).
     for (int k = 0; k < n; ++k) {
-      p.values.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
-      char text[32];
-      std::snprintf(text, sizeof text, "%.17g", p.values.back());
-      p.texts.push_back(k == 0 ? e->Attribute("from") : text + siSuffixLike(e->Attribute("from")));
+      p.values.push_back(k == 0 ? from : k == n - 1 ? to : from + (to - from) * k / (n - 1));
+      p.texts.push_back(k == 0 ? e->Attribute("from")
+                               : formatNumber(p.values.back()) + siSuffixLike(e->Attribute("from")));
     }
   }
 

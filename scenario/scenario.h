@@ -200,10 +200,6 @@ struct Override {
   std::string value;
   std::string text;    // as written, for messages
   std::string origin;  // where it came from when not the command line ("file:12: <set>")
-  // Whether the path may name another law than its slot holds, replacing
-  // it (a sweep's law axis). Otherwise that is an error: a --set, a <set>
-  // or a swept parameter changes a parameter of the law the slot holds.
-  bool chooses_law = false;
 };
 Override parseOverride(const std::string& text);  // throws ScenarioError
 

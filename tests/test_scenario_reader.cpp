@@ -591,6 +591,19 @@ TEST(ScenarioSweep, AxisLabelsFromTheDeclarations) {
   EXPECT_FALSE(declarationAt("control/hip_torque/vppc", ModelType::Tslip));
 }
 
+// The last point of from/to/steps is `to` itself: 0.23 + (1 - 0.23) * 7 / 7
+// is 1.0000000000000002, outside vbla mu's [0, 1].
+TEST(ScenarioSweep, TheLastPointOfARangeIsTo) {
+  const Scenario s =
+      readScenarioText(replacedText(kSweep, "from=\"0.2\" to=\"0.4\" steps=\"3\"",
+                                    "from=\"0.23\" to=\"1\" steps=\"8\""),
+                       "t.xml");
+  ASSERT_EQ(s.sweep.parameters[0].values.size(), 8u);
+  EXPECT_EQ(s.sweep.parameters[0].values.back(), 1.0);
+  EXPECT_EQ(s.sweep.parameters[0].values[1], 0.23 + (1 - 0.23) * 1 / 7);
+  EXPECT_EQ(std::stod(s.sweep.parameters[0].texts[1]), s.sweep.parameters[0].values[1]);  // reads back
+}
+
 TEST(ScenarioSweep, ErrorsNameTheParameterAndTheValue) {
   const auto replaced = [](const std::string& from, const std::string& to) {
     return errorOfReplaced(kSweep, from, to);

@@ -224,16 +224,6 @@ TEST(ScenarioSlots, VariantSetAndSweepPathIntoAnotherLawAreRefused) {
       << sweep;
 }
 
-// A law axis of a sweep chooses the law: Override::chooses_law lets the
-// path replace it.
-TEST(ScenarioSlots, AnOverrideThatChoosesTheLawReplacesIt) {
-  Override o = parseOverride("control/hip_torque/evppc@r_vpp=0.1");
-  o.chooses_law = true;
-  const Scenario s = readScenarioText(kVppcFile, "t.xml", {o});
-  EXPECT_EQ(s.control.at(Slot::HipTorque).name, "evppc");
-  EXPECT_EQ(s.control.at(Slot::HipTorque).params.at("r_vpp"), 0.1);
-}
-
 // The section of the reference under "#### `<element>`", up to the next heading.
 std::string sectionOf(const std::string& md, const std::string& element) {
   const std::size_t start = md.find("#### `<" + element + ">`");
