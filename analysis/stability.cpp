@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <stdexcept>
 
 namespace vppsim {
@@ -154,7 +153,7 @@ void excludeNeutral(StabilityResult& r) {
 }
 }  // namespace
 
-StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
+StabilityResult locateFixedPoint(const ApexMap& map, const Eigen::VectorXd& start,
                                  const StabilitySettings& settings) {
   StabilityResult r;
   r.components = map.layout().names;
@@ -162,14 +161,21 @@ StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& star
   r.steps = settings.steps.size() ? settings.steps : defaultJacobianSteps(r.components.size());
   const VectorMap f = vectorMapOf(map);
   r.fixed_point = start;
-  bool found = false;
   if (settings.refine && settings.hold >= 0)
-    found = refineHolding(map, f, start, settings, r);
+    r.ok = refineHolding(map, f, start, settings, r);
   else if (settings.refine)
-    found = refineFree(map, f, start, settings, r);
+    r.ok = refineFree(map, f, start, settings, r);
   else
-    found = checkGivenFixedPoint(map, start, r);
-  if (!found || !linearise(f, r)) return r;
+    r.ok = checkGivenFixedPoint(map, start, r);
+  return r;
+}
+
+StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
+                                 const StabilitySettings& settings) {
+  StabilityResult r = locateFixedPoint(map, start, settings);
+  if (!r.ok) return r;
+  r.ok = false;
+  if (!linearise(vectorMapOf(map), r)) return r;
   if (settings.exclude_neutral && !r.eigen.values.empty()) excludeNeutral(r);
   r.ok = true;
   return r;
@@ -187,7 +193,7 @@ std::vector<double> sortedEigenvalueMagnitudes(const StabilityResult& r) {
     }
     magnitudes.push_back(std::abs(v));
   }
-  std::sort(magnitudes.begin(), magnitudes.end(), std::greater<double>());
+  // eigenvaluesOf sorts by |v|, largest first; leaving one out keeps the order.
   return magnitudes;
 }
 

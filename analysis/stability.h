@@ -67,6 +67,12 @@ struct StabilityResult {
 StabilityResult analyseStability(const ApexMap& map, const Eigen::VectorXd& start,
                                  const StabilitySettings& settings);
 
+// Only the fixed point of analyseStability, by the same search (holding
+// settings.hold, or free, or the start as given when refine is false),
+// without the Jacobian: ok when found, failure says why not.
+StabilityResult locateFixedPoint(const ApexMap& map, const Eigen::VectorXd& start,
+                                 const StabilitySettings& settings);
+
 // |lambda_j| of the analysed Jacobian, largest first, without the neutral
 // eigenvalue when it was excluded: the first is lambda_max. Empty unless ok.
 std::vector<double> sortedEigenvalueMagnitudes(const StabilityResult& result);

@@ -235,7 +235,6 @@ void simulateStep(const Scenario& sc, const StudyOptions& options, const std::st
   progress.finish(out.run.outcome == Outcome::Completed || out.run.outcome == Outcome::TimeLimit);
   out.simulated = true;
   for (const auto& [metric, value] : computeMetrics(out.run)) out.metrics[metric] = value;
-  out.settling = computeSettling(out.run, SettlingReference());
 }
 
 // The VPP estimate from the stance samples after vpp_skip_hops.
@@ -259,64 +258,62 @@ void vppEstimateStep(const Scenario& sc, const StanceSamples& stance, StudyRun& 
   }
 }
 
+// The stability analysis's settings from <analysis> and <stability>.
+StabilitySettings stabilitySettingsOf(const Scenario& sc, const ApexLayout& layout) {
+  StabilitySettings ss;
+  ss.refine = sc.analysis.refine;
+  ss.exclude_neutral = sc.analysis.exclude_neutral;
+  for (std::size_t i = 0; i < layout.names.size(); ++i)
+    if (layout.names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
+  if (!sc.analysis.steps.empty())
+    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
+                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
+  return ss;
+}
+
 // The fixed point, its Jacobian and eigenvalues.
 void stabilityStep(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start, StudyRun& out) {
   ApexMapSettings ms;
   ms.accuracy = sc.analysis.accuracy;
   const ApexMap map(hopper, ms);
-  StabilitySettings ss;
-  ss.refine = sc.analysis.refine;
-  ss.exclude_neutral = sc.analysis.exclude_neutral;
-  const std::vector<std::string>& names = map.layout().names;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
-  if (!sc.analysis.steps.empty())
-    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
-                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
-  out.stability = analyseStability(map, start, ss);
+  out.stability = analyseStability(map, start, stabilitySettingsOf(sc, map.layout()));
   if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
 }
 
-// Newton from the nominal start at the analysis accuracy; nullopt when it
-// does not converge.
-std::optional<Eigen::VectorXd> searchedFixedPoint(const Scenario& sc, Hopper& hopper,
-                                                  const Eigen::VectorXd& start) {
-  ApexMapSettings fs;
-  fs.accuracy = sc.analysis.accuracy;
-  const ApexMap fixed_point_map(hopper, fs);
-  const FixedPointResult fp = findFixedPoint(vectorMapOf(fixed_point_map), start,
-                                             defaultJacobianSteps(static_cast<std::size_t>(start.size())),
-                                             newtonSettingsFor(fixed_point_map));
-  if (!fp.converged) return std::nullopt;
-  return fp.x;
+// S* for the settling reference and the robustness search: the stability
+// analysis's when it ran; otherwise found by its search (a running gait's
+// held component kept), at most once a study.
+struct StudyFixedPoint {
+  std::optional<Eigen::VectorXd> point;
+  std::string failure;  // why there is none
+};
+
+StudyFixedPoint studyFixedPoint(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start,
+                                const StudyRun& out) {
+  if (out.stability) {
+    if (out.stability->ok) return {out.stability->fixed_point, ""};
+    return {std::nullopt, out.stability->failure};
+  }
+  ApexMapSettings ms;
+  ms.accuracy = sc.analysis.accuracy;
+  const ApexMap map(hopper, ms);
+  const StabilityResult found = locateFixedPoint(map, start, stabilitySettingsOf(sc, map.layout()));
+  if (!found.ok) return {std::nullopt, found.failure};
+  return {found.fixed_point, ""};
 }
 
-// The fixed point the robustness search perturbs: the one the stability
-// analysis found; without one, searched the same way unless the scenario
-// gives S* as exact.
-Eigen::VectorXd robustnessFixedPoint(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start,
-                                     const StudyRun& out) {
-  if (out.stability && out.stability->ok) return out.stability->fixed_point;
-  if (!sc.analysis.refine) return start;
-  return searchedFixedPoint(sc, hopper, start).value_or(start);
-}
-
-// A running gait's settling times, against its own S*
-// (settlesAgainstOwnFixedPoint).
-void ownFixedPointSettling(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start, StudyRun& out) {
+// The run's settling times: a running gait's against its own S*
+// (settlesAgainstOwnFixedPoint), any other against the hop in place.
+void settlingStep(const Scenario& sc, const ApexLayout& layout, const StudyFixedPoint& fixed_point,
+                  StudyRun& out) {
   SettlingReference reference;
-  reference.own_fixed_point = true;
-  std::optional<Eigen::VectorXd> fixed_point = start;
-  if (out.stability)
-    fixed_point =
-        out.stability->ok ? std::optional<Eigen::VectorXd>(out.stability->fixed_point) : std::nullopt;
-  else if (sc.analysis.refine)
-    fixed_point = searchedFixedPoint(sc, hopper, start);
-  if (fixed_point)
-    reference.point = apexFromVector(*fixed_point, hopper.model().apexLayout());
-  else
-    reference.failure = "the gait's fixed point was not found" +
-                        (out.stability ? ": " + out.stability->failure : std::string());
+  if (settlesAgainstOwnFixedPoint(sc)) {
+    reference.own_fixed_point = true;
+    if (fixed_point.point)
+      reference.point = apexFromVector(*fixed_point.point, layout);
+    else
+      reference.failure = "the gait's fixed point was not found: " + fixed_point.failure;
+  }
   out.settling = computeSettling(out.run, reference);
   putSettlingMetrics(out.settling, out.metrics);
 }
@@ -372,9 +369,11 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   if (options.simulate) simulateStep(sc, options, name, hopper, out, stance);
   if (options.vpp_estimate && out.simulated) vppEstimateStep(sc, stance, out);
   if (options.stability) stabilityStep(sc, hopper, start, out);
-  if (out.simulated && settlesAgainstOwnFixedPoint(sc)) ownFixedPointSettling(sc, hopper, start, out);
-  if (options.robustness)
-    robustnessStep(sc, options, hopper, robustnessFixedPoint(sc, hopper, start, out), out);
+  StudyFixedPoint fixed_point;
+  if ((out.simulated && settlesAgainstOwnFixedPoint(sc)) || options.robustness)
+    fixed_point = studyFixedPoint(sc, hopper, start, out);
+  if (out.simulated) settlingStep(sc, hopper.model().apexLayout(), fixed_point, out);
+  if (options.robustness) robustnessStep(sc, options, hopper, fixed_point.point.value_or(start), out);
   return out;
 }
 

@@ -88,7 +88,7 @@ struct StudyRun {
   std::optional<StabilityResult> stability;
   std::optional<RobustnessResult> robustness;
   std::optional<VppEstimate> vpp_estimate;
-  Settling settling;  // of the simulation, against its reference (settlingReferenceOf)
+  Settling settling;  // of the simulation, against its reference (settlesAgainstOwnFixedPoint)
   Metrics metrics;
 
   // The design step's failure outcome ("lqr_design_failed"), or the run's

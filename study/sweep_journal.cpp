@@ -222,8 +222,8 @@ std::string sweepFingerprint(const Scenario& sc, const std::vector<std::string>&
     add(std::to_string(p.values.size()));
     for (double v : p.values) add(number(v));
   }
-  // Only with variants, so that a sweep without them keeps its fingerprint
-  // (and resumes its journal) as before.
+  // Only with variants, so that a sweep without them keeps the fingerprint
+  // it had before variants existed.
   if (!sc.sweep.variants.empty()) {
     add("variants " + std::to_string(sc.sweep.variants.size()));
     for (const std::string& v : sc.sweep.variants) add(v);

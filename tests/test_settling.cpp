@@ -197,6 +197,28 @@ TEST(SettlingRunning, ARunningGaitSettlesAgainstItsOwnFixedPoint) {
       << text;
 }
 
+// Without the stability analysis (a sweep of settling times alone), S* is
+// found by the same search, the held speed kept: the same reference, to the
+// bit, as with the analysis.
+TEST(SettlingRunning, WithoutTheStabilityAnalysisTheSameFixedPoint) {
+  const Scenario sc =
+      readScenarioFile(std::string(VPPSIM_SCENARIO_DIR) + "/tslip-running-force-modulated-hip.xml",
+                       {parseOverride("simulate@hops=3"), parseOverride("output@trajectory_interval=0")});
+  StudyOptions options = studyOptionsOf(sc);
+  options.vpp_estimate = false;
+  const StudyRun with = runStudy(sc, options);
+  ASSERT_TRUE(with.stability && with.stability->ok) << with.stability->failure;
+  options.stability = false;
+  const StudyRun without = runStudy(sc, options);
+  ASSERT_FALSE(without.stability);
+  const SettlingReference& ref = without.settling.reference;
+  ASSERT_TRUE(ref.own_fixed_point);
+  EXPECT_TRUE(ref.failure.empty()) << ref.failure;
+  EXPECT_EQ(ref.point.vx, 3.0);  // held, not moved along the gait family
+  EXPECT_EQ(ref.point.phidot, with.settling.reference.point.phidot);
+  EXPECT_EQ(ref.point.y, with.settling.reference.point.y);
+}
+
 const char* const kFalls = R"(<scenario name="falls">
   <control>
     <leg_placement><vbla mu="0.36"/></leg_placement>
