@@ -28,6 +28,7 @@
 #include "output/columns.h"
 #include "output/output_files.h"
 #include "output/plots.h"
+#include "bodies/geometry.h"
 #include "scenario/text_rules.h"
 
 namespace vppsim {
@@ -61,6 +62,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string num(double v) { return formatNumber(v); }
+
+// A title made of scenario and variant names, which may hold any printable
+// character: drawn as written, not as enhanced-text markup (k_hip would
+// print a subscript, a lone { a warning).
+std::string gpTitle(const std::string& text) { return gpString(text) + " noenhanced"; }
 
 // A trajectory.csv column as gnuplot numbers it ("5" for phi).
 std::string tc(const char* name) { return std::to_string(trajectoryColumnNumber(name)); }
@@ -200,7 +206,7 @@ class PlotScript {
   std::string curve(std::size_t k, const std::string& file, const std::string& using_,
                     const char* style) const {
     return gpString(sources_[k].folder + file) + " using " + using_ + " with " + style + " lt " +
-           std::to_string(plotLineType(k)) + " title " + gpString(sources_[k].title);
+           std::to_string(plotLineType(k)) + " title " + gpTitle(sources_[k].title);
   }
 
   // One panel of a multiplot: the same columns of every source; yrange, if
@@ -277,7 +283,7 @@ double degrees(double radians) { return radians * 180.0 / 3.14159265358979323846
 
 void PlotScript::timeResponse() {
   g_ << output(files::kTimeResponsePlot) << "set multiplot layout " << layout() << " title "
-     << gpString(title_ + " — time response") << "\nset xlabel 't (s)'\n";
+     << gpTitle(title_ + " — time response") << "\nset xlabel 't (s)'\n";
   const bool ranged = std::isfinite(from_) || std::isfinite(to_);
   if (ranged)
     g_ << "set xrange [" << (std::isfinite(from_) ? num(from_) : "*") << ":"
@@ -307,7 +313,7 @@ void PlotScript::timeResponse() {
 
 void PlotScript::apexSequence() {
   g_ << output(files::kApexSequencePlot) << "set multiplot layout " << layout() << " title "
-     << gpString(title_ + " — apex states per hop") << "\nset xlabel 'hop'\n";
+     << gpTitle(title_ + " — apex states per hop") << "\nset xlabel 'hop'\n";
   const std::string hop = ac("hop") + ":";
   const char* const points = "linespoints ps 0.4";
   heightPanel(hop + ac("y"), points, "");
@@ -327,7 +333,7 @@ void PlotScript::apexSequence() {
 void PlotScript::hipTorqueAngle() {
   g_ << "stance(c) = strcol(" << tc("phase") << ")[1:6] eq 'stance' ? c : NaN\n"
      << output(files::kHipTorqueAnglePlot) << "unset multiplot\nset key top left\nset title "
-     << gpString(title_ + " — hip torque against hip angle, stance")
+     << gpTitle(title_ + " — hip torque against hip angle, stance")
      << "\nset xlabel 'hip angle {/Symbol y} = {/Symbol f}_l - {/Symbol f} (deg)'\n";
   Span angle, torque;
   for (std::size_t k = 0; ranges_from_whole_ && k < sources_.size(); ++k) {
@@ -352,7 +358,7 @@ void PlotScript::hipTorqueAngle() {
 // (apex to apex), its time normalised to 1.
 void PlotScript::gaitCycle() {
   g_ << output(files::kGaitCyclePlot) << "unset title\nset multiplot layout 2,1 title "
-     << gpString(title_ + " — last gait cycle, apex to apex")
+     << gpTitle(title_ + " — last gait cycle, apex to apex")
      << "\nset key top right\nset xlabel 'gait cycle (normalised time)'\n";
   cyclePanel("($" + tc("phi") + "*d)", "trunk angle {/Symbol f} (deg)");
   cyclePanel(tc("hip_torque"), "hip torque (N m)");
@@ -400,15 +406,16 @@ bool PlotScript::grfData(std::size_t k) {
       apexes.size() >= 2 ? apexes[apexes.size() - 1 - std::min(hops, apexes.size() - 1)].t : -kInf;
   const double t1 = apexes.size() >= 2 ? apexes.back().t : kInf;
   const ModelParams& m = runs_[k].scenario.model;
-  const double share = m.leg.mass / (m.trunk.mass + m.leg.mass);
+  const double share = m.leg.mass / (m.trunk.mass + m.leg.mass);  // the trunk CoM's shift
   const TrajectoryTable& t = table(k);
   double gamma = std::nan("");
   g_ << "$grf" << k + 1 << " << EOD\n";
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     if (!t.stance[i] || t.at(i, "t") < t0 || t.at(i, "t") > t1) continue;
     const double phi = t.at(i, "phi"), leg = t.at(i, "leg_angle"), sn = std::sin(phi), cs = std::cos(phi);
-    const double com_x = t.at(i, "x") + share * (m.trunk.hip_to_com * cs + m.leg.hip_to_com * std::cos(leg));
-    const double com_y = t.at(i, "y") + share * (m.trunk.hip_to_com * sn + m.leg.hip_to_com * std::sin(leg));
+    const Point2 shift =
+        trunkComOffset(share, m.trunk.hip_to_com, {cs, sn}, m.leg.hip_to_com, {std::cos(leg), std::sin(leg)});
+    const double com_x = t.at(i, "x") + shift.x, com_y = t.at(i, "y") + shift.y;
     const double cx = t.at(i, "foot_x") - com_x, cy = -com_y, fx = t.at(i, "grf_x"), fy = t.at(i, "grf_y");
     constexpr double kScale = 0.4 / 1000;
     const double forward = cx * sn - cy * cs, along = cx * cs + cy * sn;
@@ -456,7 +463,7 @@ void PlotScript::grfVpp() {
       grf_x_.add(-r.vpp_estimate->across), grf_y_.add(r.vpp_estimate->along);
   g_ << output(files::kGrfVppPlot) << grfRanges()
      << "set size ratio -1\nset key outside top right\nset title "
-     << gpString(title_ + " — GRF of the " + cycles + " in the trunk frame at the trunk CoM (1 kN = 0.4 m)")
+     << gpTitle(title_ + " — GRF of the " + cycles + " in the trunk frame at the trunk CoM (1 kN = 0.4 m)")
      << "\nset xlabel 'forward (m)'\nset ylabel 'along the trunk (m)'\nplot ";
   bool first = true;
   const auto add = [&](const std::string& item) {
@@ -469,11 +476,11 @@ void PlotScript::grfVpp() {
         gpString(sources_[k].title));
     if (marked[k])
       add("'+' using (vpp_forward" + n + "):(vpp_along" + n + ") every ::0::0 with points" + lt +
-          " pt 7 ps 2 title " + gpString("VPP of the law, " + sources_[k].title));
+          " pt 7 ps 2 title " + gpTitle("VPP of the law, " + sources_[k].title));
     const auto& v = runs_[k].vpp_estimate;
     if (v && v->ok && runs_[k].scenario.model.leg.mass == 0)
       add("'+' using (" + num(-v->across) + "):(" + num(v->along) + ") every ::0::0 with points" + lt +
-          " pt 6 ps 2.5 lw 2 title " + gpString("VPP estimate, " + sources_[k].title));
+          " pt 6 ps 2.5 lw 2 title " + gpTitle("VPP estimate, " + sources_[k].title));
   }
   if (first) g_ << "NaN notitle";
   g_ << "\nset size noratio\nset key inside top right\nset autoscale xy\n";

@@ -180,10 +180,16 @@ TEST(PlotPalette, EveryCurveHasAnOkabeItoStyleOfItsOwn) {
   EXPECT_EQ(points.size(), 8u);
   // Each variant's curves: its own line type, the first variant's 1, the second's 2.
   const std::string time_page = page(script, "time_response.png");
-  EXPECT_NE(time_page.find("with lines lt 1 title 'VPPC'"), std::string::npos) << time_page;
+  EXPECT_NE(time_page.find("with lines lt 1 title 'VPPC' noenhanced"), std::string::npos) << time_page;
   EXPECT_NE(time_page.find("with lines lt 2 title 'no torque"), std::string::npos) << time_page;
   for (const char* style : {"with lines title", "with linespoints title", "lc rgb '#1f"})
     EXPECT_EQ(script.find(style), std::string::npos) << style << " has no line type of the palette";
+  // Names are drawn as written, not as enhanced-text markup (k_hip, {).
+  std::istringstream titles(script);
+  for (std::string line; std::getline(titles, line);) {
+    if (line.find(" title '") == std::string::npos || line.find("VPPC") == std::string::npos) continue;
+    EXPECT_NE(line.find("' noenhanced"), std::string::npos) << line;
+  }
 }
 
 TEST(PlotFailedVariant, IsLabelledAndTheOthersSetTheRanges) {
