@@ -14,10 +14,11 @@
 //   l = (h - f).e,  G' u = r_t phi'^2 sin psi + 2 phi_l' (h'.e) - phi_l'^2 c,
 // and the constraint force F_N n at the foot enters as G^T F_N:
 //   [M G^T; G 0] [u'; -F_N] = [Q; -G' u],
-// solved as one 5x5 system (LU with partial pivoting), which stays regular
-// for a massless leg (m_l = J_l = 0, where M itself is singular). Flight:
-// M u' = Q by Cholesky. The touchdown impulse is the constraint impulse that
-// removes G u-: M du = G^T P, G (u- + du) = 0.
+// solved by its Schur complement, F_N = (-G' u - G M^-1 Q) / (G M^-1 G^T),
+// with Eigen's closed-form 4x4 inverse of M; for a massless leg
+// (J_l + m_l r_l^2 = 0, M singular) as the 5x5 system (LU), which stays
+// regular. Flight: u' = M^-1 Q. The touchdown impulse is the constraint
+// impulse that removes G u-: M du = G^T P, G (u- + du) = 0.
 #pragma once
 
 #include <array>

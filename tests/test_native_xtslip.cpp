@@ -10,8 +10,9 @@
 //   massless leg (native only): F_N = tau / l, GRF = F_leg e + (tau / l) n
 //              ([P1] eq. 2, docs/conventions.md) and the trunk's rotation
 //              J_t phi'' = tau + (h - p_t) x GRF ([P2] eq. 4).
-// At random states (fixed seed) of three bodies: [P1] Table 1, a 10 kg leg
-// and a trunk CoM at the hip (r_t = 0). Relative differences are
+// At random states (fixed seed) of four bodies: [P1] Table 1, a 10 kg leg,
+// a trunk CoM at the hip (r_t = 0) and the light leg of the leg-mass family
+// at p = 0.005 ([P1] 3.2.1). Relative differences are
 // max_i |a_i - b_i| / max_i |b_i|; the worst are printed ("[NativeXtslip...]").
 #include <gtest/gtest.h>
 
@@ -43,7 +44,9 @@ std::vector<Case> cases() {
   leg10.leg.mass = 10.0;
   ModelParams centred = table1;
   centred.trunk.hip_to_com = 0.0;
-  return {{"Table 1", table1}, {"m_l 10 kg", leg10}, {"r_t 0", centred}};
+  ModelParams light = xtslipFamily(0.005);  // m_l 0.4 kg: M's condition number ~1e3
+  light.leg.damping_ratio = 0.1;
+  return {{"Table 1", table1}, {"m_l 10 kg", leg10}, {"r_t 0", centred}, {"family p 0.005", light}};
 }
 
 // +tau on the trunk, -tau on the leg, as XtslipHipActuator applies it.
