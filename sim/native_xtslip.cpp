@@ -197,7 +197,7 @@ double xtslipTouchdownImpulse(const XtslipInertia& b, const Coordinates4& q, Coo
 }
 
 double xtslipKineticEnergy(const XtslipInertia& b, const Coordinates4& q, const Coordinates4& u) {
-  // From the bodies' velocities (not u^T M u, so that it checks massMatrix).
+  // From the bodies' velocities, independently of massMatrix.
   const Pose p = poseOf(b, q);
   const double w = u[0], wl = u[0] + u[3];
   const double hvx = u[1] + b.r_t * w * p.st, hvy = u[2] - b.r_t * w * p.ct;
@@ -217,14 +217,18 @@ double xtslipConstraintVelocity(const XtslipInertia& b, const Coordinates4& q, c
 
 bool xtslipProjectOntoStance(const XtslipInertia& b, Coordinates4& q, Coordinates4& u, double foot_x,
                              double tol) {
+  // Newton converges quadratically: from an integration step's error of
+  // 1e-6 m, two steps reach rounding; the target sits well below tol so that
+  // the next step's check starts from (almost) zero.
   constexpr int kMaxNewtonSteps = 4;
+  constexpr double kTarget = 1e-3;
   Pose p = poseOf(b, q);
   Constraint k = constraintOf(b, p, foot_x);
   const bool position = std::abs(k.c) > tol;
   if (!position && std::abs(k.G.dot(asVector(u))) <= tol) return false;
   // Newton on c along M^-1 G^T: the smallest kinetic-energy-metric step,
   // M dq = G^T mu, G dq = -c (q' = u, so the metric of u serves q).
-  for (int i = 0; position && i < kMaxNewtonSteps && std::abs(k.c) > 1e-3 * tol; ++i) {
+  for (int i = 0; position && i < kMaxNewtonSteps && std::abs(k.c) > kTarget * tol; ++i) {
     add(q, solveConstrained(massMatrix(b, p), k.G, Vector4::Zero(), -k.c).x);
     p = poseOf(b, q);
     k = constraintOf(b, p, foot_x);
