@@ -1,59 +1,50 @@
-// The hybrid state and the parts common to every hopper model; see
-// legged_model.h. Leg force [P1] 2.1.1-2.1.2.
+// The parts common to every hopper model; see legged_model.h. Leg force
+// [P1] 2.1.1-2.1.2.
 #include "bodies/legged_model.h"
 
 #include <stdexcept>
 
 namespace vppsim {
 
-LeggedModel::LeggedModel(const ModelParams& params)
-    : params_(params),
-      matter_(system_),
-      forces_(system_),
-      phase_(matter_, SimTK::Stage::Dynamics, static_cast<double>(Phase::FlightDescent)),
-      foot_x_(matter_, SimTK::Stage::Dynamics, 0.0),
-      rest_length_(matter_, SimTK::Stage::Dynamics, params.leg.rest_length),
-      vpp_angle_(matter_, SimTK::Stage::Dynamics, 0.0) {
-  validate(params_);
-  SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, params_.gravity);
-  system_.setUseUniformBackground(true);
-}
+LeggedModel::LeggedModel(const ModelParams& params) : params_(params) { validate(params_); }
 
-Phase LeggedModel::phase(const SimTK::State& s) const {
-  return static_cast<Phase>(static_cast<int>(phase_.getValue(s)));
-}
-
-void LeggedModel::setPhase(SimTK::State& s, Phase p) const { phase_.setValue(s, static_cast<double>(p)); }
-
-Signals LeggedModel::bodySignals(const SimTK::State& s) const {
+Signals LeggedModel::bodySignals(const ModelState& x) const {
   Signals out;
-  out.t = s.getTime();
-  out.phase = phase(s);
-  out.trunk_angle = trunkAngle(s);
-  out.trunk_rate = trunkRate(s);
-  out.com_x = comX(s);
-  out.com_y = comY(s);
-  out.com_vx = comVx(s);
-  out.com_vy = comVy(s);
-  out.rest_length = restLength(s);
-  out.vpp_angle = vppAngle(s);
+  out.t = x.t;
+  out.phase = x.hybrid.phase;
+  out.trunk_angle = trunkAngle(x);
+  out.trunk_rate = trunkRate(x);
+  out.com_x = comX(x);
+  out.com_y = comY(x);
+  out.com_vx = comVx(x);
+  out.com_vy = comVy(x);
+  out.rest_length = x.hybrid.rest_length;
+  out.vpp_angle = x.hybrid.vpp_angle;
   return out;
 }
 
-ApexState LeggedModel::bodyApexState(const SimTK::State& s) const {
+ApexState LeggedModel::bodyApexState(const ModelState& x) const {
   ApexState a;
-  a.y = comY(s);
-  a.phi = trunkAngle(s);
-  a.vx = comVx(s);
-  a.phidot = trunkRate(s);
+  a.y = comY(x);
+  a.phi = trunkAngle(x);
+  a.vx = comVx(x);
+  a.phidot = trunkRate(x);
   return a;
 }
 
-void LeggedModel::startDescendingFlight(SimTK::State& s, double gamma) const {
-  setPhase(s, Phase::FlightDescent);
-  setFootX(s, 0.0);
-  setRestLength(s, params_.leg.rest_length);
-  setVppAngle(s, gamma);
+HybridState LeggedModel::descendingFlight(double gamma) const {
+  HybridState h;
+  h.phase = Phase::FlightDescent;
+  h.foot_x = 0.0;
+  h.rest_length = params_.leg.rest_length;
+  h.vpp_angle = gamma;
+  return h;
+}
+
+double LeggedModel::springEnergy(const ModelState& x) const {
+  if (!inStance(x.hybrid.phase)) return 0.0;
+  const double compression = x.hybrid.rest_length - stanceLeg(x).length;
+  return 0.5 * params_.leg.stiffness * compression * compression;
 }
 
 double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {

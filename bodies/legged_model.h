@@ -1,20 +1,21 @@
-// What the events, forces and runner need of a hopper model, TSLIP or
-// XTSLIP ([P1] 2.1): the Simbody system, the hybrid state kept in the State
-// (phase, foot point, rest length, VPP angle), the kinematics of trunk, CoM,
-// hip and stance leg, the signals a control law may read, the apex state,
-// and the model-specific parts of the hybrid dynamics: where the foot is in
-// flight, what touchdown and takeoff do to the state (an impact, a stance
-// constraint), and the ground reaction force.
+// What the events, forces, engines and runner need of a hopper model, TSLIP
+// or XTSLIP ([P1] 2.1), as plain functions of a ModelState
+// (bodies/model_state.h): the kinematics of trunk, CoM, hip and stance leg,
+// the signals a control law may read, the apex state and the state of an
+// apex, the energy, and where the foot is in flight. No engine: the Simbody
+// bodies are in bodies/simbody_bodies.h, the equations of motion behind
+// ModelDynamics (bodies/model_dynamics.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
-#include <Simbody.h>
 
 #include "bodies/apex_layout.h"
 #include "bodies/geometry.h"
+#include "bodies/model_dynamics.h"
+#include "bodies/model_state.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 
@@ -27,10 +28,6 @@ struct StanceLeg {
   double rate = 0;        // dl/dt (m/s)
   double angle = 0;       // phi_l (rad)
   double angle_rate = 0;  // dphi_l/dt (rad/s)
-};
-
-struct Force2 {
-  double x = 0, y = 0;
 };
 
 // The apex state as an Eigen vector in the model's layout (bodies/apex_layout.h).
@@ -46,86 +43,57 @@ class LeggedModel {
   LeggedModel& operator=(const LeggedModel&) = delete;
 
   const ModelParams& params() const { return params_; }
-  SimTK::MultibodySystem& system() { return system_; }
-  const SimTK::MultibodySystem& system() const { return system_; }
-  SimTK::SimbodyMatterSubsystem& matter() { return matter_; }
-  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  SimTK::GeneralForceSubsystem& forces() { return forces_; }
-
-  // Hybrid state.
-  Phase phase(const SimTK::State& s) const;
-  void setPhase(SimTK::State& s, Phase p) const;
-  double footX(const SimTK::State& s) const { return foot_x_.getValue(s); }
-  void setFootX(SimTK::State& s, double x) const { foot_x_.setValue(s, x); }
-  double restLength(const SimTK::State& s) const { return rest_length_.getValue(s); }
-  void setRestLength(SimTK::State& s, double l) const { rest_length_.setValue(s, l); }
-  double vppAngle(const SimTK::State& s) const { return vpp_angle_.getValue(s); }
-  void setVppAngle(SimTK::State& s, double g) const { vpp_angle_.setValue(s, g); }
+  // Generalised coordinates (as many speeds): TSLIP 3, XTSLIP 4.
+  virtual int coordinates() const = 0;
 
   // F_leg = k (l_r - l) - d dl/dt along the leg, [P1] 2.1.1 and 2.1.2.
   double legForce(const StanceLeg& leg, double rest_length) const;
 
-  // Kinematics (valid from Stage::Velocity on); CoM is the whole body's.
-  virtual double trunkAngle(const SimTK::State& s) const = 0;
-  virtual double trunkRate(const SimTK::State& s) const = 0;
-  virtual double comX(const SimTK::State& s) const = 0;
-  virtual double comY(const SimTK::State& s) const = 0;
-  virtual double comVx(const SimTK::State& s) const = 0;
-  virtual double comVy(const SimTK::State& s) const = 0;
-  virtual double hipX(const SimTK::State& s) const = 0;
-  virtual double hipY(const SimTK::State& s) const = 0;
+  // Kinematics; CoM is the whole body's.
+  // q[0] and u[0] are the trunk angle and rate in every model.
+  double trunkAngle(const ModelState& x) const { return x.q[0]; }
+  double trunkRate(const ModelState& x) const { return x.u[0]; }
+  virtual double comX(const ModelState& x) const = 0;
+  virtual double comY(const ModelState& x) const = 0;
+  virtual double comVx(const ModelState& x) const = 0;
+  virtual double comVy(const ModelState& x) const = 0;
+  virtual double hipX(const ModelState& x) const = 0;
+  virtual double hipY(const ModelState& x) const = 0;
   // The stance leg from the foot point to the hip.
-  virtual StanceLeg stanceLeg(const SimTK::State& s) const = 0;
+  virtual StanceLeg stanceLeg(const ModelState& x) const = 0;
 
   // Every signal a law may read. In flight the leg placement law's direction
   // (hip -> foot) describes a massless leg; a leg with mass has its own.
-  virtual Signals readSignals(const SimTK::State& s, double flight_dir_x, double flight_dir_y) const = 0;
-  virtual Signals stanceSignals(const SimTK::State& s, const StanceLeg& leg) const = 0;
+  virtual Signals readSignals(const ModelState& x, double flight_dir_x, double flight_dir_y) const = 0;
+  virtual Signals stanceSignals(const ModelState& x, const StanceLeg& leg) const = 0;
 
-  // Puts the model at an apex: whole-body CoM at (0, y), vertical velocity
-  // zero, descending flight, rest length l_0, VPP angle gamma.
-  virtual void setApex(SimTK::State& s, const ApexState& apex, double gamma) const = 0;
-  virtual ApexState apexState(const SimTK::State& s) const = 0;
+  // The model at an apex: whole-body CoM at (0, y), vertical velocity zero,
+  // descending flight, rest length l_0, VPP angle gamma.
+  virtual ModelState atApex(const ApexState& apex, double gamma) const = 0;
+  virtual ApexState apexState(const ModelState& x) const = 0;
   const ApexLayout& apexLayout() const { return apexLayoutOf(params_.type); }
 
   // Kinetic + gravitational + leg spring energy (J).
-  virtual double mechanicalEnergy(const SimTK::State& s) const = 0;
+  virtual double mechanicalEnergy(const ModelState& x) const = 0;
 
   // The foot in flight: where the placement direction puts a massless leg,
   // where the leg body is for a leg with mass.
-  virtual Point2 flightFoot(const SimTK::State& s, double placement_dir_x, double placement_dir_y) const = 0;
-  // Touchdown at foot_x: starts the stance (and its impact, for a leg with
-  // mass); returns the kinetic energy the impact removed (J).
-  virtual double touchDown(SimTK::State& s, double foot_x) const = 0;
-  // Takeoff: ends the stance.
-  virtual void liftOff(SimTK::State& s) const = 0;
-  // The stage the ground reaction force needs realized.
-  virtual SimTK::Stage groundReactionStage() const = 0;
-  // GRF on the foot in stance; stance_hip_torque is the hip-torque law's
-  // output at this state (a massless leg transmits it to the ground).
-  virtual Force2 groundReaction(const SimTK::State& s, double stance_hip_torque) const = 0;
+  virtual Point2 flightFoot(const ModelState& x, double placement_dir_x, double placement_dir_y) const = 0;
 
  protected:
   // The signals every model reads the same way: time, phase, trunk, CoM and
   // the controller state; the leg fields are the model's to fill.
-  Signals bodySignals(const SimTK::State& s) const;
+  Signals bodySignals(const ModelState& x) const;
   // The apex components every model has: CoM height and speed, trunk angle
   // and rate (apexState's common part; the leg fields keep their defaults).
-  ApexState bodyApexState(const SimTK::State& s) const;
+  ApexState bodyApexState(const ModelState& x) const;
   // The hybrid state of an apex: descending flight, rest length l_0, VPP
-  // angle gamma (setApex's common part).
-  void startDescendingFlight(SimTK::State& s, double gamma) const;
+  // angle gamma (atApex's common part).
+  HybridState descendingFlight(double gamma) const;
+  // The leg spring's potential energy 1/2 k (l_r - l)^2 in stance, 0 in flight.
+  double springEnergy(const ModelState& x) const;
 
   ModelParams params_;
-  SimTK::MultibodySystem system_;
-  SimTK::SimbodyMatterSubsystem matter_;
-  SimTK::GeneralForceSubsystem forces_;
-
- private:
-  SimTK::Measure::Variable phase_;
-  SimTK::Measure::Variable foot_x_;
-  SimTK::Measure::Variable rest_length_;
-  SimTK::Measure::Variable vpp_angle_;
 };
 
 }  // namespace vppsim

@@ -1,4 +1,4 @@
-// The hybrid events of a hop as Simbody event handlers ([P1] 2.2.1):
+// The hybrid events of a hop ([P1] 2.2.1), one logic for every engine:
 //
 //   touchdown        foot height crosses zero downward in descending flight
 //   max_compression  leg length rate crosses zero upward in stance (MLC);
@@ -21,26 +21,32 @@
 //                    there, nothing else changes
 //
 // Each witness is active only in its phase (a constant 1 elsewhere), so an
-// event can only follow the one before it. The handlers are driven either by
-// Simbody's TimeStepper or by vppsim's own event-locating integrator
-// (sim/event_stepper.h); the first reads getValue(), the second
-// witness() (events/witnessed_event.h), and both call handleEvent().
+// event can only follow the one before it. Witnesses and handlers work on
+// a plain ModelState; the engine (HopContext::dynamics) supplies what needs
+// the equations of motion: the ground reaction of a leg with mass and the
+// touchdown impact. vppsim's event stepper calls them directly (sim/
+// hop_system.h); events/simbody_hop_events.h wraps them as Simbody event
+// handlers for Simbody's TimeStepper.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include <Simbody.h>
-
 #include "bodies/legged_model.h"
+#include "bodies/model_dynamics.h"
 #include "controllers/laws.h"
+#include "events/event_trigger.h"
 #include "events/outcome.h"
-#include "events/witnessed_event.h"
 
 namespace vppsim {
 
+// The events, in the order the integrator sees them.
+enum HopEvent : int { kTouchdown, kMaxCompression, kTakeoff, kApex, kFall, kPhaseTimeout, kKink, kHopEvents };
+
+EventTrigger hopEventTrigger(int event);
+
 // The fall witness: min(hip height, phi, pi - phi); fallen at or below 0.
-double fallMargin(const LeggedModel& model, const SimTK::State& s);
+double fallMargin(const LeggedModel& model, const ModelState& x);
 
 struct EventRecord {
   double t;
@@ -74,25 +80,27 @@ struct HopLog {
   void reset(int max_hops_);
 };
 
-// Everything the handlers read and the log they write.
+// Everything the events read and the log they write.
 struct HopContext {
   const LeggedModel& model;
   const ControlSet& control;
-  double nominal_gamma;  // gamma* of the hip-torque law
+  double nominal_gamma;     // gamma* of the hip-torque law
+  ModelDynamics* dynamics;  // the engine of the run under way
   HopLog log;
 };
 
-// Leg direction (hip -> foot) in flight, from the leg placement law.
-Direction2 flightFootDirection(const HopContext& ctx, const SimTK::State& s);
-// Vertical GRF in stance (N); the state must be realized to the model's
-// groundReactionStage().
-double verticalGrf(const HopContext& ctx, const SimTK::State& s);
-// Records an apex and chooses the next VPP angle; sets the state descending.
-// Returns true when the run should stop.
-bool closeHopAtApex(HopContext& ctx, SimTK::State& s);
+// The witness of an event at x: the event fires where it crosses zero in the
+// direction of hopEventTrigger(event).
+double hopWitness(HopContext& ctx, int event, const ModelState& x);
+// Handles an event at x, which it may change (phase, rest length, an
+// impact); true when the run should stop.
+bool handleHopEvent(HopContext& ctx, int event, ModelState& x, double accuracy);
 
-// Adds the seven handlers to the model's system (which owns them) and
-// returns them in a fixed order for the integrator.
-std::vector<WitnessedEvent*> addHopEvents(LeggedModel& model, HopContext& ctx);
+// Leg direction (hip -> foot) in flight, from the leg placement law.
+Direction2 flightFootDirection(const HopContext& ctx, const ModelState& x);
+// The foot in flight, where the leg placement law puts it.
+Point2 footInFlight(const HopContext& ctx, const ModelState& x);
+// Vertical GRF in stance (N).
+double verticalGrf(HopContext& ctx, const ModelState& x);
 
 }  // namespace vppsim

@@ -59,58 +59,31 @@ bool allFinite(const std::vector<double>& v) {
 
 double minStepSize(double t) { return 1e-14 * std::max(1.0, std::fabs(t)); }
 
-EventStepper::EventStepper(const SimTK::MultibodySystem& system, std::vector<WitnessedEvent*> handlers)
-    : system_(system), handlers_(std::move(handlers)) {
-  for (auto* h : handlers_) {
-    rising_.push_back(h->getTriggerInfo().shouldTriggerOnRisingSignTransition());
-    falling_.push_back(h->getTriggerInfo().shouldTriggerOnFallingSignTransition());
-  }
-}
+EventStepper::EventStepper(SteppedSystem& system) : system_(system) {}
 
-void EventStepper::loadState(SimTK::State& s, double t, const std::vector<double>& y) const {
-  s.updTime() = t;
-  SimTK::Vector& q = s.updQ();
-  for (int i = 0; i < nq_; ++i) q[i] = y[i];
-  SimTK::Vector& u = s.updU();
-  for (int i = 0; i < nu_; ++i) u[i] = y[nq_ + i];
-}
-
-void EventStepper::readState(const SimTK::State& s, std::vector<double>& y) const {
-  const SimTK::Vector& q = s.getQ();
-  const SimTK::Vector& u = s.getU();
-  for (int i = 0; i < nq_; ++i) y[i] = q[i];
-  for (int i = 0; i < nu_; ++i) y[nq_ + i] = u[i];
-}
-
-void EventStepper::derivative(SimTK::State& s, double t, const std::vector<double>& y,
-                              std::vector<double>& dy) {
-  loadState(s, t, y);
-  realize(s, SimTK::Stage::Acceleration);
+void EventStepper::derivative(double t, const std::vector<double>& y, std::vector<double>& dy) {
   ++stats_.realizations;
-  const SimTK::Vector& qdot = s.getQDot();
-  const SimTK::Vector& udot = s.getUDot();
-  for (int i = 0; i < nq_; ++i) dy[i] = qdot[i];
-  for (int i = 0; i < nu_; ++i) dy[nq_ + i] = udot[i];
+  system_.derivative(t, y.data(), dy.data());
 }
 
-double EventStepper::dopri5Step(SimTK::State& s, double t, double h, double acc) {
+double EventStepper::dopri5Step(double t, double h, double acc) {
   auto& k = k_;
   auto stage = [&](auto&& combine) {
     for (int i = 0; i < n_; ++i) ytmp_[i] = y0_[i] + h * combine(i);
   };
   stage([&](int i) { return a21 * k[0][i]; });
-  derivative(s, t + c2 * h, ytmp_, k[1]);
+  derivative(t + c2 * h, ytmp_, k[1]);
   stage([&](int i) { return a31 * k[0][i] + a32 * k[1][i]; });
-  derivative(s, t + c3 * h, ytmp_, k[2]);
+  derivative(t + c3 * h, ytmp_, k[2]);
   stage([&](int i) { return a41 * k[0][i] + a42 * k[1][i] + a43 * k[2][i]; });
-  derivative(s, t + c4 * h, ytmp_, k[3]);
+  derivative(t + c4 * h, ytmp_, k[3]);
   stage([&](int i) { return a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]; });
-  derivative(s, t + c5 * h, ytmp_, k[4]);
+  derivative(t + c5 * h, ytmp_, k[4]);
   stage([&](int i) { return a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i]; });
-  derivative(s, t + h, ytmp_, k[5]);
+  derivative(t + h, ytmp_, k[5]);
   for (int i = 0; i < n_; ++i)
     y1_[i] = y0_[i] + h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] + a76 * k[5][i]);
-  derivative(s, t + h, y1_, k[6]);  // FSAL: k7 = f(t + h, y1), next step's k1
+  derivative(t + h, y1_, k[6]);  // FSAL: k7 = f(t + h, y1), next step's k1
   double sum = 0;
   for (int i = 0; i < n_; ++i) {
     err_[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] + e7 * k[6][i]);
@@ -120,19 +93,19 @@ double EventStepper::dopri5Step(SimTK::State& s, double t, double h, double acc)
   return std::sqrt(sum / n_);
 }
 
-void EventStepper::dop853Stage(SimTK::State& s, double t, double h, int i) {
+void EventStepper::dop853Stage(double t, double h, int i) {
   using namespace dop853;
   for (int m = 0; m < n_; ++m) {
     double sum = 0;
     for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
     ytmp_[m] = y0_[m] + h * sum;
   }
-  derivative(s, t + kC[i] * h, ytmp_, k_[i - 1]);
+  derivative(t + kC[i] * h, ytmp_, k_[i - 1]);
 }
 
-double EventStepper::dop853Step(SimTK::State& s, double t, double h, double acc) {
+double EventStepper::dop853Step(double t, double h, double acc) {
   using namespace dop853;
-  for (int i = 2; i <= 12; ++i) dop853Stage(s, t, h, i);
+  for (int i = 2; i <= 12; ++i) dop853Stage(t, h, i);
   double e3 = 0, e5 = 0;
   for (int m = 0; m < n_; ++m) {
     double slope = 0, err3 = 0;
@@ -146,13 +119,13 @@ double EventStepper::dop853Step(SimTK::State& s, double t, double h, double acc)
     e3 += (err3 / scale) * (err3 / scale);
     e5 += (err5 / scale) * (err5 / scale);
   }
-  derivative(s, t + h, y1_, k_[12]);  // FSAL: stage 13 = f(t + h, y1), next step's stage 1
+  derivative(t + h, y1_, k_[12]);  // FSAL: stage 13 = f(t + h, y1), next step's stage 1
   double deno = e3 + 0.01 * e5;
   if (deno <= 0) deno = 1;
   return std::fabs(h) * e3 / std::sqrt(n_ * deno);
 }
 
-double EventStepper::initialStep(SimTK::State& s, double t, double max_step, double acc) {
+double EventStepper::initialStep(double t, double max_step, double acc) {
   // Hairer, Norsett, Wanner II.4: h0 from |y0| and |f0|, one explicit Euler
   // step to estimate the second derivative, then h with h^order |y''| about
   // 0.01 in the scaled norm.
@@ -166,7 +139,7 @@ double EventStepper::initialStep(SimTK::State& s, double t, double max_step, dou
   double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * std::sqrt(dny / dnf);
   h = std::min(h, max_step);
   for (int i = 0; i < n_; ++i) ytmp_[i] = y0_[i] + h * k_[0][i];
-  derivative(s, t + h, ytmp_, err_);
+  derivative(t + h, ytmp_, err_);
   double der2 = 0;
   for (int i = 0; i < n_; ++i) {
     const double scale = acc + acc * std::fabs(y0_[i]);
@@ -178,9 +151,9 @@ double EventStepper::initialStep(SimTK::State& s, double t, double max_step, dou
   return std::min({100 * h, h1, max_step});
 }
 
-double EventStepper::rkStep(SimTK::State& s, double t, double h, double acc) {
+double EventStepper::rkStep(double t, double h, double acc) {
   dense_ready_ = false;
-  return method_ == RkMethod::Dop853 ? dop853Step(s, t, h, acc) : dopri5Step(s, t, h, acc);
+  return method_ == RkMethod::Dop853 ? dop853Step(t, h, acc) : dopri5Step(t, h, acc);
 }
 
 double EventStepper::stepFactor(double err) const {
@@ -190,7 +163,7 @@ double EventStepper::stepFactor(double err) const {
                    : std::min(eighth ? 6.0 : 5.0, std::max(eighth ? 1.0 / 3 : 0.2, factor));
 }
 
-void EventStepper::prepareDenseOutput(SimTK::State& s, double t, double h) {
+void EventStepper::prepareDenseOutput(double t, double h) {
   if (dense_ready_) return;
   dense_ready_ = true;
   const std::vector<double>& k_end = k_[fsal_];  // f(t + h, y1)
@@ -209,7 +182,7 @@ void EventStepper::prepareDenseOutput(SimTK::State& s, double t, double h) {
     return;
   }
   using namespace dop853;
-  for (int i = 14; i <= 16; ++i) dop853Stage(s, t, h, i);
+  for (int i = 14; i <= 16; ++i) dop853Stage(t, h, i);
   for (int r = 0; r < 4; ++r)
     for (int m = 0; m < n_; ++m) {
       double sum = 0;
@@ -237,8 +210,8 @@ void EventStepper::interpolate(double theta, std::vector<double>& y) const {
                                                           theta1 * (dense_[6][i] + theta * dense_[7][i]))))));
 }
 
-double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo,
-                                    double whi, double time_tol) {
+double EventStepper::locateCrossing(int j, double t, double h, double hi, double wlo, double whi,
+                                    double time_tol) {
   // Illinois: keep [lo, hi] bracketing the sign change.
   double lo = t;
   int side = 0;
@@ -257,9 +230,9 @@ double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, 
     // By the floor on tol this does not happen; should rounding ever leave
     // the trial on an end, the bracket is as narrow as t can resolve.
     if (tm <= lo || tm >= hi) break;
-    prepareDenseOutput(s, t, h);
+    prepareDenseOutput(t, h);
     interpolate((tm - t) / h, ytmp_);
-    const double wm = witness(s, j, tm, ytmp_);
+    const double wm = witness(j, tm, ytmp_);
     if (wm == 0) return tm;
     if ((wm < 0) == (wlo < 0)) {
       lo = tm, wlo = wm;
@@ -275,101 +248,76 @@ double EventStepper::locateCrossing(SimTK::State& s, int j, double t, double h, 
 }
 
 bool EventStepper::crossed(int j, double w0, double w1) const {
-  return (rising_[j] && w0 < 0 && w1 >= 0) || (falling_[j] && w0 > 0 && w1 <= 0);
+  return (triggers_[j].rising && w0 < 0 && w1 >= 0) || (triggers_[j].falling && w0 > 0 && w1 <= 0);
 }
 
-double EventStepper::kinkCrossing(SimTK::State& s, double t, double h, double time_tol) {
-  // The state is the rejected step's end, realized by its FSAL evaluation.
+double EventStepper::kinkCrossing(double t, double h, double time_tol) {
+  // At the rejected step's end, where its FSAL stage was evaluated.
   int first = -1;
   double w_first = 0, earliest = 2.0;
-  for (int j = 0; j < static_cast<int>(handlers_.size()); ++j) {
-    if (!handlers_[j]->marksKink()) continue;
-    const double w1 = handlers_[j]->witness(s);
+  for (int j = 0; j < static_cast<int>(triggers_.size()); ++j) {
+    if (!triggers_[j].kink) continue;
+    const double w1 = system_.witness(j, t + h, y1_.data());
     if (!crossed(j, w0_[j], w1)) continue;
     const double linear = w0_[j] / (w0_[j] - w1);
     if (linear < earliest) earliest = linear, first = j, w_first = w1;
   }
   if (first < 0) return t + h;
-  return locateCrossing(s, first, t, h, t + h, w0_[first], w_first, time_tol);
+  return locateCrossing(first, t, h, t + h, w0_[first], w_first, time_tol);
 }
 
-double EventStepper::witness(SimTK::State& s, int handler, double t, std::vector<double>& y) {
+double EventStepper::witness(int event, double t, std::vector<double>& y) {
   ++stats_.witness_evaluations;
-  loadState(s, t, y);
-  realize(s, handlers_[handler]->getRequiredStage());
-  return handlers_[handler]->witness(s);
+  return system_.witness(event, t, y.data());
 }
 
-void EventStepper::realize(const SimTK::State& s, SimTK::Stage stage) const { system_.realize(s, stage); }
-
-double EventStepper::constraintError(const SimTK::State& s) const {
-  realize(s, SimTK::Stage::Velocity);
-  double worst = 0;
-  for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::fabs(s.getQErr()[i]));
-  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::fabs(s.getUErr()[i]));
-  return worst;
-}
-
-void EventStepper::prepare(const SimTK::State& s, const StepperSettings& set) {
-  nq_ = s.getNQ();
-  nu_ = s.getNU();
-  n_ = nq_ + nu_;
+void EventStepper::prepare(const StepperSettings& set) {
+  n_ = system_.size();
   for (auto* v : {&y0_, &y1_, &ytmp_, &err_}) v->assign(n_, 0.0);
   method_ = set.method;
   const bool eighth = method_ == RkMethod::Dop853;
   k_.assign(eighth ? dop853::kStages : 7, std::vector<double>(n_, 0.0));
   fsal_ = eighth ? 12 : 6;
   dense_.assign(eighth ? 8 : 5, std::vector<double>(n_, 0.0));
-  const int nh = static_cast<int>(handlers_.size());
-  w0_.assign(nh, 0.0);
-  w1_.assign(nh, 0.0);
+  const int ne = system_.eventCount();
+  triggers_.resize(ne);
+  for (int j = 0; j < ne; ++j) triggers_[j] = system_.trigger(j);
+  w0_.assign(ne, 0.0);
+  w1_.assign(ne, 0.0);
   stats_ = StepperStats{};
-  memory_.reset(handlers_.size());
+  memory_.reset(ne);
   kink_ = KinkRetry{};
 }
 
-EventStepper::WitnessesReadHere::WitnessesReadHere(std::vector<WitnessedEvent*>& handlers)
-    : handlers_(handlers) {
-  for (auto* e : handlers_) e->readBySimbody(false);
+void EventStepper::restart(double t) {
+  derivative(t, y0_, k_[0]);
+  for (int j = 0; j < static_cast<int>(triggers_.size()); ++j) w0_[j] = system_.witness(j, t, y0_.data());
 }
 
-EventStepper::WitnessesReadHere::~WitnessesReadHere() {
-  for (auto* e : handlers_) e->readBySimbody(true);
-}
-
-void EventStepper::restart(SimTK::State& s, double t) {
-  readState(s, y0_);
-  derivative(s, t, y0_, k_[0]);
-  for (int j = 0; j < static_cast<int>(handlers_.size()); ++j) w0_[j] = handlers_[j]->witness(s);
-}
-
-void EventStepper::startSampling(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
-  clock_ = SampleClock{&sampler, set.sample_interval, s.getTime(), 0};
+void EventStepper::startSampling(double t, const StepperSettings& set, const Sampler& sampler) {
+  clock_ = SampleClock{&sampler, set.sample_interval, t, 0};
   if (sampler && set.sample_interval > 0) {
-    realize(s, SimTK::Stage::Velocity);
-    sampler(s);
+    sampler(t, y0_.data());
     clock_.index = 1;
   }
 }
 
-void EventStepper::sampleThrough(SimTK::State& s, double t0, double h, double t_stop) {
+void EventStepper::sampleThrough(double t0, double h, double t_stop) {
   const Sampler& sampler = *clock_.sampler;
   if (!sampler || clock_.interval <= 0) return;
   for (;;) {
     const double ts = clock_.t_start + clock_.index * clock_.interval;
     if (ts > t_stop + 1e-15) break;
-    prepareDenseOutput(s, t0, h);
+    prepareDenseOutput(t0, h);
     interpolate(std::clamp((ts - t0) / h, 0.0, 1.0), ytmp_);
-    loadState(s, ts, ytmp_);
-    realize(s, SimTK::Stage::Velocity);
-    sampler(s);
+    sampler(ts, ytmp_.data());
     ++clock_.index;
   }
 }
 
-void EventStepper::PhaseStepMemory::reset(std::size_t handlers) {
-  steps.assign(handlers, {});
-  recording.assign(handlers, {});
+void EventStepper::PhaseStepMemory::reset(std::size_t events) {
+  steps.assign(events, {});
+  recording.assign(events, {});
   event = -1;
   step = 0;
 }
@@ -410,7 +358,7 @@ std::optional<StepperStop> EventStepper::guardStep(double t, double& h, const St
   return std::nullopt;
 }
 
-double EventStepper::retryAcrossKink(SimTK::State& s, double t, double h, double err, double time_tol) {
+double EventStepper::retryAcrossKink(double t, double h, double err, double time_tol) {
   ++stats_.rejected;
   // A step that fails across a kink is retried to just past it, where
   // the kink is located on its interpolant: a step that straddles a
@@ -420,7 +368,7 @@ double EventStepper::retryAcrossKink(SimTK::State& s, double t, double h, double
   // another that straddles it. The rejected step's interpolant places
   // the kink to within tens of microseconds; a retry that still fails
   // places it again on its own, far better, interpolant.
-  const double to_kink = kinkCrossing(s, t, h, time_tol) - t;
+  const double to_kink = kinkCrossing(t, h, time_tol) - t;
   // A kink at the very start (the step before ended within rounding
   // short of it) is no reason to shorten the step.
   const bool aim = to_kink > kMinKinkAim * time_tol && to_kink < (1 - 1e-9) * h && kink_.aims < kMaxKinkAims;
@@ -436,12 +384,11 @@ void EventStepper::acceptStep(double h, double err, const StepperSettings& set) 
   kink_.aims = 0;
 }
 
-EventStepper::EventInStep EventStepper::firstEventInStep(SimTK::State& s, double t, double h,
-                                                         double time_tol) {
-  const int nh = static_cast<int>(handlers_.size());
+EventStepper::EventInStep EventStepper::firstEventInStep(double t, double h, double time_tol) {
+  const int nh = static_cast<int>(triggers_.size());
   EventInStep event{-1, t + h};
-  // The FSAL evaluation left (t + h, y1) realized in the state.
-  for (int j = 0; j < nh; ++j) w1_[j] = handlers_[j]->witness(s);
+  // At the step's end, where its FSAL stage was evaluated.
+  for (int j = 0; j < nh; ++j) w1_[j] = system_.witness(j, t + h, y1_.data());
   // The likeliest first (by the linear interpolation of the witness)
   // is located on the whole step; every other crossing only if its
   // witness has already crossed at the event found so far (a flight step
@@ -453,57 +400,50 @@ EventStepper::EventInStep EventStepper::firstEventInStep(SimTK::State& s, double
   for (const auto& [linear, j] : crossings_) {
     double hi = t + h, whi = w1_[j];
     if (event.handler >= 0) {
-      prepareDenseOutput(s, t, h);
+      prepareDenseOutput(t, h);
       interpolate((event.t - t) / h, ytmp_);
-      whi = witness(s, j, event.t, ytmp_);
+      whi = witness(j, event.t, ytmp_);
       if (!crossed(j, w0_[j], whi)) continue;
       hi = event.t;
     }
-    event.t = locateCrossing(s, j, t, h, hi, w0_[j], whi, time_tol);
+    event.t = locateCrossing(j, t, h, hi, w0_[j], whi, time_tol);
     event.handler = j;
   }
   return event;
 }
 
-void EventStepper::advance(SimTK::State& s, double& t, double& h, double err, const StepperSettings& set) {
-  sampleThrough(s, t, h, t + h);
+void EventStepper::advance(double& t, double& h, double err, const StepperSettings& set) {
+  sampleThrough(t, h, t + h);
   t += h;
   y0_.swap(y1_);
   k_[0].swap(k_[fsal_]);
   w0_.swap(w1_);
-  loadState(s, t, y0_);
   // An enabled holonomic constraint (XTSLIP's stance) drifts under
   // integration of its acceleration form: once its position or velocity
   // error exceeds the projection accuracy, project the state back onto
   // it and restart the FSAL stage from there. Most steps drift less and
   // keep their FSAL stage.
-  if (s.getNQErr() > 0 && constraintError(s) > kProjectionAccuracy) {
-    system_.project(s, kProjectionAccuracy);
-    restart(s, t);
-  }
+  if (system_.project(t, y0_.data(), kProjectionAccuracy)) restart(t);
   h = std::min(set.max_step, h * stepFactor(err));
   h = memory_.cap(h);
   if (set.after_step) set.after_step();
 }
 
-bool EventStepper::fireEvent(SimTK::State& s, double& t, double& h, const EventInStep& event,
-                             const StepperSettings& set) {
+bool EventStepper::fireEvent(double& t, double& h, const EventInStep& event, const StepperSettings& set) {
   // The state at the event from the accepted step's interpolant.
-  sampleThrough(s, t, h, event.t);
-  prepareDenseOutput(s, t, h);
+  sampleThrough(t, h, event.t);
+  prepareDenseOutput(t, h);
   interpolate((event.t - t) / h, y1_);
   t = event.t;
-  loadState(s, t, y1_);
-  WitnessedEvent& handler = *handlers_[event.handler];
-  realize(s, handler.getRequiredStage());
-  bool terminate = false;
-  handler.handleEvent(s, set.accuracy, terminate);
+  const bool kink = triggers_[event.handler].kink;
+  const bool terminate = system_.handle(event.handler, t, y1_.data(), set.accuracy);
+  y0_.swap(y1_);
   ++stats_.events;
-  if (!handler.marksKink()) stats_.phase_steps = 0;
+  if (!kink) stats_.phase_steps = 0;
   if (set.after_step) set.after_step();
   if (terminate) return true;
-  restart(s, t);
-  if (handler.marksKink()) {
+  restart(t);
+  if (kink) {
     if (kink_.h_past > 0) h = kink_.h_past;
   } else {
     memory_.begin(event.handler, h);
@@ -512,29 +452,33 @@ bool EventStepper::fireEvent(SimTK::State& s, double& t, double& h, const EventI
   return false;
 }
 
-StepperStop EventStepper::run(SimTK::State& s, const StepperSettings& set, const Sampler& sampler) {
-  prepare(s, set);
-  // Simbody's own evaluation of the witnesses on every realize is unused
-  // here; it is switched back on for a TimeStepper however this run ends.
-  const WitnessesReadHere witnesses_read_here(handlers_);
+StepperStop EventStepper::run(double& t, std::vector<double>& y, const StepperSettings& set,
+                              const Sampler& sampler) {
+  prepare(set);
+  std::copy(y.begin(), y.end(), y0_.begin());
+  const StepperStop stop = integrate(t, set, sampler);
+  std::copy(y0_.begin(), y0_.end(), y.begin());
+  return stop;
+}
+
+StepperStop EventStepper::integrate(double& t, const StepperSettings& set, const Sampler& sampler) {
   const double time_tol = std::min(1e-10, set.accuracy * 1e-3);
-  double t = s.getTime();
-  restart(s, t);
-  startSampling(s, set, sampler);
-  double h = initialStep(s, t, set.max_step, set.accuracy);
+  restart(t);
+  startSampling(t, set, sampler);
+  double h = initialStep(t, set.max_step, set.accuracy);
   while (t < set.t_end) {
     if (const std::optional<StepperStop> stop = guardStep(t, h, set)) return *stop;
-    const double err = rkStep(s, t, h, set.accuracy);
+    const double err = rkStep(t, h, set.accuracy);
     if (!allFinite(y1_)) return StepperStop::NonFinite;
     if (err > 1.0) {
-      h = retryAcrossKink(s, t, h, err, time_tol);
+      h = retryAcrossKink(t, h, err, time_tol);
       continue;
     }
     acceptStep(h, err, set);
-    const EventInStep event = firstEventInStep(s, t, h, time_tol);
+    const EventInStep event = firstEventInStep(t, h, time_tol);
     if (event.handler < 0)
-      advance(s, t, h, err, set);
-    else if (fireEvent(s, t, h, event, set))
+      advance(t, h, err, set);
+    else if (fireEvent(t, h, event, set))
       return StepperStop::Terminated;
   }
   return StepperStop::TimeLimit;

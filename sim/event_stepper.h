@@ -1,15 +1,15 @@
-// vppsim's integration seam: an adaptive explicit Runge-Kutta integrator
-// with dense output that drives a Simbody system (derivatives from
-// realize(Acceleration)) and locates the zero crossings of Simbody
-// TriggeredEventHandler witnesses on the interpolant. While it runs, the
-// witnesses are read only by it (WitnessedEvent::readBySimbody(false)).
+// vppsim's integrator: an adaptive explicit Runge-Kutta method with dense
+// output that integrates a SteppedSystem (sim/stepped_system.h: a hopper on
+// the Simbody or the native engine) and locates the zero crossings of its
+// event witnesses on the interpolant.
 //
 // Why not Simbody's TimeStepper: on this machine class its integrators spend
 // most of a hop copying States and localising events (docs/architecture.md,
-// "Simbody 3.7 pitfalls"); this loop works in one State, in place, with no copies and
-// no allocation per step. The same handlers also run under TimeStepper
-// (Integrator::SimbodyMerson / SimbodyCpodes), which the tests use as an
-// independent second integration of the same model.
+// "Simbody 3.7 pitfalls"); this loop works on plain vectors sized once, with
+// no allocation per step. The hop events also run as Simbody handlers under
+// TimeStepper (Integrator::SimbodyMerson / SimbodyCpodes,
+// events/simbody_hop_events.h), which the tests use as an independent
+// second integration of the same model.
 //
 // Methods (Hairer, Norsett, Wanner, Solving ODEs I, 2nd ed., II.4-II.6 and
 // II.10):
@@ -58,9 +58,7 @@
 #include <utility>
 #include <vector>
 
-#include <Simbody.h>
-
-#include "events/witnessed_event.h"
+#include "sim/stepped_system.h"
 
 namespace vppsim {
 
@@ -90,7 +88,7 @@ struct StepperSettings {
 struct StepperStats {
   long steps = 0;  // accepted steps
   long rejected = 0;
-  long realizations = 0;         // realize(Acceleration) calls
+  long realizations = 0;         // derivative evaluations (a realize(Acceleration) on Simbody)
   long witness_evaluations = 0;  // witnesses realized off the step ends (event location)
   long events = 0;
   long phase_steps = 0;  // steps, accepted and rejected, since the last event (kinks excluded)
@@ -106,72 +104,71 @@ double minStepSize(double t);
 
 class EventStepper {
  public:
-  using Sampler = std::function<void(const SimTK::State&)>;
+  // Called with (t, y) at each sample time.
+  using Sampler = std::function<void(double, const double*)>;
 
-  EventStepper(const SimTK::MultibodySystem& system, std::vector<WitnessedEvent*> handlers);
+  explicit EventStepper(SteppedSystem& system);
 
-  // Advances `state` in place until a handler asks to terminate or t_end.
+  // Advances (t, y) in place until a handler asks to terminate or t_end.
   // The sampler, if any, sees the state at t0 and every sample_interval
-  // after (interpolated; the discrete variables are those in force).
-  StepperStop run(SimTK::State& state, const StepperSettings& settings, const Sampler& sampler = nullptr);
+  // after (interpolated).
+  StepperStop run(double& t, std::vector<double>& y, const StepperSettings& settings,
+                  const Sampler& sampler = nullptr);
 
   const StepperStats& stats() const { return stats_; }
 
  private:
-  // The model equations, the one seam to the dynamics (issue 17 puts a
-  // second engine behind it): every realize() goes through realize(), and
-  // derivative() is f(t, y).
-  void realize(const SimTK::State& s, SimTK::Stage stage) const;
-  void derivative(SimTK::State& s, double t, const std::vector<double>& y, std::vector<double>& dy);
-  void loadState(SimTK::State& s, double t, const std::vector<double>& y) const;
-  void readState(const SimTK::State& s, std::vector<double>& y) const;
+  void derivative(double t, const std::vector<double>& y, std::vector<double>& dy);
   // One RK step of size h from (t, y0) with k[0] = f(t, y0): fills y1, the
   // stages and the FSAL stage f(t + h, y1), and returns the scaled error
   // norm (accept at <= 1).
-  double rkStep(SimTK::State& s, double t, double h, double accuracy);
-  double dopri5Step(SimTK::State& s, double t, double h, double accuracy);
-  double dop853Step(SimTK::State& s, double t, double h, double accuracy);
+  double rkStep(double t, double h, double accuracy);
+  double dopri5Step(double t, double h, double accuracy);
+  double dop853Step(double t, double h, double accuracy);
   // DOP853 stage i (1-based) into k_[i - 1], from y0 + h sum_j a_ij k_j.
-  void dop853Stage(SimTK::State& s, double t, double h, int i);
+  void dop853Stage(double t, double h, int i);
   // Initial step size from (t, y0, k[0]) at the start of a run
   // (Hairer's starting-step heuristic; one derivative evaluation).
-  double initialStep(SimTK::State& s, double t, double max_step, double accuracy);
+  double initialStep(double t, double max_step, double accuracy);
   // The step factor after an accepted (err <= 1) or rejected step.
   double stepFactor(double err) const;
   // Dense output of the accepted step [t, t + h]; DOP853's extra stages
   // are evaluated on the first call within a step.
-  void prepareDenseOutput(SimTK::State& s, double t, double h);
+  void prepareDenseOutput(double t, double h);
   void interpolate(double theta, std::vector<double>& y) const;
-  double witness(SimTK::State& s, int handler, double t, std::vector<double>& y);
-  // Whether handler j's witness crossed zero from w0 to w1 in its trigger
+  // A witness evaluated off the step ends (event location), counted.
+  double witness(int event, double t, std::vector<double>& y);
+  // Whether event j's witness crossed zero from w0 to w1 in its trigger
   // direction.
   bool crossed(int j, double w0, double w1) const;
-  // The time just past the zero of handler j's witness in [t, hi] within
+  // The time just past the zero of event j's witness in [t, hi] within
   // the step [t, t + h] (wlo, whi its values at t and hi), located on the
   // step's interpolant.
-  double locateCrossing(SimTK::State& s, int j, double t, double h, double hi, double wlo, double whi,
-                        double time_tol);
-  // The time just past the first kink (WitnessedEvent::marksKink) in the
+  double locateCrossing(int j, double t, double h, double hi, double wlo, double whi, double time_tol);
+  // The time just past the first kink (EventTrigger::kink) in the
   // rejected step [t, t + h], or t + h for none.
-  double kinkCrossing(SimTK::State& s, double t, double h, double time_tol);
-  // The largest position and velocity constraint error of a state.
-  double constraintError(const SimTK::State& s) const;
+  double kinkCrossing(double t, double h, double time_tol);
+
+  // run() from (t, y0_).
+  StepperStop integrate(double& t, const StepperSettings& settings, const Sampler& sampler);
 
   // The steps of run().
-  // Sizes the work arrays for s and the method, and clears the statistics.
-  void prepare(const SimTK::State& s, const StepperSettings& set);
-  // (Re)starts after the initial state or an event: f(t, y0) and the witnesses.
-  void restart(SimTK::State& s, double t);
+  // Sizes the work arrays for the system and the method, and clears the
+  // statistics.
+  void prepare(const StepperSettings& set);
+  // (Re)starts at (t, y0) after the initial state or an event: f(t, y0) and
+  // the witnesses.
+  void restart(double t);
   // Samples the initial state and starts the sample clock.
-  void startSampling(SimTK::State& s, const StepperSettings& set, const Sampler& sampler);
+  void startSampling(double t, const StepperSettings& set, const Sampler& sampler);
   // Samples in (t0, t_stop] of the step [t0, t0 + h] from its interpolant.
-  void sampleThrough(SimTK::State& s, double t0, double h, double t_stop);
+  void sampleThrough(double t0, double h, double t_stop);
   // Before a step of size h from t: shortens the last step to t_end, or
   // stops the run (a step too short, too many steps in the phase).
   std::optional<StepperStop> guardStep(double t, double& h, const StepperSettings& set);
   // The size to retry a rejected step with: just past a kink it crosses, or
   // as the error calls for.
-  double retryAcrossKink(SimTK::State& s, double t, double h, double err, double time_tol);
+  double retryAcrossKink(double t, double h, double err, double time_tol);
   // Counts an accepted step and records its size for the phase's next time.
   void acceptStep(double h, double err, const StepperSettings& set);
   struct EventInStep {
@@ -180,25 +177,13 @@ class EventStepper {
   };
   // The earliest triggered witness in the accepted step [t, t + h],
   // located on the interpolant.
-  EventInStep firstEventInStep(SimTK::State& s, double t, double h, double time_tol);
+  EventInStep firstEventInStep(double t, double h, double time_tol);
   // Moves to the end of an accepted step with no event (projecting onto an
   // enabled constraint) and proposes the next step size.
-  void advance(SimTK::State& s, double& t, double& h, double err, const StepperSettings& set);
+  void advance(double& t, double& h, double err, const StepperSettings& set);
   // Moves to the event in the accepted step and handles it; true when the
   // handler ends the run.
-  bool fireEvent(SimTK::State& s, double& t, double& h, const EventInStep& event, const StepperSettings& set);
-
-  // While a run is under way, its witnesses are read by it alone.
-  class WitnessesReadHere {
-   public:
-    explicit WitnessesReadHere(std::vector<WitnessedEvent*>& handlers);
-    ~WitnessesReadHere();
-    WitnessesReadHere(const WitnessesReadHere&) = delete;
-    WitnessesReadHere& operator=(const WitnessesReadHere&) = delete;
-
-   private:
-    std::vector<WitnessedEvent*>& handlers_;
-  };
+  bool fireEvent(double& t, double& h, const EventInStep& event, const StepperSettings& set);
   // Samples at t_start + index * interval.
   struct SampleClock {
     const Sampler* sampler = nullptr;
@@ -219,7 +204,7 @@ class EventStepper {
     std::vector<std::vector<double>> steps, recording;
     int event = -1;        // the event the current phase began with; -1: none yet
     std::size_t step = 0;  // accepted steps in it so far
-    void reset(std::size_t handlers);
+    void reset(std::size_t events);
     // An accepted step's size for the phase's next time.
     void record(double h);
     // h, but no larger than the counterpart of the next step.
@@ -236,10 +221,9 @@ class EventStepper {
     double h_past = 0;
   };
 
-  const SimTK::MultibodySystem& system_;
-  std::vector<WitnessedEvent*> handlers_;
-  std::vector<bool> rising_, falling_;
-  int nq_ = 0, nu_ = 0, n_ = 0;
+  SteppedSystem& system_;
+  std::vector<EventTrigger> triggers_;
+  int n_ = 0;
   std::vector<double> y0_, y1_, ytmp_, err_;
   RkMethod method_ = RkMethod::Dop853;
   std::vector<std::vector<double>> k_;  // stage i in k_[i - 1]; FSAL stage at k_[fsal_]

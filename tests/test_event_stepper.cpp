@@ -17,6 +17,7 @@
 
 #include "sim/dop853_tableau.h"
 #include "sim/event_stepper.h"
+#include "simbody_stepper.h"
 #include "bodies/units.h"
 
 namespace vppsim {
@@ -64,7 +65,7 @@ struct Outcome {
 Outcome integrate(RkMethod method, double accuracy, double t_end, bool stop_at_event) {
   Oscillator o;
   o.event->stop = stop_at_event;
-  EventStepper stepper(o.system, {o.event});
+  SimbodyStepper stepper(o.system, {o.event});
   StepperSettings settings;
   settings.method = method;
   settings.accuracy = accuracy;
@@ -134,7 +135,7 @@ TEST(EventStepper, EventLocationEndsWhereTheToleranceIsBelowTheResolutionOfTime)
     SCOPED_TRACE("t0 " + std::to_string(start.t0) + " s, accuracy " + std::to_string(start.accuracy));
     Oscillator o;
     o.state.updTime() = start.t0;
-    EventStepper stepper(o.system, {o.event});
+    SimbodyStepper stepper(o.system, {o.event});
     StepperSettings settings;
     settings.accuracy = start.accuracy;
     settings.t_end = start.t0 + 10.0;
@@ -153,7 +154,7 @@ TEST(EventStepper, TooManyStepsInAPhaseStopTheRun) {
   for (const long limit : {5L, 1000L}) {
     Oscillator o;
     o.event->stop = false;
-    EventStepper stepper(o.system, {o.event});
+    SimbodyStepper stepper(o.system, {o.event});
     StepperSettings settings;
     settings.accuracy = 1e-12;
     settings.t_end = 10.0;
@@ -200,7 +201,7 @@ TEST(EventStepper, LocatesTheFirstCrossingInFewEvaluations) {
   o.state = o.system.realizeTopology();
   o.state.updQ()[0] = kAmplitude;
   o.state.updU()[0] = 0.0;
-  EventStepper stepper(o.system, {later, o.event});
+  SimbodyStepper stepper(o.system, {later, o.event});
   StepperSettings settings;
   settings.accuracy = 1e-4;
   settings.t_end = 10.0;
@@ -222,7 +223,7 @@ TEST(EventStepper, SamplesFromTheDenseOutputFollowTheClosedForm) {
   for (RkMethod method : {RkMethod::Dop853, RkMethod::Dopri5}) {
     Oscillator o;
     o.event->stop = false;
-    EventStepper stepper(o.system, {o.event});
+    SimbodyStepper stepper(o.system, {o.event});
     StepperSettings settings;
     settings.method = method;
     settings.accuracy = 1e-10;
@@ -314,10 +315,10 @@ TEST(EventStepper, KinkIsLocatedAndCostsFewRejectedSteps) {
   settings.t_end = kEnd;
 
   SaturatedOscillator marked;
-  EventStepper with_kink(marked.system, {marked.kink});
+  SimbodyStepper with_kink(marked.system, {marked.kink});
   with_kink.run(marked.state, settings);
   SaturatedOscillator unmarked;
-  EventStepper without_kink(unmarked.system, {});
+  SimbodyStepper without_kink(unmarked.system, {});
   without_kink.run(unmarked.state, settings);
 
   std::printf(

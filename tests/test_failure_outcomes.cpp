@@ -15,6 +15,7 @@
 #include <Simbody.h>
 
 #include "sim/event_stepper.h"
+#include "simbody_stepper.h"
 #include "sim/hopper.h"
 
 namespace vppsim {
@@ -197,7 +198,7 @@ TEST(FailureOutcomes, IntegratorReportsAStepSizeItCannotTake) {
   SimTK::Force::Custom(forces, new InverseSquarePull(slider));
   SimTK::State s = system.realizeTopology();
   s.updQ()[0] = 1.0;  // collapses at t = pi / (2 sqrt 2) = 1.11 s
-  EventStepper stepper(system, {});
+  SimbodyStepper stepper(system, {});
   StepperSettings settings;
   settings.t_end = 10.0;
   const StepperStop stop = stepper.run(s, settings);

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "bodies/units.h"
+#include "bodies/simbody_bodies.h"
 #include "bodies/xtslip_model.h"
 #include "forces/xtslip_forces.h"
 #include "sim/native_xtslip.h"
@@ -52,7 +53,7 @@ std::vector<Case> cases() {
 // +tau on the trunk, -tau on the leg, as XtslipHipActuator applies it.
 class ConstantHipTorque : public SimTK::Force::Custom::Implementation {
  public:
-  ConstantHipTorque(const XtslipModel& model, double tau) : model_(model), tau_(tau) {}
+  ConstantHipTorque(const SimbodyXtslip& model, double tau) : model_(model), tau_(tau) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
     model_.trunk().applyBodyTorque(s, SimTK::Vec3(0, 0, tau_), body_forces);
@@ -61,24 +62,43 @@ class ConstantHipTorque : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
-  const XtslipModel& model_;
+  const SimbodyXtslip& model_;
   double tau_;
 };
 
 // A Simbody XTSLIP (gravity built in) with a constant hip torque and the
 // leg spring, and its state.
 struct Rig {
-  Rig(const ModelParams& p, double tau) : model(std::make_unique<XtslipModel>(p)) {
-    SimTK::Force::Custom(model->forces(), new ConstantHipTorque(*model, tau));
-    SimTK::Force::Custom(model->forces(), new XtslipLegSpring(*model));
-    s = model->system().realizeTopology();
-    model->system().realizeModel(s);
+  Rig(const ModelParams& p, double tau) : model(p), bodies(model), dynamics(bodies) {
+    SimTK::Force::Custom(bodies.forces(), new ConstantHipTorque(bodies, tau));
+    SimTK::Force::Custom(bodies.forces(), new XtslipLegSpring(bodies));
+    dynamics.realizeTopology();
+    s = dynamics.defaultState();
+  }
+  ModelState x() const { return bodies.read(s); }
+  // Starts a stance at foot_x with the rest length l_r: the Simbody
+  // touchdown impact; returns its energy loss.
+  double touchDown(double foot_x, double l_r) {
+    ModelState now = x();
+    now.hybrid.phase = Phase::StanceCompression;
+    now.hybrid.foot_x = foot_x;
+    now.hybrid.rest_length = l_r;
+    bodies.write(now, s);
+    return bodies.touchDown(s);
+  }
+  // Ends the stance (the constraint off).
+  void liftOff() {
+    ModelState now = x();
+    now.hybrid.phase = Phase::FlightAscent;
+    bodies.write(now, s);
   }
   void set(const Coordinates4& q, const Coordinates4& u) {
     for (int i = 0; i < 4; ++i) s.updQ()[i] = q[i], s.updU()[i] = u[i];
   }
   Coordinates4 u() const { return {s.getU()[0], s.getU()[1], s.getU()[2], s.getU()[3]}; }
-  std::unique_ptr<XtslipModel> model;
+  XtslipModel model;
+  SimbodyXtslip bodies;
+  SimbodyDynamics dynamics;
   SimTK::State s;
 };
 
@@ -116,8 +136,8 @@ using Vector2 = std::array<double, 2>;
 
 Vector2 components(Point2 p) { return {p.x, p.y}; }
 
-Vector2 grfOf(const XtslipModel& model, const SimTK::State& s) {
-  const Force2 f = model.groundReaction(s, 0.0);
+Vector2 grfOf(const SimbodyXtslip& bodies, const SimTK::State& s) {
+  const Force2 f = bodies.groundReaction(s, 0.0);
   return {f.x, f.y};
 }
 
@@ -136,7 +156,7 @@ TEST(NativeXtslipFlight, AccelerationsMatchSimbody) {
                                 uniform(rng, -1.5, 1.5)};
         const Coordinates4 u = randomVelocity(rng);
         rig.set(q, u);
-        rig.model->system().realize(rig.s, SimTK::Stage::Acceleration);
+        rig.bodies.system().realize(rig.s, SimTK::Stage::Acceleration);
         XtslipLoads loads;
         loads.hip_torque = tau;
         const XtslipAccelerations a = xtslipAccelerations(b, q, u, loads);
@@ -144,8 +164,8 @@ TEST(NativeXtslipFlight, AccelerationsMatchSimbody) {
         EXPECT_EQ(a.normal_force, 0.0);
         EXPECT_EQ(a.grf.x, 0.0);
         EXPECT_EQ(a.grf.y, 0.0);
-        EXPECT_NEAR(xtslipKineticEnergy(b, q, u), rig.model->kineticEnergy(rig.s),
-                    1e-12 * rig.model->kineticEnergy(rig.s));
+        EXPECT_NEAR(xtslipKineticEnergy(b, q, u), rig.model.kineticEnergy(rig.x()),
+                    1e-12 * rig.model.kineticEnergy(rig.x()));
       }
       std::printf("[NativeXtslipFlight] %s, tau %g N m: worst relative |u' - Simbody| %.2e\n", c.name, tau,
                   worst);
@@ -166,17 +186,15 @@ TEST(NativeXtslipStance, AccelerationsAndGroundReactionMatchSimbody) {
     for (int k = 0; k < 20; ++k) {
       const StanceState st = randomStance(rng, b.r_t);
       rig.set(st.q, randomVelocity(rng));
-      rig.model->setPhase(rig.s, Phase::StanceCompression);
-      rig.model->setRestLength(rig.s, c.params.leg.rest_length);
-      rig.model->touchDown(rig.s, st.foot_x);
-      rig.model->system().realize(rig.s, SimTK::Stage::Acceleration);
+      rig.touchDown(st.foot_x, c.params.leg.rest_length);
+      rig.bodies.system().realize(rig.s, SimTK::Stage::Acceleration);
       XtslipLoads loads;
       loads.hip_torque = tau;
       loads.stance = true;
       loads.foot_x = st.foot_x;
-      loads.leg_force = rig.model->legForce(rig.model->stanceLeg(rig.s), rig.model->restLength(rig.s));
+      loads.leg_force = rig.model.legForce(rig.model.stanceLeg(rig.x()), rig.x().hybrid.rest_length);
       const XtslipAccelerations a = xtslipAccelerations(b, st.q, rig.u(), loads);
-      const Vector2 grf = grfOf(*rig.model, rig.s);
+      const Vector2 grf = grfOf(rig.bodies, rig.s);
       worst_udot = std::max(worst_udot, relative(a.udot, rig.s.getUDot(), 4));
       worst_grf = std::max(worst_grf, relative(components(a.grf), grf, 2));
       // The ground's force is the spring's along e and the constraint's along n.
@@ -234,8 +252,7 @@ TEST(NativeXtslipStance, AccelerationsHoldTheVelocityErrorOffTheAxis) {
 // the model's own formula at the native velocities.
 double momentumAbout(Rig& rig, const Coordinates4& q, const Coordinates4& u, double x) {
   rig.set(q, u);
-  rig.model->system().realize(rig.s, SimTK::Stage::Velocity);
-  return rig.model->angularMomentumAbout(rig.s, x);
+  return rig.model.angularMomentumAbout(rig.x(), x);
 }
 
 TEST(NativeXtslipTouchdown, ImpulseMatchesSimbodyAndKeepsMomentumAboutTheFoot) {
@@ -250,10 +267,9 @@ TEST(NativeXtslipTouchdown, ImpulseMatchesSimbodyAndKeepsMomentumAboutTheFoot) {
       Coordinates4 after = before;
       const double loss = xtslipTouchdownImpulse(b, st.q, after, st.foot_x);
       rig.set(st.q, before);
-      rig.model->setPhase(rig.s, Phase::StanceCompression);
-      const double simbody_loss = rig.model->touchDown(rig.s, st.foot_x);
+      const double simbody_loss = rig.touchDown(st.foot_x, c.params.leg.rest_length);
       const Coordinates4 simbody_u = rig.u();
-      rig.model->liftOff(rig.s);
+      rig.liftOff();
       const double energy = xtslipKineticEnergy(b, st.q, before);
       worst_u = std::max(worst_u, relative(after, simbody_u, 4));
       worst_loss = std::max(worst_loss, std::abs(loss - simbody_loss) / energy);

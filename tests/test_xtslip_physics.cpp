@@ -14,6 +14,7 @@
 #include "analysis/apex_map.h"
 #include "sim/hopper.h"
 #include "bodies/geometry.h"
+#include "bodies/simbody_bodies.h"
 #include "bodies/xtslip_model.h"
 #include "forces/hip_torque.h"
 #include "forces/xtslip_forces.h"
@@ -42,6 +43,19 @@ RunSettings oneHop() {
   return rs;
 }
 
+// A bare Simbody XTSLIP (no forces but gravity) and a State of it.
+struct BareXtslip {
+  XtslipModel model;
+  SimbodyXtslip bodies{model};
+  SimbodyDynamics dynamics{bodies};
+  SimTK::State s;
+  explicit BareXtslip(const ModelParams& p) : model(p) {
+    dynamics.realizeTopology();
+    s = dynamics.defaultState();
+  }
+  ModelState x() const { return bodies.read(s); }
+};
+
 ApexState perturbed() {
   ApexState a;
   a.y = 1.125;
@@ -57,64 +71,62 @@ ApexState perturbed() {
 // set to an apex, and apexFootHeight's foot is the model's flight foot.
 TEST(XtslipApex, HipFromComIsTheModelsHip) {
   const ModelParams p = defaultXtslipParams();
-  XtslipModel model(p);
-  SimTK::State s = model.system().realizeTopology();
-  model.system().realizeModel(s);
+  const XtslipModel model(p);
   const ApexState a = perturbed();
-  model.setApex(s, a, 0.0);
-  model.system().realize(s, SimTK::Stage::Velocity);
+  const ModelState x = model.atApex(a, 0.0);
   const double w = p.leg.mass / p.totalMass();
   const Point2 hip =
-      hipFromCom({model.comX(s), a.y}, w, p.trunk.hip_to_com, {std::cos(a.phi), std::sin(a.phi)},
+      hipFromCom({model.comX(x), a.y}, w, p.trunk.hip_to_com, {std::cos(a.phi), std::sin(a.phi)},
                  p.leg.hip_to_com, {std::cos(a.phi_leg), std::sin(a.phi_leg)});
-  EXPECT_NEAR(hip.x, model.hipX(s), 1e-14);
-  EXPECT_NEAR(hip.y, model.hipY(s), 1e-14);
-  EXPECT_NEAR(model.comY(s), a.y, 1e-14);
-  EXPECT_NEAR(apexFootHeight(p, a, 0.0), model.flightFoot(s, 0, 0).y, 1e-14);
+  EXPECT_NEAR(hip.x, model.hipX(x), 1e-14);
+  EXPECT_NEAR(hip.y, model.hipY(x), 1e-14);
+  EXPECT_NEAR(model.comY(x), a.y, 1e-14);
+  EXPECT_NEAR(apexFootHeight(p, a, 0.0), model.flightFoot(x, 0, 0).y, 1e-14);
 }
 
 // The impact alone, on the bare model: a state with the foot on the ground,
 // falling and turning, and touchDown() at the foot point.
 TEST(XtslipImpact, ConservesAngularMomentumAboutTheFootAndStopsItsNormalVelocity) {
-  XtslipModel model(defaultXtslipParams());
-  SimTK::State s = model.system().realizeTopology();
-  model.system().realizeModel(s);
-  ApexState a = perturbed();
-  model.setApex(s, a, 0.0);
-  model.system().realize(s, SimTK::Stage::Velocity);
+  BareXtslip bare(defaultXtslipParams());
+  const XtslipModel& model = bare.model;
+  SimTK::State& s = bare.s;
+  ModelState x = model.atApex(perturbed(), 0.0);
   // Lower the whole body until the foot touches y = 0, and give it a fall.
-  const Point2 foot = model.flightFoot(s, 0, 0);
-  s.updQ()[2] -= foot.y;
-  s.updU()[2] = -2.0;
-  model.system().realize(s, SimTK::Stage::Velocity);
-  const Point2 at = model.flightFoot(s, 0, 0);
+  x.q[2] -= model.flightFoot(x, 0, 0).y;
+  x.u[2] = -2.0;
+  bare.bodies.write(x, s);
+  bare.bodies.system().realize(s, SimTK::Stage::Velocity);
+  const Point2 at = model.flightFoot(x, 0, 0);
   ASSERT_NEAR(at.y, 0.0, 1e-12);
-  const double before = model.angularMomentumAbout(s, at.x);
-  const double vx0 = model.comVx(s), vy0 = model.comVy(s);
+  const double before = model.angularMomentumAbout(x, at.x);
+  const double vx0 = model.comVx(x), vy0 = model.comVy(x);
   // Normal velocity of the leg's material point at the foot before impact.
   const double l0 = model.params().leg.rest_length;
-  const SimTK::Vec3 v0 = model.leg().findStationVelocityInGround(s, SimTK::Vec3(-l0, 0, 0));
-  const double ex = std::cos(model.legAngle(s)), ey = std::sin(model.legAngle(s));
+  const SimTK::Vec3 v0 = bare.bodies.leg().findStationVelocityInGround(s, SimTK::Vec3(-l0, 0, 0));
+  const double ex = std::cos(model.legAngle(x)), ey = std::sin(model.legAngle(x));
   const double normal_before = v0[0] * ey - v0[1] * ex;
-  model.setPhase(s, Phase::StanceCompression);
-  const double lost = model.touchDown(s, at.x);
-  const double after = model.angularMomentumAbout(s, at.x);
+  x.hybrid.phase = Phase::StanceCompression;
+  x.hybrid.foot_x = at.x;
+  bare.bodies.write(x, s);
+  const double lost = bare.bodies.touchDown(s);
+  x = bare.x();
+  const double after = model.angularMomentumAbout(x, at.x);
   // The foot point of the leg moves along the leg axis only.
-  const StanceLeg leg = model.stanceLeg(s);
-  const SimTK::Vec3 v = model.leg().findStationVelocityInGround(s, SimTK::Vec3(-leg.length, 0, 0));
+  const StanceLeg leg = model.stanceLeg(x);
+  const SimTK::Vec3 v = bare.bodies.leg().findStationVelocityInGround(s, SimTK::Vec3(-leg.length, 0, 0));
   const double normal = v[0] * leg.ey - v[1] * leg.ex;
   std::printf("[XtslipImpact] L %.12g -> %.12g (rel %.2e), normal foot speed %.2e m/s, lost %.6g J\n", before,
               after, std::abs(after - before) / std::abs(before), normal, lost);
   // The impulse acts at the foot: no moment about it.
   EXPECT_LE(std::abs(after - before), 1e-10 * std::abs(before));
   EXPECT_LT(std::abs(normal), 1e-12);
-  EXPECT_NEAR(model.footOffAxis(s), 0.0, 1e-12);
+  EXPECT_NEAR(model.footOffAxis(x), 0.0, 1e-12);
   // The ground's impulse is the change of the whole body's momentum; it is
   // normal to the leg (the massless spring gives way along the axis), and a
   // perfectly inelastic impulse P that stops a normal speed v removes
   // P v / 2 of kinetic energy.
   const double m = model.params().totalMass();
-  const double px = m * (model.comVx(s) - vx0), py = m * (model.comVy(s) - vy0);
+  const double px = m * (model.comVx(x) - vx0), py = m * (model.comVy(x) - vy0);
   const double axial = px * ex + py * ey, impulse = px * ey - py * ex;
   std::printf("[XtslipImpact] impulse normal %.6g N s, axial %.2e; P v / 2 = %.9g J, lost %.9g J\n", impulse,
               axial, -0.5 * impulse * normal_before, lost);
@@ -144,9 +156,9 @@ TEST(XtslipStance, ConstraintHoldsAlongARun) {
     double worst = 0;
     long samples = 0;
     const auto& model = static_cast<const XtslipModel&>(hopper.model());
-    rs.observer = [&](const SimTK::State& s) {
-      if (!inStance(model.phase(s))) return;
-      worst = std::max(worst, std::abs(model.footOffAxis(s)));
+    rs.observer = [&](const ModelState& x) {
+      if (!inStance(x.hybrid.phase)) return;
+      worst = std::max(worst, std::abs(model.footOffAxis(x)));
       ++samples;
     };
     const RunResult r = hopper.run(perturbed(), rs);
@@ -210,17 +222,17 @@ TEST(XtslipEnergy, BalanceClosesWithDampingHipWorkAndImpacts) {
   rs.hops = 3;
   rs.accuracy = 1e-11;
   rs.trajectory_interval = 2e-5;
-  rs.observer = [&](const SimTK::State& s) {
-    const bool stance = inStance(model.phase(s));
+  rs.observer = [&](const ModelState& x) {
+    const bool stance = inStance(x.hybrid.phase);
     const double tau =
-        stance ? stanceHipTorque(model, *hopper.control().hip_torque, s)
-               : flightHipTorque(model, *hopper.control().leg_placement, *hopper.control().flight_hip, s);
-    double power = tau * (model.trunkRate(s) - model.legRate(s));
+        stance ? stanceHipTorque(model, *hopper.control().hip_torque, x)
+               : flightHipTorque(model, *hopper.control().leg_placement, *hopper.control().flight_hip, x);
+    double power = tau * (model.trunkRate(x) - model.legRate(x));
     if (stance) {
-      const double rate = model.stanceLeg(s).rate;
+      const double rate = model.stanceLeg(x).rate;
       power -= d * rate * rate;
     }
-    points.push_back({s.getTime(), model.mechanicalEnergy(s), power, model.phase(s)});
+    points.push_back({x.t, model.mechanicalEnergy(x), power, x.hybrid.phase});
   };
   const RunResult r = hopper.run(perturbed(), rs);
   ASSERT_EQ(r.outcome, Outcome::Completed) << r.reason;
@@ -330,16 +342,16 @@ double worstVppMiss(const std::string& hip_law, double* typical) {
   rs.hops = 4;
   rs.accuracy = 1e-10;
   rs.trajectory_interval = 2e-3;
-  rs.observer = [&](const SimTK::State& s) {
-    if (!inStance(model.phase(s))) return;
-    model.system().realize(s, SimTK::Stage::Acceleration);
-    const Force2 grf = model.groundReaction(s, 0.0);
+  ModelDynamics& simbody = hopper.dynamics(Engine::Simbody);
+  rs.observer = [&](const ModelState& x) {
+    if (!inStance(x.hybrid.phase)) return;
+    const Force2 grf = simbody.groundReaction(x, 0.0);
     if (grf.y < 50.0) return;  // the line of a vanishing force is undefined
-    const double phi = model.trunkAngle(s), gamma = model.vppAngle(s);
-    const double hx = model.hipX(s), hy = model.hipY(s);
+    const double phi = model.trunkAngle(x), gamma = x.hybrid.vpp_angle;
+    const double hx = model.hipX(x), hy = model.hipY(x);
     const double vx = hx + r_t * std::cos(phi) + 0.05 * std::cos(phi + gamma);
     const double vy = hy + r_t * std::sin(phi) + 0.05 * std::sin(phi + gamma);
-    const double dx = vx - model.footX(s), dy = vy;
+    const double dx = vx - x.hybrid.foot_x, dy = vy;
     const double miss = std::abs(dx * grf.y - dy * grf.x) / std::hypot(grf.x, grf.y);
     worst = std::max(worst, miss);
     sum += miss;
