@@ -12,6 +12,7 @@ ApexStep ApexMap::hop(const Eigen::VectorXd& s, double gamma) const {
   run.max_time = settings_.max_hop_time;
   run.accuracy = settings_.accuracy;
   run.integrator = settings_.integrator;
+  run.engine = settings_.engine;
   run.initial_vpp_angle = gamma;
   ++hops_;
   const RunResult r = hopper_.run(apexFromVector(s, layout()), run);

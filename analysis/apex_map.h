@@ -33,6 +33,7 @@ struct ApexMapSettings {
   double accuracy = 1e-10;
   double max_hop_time = 10.0;  // s; a hop that takes longer has no apex
   Integrator integrator = Integrator::Dop853;
+  Engine engine = Engine::Simbody;
 };
 
 class ApexMap {

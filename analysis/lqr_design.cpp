@@ -106,6 +106,7 @@ LqrDesign designLqr(const ModelParams& model, const ControlSelection& control, c
   Hopper hopper(model, fp);
   ApexMapSettings map_settings;
   map_settings.accuracy = settings.accuracy;
+  map_settings.engine = settings.engine;
   const ApexMap map(hopper, map_settings);
   const ApexLayout& layout = map.layout();
   const int y = layout.y;

@@ -37,6 +37,7 @@ struct LqrDesignSettings {
   Eigen::VectorXd weights;   // diag(W) over X; empty: the law's request
   double r = 0;              // R
   double accuracy = 1e-10;   // integration accuracy of the linearisation
+  Engine engine = Engine::Simbody;
   double gamma_step = 1e-4;  // rad
   NewtonSettings newton;
 };

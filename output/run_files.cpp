@@ -166,7 +166,8 @@ nlohmann::json configJson(const Scenario& sc) {
   j["simulate"] = {{"hops", sc.simulate.hops},
                    {"max_time", sc.simulate.max_time},
                    {"accuracy", sc.simulate.accuracy},
-                   {"integrator", integratorName(sc.simulate.integrator)}};
+                   {"integrator", integratorName(sc.simulate.integrator)},
+                   {"engine", engineName(sc.simulate.engine)}};
   return j;
 }
 

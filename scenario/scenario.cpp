@@ -98,6 +98,13 @@ const TextSpec& integratorSpec() {
   return spec;
 }
 
+const TextSpec& engineSpec() {
+  static const TextSpec spec{"engine", false, engineName(RunLimits{}.engine), engineNames(),
+                             "where the equations of motion come from: simbody (the reference) or native "
+                             "(written out, about 50 times faster; docs/engines.md)"};
+  return spec;
+}
+
 const std::vector<ParamSpec>& outputSpecs() {
   static const std::vector<ParamSpec> specs = {
       {"trajectory_interval", Unit::Second, OutputOptions{}.trajectory_interval, Range::closed(0.0, 10.0),
@@ -238,7 +245,7 @@ std::vector<SettingsTable> makeSettingsTables(ModelType type) {
       {"control", {}, {}, "one element per slot (Control laws above), each holding one law element"},
       {"initial", {}, {}, "holds <apex>"},
       {"apex", apexSpecs(type), {}, "the initial apex state ([P1] eq. 1)"},
-      {"simulate", simulateSpecs(), {integratorSpec()}, "how long and how accurately to run"},
+      {"simulate", simulateSpecs(), {integratorSpec(), engineSpec()}, "how long and how accurately to run"},
       {"output",
        outputSpecs(),
        {flagSpec("plots", OutputOptions{}.plots, "draw the plots with gnuplot")},
@@ -1371,6 +1378,13 @@ class Reader {
     o.max_time = v.numbers.at("max_time");
     o.accuracy = v.numbers.at("accuracy");
     o.integrator = *integratorFromName(v.texts.at("integrator"));
+    o.engine = *engineFromName(v.texts.at("engine"));
+    const bool simbody_integrator =
+        o.integrator == Integrator::SimbodyMerson || o.integrator == Integrator::SimbodyCpodes;
+    if (simbody_integrator && o.engine != Engine::Simbody)
+      failAttr(e, "engine",
+               std::string("must be simbody with integrator ") + integratorName(o.integrator) + ", got " +
+                   engineName(o.engine) + " (Simbody's TimeStepper integrates only the Simbody system)");
     return o;
   }
 

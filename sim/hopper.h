@@ -1,10 +1,11 @@
 // One controlled hopper, built once and run many times: the TSLIP or XTSLIP
-// model, its force elements, the laws of the five control slots
-// (controllers/law_entry.h) and the hop events, assembled into
-// one Simbody system. A run starts from an apex state and produces the apex
-// sequence, the event log, an optional trajectory and an outcome. Nothing
-// is rebuilt between runs, so the apex return map (one hop from a given
-// apex) costs one hop.
+// model, the laws of the five control slots (controllers/law_entry.h), the
+// hop events, and the engine a run asks for (RunLimits::engine): the Simbody
+// system with its force elements and event handlers, or the native
+// equations (sim/native_dynamics.h), each built on first use. A run starts
+// from an apex state and produces the apex sequence, the event log, an
+// optional trajectory and an outcome. Nothing is rebuilt between runs, so
+// the apex return map (one hop from a given apex) costs one hop.
 #pragma once
 
 #include <functional>
@@ -14,13 +15,14 @@
 #include <string>
 #include <vector>
 
-#include <Simbody.h>
-
-#include "sim/event_stepper.h"
-#include "sim/run_limits.h"
 #include "bodies/legged_model.h"
+#include "bodies/simbody_bodies.h"
 #include "controllers/registry.h"
 #include "events/hop_events.h"
+#include "events/witnessed_event.h"
+#include "sim/event_stepper.h"
+#include "sim/hop_system.h"
+#include "sim/run_limits.h"
 
 namespace vppsim {
 
@@ -48,9 +50,9 @@ struct RunSettings : RunLimits {
   // VPP angle for the first stance (rad); NaN: the VPP adaptation law
   // decides at the initial apex. The apex map's input B_gamma uses it.
   double initial_vpp_angle = std::numeric_limits<double>::quiet_NaN();
-  // Called with the state of every trajectory sample (vppsim's integrator only), for
-  // checks that need more than a TrajectorySample.
-  std::function<void(const SimTK::State&)> observer;
+  // Called with the state of every trajectory sample (vppsim's integrator
+  // only), for checks that need more than a TrajectorySample.
+  std::function<void(const ModelState&)> observer;
   // Called once for every hop, in order, with the apex record that closed it
   // (hop 1, 2, ...; not the initial apex), for progress displays; the
   // results do not depend on it. With vppsim's integrator a hop is reported
@@ -80,35 +82,46 @@ class Hopper {
  public:
   // Throws std::invalid_argument for an unknown law or invalid parameters.
   Hopper(const ModelParams& model, const ControlSelection& control);
+  ~Hopper();
   Hopper(const Hopper&) = delete;
   Hopper& operator=(const Hopper&) = delete;
 
+  // Throws std::invalid_argument for a Simbody integrator on the native engine.
   RunResult run(const ApexState& initial, const RunSettings& settings);
 
   const LeggedModel& model() const { return *model_; }
   const ControlSet& control() const { return control_; }
   double nominalGamma() const { return nominal_gamma_; }
-  // A sample of the current state, for trajectories and tests.
-  TrajectorySample sample(const SimTK::State& s) const;
+  // The equations of an engine, built on first use.
+  ModelDynamics& dynamics(Engine engine);
+  // A sample of a state, for trajectories and tests.
+  TrajectorySample sample(const ModelState& x, ModelDynamics& dynamics) const;
 
  private:
+  // The Simbody engine: the model's bodies, force elements and handlers.
+  struct SimbodyEngine;
+  SimbodyEngine& simbody();
+
   // The steps of run(). report_apexes passes the hops logged so far to
   // RunSettings::on_apex.
-  // Sets the initial apex and the first VPP angle, and logs the apex.
-  void startRun(SimTK::State& s, const ApexState& initial, const RunSettings& settings);
-  // Whether the run cannot start from s (fallen, or the foot below the
+  // Resets the log, chooses the first VPP angle, logs the initial apex and
+  // returns the state there.
+  ModelState startRun(const ApexState& initial, const RunSettings& settings);
+  // Whether the run cannot start from x (fallen, or the foot below the
   // ground); sets the outcome then.
-  bool initialFailure(const SimTK::State& s, RunResult& result) const;
-  // vppsim's integrator (DOP853, DOPRI5), with a law's failure and a Simbody
-  // exception as outcomes.
-  void runWithEventStepper(SimTK::State& s, const RunSettings& settings,
-                           const std::function<void()>& report_apexes, RunResult& result);
-  // The outcome and reason of the event stepper's stop.
-  void outcomeOfStop(StepperStop stop, const SimTK::State& s, const RunSettings& settings,
+  bool initialFailure(const ModelState& x, RunResult& result) const;
+  // vppsim's integrator (DOP853, DOPRI5) on either engine, with a law's
+  // failure and a Simbody exception as outcomes; returns the state it
+  // stopped in.
+  ModelState runWithEventStepper(const ModelState& x, ModelDynamics& dynamics, const RunSettings& settings,
+                                 const std::function<void()>& report_apexes, RunResult& result);
+  // The outcome and reason of the event stepper's stop in state x.
+  void outcomeOfStop(StepperStop stop, const ModelState& x, const RunSettings& settings,
                      RunResult& result) const;
-  // A Simbody integrator (TimeStepper), with a law's failure as an outcome.
-  void runWithSimbody(SimTK::State& s, const RunSettings& settings,
-                      const std::function<void()>& report_apexes, RunResult& result);
+  // A Simbody integrator (TimeStepper), with a law's failure as an outcome;
+  // returns the state it stopped in.
+  ModelState runWithSimbody(const ModelState& x, const RunSettings& settings,
+                            const std::function<void()>& report_apexes, RunResult& result);
   RunResult runWithTimeStepper(SimTK::State& s, const RunSettings& settings,
                                const std::function<void()>& report_apexes);
 
@@ -116,9 +129,11 @@ class Hopper {
   ControlSet control_;
   double nominal_gamma_ = 0;
   std::unique_ptr<HopContext> context_;
-  std::vector<WitnessedEvent*> handlers_;
-  std::unique_ptr<EventStepper> stepper_;
-  SimTK::State default_state_;
+  std::unique_ptr<SimbodyEngine> simbody_;
+  std::unique_ptr<ModelDynamics> native_;
+  HopSystem system_;
+  EventStepper stepper_;
+  std::vector<double> y_;  // the stepper's state vector, sized once
 };
 
 }  // namespace vppsim

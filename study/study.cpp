@@ -172,7 +172,9 @@ bool applyDesignStep(const Scenario& sc, const Eigen::VectorXd& start, StudyRun&
   const std::optional<Slot> slot = designStepSlot(control);
   if (slot) {
     const LawSelection& law = control.at(*slot);
-    out.lqr = designLqr(sc.model, control, start, lqrDesignSettings(law));
+    LqrDesignSettings settings = lqrDesignSettings(law);
+    settings.engine = sc.simulate.engine;
+    out.lqr = designLqr(sc.model, control, start, settings);
     if (!out.lqr->ok) {
       out.setup_failure = out.lqr->failure;
       out.setup_outcome = linearDesignOf(law, *slot)->failure_outcome;
@@ -275,6 +277,7 @@ StabilitySettings stabilitySettingsOf(const Scenario& sc, const ApexLayout& layo
 void stabilityStep(const Scenario& sc, Hopper& hopper, const Eigen::VectorXd& start, StudyRun& out) {
   ApexMapSettings ms;
   ms.accuracy = sc.analysis.accuracy;
+  ms.engine = sc.simulate.engine;
   const ApexMap map(hopper, ms);
   out.stability = analyseStability(map, start, stabilitySettingsOf(sc, map.layout()));
   if (out.stability->ok) out.metrics["lambda_max"] = out.stability->eigen.lambda_max;
@@ -296,6 +299,7 @@ StudyFixedPoint studyFixedPoint(const Scenario& sc, Hopper& hopper, const Eigen:
   }
   ApexMapSettings ms;
   ms.accuracy = sc.analysis.accuracy;
+  ms.engine = sc.simulate.engine;
   const ApexMap map(hopper, ms);
   const StabilityResult found = locateFixedPoint(map, start, stabilitySettingsOf(sc, map.layout()));
   if (!found.ok) return {std::nullopt, found.failure};
@@ -327,6 +331,7 @@ void robustnessStep(const Scenario& sc, const StudyOptions& options, Hopper& hop
   ApexMapSettings ms;
   const ParamValues& p = sc.analysis.robustness_params;
   ms.accuracy = p.count("accuracy") ? p.at("accuracy") : RobustnessSettings{}.accuracy;
+  ms.engine = sc.simulate.engine;
   const ApexMap map(hopper, ms);
   const ApexLayout& layout = map.layout();
   RobustnessSettings settings = robustnessSettingsOf(sc);

@@ -165,6 +165,22 @@ TEST(ScenarioReader, IntegratorNames) {
   EXPECT_EQ(s.simulate.integrator, Integrator::SimbodyCpodes);
 }
 
+TEST(ScenarioReader, EngineNames) {
+  EXPECT_STREQ(engineName(Engine::Simbody), "simbody");
+  EXPECT_STREQ(engineName(Engine::Native), "native");
+  EXPECT_EQ(readScenarioText(scenarioWith({"<simulate/>"}), "t.xml").simulate.engine, Engine::Simbody);
+  const Scenario s = readScenarioText(scenarioWith({"<simulate engine=\"native\"/>"}), "t.xml");
+  EXPECT_EQ(s.simulate.engine, Engine::Native);
+}
+
+TEST(ScenarioReaderErrors, SimbodysIntegratorsNeedTheSimbodyEngine) {
+  EXPECT_EQ(errorOf(scenarioWith({"<simulate engine=\"native\" integrator=\"simbody_merson\"/>"})),
+            "t.xml:2: <simulate> engine: must be simbody with integrator simbody_merson, got native "
+            "(Simbody's TimeStepper integrates only the Simbody system)");
+  expectContains(errorOf(scenarioWith({"<simulate engine=\"drake\"/>"})),
+                 {"t.xml:2: <simulate> engine: got \"drake\", allowed: simbody, native"});
+}
+
 TEST(ScenarioReader, ReadsFileAndRecordsPath) {
   const std::string path = testing::TempDir() + "vppsim_reader_full.xml";
   std::ofstream(path) << kFull;
@@ -594,10 +610,9 @@ TEST(ScenarioSweep, AxisLabelsFromTheDeclarations) {
 // The last point of from/to/steps is `to` itself: 0.23 + (1 - 0.23) * 7 / 7
 // is 1.0000000000000002, outside vbla mu's [0, 1].
 TEST(ScenarioSweep, TheLastPointOfARangeIsTo) {
-  const Scenario s =
-      readScenarioText(replacedText(kSweep, "from=\"0.2\" to=\"0.4\" steps=\"3\"",
-                                    "from=\"0.23\" to=\"1\" steps=\"8\""),
-                       "t.xml");
+  const Scenario s = readScenarioText(
+      replacedText(kSweep, "from=\"0.2\" to=\"0.4\" steps=\"3\"", "from=\"0.23\" to=\"1\" steps=\"8\""),
+      "t.xml");
   ASSERT_EQ(s.sweep.parameters[0].values.size(), 8u);
   EXPECT_EQ(s.sweep.parameters[0].values.back(), 1.0);
   EXPECT_EQ(s.sweep.parameters[0].values[1], 0.23 + (1 - 0.23) * 1 / 7);

@@ -269,7 +269,7 @@ TEST(ScenarioReference, TheReaderAcceptsWhatTheTablesDeclare) {
             "t.xml:2: <sweep> bogus: unknown attribute; allowed: " + allowed("sweep"));
   EXPECT_EQ(errorOf(scenarioWith({"<expect><near bogus=\"1\"/></expect>"})),
             "t.xml:2: <near> bogus: unknown attribute; allowed: " + allowed("near"));
-  EXPECT_EQ(allowed("simulate"), "hops, max_time, accuracy, integrator");
+  EXPECT_EQ(allowed("simulate"), "hops, max_time, accuracy, integrator, engine");
 }
 
 }  // namespace
