@@ -247,27 +247,38 @@ int animateCommand(const std::string& dir, const AnimationOptions& options) {
   return 0;
 }
 
-// Milliseconds per TSLIP hop, with steps and realisations per hop, and the
-// apex error after 10 hops against a 1e-12 reference ([P1] Fig. 6 start).
+// Milliseconds per hop on both engines, with steps and derivative
+// evaluations per hop, the apex error after 10 hops against a 1e-12
+// reference, and the Simbody engine's time over the native one's.
 int benchCommand(int hops) {
   HopBenchmarkSettings settings;
   settings.hops = hops;
   std::printf(
-      "ms per hop (fastest of %d repetitions of %d hops), integration steps, realize()\n"
-      "calls for derivatives and witness evaluations (event location) per hop, and the\n"
-      "largest apex-state error after %d hops against accuracy %.0e\n",
+      "ms per hop (fastest of %d repetitions of %d hops), integration steps, derivative\n"
+      "evaluations (a realize() on Simbody) and witness evaluations (event location) per\n"
+      "hop, the largest apex-state error after %d hops against accuracy %.0e, and the\n"
+      "Simbody engine's time per hop over the native engine's\n",
       settings.repetitions, hops, settings.error_hops, settings.reference_accuracy);
-  std::printf("%-8s %-10s %-9s %-10s %-13s %-12s %-12s %s\n", "model", "accuracy", "ms/hop", "steps/hop",
-              "rejected/hop", "realize/hop", "witness/hop", "apex error after 10 hops");
+  std::printf("%-8s %-8s %-10s %-9s %-10s %-13s %-12s %-12s %-10s %s\n", "model", "engine", "accuracy",
+              "ms/hop", "steps/hop", "rejected/hop", "derivs/hop", "witness/hop", "apex error", "ratio");
   for (const char* file : {kBenchScenario, kBenchXtslipScenario}) {
     const Scenario sc = readScenarioFile(file);
-    const HopBenchmarkCase c{sc.name, sc.model, ControlSelection(sc.control.begin(), sc.control.end()),
-                             sc.initial};
-    for (const HopBenchmarkRow& row : benchmarkHops(c, settings))
-      std::printf("%-8s %-10.0e %-9.3f %-10.1f %-13.2f %-12.1f %-12.1f %.2e\n",
-                  sc.model.type == ModelType::Xtslip ? "XTSLIP" : "TSLIP", row.accuracy, row.ms_per_hop,
-                  row.steps_per_hop, row.rejected_per_hop, row.realizations_per_hop,
-                  row.witness_evaluations_per_hop, row.apex_error);
+    HopBenchmarkCase c{sc.name, sc.model, ControlSelection(sc.control.begin(), sc.control.end()), sc.initial};
+    const std::vector<HopBenchmarkRow> simbody = benchmarkHops(c, settings);
+    c.engine = Engine::Native;
+    const std::vector<HopBenchmarkRow> native = benchmarkHops(c, settings);
+    for (std::size_t i = 0; i < simbody.size(); ++i)
+      for (const HopBenchmarkRow* row : {&simbody[i], &native[i]}) {
+        const bool is_native = row == &native[i];
+        std::printf("%-8s %-8s %-10.0e %-9.4f %-10.1f %-13.2f %-12.1f %-12.1f %-10.2e ",
+                    sc.model.type == ModelType::Xtslip ? "XTSLIP" : "TSLIP", is_native ? "native" : "simbody",
+                    row->accuracy, row->ms_per_hop, row->steps_per_hop, row->rejected_per_hop,
+                    row->realizations_per_hop, row->witness_evaluations_per_hop, row->apex_error);
+        if (is_native)
+          std::printf("%.1f\n", simbody[i].ms_per_hop / native[i].ms_per_hop);
+        else
+          std::printf("\n");
+      }
   }
   std::printf("TSLIP: %s; XTSLIP: %s (the base scenarios, VPPC-FP with height control)\n", kBenchScenario,
               kBenchXtslipScenario);

@@ -14,10 +14,11 @@ Signals LeggedModel::bodySignals(const ModelState& x) const {
   out.phase = x.hybrid.phase;
   out.trunk_angle = trunkAngle(x);
   out.trunk_rate = trunkRate(x);
-  out.com_x = comX(x);
-  out.com_y = comY(x);
-  out.com_vx = comVx(x);
-  out.com_vy = comVy(x);
+  const CentreOfMass com = centreOfMass(x);
+  out.com_x = com.x;
+  out.com_y = com.y;
+  out.com_vx = com.vx;
+  out.com_vy = com.vy;
   out.rest_length = x.hybrid.rest_length;
   out.vpp_angle = x.hybrid.vpp_angle;
   return out;
@@ -25,9 +26,10 @@ Signals LeggedModel::bodySignals(const ModelState& x) const {
 
 ApexState LeggedModel::bodyApexState(const ModelState& x) const {
   ApexState a;
-  a.y = comY(x);
+  const CentreOfMass com = centreOfMass(x);
+  a.y = com.y;
   a.phi = trunkAngle(x);
-  a.vx = comVx(x);
+  a.vx = com.vx;
   a.phidot = trunkRate(x);
   return a;
 }

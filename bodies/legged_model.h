@@ -53,10 +53,16 @@ class LeggedModel {
   // q[0] and u[0] are the trunk angle and rate in every model.
   double trunkAngle(const ModelState& x) const { return x.q[0]; }
   double trunkRate(const ModelState& x) const { return x.u[0]; }
-  virtual double comX(const ModelState& x) const = 0;
-  virtual double comY(const ModelState& x) const = 0;
-  virtual double comVx(const ModelState& x) const = 0;
-  virtual double comVy(const ModelState& x) const = 0;
+  struct CentreOfMass {
+    double x, y, vx, vy;
+  };
+  // Position and velocity together: an XTSLIP CoM costs the kinematics of
+  // both bodies (two sines and cosines), once for all four.
+  virtual CentreOfMass centreOfMass(const ModelState& x) const = 0;
+  double comX(const ModelState& x) const { return centreOfMass(x).x; }
+  double comY(const ModelState& x) const { return centreOfMass(x).y; }
+  double comVx(const ModelState& x) const { return centreOfMass(x).vx; }
+  double comVy(const ModelState& x) const { return centreOfMass(x).vy; }
   virtual double hipX(const ModelState& x) const = 0;
   virtual double hipY(const ModelState& x) const = 0;
   // The stance leg from the foot point to the hip.

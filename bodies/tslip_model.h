@@ -19,10 +19,7 @@ class TslipModel : public LeggedModel {
   explicit TslipModel(const ModelParams& params) : LeggedModel(params) {}
 
   int coordinates() const override { return 3; }
-  double comX(const ModelState& x) const override { return x.q[1]; }
-  double comY(const ModelState& x) const override { return x.q[2]; }
-  double comVx(const ModelState& x) const override { return x.u[1]; }
-  double comVy(const ModelState& x) const override { return x.u[2]; }
+  CentreOfMass centreOfMass(const ModelState& x) const override { return {x.q[1], x.q[2], x.u[1], x.u[2]}; }
   double hipX(const ModelState& x) const override;
   double hipY(const ModelState& x) const override;
   StanceLeg stanceLeg(const ModelState& x) const override;

@@ -35,7 +35,7 @@ XtslipModel::Kinematics XtslipModel::kinematics(const ModelState& x) const {
 }
 
 // The whole-body CoM, the mass-weighted mean of the two bodies' CoMs.
-XtslipModel::Com XtslipModel::com(const ModelState& x) const {
+LeggedModel::CentreOfMass XtslipModel::centreOfMass(const ModelState& x) const {
   const Kinematics k = kinematics(x);
   const double wt = params_.trunk.mass / params_.totalMass(), wl = params_.leg.mass / params_.totalMass();
   return {wt * k.tx + wl * k.lx, wt * k.ty + wl * k.ly, wt * k.tvx + wl * k.lvx, wt * k.tvy + wl * k.lvy};

@@ -22,10 +22,7 @@ class XtslipModel : public LeggedModel {
   double hipRate(const ModelState& x) const { return x.u[3]; }
   double legAngle(const ModelState& x) const { return trunkAngle(x) + hipAngle(x); }
   double legRate(const ModelState& x) const { return trunkRate(x) + hipRate(x); }
-  double comX(const ModelState& x) const override { return com(x).x; }
-  double comY(const ModelState& x) const override { return com(x).y; }
-  double comVx(const ModelState& x) const override { return com(x).vx; }
-  double comVy(const ModelState& x) const override { return com(x).vy; }
+  CentreOfMass centreOfMass(const ModelState& x) const override;
   double hipX(const ModelState& x) const override;
   double hipY(const ModelState& x) const override;
   StanceLeg stanceLeg(const ModelState& x) const override;
@@ -47,10 +44,6 @@ class XtslipModel : public LeggedModel {
 
  private:
   struct Kinematics;
-  struct Com {
-    double x, y, vx, vy;
-  };
-  Com com(const ModelState& x) const;
   Kinematics kinematics(const ModelState& x) const;
   Signals signals(const ModelState& x, const StanceLeg* leg) const;
 };

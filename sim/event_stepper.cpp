@@ -20,6 +20,8 @@ constexpr int kMaxKinkAims = 4;
 // A kink closer to the step start than this many event time tolerances is
 // treated as behind it.
 constexpr double kMinKinkAim = 100;
+// Steps of a phase kept without allocating (PhaseStepMemory).
+constexpr std::size_t kRememberedSteps = 256;
 
 // Butcher tableau of RK5(4)7M (Dormand & Prince 1980).
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
@@ -284,6 +286,7 @@ void EventStepper::prepare(const StepperSettings& set) {
   for (int j = 0; j < ne; ++j) triggers_[j] = system_.trigger(j);
   w0_.assign(ne, 0.0);
   w1_.assign(ne, 0.0);
+  crossings_.reserve(ne);
   stats_ = StepperStats{};
   memory_.reset(ne);
   kink_ = KinkRetry{};
@@ -318,6 +321,10 @@ void EventStepper::sampleThrough(double t0, double h, double t_stop) {
 void EventStepper::PhaseStepMemory::reset(std::size_t events) {
   steps.assign(events, {});
   recording.assign(events, {});
+  // Room for the longest phases measured (69 steps at accuracy 1e-13), so
+  // that remembering a phase allocates nothing after the first hops.
+  for (auto* lists : {&steps, &recording})
+    for (std::vector<double>& v : *lists) v.reserve(kRememberedSteps);
   event = -1;
   step = 0;
 }

@@ -16,6 +16,7 @@ RunResult runAt(Hopper& hopper, const HopBenchmarkCase& c, double accuracy, int 
   rs.hops = hops;
   rs.accuracy = accuracy;
   rs.max_time = 1e4;
+  rs.engine = c.engine;
   RunResult r = hopper.run(c.initial, rs);
   if (r.outcome != Outcome::Completed)
     throw std::runtime_error("benchmark " + c.name + ": the run ended as " + outcomeName(r.outcome) +

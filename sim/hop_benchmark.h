@@ -20,6 +20,7 @@ struct HopBenchmarkCase {
   ModelParams model;
   ControlSelection control;
   ApexState initial;
+  Engine engine = Engine::Simbody;
 };
 
 struct HopBenchmarkSettings {

@@ -1,6 +1,7 @@
 // Assembly of model, forces, laws and events, and the run loop; see hopper.h.
 #include "sim/hopper.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -40,6 +41,10 @@ void endByLawFailure(RunResult& result, const ModelState& x, const std::string& 
   result.reason = message + " (near t = " + shortNumber(x.t) + " s)";
 }
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The hops and the events per hop (touchdown, maximum compression,
+// takeoff, apex) the log makes room for at the start of a run.
+constexpr int kReservedHops = 10000;
+constexpr std::size_t kEventsPerHop = 4;
 
 const LawEntry& lawFor(Slot slot, const ControlSelection& control) {
   const auto it = control.find(slot);
@@ -229,6 +234,12 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
 ModelState Hopper::startRun(const ApexState& initial, const RunSettings& settings) {
   HopLog& log = context_->log;
   log.reset(settings.hops);
+  // The log's room for the hops asked (up to a bound, for runs of a million
+  // hops): a growing vector would allocate in the middle of a run, which
+  // the native engine's hops never do otherwise.
+  const std::size_t hops = static_cast<std::size_t>(std::clamp(settings.hops, 1, kReservedHops));
+  log.apexes.reserve(hops + 1);
+  log.events.reserve(kEventsPerHop * hops + kEventsPerHop);
   const double gamma0 = std::isnan(settings.initial_vpp_angle)
                             ? control_.vpp_adaptation->vppAngleAtApex(initial, nominal_gamma_)
                             : settings.initial_vpp_angle;

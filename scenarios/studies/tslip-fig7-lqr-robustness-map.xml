@@ -11,6 +11,7 @@
     <height><rest_length_at_mlc apex_height="1.125"/></height>
   </control>
   <initial><apex height="1.125"/></initial>
+  <simulate engine="native"/>
   <analysis><stability/><robustness/></analysis>
   <sweep metrics="lambda_max dvx_max dphi_max dphidot_max">
     <parameter path="control/leg_placement/vbla@mu" from="0.22" to="0.50" steps="15"/>

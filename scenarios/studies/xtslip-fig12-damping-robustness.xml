@@ -8,6 +8,7 @@
     <height><rest_length_at_mlc apex_height="1.125"/></height>
   </control>
   <initial><apex height="1.125"/></initial>
+  <simulate engine="native"/>
   <analysis><stability/><robustness/></analysis>
   <compare>
     <variant name="avppc"/>

@@ -8,6 +8,7 @@
     <height><rest_length_at_mlc apex_height="1.125"/></height>
   </control>
   <initial><apex height="1.125"/></initial>
+  <simulate engine="native"/>
   <analysis><stability/><robustness/></analysis>
   <sweep metrics="lambda_max dvx_max dphi_max dphidot_max">
     <parameter path="model@leg_mass_ratio" values="0.05 0.1 0.15 0.2 0.25 0.325"/>
