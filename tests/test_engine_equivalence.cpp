@@ -86,9 +86,16 @@ struct Configuration {
   Scenario scenario;
 };
 
+// Upright at rest: every law's response is zero there, so such a start
+// tests little of it.
+bool startsAtRest(const Scenario& sc) {
+  return sc.initial.vx == 0 && sc.initial.phi == kPi / 2 && sc.initial.phidot == 0;
+}
+
 // A scenario's configurations: itself or each of its variants, and the
 // first and last point of its sweep (the leg-mass family's light leg, the
-// damped legs, the corners of the maps).
+// damped legs, the corners of the maps); each that starts at rest also from
+// a perturbed apex.
 std::vector<Configuration> configurationsOf(const std::string& file) {
   const Scenario sc = readScenarioFile(file);
   const std::string stem = std::filesystem::path(file).stem().string();
@@ -100,6 +107,15 @@ std::vector<Configuration> configurationsOf(const std::string& file) {
     out.push_back({stem + " / first grid point", points.front().scenario});
     out.push_back({stem + " / last grid point", points.back().scenario});
   }
+  const std::size_t given = out.size();
+  for (std::size_t i = 0; i < given; ++i)
+    if (startsAtRest(out[i].scenario)) {
+      Configuration perturbed{out[i].label + " / perturbed start", out[i].scenario};
+      perturbed.scenario.initial.vx = 1.0;
+      perturbed.scenario.initial.phi = 100 * kDeg;
+      perturbed.scenario.initial.phidot = 20 * kDeg;
+      out.push_back(perturbed);
+    }
   return out;
 }
 
