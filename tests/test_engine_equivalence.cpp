@@ -1,11 +1,12 @@
-// The native engine held to Simbody (issue 17, "Held to Simbody"): every
+// The native engine held to Simbody (issue 17, "Held to Simbody"). Every
 // bundled scenario, each of its variants and the first and last point of its
-// sweep, run on both engines at accuracy 1e-11 from its initial apex (the LQR
-// design step on the same engine, as the study does) must give the same
-// outcome, the same events at the same times, the same apex states and
-// touchdown losses; and the analyses built on the runs (lambda_max, the LQR
-// gain, a robustness limit) must agree, and eVPPC's GRF must pass through the
-// VPP on the native engine too.
+// sweep (and each of those that starts at rest also from a perturbed apex)
+// runs a few hops at accuracy 1e-11 on both engines with the same law: the
+// same outcome and events, event times, apex states and touchdown losses
+// within 1e-9. With each engine's own LQR design, as a study on it runs, the
+// same outcome and events. Failures fail alike; lambda_max, the LQR gain and
+// the robustness limits agree; eVPPC's GRF passes through the VPP on the
+// native engine too.
 //
 // The worst differences are printed ("[EngineEquivalence] ..." lines) so that
 // the margins to the tolerances can be read. A difference beyond a tolerance
@@ -15,11 +16,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <limits>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/apex_map.h"
@@ -28,6 +29,7 @@
 #include "analysis/stability.h"
 #include "bodies/units.h"
 #include "bodies/xtslip_model.h"
+#include "forces/hip_torque.h"
 #include "scenario/scenario.h"
 #include "sim/hopper.h"
 #include "study/study.h"
@@ -35,8 +37,11 @@
 namespace vppsim {
 namespace {
 
-// Tight enough that integration error (about 10 x accuracy per hop) stays
-// well below the 1e-9 the engines are held to.
+// Integration error (about 10 x accuracy per hop) below the 1e-9 the
+// engines are held to. The worst measured, 7.9e-10, is the leg rate at the
+// apex of the light leg (leg-mass family, p = 0.05) hopping in place, where
+// either engine alone moves by up to 2e-10 when its start changes in the
+// last bit: the stiff flight PD of a light leg, not the equations.
 constexpr double kAccuracy = 1e-11;
 // A few hops show a difference in the equations; more only cost time.
 constexpr int kMaxHops = 6;
@@ -299,6 +304,254 @@ TEST(EngineEquivalence, EveryBundledTslipScenarioRunsAlikeOnBothEngines) {
 
 TEST(EngineEquivalence, EveryBundledXtslipScenarioRunsAlikeOnBothEngines) {
   checkEveryBundledScenario(ModelType::Xtslip);
+}
+
+Scenario bundled(const std::string& file, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> overrides;
+  for (const std::string& set : sets) overrides.push_back(parseOverride(set));
+  return readScenarioFile(std::string(VPPSIM_SCENARIO_DIR) + "/" + file, overrides);
+}
+
+// A failure on one engine is the same failure on the other, at the same
+// event: a too-small mu, a spinning trunk, a speed the leg placement cannot
+// catch.
+TEST(EngineEquivalence, AFailureOnOneEngineIsTheSameFailureOnTheOther) {
+  struct Case {
+    std::string file;
+    std::vector<std::string> sets;
+    Outcome outcome;
+  };
+  const std::vector<Case> cases = {
+      {"tslip-hop-in-place.xml", {"control/leg_placement/vbla@mu=0.05", "initial/apex@vx=3"}, Outcome::Fell},
+      {"tslip-hop-in-place.xml", {"initial/apex@trunk_rate=500deg/s"}, Outcome::Fell},
+      {"xtslip-fig4-fp-map.xml", {"control/leg_placement/vbla@mu=0.05", "initial/apex@vx=3"}, Outcome::Fell},
+      {"xtslip-fig4-fp-map.xml", {"initial/apex@vx=5"}, Outcome::NoTouchdown},
+  };
+  for (const Case& c : cases) {
+    const Scenario sc = bundled(c.file, c.sets);
+    std::string label = c.file;
+    for (const std::string& set : c.sets) label += " " + set;
+    SCOPED_TRACE(label);
+    const ControlSelection control(sc.control.begin(), sc.control.end());
+    const RunResult s = runOn(sc, control, Engine::Simbody);
+    const RunResult n = runOn(sc, control, Engine::Native);
+    EXPECT_EQ(s.outcome, c.outcome) << s.reason;
+    EXPECT_EQ(n.outcome, c.outcome) << n.reason;
+    checkSameLaw(label, s, n);
+  }
+}
+
+// The study's stability settings (study.cpp, stabilitySettingsOf).
+StabilitySettings stabilitySettingsOf(const Scenario& sc) {
+  const ApexLayout& layout = apexLayoutOf(sc.model.type);
+  StabilitySettings ss;
+  ss.refine = sc.analysis.refine;
+  ss.exclude_neutral = sc.analysis.exclude_neutral;
+  for (std::size_t i = 0; i < layout.names.size(); ++i)
+    if (layout.names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
+  if (!sc.analysis.steps.empty())
+    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
+                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
+  return ss;
+}
+
+// The stability analysis of a scenario without a design step at its
+// <analysis> settings, on one engine.
+StabilityResult stabilityOn(const Scenario& sc, Hopper& hopper, Engine engine) {
+  ApexMapSettings ms;
+  ms.accuracy = sc.analysis.accuracy;
+  ms.engine = engine;
+  const ApexMap map(hopper, ms);
+  return analyseStability(map, nominalFixedPoint(sc), stabilitySettingsOf(sc));
+}
+
+// lambda_max at the scenario's <analysis> settings (accuracy 1e-10, Newton
+// from its fixed point): TSLIP hopping in place, a running gait with its
+// speed held and the neutral eigenvalue set aside, and XTSLIP with a damped
+// leg after [P1] Fig. 11.
+TEST(EngineEquivalence, LambdaMaxAgreesOnBothEngines) {
+  const std::vector<std::pair<std::string, Scenario>> cases = {
+      {"tslip-fig4-fp-map", bundled("tslip-fig4-fp-map.xml")},
+      {"tslip-running-vppc", bundled("tslip-running-vppc.xml")},
+      {"xtslip-fig11-compare / VPPC-FP", bundled("xtslip-fig11-compare.xml").variants.at(0).scenario},
+  };
+  for (const auto& [label, sc] : cases) {
+    SCOPED_TRACE(label);
+    ASSERT_FALSE(designStepSlot(ControlSelection(sc.control.begin(), sc.control.end())));
+    Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
+    const StabilityResult s = stabilityOn(sc, hopper, Engine::Simbody);
+    const StabilityResult n = stabilityOn(sc, hopper, Engine::Native);
+    ASSERT_TRUE(s.ok) << s.failure;
+    ASSERT_TRUE(n.ok) << n.failure;
+    const double d = std::abs(s.eigen.lambda_max - n.eigen.lambda_max);
+    std::printf(
+        "[EngineEquivalence] %s: lambda_max %.10f (simbody) %.10f (native), difference %.3g; "
+        "S* differs by %.3g\n",
+        label.c_str(), s.eigen.lambda_max, n.eigen.lambda_max, d,
+        (s.fixed_point - n.fixed_point).cwiseAbs().maxCoeff());
+    EXPECT_LE(d, kLambdaTolerance);
+    // The difference is the map's integration error: it shrinks with the
+    // accuracy (XTSLIP: 6.7e-7 at 1e-10, 3.4e-8 at 1e-11, 3e-10 at 1e-12).
+    Scenario tighter = sc;
+    tighter.analysis.accuracy = kAccuracy;
+    std::printf("[EngineEquivalence]     at accuracy %.0e: difference %.3g\n", kAccuracy,
+                std::abs(stabilityOn(tighter, hopper, Engine::Simbody).eigen.lambda_max -
+                         stabilityOn(tighter, hopper, Engine::Native).eigen.lambda_max));
+  }
+}
+
+// The VPPC-LQR design on each engine at the suite's accuracy, TSLIP and
+// XTSLIP. At the law's default design_accuracy (1e-10) the XTSLIP gains
+// differ by up to a few 1e-6, each engine's own integration error in the
+// finite differences (it shrinks about 20-fold at 1e-11, to 1e-9 at 1e-12);
+// printed so that the studies' margin can be read.
+TEST(EngineEquivalence, LqrGainAgreesOnBothEngines) {
+  const std::vector<std::pair<std::string, Scenario>> cases = {
+      {"tslip-fig7-lqr-map", bundled("tslip-fig7-lqr-map.xml")},
+      {"xtslip-fig11-compare / VPPC-LQR", bundled("xtslip-fig11-compare.xml").variants.at(1).scenario},
+  };
+  for (const auto& [label, sc] : cases) {
+    SCOPED_TRACE(label);
+    const std::optional<LqrDesign> s = designOn(sc, Engine::Simbody);
+    const std::optional<LqrDesign> n = designOn(sc, Engine::Native);
+    ASSERT_TRUE(s && s->ok) << (s ? s->failure : "no design step");
+    ASSERT_TRUE(n && n->ok) << n->failure;
+    const Worst gain = gainDifference(*s, *n);
+    std::printf("[EngineEquivalence] %s: K differs by %.3g (rel) at %s; at design_accuracy 1e-10: ",
+                label.c_str(), gain.value, gain.where.c_str());
+    const ControlSelection control(sc.control.begin(), sc.control.end());
+    LqrDesignSettings settings = lqrDesignSettings(control.at(Slot::VppAdaptation));
+    settings.engine = Engine::Native;
+    const LqrDesign n10 = designLqr(sc.model, control, nominalFixedPoint(sc), settings);
+    settings.engine = Engine::Simbody;
+    const LqrDesign s10 = designLqr(sc.model, control, nominalFixedPoint(sc), settings);
+    std::printf("%.3g\n", gainDifference(s10, n10).value);
+    EXPECT_LE(gain.value, kGainTolerance) << gain.where;
+  }
+}
+
+// The robustness search of a study (study.cpp, robustnessStep) on one
+// engine: the stability analysis's S* and Jacobian, the probes at
+// <robustness accuracy>.
+RobustnessResult robustnessOn(const Scenario& sc, Engine engine) {
+  Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
+  const StabilityResult stability = stabilityOn(sc, hopper, engine);
+  EXPECT_TRUE(stability.ok) << stability.failure;
+  RobustnessSettings settings = robustnessSettingsOf(sc);
+  settings.jacobian = stability.jacobian;
+  ApexMapSettings ms;
+  const ParamValues& p = sc.analysis.robustness_params;
+  ms.accuracy = p.count("accuracy") ? p.at("accuracy") : RobustnessSettings{}.accuracy;
+  ms.engine = engine;
+  const ApexMap map(hopper, ms);
+  const ReturnMap step = [&map](const Eigen::VectorXd& s) {
+    const ApexStep a = map(s);
+    MapStep out;
+    out.ok = a.ok;
+    out.next = a.next;
+    if (!a.ok) out.outcome = a.outcome;
+    out.reason = a.reason;
+    return out;
+  };
+  const ApexLayout& layout = map.layout();
+  return analyseRobustness(step, stability.fixed_point, {layout.y, layout.phi, layout.vx, layout.phidot},
+                           settings);
+}
+
+void expectSameLimit(const char* name, const SearchResult& s, const SearchResult& n, double tolerance) {
+  std::printf(
+      "[EngineEquivalence]     %-12s %.6g (simbody) %.6g (native), %zu and %zu probes, resolution %.3g\n",
+      name, s.limit, n.limit, s.probes.size(), n.probes.size(), tolerance);
+  EXPECT_LE(std::abs(s.limit - n.limit), tolerance) << name;
+  // The same probes with the same verdicts: the searches took the same path.
+  ASSERT_EQ(s.probes.size(), n.probes.size()) << name;
+  for (std::size_t i = 0; i < s.probes.size(); ++i)
+    EXPECT_EQ(probeOutcomeName(s.probes[i]), probeOutcomeName(n.probes[i]))
+        << name << " probe " << i << " at " << s.probes[i].perturbation;
+}
+
+// [P1] Definition 1 at the coarse resolution of the bundled TSLIP robustness
+// scenario (VPPC-FP: every probe runs up to 120 hops).
+TEST(EngineEquivalence, RobustnessLimitsAgreeAtTheSearchResolution) {
+  const Scenario sc = bundled("tslip-robustness-fp-vs-lqr.xml").variants.at(0).scenario;
+  const RobustnessResult s = robustnessOn(sc, Engine::Simbody);
+  const RobustnessResult n = robustnessOn(sc, Engine::Native);
+  const RobustnessSettings settings = robustnessSettingsOf(sc);
+  std::printf("[EngineEquivalence] tslip-robustness-fp-vs-lqr / VPPC-FP:\n");
+  expectSameLimit("dvx_max", s.dvx, n.dvx, settings.vx_search.tolerance);
+  expectSameLimit("dphi_max", s.dphi, n.dphi, settings.phi_search.tolerance);
+  expectSameLimit("dphidot_max", s.dphidot, n.dphidot, settings.phidot_search.tolerance);
+}
+
+// The distance of the VPP from the GRF line through the foot over every
+// stance sample of a perturbed eVPPC run on `engine`, with the GRF from that
+// engine's equations at the law's stance hip torque (on Simbody:
+// tests/test_xtslip_physics.cpp, worstVppMiss); grf_difference is the
+// largest difference of the two engines' GRFs at those states, and the run
+// is returned for the comparison of the engines.
+double worstVppMiss(Engine engine, RunResult& run, double& grf_difference) {
+  ControlSelection c;
+  c[Slot::LegPlacement] = {"vbla", {{"mu", 0.27}}};
+  c[Slot::HipTorque] = {"evppc", {{"r_vpp", 0.05}, {"gamma", 0.0}}};
+  c[Slot::Height] = {"rest_length_at_mlc", {{"apex_height", 1.125}}};
+  c[Slot::FlightHip] = {"pd", {}};
+  Hopper hopper(defaultXtslipParams(), c);
+  const auto& model = static_cast<const XtslipModel&>(hopper.model());
+  const double r_t = model.params().trunk.hip_to_com;
+  ModelDynamics& dynamics = hopper.dynamics(engine);
+  ModelDynamics& other = hopper.dynamics(engine == Engine::Native ? Engine::Simbody : Engine::Native);
+  double worst = 0;
+  grf_difference = 0;
+  long n = 0;
+  RunSettings rs;
+  rs.hops = 4;
+  rs.accuracy = kAccuracy;
+  rs.engine = engine;
+  rs.trajectory_interval = 2e-3;
+  rs.observer = [&](const ModelState& x) {
+    if (!inStance(x.hybrid.phase)) return;
+    // The law's torque, as the program passes it: the native equations
+    // take the stance hip torque from the argument, Simbody's from its
+    // force element (0 here made the native GRF miss the VPP by 1 m).
+    const double tau = stanceHipTorque(model, *hopper.control().hip_torque, x);
+    const Force2 grf = dynamics.groundReaction(x, tau), theirs = other.groundReaction(x, tau);
+    grf_difference = std::max(grf_difference, std::hypot(grf.x - theirs.x, grf.y - theirs.y));
+    if (grf.y < 50.0) return;  // the line of a vanishing force is undefined
+    const double phi = model.trunkAngle(x), gamma = x.hybrid.vpp_angle;
+    const double vx = model.hipX(x) + r_t * std::cos(phi) + 0.05 * std::cos(phi + gamma);
+    const double vy = model.hipY(x) + r_t * std::sin(phi) + 0.05 * std::sin(phi + gamma);
+    const double dx = vx - x.hybrid.foot_x, dy = vy;
+    worst = std::max(worst, std::abs(dx * grf.y - dy * grf.x) / std::hypot(grf.x, grf.y));
+    ++n;
+  };
+  ApexState start;
+  start.y = 1.125;
+  start.phi = 100 * kDeg;
+  start.vx = 0.8;
+  start.phidot = 20 * kDeg;
+  start.phi_leg = 80 * kDeg;
+  start.phi_leg_rate = -1.0;
+  run = hopper.run(start, rs);
+  EXPECT_EQ(run.outcome, Outcome::Completed) << run.reason;
+  EXPECT_GT(n, 200);
+  return worst;
+}
+
+// eVPPC ([P1] App. B) points the whole GRF, the leg's inertial and
+// constraint forces included, at the VPP: on the native engine as on Simbody.
+TEST(EngineEquivalence, ExactVppcPointsTheGrfAtTheVppOnTheNativeEngine) {
+  RunResult s, n;
+  double simbody_grf = 0, native_grf = 0;
+  const double simbody = worstVppMiss(Engine::Simbody, s, simbody_grf);
+  const double native = worstVppMiss(Engine::Native, n, native_grf);
+  std::printf(
+      "[EngineEquivalence] eVPPC: the GRF line misses the VPP by at most %.3g m (native), %.3g m (simbody); "
+      "the engines' GRFs at the same stance states differ by at most %.3g N\n",
+      native, simbody, std::max(simbody_grf, native_grf));
+  EXPECT_LE(native, 1e-8);
+  // Of a force of about 2 kN: the same equations to rounding.
+  EXPECT_LE(std::max(simbody_grf, native_grf), 1e-8);
+  checkSameLaw("eVPPC, perturbed XTSLIP", s, n);
 }
 
 }  // namespace
