@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -397,6 +398,40 @@ TEST(EngineEquivalence, LambdaMaxAgreesOnBothEngines) {
     std::printf("[EngineEquivalence]     at accuracy %.0e: difference %.3g\n", kAccuracy,
                 std::abs(stabilityOn(tighter, hopper, Engine::Simbody).eigen.lambda_max -
                          stabilityOn(tighter, hopper, Engine::Native).eigen.lambda_max));
+  }
+}
+
+// The study's own path on each engine (runStudy with <simulate engine>):
+// the VPPC-LQR design, then lambda_max of the closed loop, for the leg-mass
+// family's heaviest and lightest leg ([P1] Fig. 9), with the design and the
+// analysis at the suite's accuracy. At the scenario's own 1e-10 the engines
+// differ by a few 1e-6 (each about 2e-6 from the converged value), printed.
+double studyLambdaMax(Scenario sc, Engine engine, double accuracy) {
+  sc.simulate.engine = engine;
+  sc.analysis.accuracy = accuracy;
+  sc.control[Slot::VppAdaptation].params["design_accuracy"] = accuracy;
+  StudyOptions options;
+  options.simulate = false;
+  options.stability = true;
+  const StudyRun run = runStudy(sc, options);
+  EXPECT_TRUE(run.setup_failure.empty()) << run.setup_failure;
+  EXPECT_TRUE(run.stability && run.stability->ok) << (run.stability ? run.stability->failure : "");
+  return run.stability ? run.stability->eigen.lambda_max : std::numeric_limits<double>::quiet_NaN();
+}
+
+TEST(EngineEquivalence, StudyLambdaMaxOfTheLqrClosedLoopAgrees) {
+  const Scenario family = bundled("xtslip-fig9-leg-mass.xml");
+  for (const SweepGridPoint* point : {&family.sweep.points.front(), &family.sweep.points.back()}) {
+    const Scenario& sc = point->scenario;
+    const double s = studyLambdaMax(sc, Engine::Simbody, kAccuracy);
+    const double n = studyLambdaMax(sc, Engine::Native, kAccuracy);
+    const double given = sc.analysis.accuracy;
+    std::printf(
+        "[EngineEquivalence] xtslip-fig9-leg-mass p %.3f: lambda_max %.10f (simbody) %.10f (native), "
+        "difference %.3g; at accuracy %.0e: %.3g\n",
+        sc.model.leg_mass_ratio, s, n, std::abs(s - n), given,
+        std::abs(studyLambdaMax(sc, Engine::Simbody, given) - studyLambdaMax(sc, Engine::Native, given)));
+    EXPECT_LE(std::abs(s - n), kLambdaTolerance) << "p " << sc.model.leg_mass_ratio;
   }
 }
 
