@@ -6,15 +6,17 @@
 
 namespace vppsim {
 
-LeggedModel::LeggedModel(const ModelParams& params) : params_(params) { validate(params_); }
+LeggedModel::LeggedModel(const ModelParams& params) : params_(params) {
+  validate(params_);
+  leg_damping_ = params_.legDamping();
+}
 
-Signals LeggedModel::bodySignals(const ModelState& x) const {
+Signals LeggedModel::bodySignals(const ModelState& x, const CentreOfMass& com) const {
   Signals out;
   out.t = x.t;
   out.phase = x.hybrid.phase;
   out.trunk_angle = trunkAngle(x);
   out.trunk_rate = trunkRate(x);
-  const CentreOfMass com = centreOfMass(x);
   out.com_x = com.x;
   out.com_y = com.y;
   out.com_vx = com.vx;
@@ -50,7 +52,7 @@ double LeggedModel::springEnergy(const ModelState& x) const {
 }
 
 double LeggedModel::legForce(const StanceLeg& leg, double rest_length) const {
-  return params_.leg.stiffness * (rest_length - leg.length) - params_.legDamping() * leg.rate;
+  return params_.leg.stiffness * (rest_length - leg.length) - leg_damping_ * leg.rate;
 }
 
 Eigen::VectorXd apexVector(const ApexState& a, const ApexLayout& l) {

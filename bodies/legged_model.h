@@ -89,7 +89,8 @@ class LeggedModel {
  protected:
   // The signals every model reads the same way: time, phase, trunk, CoM and
   // the controller state; the leg fields are the model's to fill.
-  Signals bodySignals(const ModelState& x) const;
+  Signals bodySignals(const ModelState& x) const { return bodySignals(x, centreOfMass(x)); }
+  Signals bodySignals(const ModelState& x, const CentreOfMass& com) const;
   // The apex components every model has: CoM height and speed, trunk angle
   // and rate (apexState's common part; the leg fields keep their defaults).
   ApexState bodyApexState(const ModelState& x) const;
@@ -100,6 +101,9 @@ class LeggedModel {
   double springEnergy(const ModelState& x) const;
 
   ModelParams params_;
+
+ private:
+  double leg_damping_;  // d of params_, computed once (a square root per leg force)
 };
 
 }  // namespace vppsim

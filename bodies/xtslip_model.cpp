@@ -9,6 +9,7 @@ namespace vppsim {
 // Positions and velocities of hip, trunk CoM and leg CoM in the ground frame.
 struct XtslipModel::Kinematics {
   double phi, phidot, phi_l, phi_l_dot;
+  double cl, sl;            // cos and sin of phi_l
   double tx, ty, tvx, tvy;  // trunk CoM
   double hx, hy, hvx, hvy;  // hip
   double lx, ly, lvx, lvy;  // leg CoM
@@ -25,7 +26,8 @@ XtslipModel::Kinematics XtslipModel::kinematics(const ModelState& x) const {
   k.phi_l_dot = u[0] + u[3];
   k.tx = q[1], k.ty = q[2], k.tvx = u[1], k.tvy = u[2];
   const double ct = std::cos(k.phi), st = std::sin(k.phi);
-  const double cl = std::cos(k.phi_l), sl = std::sin(k.phi_l);
+  k.cl = std::cos(k.phi_l), k.sl = std::sin(k.phi_l);
+  const double cl = k.cl, sl = k.sl;
   // hip = trunk CoM - r_t e_t; leg CoM = hip - r_leg e_l; d e/dt = phidot e_perp.
   k.hx = k.tx - rt * ct, k.hy = k.ty - rt * st;
   k.hvx = k.tvx + rt * k.phidot * st, k.hvy = k.tvy - rt * k.phidot * ct;
@@ -36,7 +38,10 @@ XtslipModel::Kinematics XtslipModel::kinematics(const ModelState& x) const {
 
 // The whole-body CoM, the mass-weighted mean of the two bodies' CoMs.
 LeggedModel::CentreOfMass XtslipModel::centreOfMass(const ModelState& x) const {
-  const Kinematics k = kinematics(x);
+  return centreOfMass(kinematics(x));
+}
+
+LeggedModel::CentreOfMass XtslipModel::centreOfMass(const Kinematics& k) const {
   const double wt = params_.trunk.mass / params_.totalMass(), wl = params_.leg.mass / params_.totalMass();
   return {wt * k.tx + wl * k.lx, wt * k.ty + wl * k.ly, wt * k.tvx + wl * k.lvx, wt * k.tvy + wl * k.lvy};
 }
@@ -45,14 +50,17 @@ double XtslipModel::hipX(const ModelState& x) const { return kinematics(x).hx; }
 double XtslipModel::hipY(const ModelState& x) const { return kinematics(x).hy; }
 
 StanceLeg XtslipModel::stanceLeg(const ModelState& x) const {
-  const Kinematics k = kinematics(x);
+  return stanceLeg(kinematics(x), x.hybrid.foot_x);
+}
+
+StanceLeg XtslipModel::stanceLeg(const Kinematics& k, double foot_x) {
   // Length and rate from the foot point to the hip; direction from the leg
   // body, which the stance constraint keeps through the foot point.
-  const double dx = k.hx - x.hybrid.foot_x, dy = k.hy;
+  const double dx = k.hx - foot_x, dy = k.hy;
   StanceLeg leg;
   leg.length = std::hypot(dx, dy);
-  leg.ex = std::cos(k.phi_l);
-  leg.ey = std::sin(k.phi_l);
+  leg.ex = k.cl;
+  leg.ey = k.sl;
   leg.rate = (dx * k.hvx + dy * k.hvy) / leg.length;
   leg.angle = k.phi_l;
   leg.angle_rate = k.phi_l_dot;
@@ -66,12 +74,15 @@ double XtslipModel::footOffAxis(const ModelState& x) const {
 }
 
 Signals XtslipModel::signals(const ModelState& x, const StanceLeg* known_leg) const {
-  Signals out = bodySignals(x);
+  // One evaluation of the kinematics for every field (their sines and
+  // cosines were most of a native XTSLIP hop).
+  const Kinematics k = kinematics(x);
+  Signals out = bodySignals(x, centreOfMass(k));
   out.hip_angle = hipAngle(x);
   out.hip_rate = hipRate(x);
   out.leg_angle = legAngle(x);
   if (inStance(out.phase)) {
-    const StanceLeg leg = known_leg ? *known_leg : stanceLeg(x);
+    const StanceLeg leg = known_leg ? *known_leg : stanceLeg(k, x.hybrid.foot_x);
     out.leg_length = leg.length;
     out.leg_rate = leg.rate;
     out.leg_force = legForce(leg, out.rest_length);
@@ -79,7 +90,7 @@ Signals XtslipModel::signals(const ModelState& x, const StanceLeg* known_leg) co
   } else {
     // The massless spring is at its rest length; no force, no rate.
     out.leg_length = out.rest_length;
-    out.foot_x = hipX(x) - out.rest_length * std::cos(out.leg_angle);
+    out.foot_x = k.hx - out.rest_length * k.cl;
   }
   return out;
 }
@@ -140,7 +151,7 @@ double XtslipModel::angularMomentumAbout(const ModelState& x, double px) const {
 Point2 XtslipModel::flightFoot(const ModelState& x, double, double) const {
   const Kinematics k = kinematics(x);
   const double l = x.hybrid.rest_length;
-  return {k.hx - l * std::cos(k.phi_l), k.hy - l * std::sin(k.phi_l)};
+  return {k.hx - l * k.cl, k.hy - l * k.sl};
 }
 
 }  // namespace vppsim

@@ -45,6 +45,8 @@ class XtslipModel : public LeggedModel {
  private:
   struct Kinematics;
   Kinematics kinematics(const ModelState& x) const;
+  CentreOfMass centreOfMass(const Kinematics& k) const;
+  static StanceLeg stanceLeg(const Kinematics& k, double foot_x);
   Signals signals(const ModelState& x, const StanceLeg* leg) const;
 };
 

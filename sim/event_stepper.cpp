@@ -3,6 +3,7 @@
 #include "sim/event_stepper.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -95,11 +96,34 @@ double EventStepper::dopri5Step(double t, double h, double acc) {
   return std::sqrt(sum / n_);
 }
 
+// The nonzero a_{i,j} of each DOP853 stage, in order of j: half the
+// tableau is zero, and the stage sums were a sixth of a native hop. Adding
+// the zero terms changed no sum (each added a zero).
+struct Dop853Row {
+  int count = 0;
+  int j[dop853::kStages];
+  double a[dop853::kStages];
+};
+const Dop853Row& dop853Row(int i) {
+  static const auto rows = [] {
+    std::array<Dop853Row, dop853::kStages + 1> out{};
+    for (int r = 1; r <= dop853::kStages; ++r)
+      for (int c = 1; c < r; ++c)
+        if (dop853::kA[r][c] != 0.0) {
+          out[r].j[out[r].count] = c;
+          out[r].a[out[r].count++] = dop853::kA[r][c];
+        }
+    return out;
+  }();
+  return rows[i];
+}
+
 void EventStepper::dop853Stage(double t, double h, int i) {
   using namespace dop853;
+  const Dop853Row& row = dop853Row(i);
   for (int m = 0; m < n_; ++m) {
     double sum = 0;
-    for (int j = 1; j < i; ++j) sum += kA[i][j] * k_[j - 1][m];
+    for (int r = 0; r < row.count; ++r) sum += row.a[r] * k_[row.j[r] - 1][m];
     ytmp_[m] = y0_[m] + h * sum;
   }
   derivative(t + kC[i] * h, ytmp_, k_[i - 1]);

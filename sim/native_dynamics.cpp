@@ -40,8 +40,8 @@ void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
     const Force2 transmitted = masslessLegHipForce(leg, tau);
     fx = spring.x + transmitted.x;
     fy = spring.y + transmitted.y;
-    // (h - c) x F with h - c = -r_t (cos phi, sin phi).
-    const double rx = -p.trunk.hip_to_com * std::cos(x.q[0]), ry = -p.trunk.hip_to_com * std::sin(x.q[0]);
+    // (h - c) x F, the hip h = f + l e from the foot f (no sine or cosine again).
+    const double rx = x.hybrid.foot_x + leg.length * leg.ex - x.q[1], ry = leg.length * leg.ey - x.q[2];
     torque = tau + rx * fy - ry * fx;
   }
   udot[0] = torque / p.trunk.inertia;
@@ -83,12 +83,12 @@ class NativeXtslip : public ModelDynamics {
       out.hip_torque = flightHipTorque(model_, *control_.leg_placement, *control_.flight_hip, x);
       return out;
     }
-    const StanceLeg leg = model_.stanceLeg(x);
+    // The stance signals hold the leg force: one evaluation of the kinematics.
+    const Signals signals = model_.readSignals(x, 0.0, -1.0);
     out.stance = true;
     out.foot_x = x.hybrid.foot_x;
-    out.leg_force = model_.legForce(leg, x.hybrid.rest_length);
-    out.hip_torque = stance_hip_torque ? *stance_hip_torque
-                                       : stanceHipTorque(*control_.hip_torque, model_.stanceSignals(x, leg));
+    out.leg_force = signals.leg_force;
+    out.hip_torque = stance_hip_torque ? *stance_hip_torque : stanceHipTorque(*control_.hip_torque, signals);
     return out;
   }
 
