@@ -22,8 +22,11 @@ class ModelDynamics {
   // dq/dt and du/dt at x, with the forces and the stance constraint of
   // x.hybrid.phase; each array holds coordinates() values.
   virtual void derivatives(const ModelState& x, double* qdot, double* udot) = 0;
-  // The ground reaction force on the foot in stance; stance_hip_torque is
-  // the hip-torque law's output at x (a massless leg transmits it).
+  // The ground reaction force on the foot in stance. stance_hip_torque must
+  // be the hip-torque law's output at x: a massless leg transmits it, the
+  // native XTSLIP solves its equations of motion with it, and Simbody's
+  // XTSLIP reads the accelerations its force elements produced with the
+  // law's torque (and ignores the argument).
   virtual Force2 groundReaction(const ModelState& x, double stance_hip_torque) = 0;
   // Touchdown at x.hybrid.foot_x (already set, phase already stance): the
   // impact of a leg with mass changes x.u; returns the kinetic energy it

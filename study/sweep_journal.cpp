@@ -131,7 +131,8 @@ std::runtime_error systemError(const std::string& what, const std::string& path)
   return std::runtime_error("cannot " + what + " " + path + ": " + std::strerror(errno));
 }
 
-void writeAll(int fd, const std::string& bytes, const std::string& path) {
+// Writes bytes with as many writes as it takes (one, for a journal line).
+void writeUnsynced(int fd, const std::string& bytes, const std::string& path) {
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -139,6 +140,10 @@ void writeAll(int fd, const std::string& bytes, const std::string& path) {
     if (n < 0) throw systemError("write", path);
     done += static_cast<std::size_t>(n);
   }
+}
+
+void writeAll(int fd, const std::string& bytes, const std::string& path) {
+  writeUnsynced(fd, bytes, path);
   if (::fdatasync(fd) != 0) throw systemError("fsync", path);
 }
 
@@ -428,12 +433,31 @@ SweepJournal::SweepJournal(const std::string& dir, const std::string& fingerprin
   }
 }
 
-SweepJournal::~SweepJournal() { ::close(fd_); }
+SweepJournal::~SweepJournal() {
+  // A sweep that ends normally has synced (sync()); one that unwinds keeps
+  // what it wrote as far as the disk allows.
+  if (unsynced_) ::fdatasync(fd_);
+  ::close(fd_);
+}
 
 void SweepJournal::append(const JournalRecord& record) {
   const std::string line = journalLine(record);
   std::lock_guard<std::mutex> lock(mutex_);
-  writeAll(fd_, line, path_);
+  writeUnsynced(fd_, line, path_);
+  unsynced_ = true;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ < kSyncInterval) return;
+  if (::fdatasync(fd_) != 0) throw systemError("fsync", path_);
+  last_sync_ = now;
+  unsynced_ = false;
+}
+
+void SweepJournal::sync() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!unsynced_) return;
+  if (::fdatasync(fd_) != 0) throw systemError("fsync", path_);
+  last_sync_ = std::chrono::steady_clock::now();
+  unsynced_ = false;
 }
 
 }  // namespace vppsim

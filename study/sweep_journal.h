@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstddef>
+#include <chrono>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -88,9 +89,16 @@ class SweepJournal {
   // Bytes of a damaged tail that were cut off when it was opened (0: none).
   std::size_t droppedBytes() const { return dropped_bytes_; }
 
-  // Appends the record's line with one write and fsyncs it; thread-safe.
-  // Throws std::runtime_error when the write or the fsync fails.
+  // Appends the record's line with one write, at once (a killed process
+  // loses nothing written), and fdatasyncs the journal when the last sync
+  // is kSyncInterval old (a power cut loses at most the lines of that
+  // interval): a sync per line cost as much as a native-engine point
+  // (docs/distributed-sweeps.md). Thread-safe. Throws std::runtime_error
+  // when the write or the fsync fails.
   void append(const JournalRecord& record);
+  // Syncs what append wrote since the last sync; at the end of a sweep.
+  void sync();
+  static constexpr std::chrono::milliseconds kSyncInterval{100};
 
  private:
   std::string path_;
@@ -98,6 +106,8 @@ class SweepJournal {
   std::vector<JournalRecord> records_;
   std::size_t dropped_bytes_ = 0;
   std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_sync_ = std::chrono::steady_clock::now();
+  bool unsynced_ = false;
 };
 
 }  // namespace vppsim

@@ -145,6 +145,7 @@ class SweepState {
   }
 
   SweepResult finish(double seconds) {
+    if (journal_) journal_->sync();
     progress_->finish();
     result_.seconds = seconds;
     return std::move(result_);
