@@ -143,6 +143,18 @@ RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory) {
   return rs;
 }
 
+StabilitySettings stabilitySettingsOf(const Scenario& sc, const ApexLayout& layout) {
+  StabilitySettings ss;
+  ss.refine = sc.analysis.refine;
+  ss.exclude_neutral = sc.analysis.exclude_neutral;
+  for (std::size_t i = 0; i < layout.names.size(); ++i)
+    if (layout.names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
+  if (!sc.analysis.steps.empty())
+    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
+                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
+  return ss;
+}
+
 RobustnessSettings robustnessSettingsOf(const Scenario& sc) {
   RobustnessSettings r;
   const ParamValues& p = sc.analysis.robustness_params;
@@ -258,19 +270,6 @@ void vppEstimateStep(const Scenario& sc, const StanceSamples& stance, StudyRun& 
     out.metrics["vpp.r_vpp"] = out.vpp_estimate->r_vpp;
     out.metrics["vpp.rms_miss"] = out.vpp_estimate->rms_miss;
   }
-}
-
-// The stability analysis's settings from <analysis> and <stability>.
-StabilitySettings stabilitySettingsOf(const Scenario& sc, const ApexLayout& layout) {
-  StabilitySettings ss;
-  ss.refine = sc.analysis.refine;
-  ss.exclude_neutral = sc.analysis.exclude_neutral;
-  for (std::size_t i = 0; i < layout.names.size(); ++i)
-    if (layout.names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
-  if (!sc.analysis.steps.empty())
-    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
-                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
-  return ss;
 }
 
 // The fixed point, its Jacobian and eigenvalues.

@@ -109,6 +109,8 @@ Eigen::VectorXd nominalFixedPoint(const Scenario& sc);
 bool settlesAgainstOwnFixedPoint(const Scenario& sc);
 RunSettings runSettingsOf(const Scenario& sc, bool with_trajectory);
 RobustnessSettings robustnessSettingsOf(const Scenario& sc);
+// The stability analysis's settings from <analysis> and <stability>.
+StabilitySettings stabilitySettingsOf(const Scenario& sc, const ApexLayout& layout);
 
 StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::string& name = "");
 

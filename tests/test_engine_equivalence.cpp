@@ -342,18 +342,9 @@ TEST(EngineEquivalence, AFailureOnOneEngineIsTheSameFailureOnTheOther) {
   }
 }
 
-// The study's stability settings (study.cpp, stabilitySettingsOf).
+// The study's own stability settings.
 StabilitySettings stabilitySettingsOf(const Scenario& sc) {
-  const ApexLayout& layout = apexLayoutOf(sc.model.type);
-  StabilitySettings ss;
-  ss.refine = sc.analysis.refine;
-  ss.exclude_neutral = sc.analysis.exclude_neutral;
-  for (std::size_t i = 0; i < layout.names.size(); ++i)
-    if (layout.names[i] == sc.analysis.hold) ss.hold = static_cast<int>(i);
-  if (!sc.analysis.steps.empty())
-    ss.steps = Eigen::Map<const Eigen::VectorXd>(sc.analysis.steps.data(),
-                                                 static_cast<Eigen::Index>(sc.analysis.steps.size()));
-  return ss;
+  return vppsim::stabilitySettingsOf(sc, apexLayoutOf(sc.model.type));
 }
 
 // The stability analysis of a scenario without a design step at its
