@@ -3,13 +3,14 @@
 //
 // Simbody's System::realize evaluates the witness of every triggered event
 // handler at the handler's stage, on every call, and caches the values for
-// its TimeStepper. vppsim's own integrator (sim/event_stepper.h) reads
-// the witnesses itself, at step ends and while locating an event, and never
-// the cached values; evaluated by Simbody they were 10 % of a TSLIP hop
-// (callgrind, the takeoff witness computing the GRF at all seven stages of
-// every Runge-Kutta step). With readBySimbody(false) the cached value is a
-// constant 0 and witness() is the only evaluation; the TimeStepper paths
-// leave it on.
+// its TimeStepper. vppsim's own integrator (sim/event_stepper.h) evaluates
+// the hop events' witnesses itself (events/hop_events.h), at step ends and
+// while locating an event, while the Simbody engine realizes its State for
+// the derivatives; evaluated by Simbody as well they were 10 % of a TSLIP
+// hop (callgrind, the takeoff witness computing the GRF at all seven stages
+// of every Runge-Kutta step). With readBySimbody(false) the cached value is
+// a constant 0 and witness() is the only evaluation; a TimeStepper run
+// turns it on (sim/hopper.cpp).
 #pragma once
 
 #include <Simbody.h>
