@@ -22,6 +22,12 @@ FlightHipInput flightHipInput(const XtslipModel& model, const LegPlacementLaw& p
   const double desired = std::atan2(-d.y, -d.x);
   return {signals, signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * kPi)};
 }
+// The stance signals in one reading: the model evaluates the stance leg and
+// its kinematics once (stanceSignals(x, stanceLeg(x)) evaluated XTSLIP's
+// twice). The flight direction is unused in stance.
+Signals stanceSignalsAt(const LeggedModel& model, const ModelState& x) {
+  return model.readSignals(x, 0.0, -1.0);
+}
 }  // namespace
 
 double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals) {
@@ -30,12 +36,12 @@ double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals) {
 
 double stanceHipTorque(const LeggedModel& model, const HipTorqueLaw& law, const ModelState& x) {
   if (!inStance(x.hybrid.phase)) return 0.0;
-  return stanceHipTorque(law, model.stanceSignals(x, model.stanceLeg(x)));
+  return stanceHipTorque(law, stanceSignalsAt(model, x));
 }
 
 double stanceHipKinkMargin(const LeggedModel& model, const HipTorqueLaw& law, const ModelState& x) {
   if (!inStance(x.hybrid.phase)) return 1.0;
-  return law.kinkMargin(SignalView(model.stanceSignals(x, model.stanceLeg(x)), law.sensors()));
+  return law.kinkMargin(SignalView(stanceSignalsAt(model, x), law.sensors()));
 }
 
 double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement, const FlightHipLaw& law,

@@ -7,7 +7,6 @@
 #include "bodies/tslip_model.h"
 #include "bodies/xtslip_model.h"
 #include "forces/hip_torque.h"
-#include "forces/leg_forces.h"
 #include "sim/native_xtslip.h"
 
 namespace vppsim {
@@ -35,11 +34,13 @@ void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
   double fx = 0, fy = 0, torque = 0;
   if (inStance(x.hybrid.phase)) {
     const StanceLeg leg = model_.stanceLeg(x);
-    const double tau = stanceHipTorque(*control_.hip_torque, model_.stanceSignals(x, leg));
-    const Force2 spring = legSpringForce(leg, model_.legForce(leg, x.hybrid.rest_length));
-    const Force2 transmitted = masslessLegHipForce(leg, tau);
-    fx = spring.x + transmitted.x;
-    fy = spring.y + transmitted.y;
+    const Signals signals = model_.stanceSignals(x, leg);
+    const double tau = stanceHipTorque(*control_.hip_torque, signals);
+    // A massless leg passes the ground's force to the hip unchanged:
+    // F_leg e + (tau / l) n, the sum of forces/leg_forces.h's two forces.
+    const Force2 f = masslessLegGrf(leg, signals.leg_force, tau);
+    fx = f.x;
+    fy = f.y;
     // (h - c) x F, the hip h = f + l e from the foot f (no sine or cosine again).
     const double rx = x.hybrid.foot_x + leg.length * leg.ex - x.q[1], ry = leg.length * leg.ey - x.q[2];
     torque = tau + rx * fy - ry * fx;

@@ -6,8 +6,9 @@
 //
 // TSLIP ([P1] 2.1.1): one planar rigid body, the trunk, with the leg forces
 // at the hip h = c - r_t (cos phi, sin phi): in stance the spring and damper
-// F_leg e and the hip torque's transmission (tau / l) n
-// (forces/leg_forces.h), and the torque tau on the trunk:
+// F_leg e and the hip torque's transmission (tau / l) n (the massless
+// leg's GRF, masslessLegGrf; forces/leg_forces.h splits it into the two
+// Simbody force elements' parts), and the torque tau on the trunk:
 //   m x'' = F_x,  m y'' = F_y - m g,  J phi'' = tau + ((h - c) x F)_z.
 // XTSLIP ([P1] 2.1.2, App. A): sim/native_xtslip.h.
 #pragma once
