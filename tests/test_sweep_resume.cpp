@@ -45,6 +45,9 @@ namespace fs = std::filesystem;
 
 const std::string kMap = std::string(VPPSIM_SCENARIO_DIR) + "/tslip-fig4-fp-map.xml";
 const std::string kCut = "sweep/parameter@steps=4";
+// The Simbody engine: the kills must land in the middle of the sweep, and
+// on the map's native engine its 20 points take a few milliseconds.
+const std::string kSlowEngine = "simulate@engine=simbody";
 constexpr std::size_t kPoints = 20;
 
 // A fresh folder per test and process (other build trees may run the same
@@ -65,8 +68,8 @@ class ScratchDir {
 
 // Starts `vppsim sweep <map> --out out ...` with its output in out.log.
 pid_t startSweep(const fs::path& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {VPPSIM_BINARY, "sweep",      kMap,         "--set",  kCut,
-                                   "--out",       out.string(), "--no-plots", "--quiet"};
+  std::vector<std::string> args = {VPPSIM_BINARY, "sweep", kMap,         "--set",      kCut,     "--set",
+                                   kSlowEngine,   "--out", out.string(), "--no-plots", "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -366,9 +369,10 @@ TEST(SweepJournalFormat, ForgedRecordsAreRefusedNotMixedIn) {
 TEST(SweepResume, ForgedJournalLineIsRefusedWithExitTwo) {
   const ScratchDir scratch("forged-cli");
   const fs::path out = scratch.path() / "out";
-  const Scenario sc = readScenarioFile(kMap, {parseOverride(kCut)});
+  // The journal of the command startSweep runs: the same overrides.
+  const Scenario sc = readScenarioFile(kMap, {parseOverride(kCut), parseOverride(kSlowEngine)});
   {
-    SweepJournal j(out.string(), sweepFingerprint(sc, {kCut}), sc.name, kPoints);
+    SweepJournal j(out.string(), sweepFingerprint(sc, {kCut, kSlowEngine}), sc.name, kPoints);
     JournalRecord r;
     r.point.values = sc.sweep.points[0].values;
     r.point.outcome = "pwned";
@@ -534,10 +538,7 @@ TEST(SweepDistributed, VariantsOverThreeProcessesGiveTheThreadedMap) {
   threaded.threads = 2;
   const std::string csv = sweepCsv(*distributed);
   EXPECT_EQ(csv, sweepCsv(runSweep(sc, threaded)));
-  EXPECT_EQ(
-      csv.rfind("variant,control/leg_placement/vbla@mu,outcome,final_apex.vx,reason\na,0.3,",
-                0),
-      0u)
+  EXPECT_EQ(csv.rfind("variant,control/leg_placement/vbla@mu,outcome,final_apex.vx,reason\na,0.3,", 0), 0u)
       << csv;
 }
 
