@@ -28,6 +28,7 @@ struct StanceLeg {
   double rate = 0;        // dl/dt (m/s)
   double angle = 0;       // phi_l (rad)
   double angle_rate = 0;  // dphi_l/dt (rad/s)
+  double hip_x = 0;       // the hip, where the leg meets the trunk (m)
 };
 
 // The apex state as an Eigen vector in the model's layout (bodies/apex_layout.h).

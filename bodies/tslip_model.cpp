@@ -34,6 +34,7 @@ StanceLeg TslipModel::stanceLeg(const ModelState& x) const {
   leg.rate = leg.ex * hvx + leg.ey * hvy;
   leg.angle = std::atan2(dy, dx);
   leg.angle_rate = (dx * hvy - dy * hvx) / (leg.length * leg.length);
+  leg.hip_x = hx;
   return leg;
 }
 
@@ -56,7 +57,7 @@ Signals TslipModel::readSignals(const ModelState& x, double flight_dir_x, double
     out.hip_angle = leg.angle - out.trunk_angle;
     out.hip_rate = leg.angle_rate - out.trunk_rate;
     out.leg_force = legForce(leg, out.rest_length);
-    out.foot_x = hipX(x) - leg.length * leg.ex;
+    out.foot_x = leg.hip_x - leg.length * leg.ex;
   } else {
     // The free massless leg: rest length, no force, pointing hip -> foot.
     out.leg_length = out.rest_length;

@@ -64,6 +64,7 @@ StanceLeg XtslipModel::stanceLeg(const Kinematics& k, double foot_x) {
   leg.rate = (dx * k.hvx + dy * k.hvy) / leg.length;
   leg.angle = k.phi_l;
   leg.angle_rate = k.phi_l_dot;
+  leg.hip_x = k.hx;
   return leg;
 }
 

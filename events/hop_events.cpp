@@ -8,7 +8,6 @@
 
 #include "bodies/units.h"
 #include "bodies/xtslip_model.h"
-#include "forces/hip_torque.h"
 
 namespace vppsim {
 namespace {
@@ -121,13 +120,29 @@ bool fall(HopContext& ctx, const ModelState& x) {
 // until it is tiny (measured: up to 20 rejected steps after an XTSLIP
 // takeoff). Stopped there, the integration restarts on each side with
 // smooth dynamics. Nothing changes at the event.
-double kinkWitness(const HopContext& ctx, const ModelState& x) {
-  if (inStance(x.hybrid.phase)) return stanceHipKinkMargin(ctx.model, *ctx.control.hip_torque, x);
-  // TSLIP's massless leg takes no torque in flight.
-  const auto* xtslip = dynamic_cast<const XtslipModel*>(&ctx.model);
-  if (!xtslip) return 1.0;
-  return flightHipKinkMargin(*xtslip, *ctx.control.leg_placement, *ctx.control.flight_hip, x);
+double kinkWitness(const HopContext& ctx, const ModelState& x) { return ctx.reader->kinkMargin(x); }
+
+// The handler of an event; handleHopEvent brackets it.
+bool handleEvent(HopContext& ctx, int event, ModelState& x, double accuracy) {
+  switch (event) {
+    case kTouchdown:
+      touchDown(ctx, x);
+      return false;
+    case kMaxCompression:
+      return maxCompression(ctx, x, accuracy);
+    case kTakeoff:
+      return takeOff(ctx, x, accuracy);
+    case kApex:
+      return fellAtEvent(ctx, x, accuracy) || closeHopAtApex(ctx, x);
+    case kFall:
+      return fall(ctx, x);
+    case kPhaseTimeout:
+      return phaseTimeout(ctx, x);
+    default:
+      return false;
+  }
 }
+
 }  // namespace
 
 EventTrigger hopEventTrigger(int event) {
@@ -147,7 +162,7 @@ double hopWitness(HopContext& ctx, int event, const ModelState& x) {
     case kTouchdown:
       return phase == Phase::FlightDescent ? footInFlight(ctx, x).y : kInactive;
     case kMaxCompression:
-      return phase == Phase::StanceCompression ? ctx.model.stanceLeg(x).rate : -kInactive;
+      return phase == Phase::StanceCompression ? ctx.reader->at(x).signals.leg_rate : -kInactive;
     case kTakeoff:
       return inStance(phase) ? verticalGrf(ctx, x) : kInactive;
     case kApex:
@@ -162,23 +177,11 @@ double hopWitness(HopContext& ctx, int event, const ModelState& x) {
 }
 
 bool handleHopEvent(HopContext& ctx, int event, ModelState& x, double accuracy) {
-  switch (event) {
-    case kTouchdown:
-      touchDown(ctx, x);
-      return false;
-    case kMaxCompression:
-      return maxCompression(ctx, x, accuracy);
-    case kTakeoff:
-      return takeOff(ctx, x, accuracy);
-    case kApex:
-      return fellAtEvent(ctx, x, accuracy) || closeHopAtApex(ctx, x);
-    case kFall:
-      return fall(ctx, x);
-    case kPhaseTimeout:
-      return phaseTimeout(ctx, x);
-    default:
-      return false;
-  }
+  // A handler may change a law's own state: nothing read before it holds.
+  ctx.reader->forget();
+  const bool stop = handleEvent(ctx, event, x, accuracy);
+  ctx.reader->forget();
+  return stop;
 }
 
 double fallMargin(const LeggedModel& model, const ModelState& x) {
@@ -199,9 +202,7 @@ void HopLog::reset(int max_hops_) {
 }
 
 Direction2 flightFootDirection(const HopContext& ctx, const ModelState& x) {
-  const LegPlacementLaw& law = *ctx.control.leg_placement;
-  const Signals signals = ctx.model.readSignals(x, 0.0, -1.0);
-  return law.footDirection(SignalView(signals, law.sensors()));
+  return ctx.reader->at(x).foot_direction;
 }
 
 Point2 footInFlight(const HopContext& ctx, const ModelState& x) {
@@ -209,9 +210,6 @@ Point2 footInFlight(const HopContext& ctx, const ModelState& x) {
   return ctx.model.flightFoot(x, d.x, d.y);
 }
 
-double verticalGrf(HopContext& ctx, const ModelState& x) {
-  const double tau = stanceHipTorque(ctx.model, *ctx.control.hip_torque, x);
-  return ctx.dynamics->groundReaction(x, tau).y;
-}
+double verticalGrf(HopContext& ctx, const ModelState& x) { return ctx.reader->groundReaction(x, *ctx.dynamics).y; }
 
 }  // namespace vppsim

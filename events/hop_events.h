@@ -24,7 +24,8 @@
 // event can only follow the one before it. Witnesses and handlers work on
 // a plain ModelState; the engine (HopContext::dynamics) supplies what needs
 // the equations of motion: the ground reaction of a leg with mass and the
-// touchdown impact. vppsim's event stepper calls them directly (sim/
+// touchdown impact; the reader (HopContext::reader) reads the laws once per
+// state for all the witnesses. vppsim's event stepper calls them directly (sim/
 // hop_system.h); events/simbody_hop_events.h wraps them as Simbody event
 // handlers for Simbody's TimeStepper.
 #pragma once
@@ -37,6 +38,7 @@
 #include "controllers/laws.h"
 #include "events/event_trigger.h"
 #include "events/outcome.h"
+#include "forces/state_reading.h"
 
 namespace vppsim {
 
@@ -86,6 +88,7 @@ struct HopContext {
   const ControlSet& control;
   double nominal_gamma;     // gamma* of the hip-torque law
   ModelDynamics* dynamics;  // the engine of the run under way
+  StateReader* reader;      // the laws' readings, once per state (forces/state_reading.h)
   HopLog log;
 };
 
@@ -96,7 +99,7 @@ double hopWitness(HopContext& ctx, int event, const ModelState& x);
 // impact); true when the run should stop.
 bool handleHopEvent(HopContext& ctx, int event, ModelState& x, double accuracy);
 
-// Leg direction (hip -> foot) in flight, from the leg placement law.
+// Leg direction (hip -> foot) in flight (x in flight), from the leg placement law.
 Direction2 flightFootDirection(const HopContext& ctx, const ModelState& x);
 // The foot in flight, where the leg placement law puts it.
 Point2 footInFlight(const HopContext& ctx, const ModelState& x);

@@ -18,9 +18,7 @@ FlightHipInput flightHipInput(const XtslipModel& model, const LegPlacementLaw& p
                               const ModelState& x) {
   const Signals signals = model.readSignals(x, 0.0, -1.0);
   const Direction2 d = placement.footDirection(SignalView(signals, placement.sensors()));
-  // The placement law gives hip -> foot; the leg angle is foot -> hip.
-  const double desired = std::atan2(-d.y, -d.x);
-  return {signals, signals.leg_angle - std::remainder(signals.leg_angle - desired, 2 * kPi)};
+  return {signals, flightTargetLegAngle(signals.leg_angle, d)};
 }
 // The stance signals in one reading: the model evaluates the stance leg and
 // its kinematics once (stanceSignals(x, stanceLeg(x)) evaluated XTSLIP's
@@ -29,6 +27,12 @@ Signals stanceSignalsAt(const LeggedModel& model, const ModelState& x) {
   return model.readSignals(x, 0.0, -1.0);
 }
 }  // namespace
+
+double flightTargetLegAngle(double leg_angle, const Direction2& foot_direction) {
+  // The placement law gives hip -> foot; the leg angle is foot -> hip.
+  const double desired = std::atan2(-foot_direction.y, -foot_direction.x);
+  return leg_angle - std::remainder(leg_angle - desired, 2 * kPi);
+}
 
 double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals) {
   return law.stanceTorque(SignalView(stance_signals, law.sensors()));
@@ -39,23 +43,11 @@ double stanceHipTorque(const LeggedModel& model, const HipTorqueLaw& law, const 
   return stanceHipTorque(law, stanceSignalsAt(model, x));
 }
 
-double stanceHipKinkMargin(const LeggedModel& model, const HipTorqueLaw& law, const ModelState& x) {
-  if (!inStance(x.hybrid.phase)) return 1.0;
-  return law.kinkMargin(SignalView(stanceSignalsAt(model, x), law.sensors()));
-}
-
 double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement, const FlightHipLaw& law,
                        const ModelState& x) {
   if (inStance(x.hybrid.phase)) return 0.0;
   const FlightHipInput in = flightHipInput(model, placement, x);
   return law.flightTorque(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
-}
-
-double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& placement,
-                           const FlightHipLaw& law, const ModelState& x) {
-  if (inStance(x.hybrid.phase)) return 1.0;
-  const FlightHipInput in = flightHipInput(model, placement, x);
-  return law.kinkMargin(SignalView(in.signals, law.sensors()), in.desired_leg_angle);
 }
 
 }  // namespace vppsim

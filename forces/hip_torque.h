@@ -3,6 +3,7 @@
 // what the ground reaction force and the takeoff event of a massless leg
 // depend on; zero outside stance), and XTSLIP's flight hip torque of the
 // flight-hip law towards the leg placement law's leg angle (zero in stance).
+// forces/state_reading.h reads them once per state for the hop events.
 #pragma once
 
 #include "bodies/legged_model.h"
@@ -14,15 +15,12 @@ namespace vppsim {
 double stanceHipTorque(const LeggedModel& model, const HipTorqueLaw& law, const ModelState& x);
 // The same from stance signals already read.
 double stanceHipTorque(const HipTorqueLaw& law, const Signals& stance_signals);
-// The law's kink margin at this state (HipTorqueLaw::kinkMargin); a
-// constant 1 outside stance.
-double stanceHipKinkMargin(const LeggedModel& model, const HipTorqueLaw& law, const ModelState& x);
 
 double flightHipTorque(const XtslipModel& model, const LegPlacementLaw& placement, const FlightHipLaw& law,
                        const ModelState& x);
-// The flight law's kink margin at this state (FlightHipLaw::kinkMargin; a
-// constant 1 in stance).
-double flightHipKinkMargin(const XtslipModel& model, const LegPlacementLaw& placement,
-                           const FlightHipLaw& law, const ModelState& x);
+// The flight hip law's target: the placement law's leg angle (foot -> hip,
+// from its hip -> foot direction) on the shorter way round from the
+// current leg angle.
+double flightTargetLegAngle(double leg_angle, const Direction2& foot_direction);
 
 }  // namespace vppsim

@@ -121,11 +121,16 @@ const Dop853Row& dop853Row(int i) {
 void EventStepper::dop853Stage(double t, double h, int i) {
   using namespace dop853;
   const Dop853Row& row = dop853Row(i);
-  for (int m = 0; m < n_; ++m) {
-    double sum = 0;
-    for (int r = 0; r < row.count; ++r) sum += row.a[r] * k_[row.j[r] - 1][m];
-    ytmp_[m] = y0_[m] + h * sum;
+  // Stage by stage over the components (each component's sum in the same
+  // order as term by term: the same bits), which the compiler vectorises.
+  double* const sum = ytmp_.data();
+  for (int m = 0; m < n_; ++m) sum[m] = 0;
+  for (int r = 0; r < row.count; ++r) {
+    const double a = row.a[r];
+    const double* const k = k_[row.j[r] - 1].data();
+    for (int m = 0; m < n_; ++m) sum[m] += a * k[m];
   }
+  for (int m = 0; m < n_; ++m) sum[m] = y0_[m] + h * sum[m];
   derivative(t + kC[i] * h, ytmp_, k_[i - 1]);
 }
 

@@ -130,7 +130,8 @@ struct Hopper::SimbodyEngine {
 Hopper::Hopper(const ModelParams& params, const ControlSelection& selection)
     : model_(params.type == ModelType::Tslip ? std::unique_ptr<LeggedModel>(new TslipModel(params))
                                              : std::unique_ptr<LeggedModel>(new XtslipModel(params))),
-      context_(new HopContext{*model_, control_, 0.0, nullptr, {}}),
+      reader_(*model_, control_),
+      context_(new HopContext{*model_, control_, 0.0, nullptr, &reader_, {}}),
       system_(*context_),
       stepper_(system_) {
   const LawContext context{model_->params()};
@@ -153,7 +154,7 @@ Hopper::SimbodyEngine& Hopper::simbody() {
 
 ModelDynamics& Hopper::dynamics(Engine engine) {
   if (engine == Engine::Simbody) return *simbody().dynamics;
-  if (!native_) native_ = makeNativeDynamics(*model_, control_);
+  if (!native_) native_ = makeNativeDynamics(*model_, reader_);
   return *native_;
 }
 
@@ -234,6 +235,7 @@ RunResult Hopper::run(const ApexState& initial, const RunSettings& settings) {
 ModelState Hopper::startRun(const ApexState& initial, const RunSettings& settings) {
   HopLog& log = context_->log;
   log.reset(settings.hops);
+  reader_.forget();  // the laws start the run afresh
   // The log's room for the hops asked (up to a bound, for runs of a million
   // hops): a growing vector would allocate in the middle of a run, which
   // the native engine's hops never do otherwise.

@@ -128,6 +128,7 @@ class Hopper {
   std::unique_ptr<LeggedModel> model_;
   ControlSet control_;
   double nominal_gamma_ = 0;
+  StateReader reader_;  // shared by the hop events and the native engine
   std::unique_ptr<HopContext> context_;
   std::unique_ptr<SimbodyEngine> simbody_;
   std::unique_ptr<ModelDynamics> native_;

@@ -6,7 +6,6 @@
 
 #include "bodies/tslip_model.h"
 #include "bodies/xtslip_model.h"
-#include "forces/hip_torque.h"
 #include "sim/native_xtslip.h"
 
 namespace vppsim {
@@ -14,7 +13,7 @@ namespace {
 
 class NativeTslip : public ModelDynamics {
  public:
-  NativeTslip(const TslipModel& model, const ControlSet& control) : model_(model), control_(control) {}
+  NativeTslip(const TslipModel& model, StateReader& reader) : model_(model), reader_(reader) {}
   int coordinates() const override { return 3; }
   void derivatives(const ModelState& x, double* qdot, double* udot) override;
   Force2 groundReaction(const ModelState& x, double stance_hip_torque) override {
@@ -25,7 +24,7 @@ class NativeTslip : public ModelDynamics {
 
  private:
   const TslipModel& model_;
-  const ControlSet& control_;
+  StateReader& reader_;
 };
 
 void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
@@ -33,12 +32,14 @@ void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
   for (int i = 0; i < 3; ++i) qdot[i] = x.u[i];
   double fx = 0, fy = 0, torque = 0;
   if (inStance(x.hybrid.phase)) {
-    const StanceLeg leg = model_.stanceLeg(x);
-    const Signals signals = model_.stanceSignals(x, leg);
-    const double tau = stanceHipTorque(*control_.hip_torque, signals);
+    const StateReading& r = reader_.at(x);
+    const StanceLeg& leg = r.leg;
+    const double tau = r.hip_torque;
     // A massless leg passes the ground's force to the hip unchanged:
-    // F_leg e + (tau / l) n, the sum of forces/leg_forces.h's two forces.
-    const Force2 f = masslessLegGrf(leg, signals.leg_force, tau);
+    // F_leg e + (tau / l) n, the sum of forces/leg_forces.h's two forces;
+    // the same force is the takeoff witness's ground reaction.
+    const Force2 f = masslessLegGrf(leg, r.signals.leg_force, tau);
+    reader_.rememberGroundReaction(x, f);
     fx = f.x;
     fy = f.y;
     // (h - c) x F, the hip h = f + l e from the foot f (no sine or cosine again).
@@ -55,18 +56,21 @@ void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
 // stance, the stance or flight hip torque.
 class NativeXtslip : public ModelDynamics {
  public:
-  NativeXtslip(const XtslipModel& model, const ControlSet& control)
-      : model_(model), control_(control), bodies_(xtslipInertia(model.params())) {}
+  NativeXtslip(const XtslipModel& model, StateReader& reader)
+      : reader_(reader), bodies_(xtslipInertia(model.params())) {}
   int coordinates() const override { return 4; }
   void derivatives(const ModelState& x, double* qdot, double* udot) override {
-    const XtslipAccelerations a = xtslipAccelerations(bodies_, x.q, x.u, loads(x, nullptr));
+    const StateReading& r = reader_.at(x);
+    const XtslipAccelerations a = xtslipAccelerations(bodies_, x.q, x.u, loads(x, r.hip_torque));
+    // The takeoff witness's ground reaction at this state, with the law's torque.
+    if (inStance(x.hybrid.phase)) reader_.rememberGroundReaction(x, {a.grf.x, a.grf.y});
     for (int i = 0; i < 4; ++i) {
       qdot[i] = x.u[i];
       udot[i] = a.udot[i];
     }
   }
   Force2 groundReaction(const ModelState& x, double stance_hip_torque) override {
-    const Point2 grf = xtslipAccelerations(bodies_, x.q, x.u, loads(x, &stance_hip_torque)).grf;
+    const Point2 grf = xtslipAccelerations(bodies_, x.q, x.u, loads(x, stance_hip_torque)).grf;
     return {grf.x, grf.y};
   }
   double touchDown(ModelState& x) override {
@@ -77,33 +81,27 @@ class NativeXtslip : public ModelDynamics {
   }
 
  private:
-  // The forces at x; the stance hip torque the law's, unless given.
-  XtslipLoads loads(const ModelState& x, const double* stance_hip_torque) const {
+  // The forces at x with this hip torque (the stance or the flight law's).
+  XtslipLoads loads(const ModelState& x, double hip_torque) const {
     XtslipLoads out;
-    if (!inStance(x.hybrid.phase)) {
-      out.hip_torque = flightHipTorque(model_, *control_.leg_placement, *control_.flight_hip, x);
-      return out;
-    }
-    // The stance signals hold the leg force: one evaluation of the kinematics.
-    const Signals signals = model_.readSignals(x, 0.0, -1.0);
+    out.hip_torque = hip_torque;
+    if (!inStance(x.hybrid.phase)) return out;
     out.stance = true;
     out.foot_x = x.hybrid.foot_x;
-    out.leg_force = signals.leg_force;
-    out.hip_torque = stance_hip_torque ? *stance_hip_torque : stanceHipTorque(*control_.hip_torque, signals);
+    out.leg_force = reader_.at(x).signals.leg_force;
     return out;
   }
 
-  const XtslipModel& model_;
-  const ControlSet& control_;
+  StateReader& reader_;
   XtslipInertia bodies_;
 };
 
 }  // namespace
 
-std::unique_ptr<ModelDynamics> makeNativeDynamics(const LeggedModel& model, const ControlSet& control) {
+std::unique_ptr<ModelDynamics> makeNativeDynamics(const LeggedModel& model, StateReader& reader) {
   if (const auto* tslip = dynamic_cast<const TslipModel*>(&model))
-    return std::make_unique<NativeTslip>(*tslip, control);
-  return std::make_unique<NativeXtslip>(dynamic_cast<const XtslipModel&>(model), control);
+    return std::make_unique<NativeTslip>(*tslip, reader);
+  return std::make_unique<NativeXtslip>(dynamic_cast<const XtslipModel&>(model), reader);
 }
 
 }  // namespace vppsim

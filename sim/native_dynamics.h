@@ -17,11 +17,14 @@
 
 #include "bodies/legged_model.h"
 #include "bodies/model_dynamics.h"
-#include "controllers/laws.h"
+#include "forces/state_reading.h"
 
 namespace vppsim {
 
-// The native equations of the model (TSLIP or XTSLIP) under the control set.
-std::unique_ptr<ModelDynamics> makeNativeDynamics(const LeggedModel& model, const ControlSet& control);
+// The native equations of the model (TSLIP or XTSLIP) under the laws the
+// reader reads (its model must be this model). The derivatives take the
+// laws' outputs from the reader and leave it the ground reaction they
+// solved for, which the takeoff witness at the same state reads.
+std::unique_ptr<ModelDynamics> makeNativeDynamics(const LeggedModel& model, StateReader& reader);
 
 }  // namespace vppsim
