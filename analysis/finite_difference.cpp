@@ -116,6 +116,12 @@ std::optional<Eigen::VectorXd> centralDifferenceInput(const InputMap& f, const E
 namespace {
 // Step halvings the line search of findFixedPoint tries.
 constexpr int kMaxHalvings = 10;
+// The noise floor measurement's moves, relative to the difference steps
+// (1e-4: moves of 1e-12, whose smooth effect on F is of that order), and
+// the largest noise a converged search may stop at (a map rougher than this
+// has a kink, not integration noise).
+constexpr double kNoiseMove = 1e-8;
+constexpr double kMaxNoiseFloor = 1e-6;
 
 void validateNewton(const Eigen::VectorXd& x0, const Eigen::VectorXd& steps, const NewtonSettings& settings) {
   checkSteps("findFixedPoint", x0, steps);
@@ -173,6 +179,23 @@ bool lineSearch(const VectorMap& f, const Eigen::VectorXd& dx, FixedPointResult&
   }
   return accepted;
 }
+
+// The largest change of F - x over moves of each component by +-kNoiseMove
+// of its step (see findFixedPoint); NaN when the map fails at one of them.
+double noiseFloor(const VectorMap& f, const Eigen::VectorXd& x, const Eigen::VectorXd& fx,
+                  const Eigen::VectorXd& steps) {
+  const Eigen::VectorXd g = fx - x;
+  double noise = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    for (const double side : {1.0, -1.0}) {
+      Eigen::VectorXd moved = x;
+      moved[i] += side * kNoiseMove * steps[i];
+      const std::optional<Eigen::VectorXd> f_moved = evaluate(f, moved);
+      if (!f_moved || f_moved->size() != x.size()) return std::numeric_limits<double>::quiet_NaN();
+      noise = std::max(noise, maxAbs((*f_moved - moved) - g));
+    }
+  return noise;
+}
 }  // namespace
 
 FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, const Eigen::VectorXd& steps,
@@ -202,10 +225,16 @@ FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, c
     const std::optional<Eigen::VectorXd> dx = newtonStep(f, fx, steps, settings, result);
     if (!dx) return result;
     if (!lineSearch(f, *dx, result, fx)) {
+      const double noise = noiseFloor(f, result.x, fx, steps);
+      if (noise <= kMaxNoiseFloor && result.residual <= noise) {
+        result.noise_floor = noise;
+        break;
+      }
       result.failure = "iteration " + std::to_string(result.iterations) +
                        ": no step along the Newton direction (" + std::to_string(kMaxHalvings) +
                        " halvings) decreased the residual " + number(result.residual) +
-                       " or kept the map from failing";
+                       " or kept the map from failing" +
+                       (std::isnan(noise) ? std::string() : " (the map's noise floor there: " + number(noise) + ")");
       return result;
     }
     ++result.iterations;

@@ -67,6 +67,9 @@ struct FixedPointResult {
   double residual = std::numeric_limits<double>::quiet_NaN();  // max |F(x) - x|
   int iterations = 0;                                          // Newton steps taken
   std::string failure;                                         // why not converged
+  // Set when the search stopped above the tolerance at the map's own noise
+  // floor (below): the largest change of F - x over 2n tiny moves of x.
+  double noise_floor = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Newton iteration on G(x) = F(x) - x = 0 with the Jacobian by central
@@ -78,6 +81,16 @@ struct FixedPointResult {
 // control) does not make it fail: the step has no component along the null
 // space of (J - I) and leaves that direction alone. Backtracking: the step is
 // halved (up to 10 times) while F fails or the residual does not decrease.
+// A map integrated by an adaptive stepper is not smooth below its global
+// integration error: a different accepted step sequence (one more step, a
+// rejection) moves F by that error for an arbitrarily small change of x
+// (measured: 3e-9 in an XTSLIP apex rate for a change of 1e-12 at accuracy
+// 1e-10). Where no step decreases the residual, the search measures that
+// noise at x, the largest change of F(x) - x when one component moves by
+// +-1e-8 of its difference step (a smooth change far below it), and converges
+// at x if the residual is within that noise and the noise below
+// kMaxNoiseFloor: no point can be told apart from x by the map.
+// FixedPointResult::noise_floor says so.
 // Throws std::invalid_argument on bad sizes or settings; every failure of the
 // iteration itself is reported in failure.
 FixedPointResult findFixedPoint(const VectorMap& f, const Eigen::VectorXd& x0, const Eigen::VectorXd& steps,

@@ -61,6 +61,7 @@ bool refineHolding(const ApexMap& map, const VectorMap& f, const Eigen::VectorXd
                                              newtonSettingsFor(map, settings.newton));
   r.refined = true;
   r.newton_iterations = fp.iterations;
+  r.noise_floor = fp.noise_floor;
   r.fixed_point = held.embed(fp.x);
   // A search that stalls just above the tolerance (a non-smooth map, e.g.
   // the kinks of passive hip springs) still shows whether the held
@@ -98,6 +99,7 @@ bool refineFree(const ApexMap& map, const VectorMap& f, const Eigen::VectorXd& s
   const FixedPointResult fp = findFixedPoint(f, start, r.steps, newtonSettingsFor(map, settings.newton));
   r.refined = true;
   r.newton_iterations = fp.iterations;
+  r.noise_floor = fp.noise_floor;
   r.fixed_point = fp.x;
   r.residual = fp.residual;
   if (!fp.converged) {

@@ -12,6 +12,7 @@
 // across 1e-3 ... 1e-5 to the accuracy stated there.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,9 @@ struct StabilityResult {
   Eigen::VectorXd start;                // where the search started (or the given S*)
   Eigen::VectorXd fixed_point;          // S*
   double residual = 0;                  // max |F(S*) - S*|
+  // Newton stopped above its tolerance at the map's noise floor
+  // (FixedPointResult::noise_floor); NaN when it met the tolerance.
+  double noise_floor = std::numeric_limits<double>::quiet_NaN();
   int newton_iterations = 0;
   bool refined = false;
   Eigen::VectorXd steps;

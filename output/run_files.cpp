@@ -103,6 +103,7 @@ nlohmann::json stabilityJson(const StabilityResult& r) {
   j["start"] = vectorJson(r.start);
   j["fixed_point"] = vectorJson(r.fixed_point);
   j["fixed_point_residual"] = jsonNumber(r.residual);
+  if (!std::isnan(r.noise_floor)) j["fixed_point_noise_floor"] = jsonNumber(r.noise_floor);
   j["newton_iterations"] = r.newton_iterations;
   j["refined"] = r.refined;
   j["steps"] = vectorJson(r.steps);

@@ -126,7 +126,11 @@ void analysesText(std::ostringstream& os, const StudyRun& run) {
     if (run.stability->ok)
       os << "stability lambda_max " << num(run.stability->eigen.lambda_max) << " ("
          << (run.stability->eigen.lambda_max < 1 ? "asymptotically stable" : "not asymptotically stable")
-         << "), fixed point residual " << num(run.stability->residual) << "\n"
+         << "), fixed point residual " << num(run.stability->residual)
+         << (std::isnan(run.stability->noise_floor)
+                 ? std::string()
+                 : " (at the map's noise floor " + num(run.stability->noise_floor) + ")")
+         << "\n"
          << "          at S* = " << apexText(run.stability->components, run.stability->fixed_point) << "\n";
     else
       os << "stability failed: " << run.stability->failure << "\n";

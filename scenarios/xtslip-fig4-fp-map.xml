@@ -8,6 +8,7 @@
     <height><rest_length_at_mlc apex_height="1.125"/></height>
   </control>
   <initial><apex height="1.125"/></initial>
+  <simulate engine="native"/>
   <analysis><stability/></analysis>
   <sweep metrics="lambda_max">
     <parameter path="control/leg_placement/vbla@mu" from="0.22" to="0.34" steps="7"/>

@@ -392,6 +392,26 @@ TEST(EngineEquivalence, LambdaMaxAgreesOnBothEngines) {
   }
 }
 
+// Where Newton on the native map used to stop at the residual 1.6e-9 (the
+// point (mu 0.34, r_VPP 0.12 m) of xtslip-fig4-fp-map): a start apex 1e-12
+// away changes the step sequence and the map by 3e-9, so the search ends at
+// the map's noise floor (docs/engines.md) on the native engine and meets the
+// tolerance on Simbody, with the same lambda_max.
+TEST(EngineEquivalence, TheMapsNoiseFloorPointHasOneLambdaMaxOnBothEngines) {
+  Scenario sc = bundled("xtslip-fig4-fp-map.xml");
+  sc.control.at(Slot::LegPlacement).params.at("mu") = 0.34;
+  sc.control.at(Slot::HipTorque).params.at("r_vpp") = 0.12;
+  Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
+  const StabilityResult s = stabilityOn(sc, hopper, Engine::Simbody);
+  const StabilityResult n = stabilityOn(sc, hopper, Engine::Native);
+  ASSERT_TRUE(s.ok) << s.failure;
+  ASSERT_TRUE(n.ok) << n.failure;
+  EXPECT_TRUE(std::isnan(s.noise_floor));
+  ASSERT_FALSE(std::isnan(n.noise_floor));
+  EXPECT_LE(n.residual, n.noise_floor);
+  EXPECT_LE(std::abs(s.eigen.lambda_max - n.eigen.lambda_max), kLambdaTolerance);
+}
+
 // The study's own path on each engine (runStudy with <simulate engine>):
 // the VPPC-LQR design, then lambda_max of the closed loop, for the leg-mass
 // family's heaviest and lightest leg ([P1] Fig. 9), with the design and the

@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -304,6 +306,59 @@ TEST(NumericsFixedPoint, ReportsFailures) {
   NewtonSettings bad;
   bad.rank_threshold = 1.0;
   EXPECT_THROW(findFixedPoint(cubic, vec({2.0}), vec({1e-5}), bad), std::invalid_argument);
+}
+
+// A contraction to x* plus a deterministic jump in [-a, a] that changes
+// with the last bit of any coordinate, as an adaptive integrator's step
+// sequence changes the map by its global error: no step can push the
+// residual below about a, and the search converges at that noise floor,
+// which it measures.
+// The same jumps at 1e-3 are a kink, not noise: the search fails and says
+// how rough the map is there.
+std::optional<Eigen::VectorXd> noisyContraction(const Eigen::VectorXd& x, double a) {
+  const Eigen::VectorXd star = vec({1.0, -2.0});
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x[i], sizeof bits);
+    h ^= bits + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  }
+  h ^= h >> 31;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 29;
+  const double jump = a * (2.0 * static_cast<double>(h >> 11) / 9007199254740992.0 - 1.0);
+  Eigen::VectorXd next = star + 0.5 * (x - star);
+  next[0] += jump;
+  return next;
+}
+
+TEST(NumericsFixedPoint, ConvergesAtTheNoiseFloorOfARoughMap) {
+  NewtonSettings tight;
+  tight.tolerance = 1e-14;
+  const double a = 1e-9;
+  const VectorMap noisy = [&](const Eigen::VectorXd& x) { return noisyContraction(x, a); };
+  const FixedPointResult r = findFixedPoint(noisy, vec({1.5, -1.0}), vec({1e-4, 1e-4}), tight);
+  ASSERT_TRUE(r.converged) << r.failure;
+  ASSERT_FALSE(std::isnan(r.noise_floor));
+  // The floor is what the jumps can change G = F - x by, 2a, plus the smooth
+  // change over a move of 1e-12 (|J - I| <= 1); the residual is within it,
+  // and the point within a / (1 - 0.5) of x* plus the residual's share.
+  EXPECT_LE(r.noise_floor, 2 * a + 1e-12);
+  EXPECT_LE(r.residual, r.noise_floor);
+  EXPECT_LE((r.x - vec({1.0, -2.0})).cwiseAbs().maxCoeff(), 4 * a);
+
+  const double kink = 1e-3;
+  const VectorMap rough = [&](const Eigen::VectorXd& x) { return noisyContraction(x, kink); };
+  const FixedPointResult k = findFixedPoint(rough, vec({1.5, -1.0}), vec({1e-4, 1e-4}), tight);
+  EXPECT_FALSE(k.converged);
+  EXPECT_TRUE(std::isnan(k.noise_floor));
+  EXPECT_NE(k.failure.find("noise floor there"), std::string::npos) << k.failure;
+
+  // A smooth map meets its tolerance and reports no noise floor.
+  const VectorMap smooth = [&](const Eigen::VectorXd& x) { return noisyContraction(x, 0.0); };
+  const FixedPointResult s = findFixedPoint(smooth, vec({1.5, -1.0}), vec({1e-4, 1e-4}), NewtonSettings{});
+  EXPECT_TRUE(s.converged);
+  EXPECT_TRUE(std::isnan(s.noise_floor));
 }
 
 // --- Eigenvalues --------------------------------------------------------------
