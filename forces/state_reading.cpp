@@ -40,14 +40,8 @@ const StateReading& StateReader::at(const ModelState& x) {
 
 Force2 StateReader::groundReaction(const ModelState& x, ModelDynamics& dynamics) {
   const StateReading& r = at(x);
-  if (!has_grf_) rememberGroundReaction(x, dynamics.groundReaction(x, r.hip_torque));
+  if (!has_grf_) rememberGroundReaction(dynamics.groundReaction(x, r.hip_torque));
   return grf_;
-}
-
-void StateReader::rememberGroundReaction(const ModelState& x, const Force2& grf) {
-  at(x);
-  grf_ = grf;
-  has_grf_ = true;
 }
 
 double StateReader::kinkMargin(const ModelState& x) {

@@ -38,11 +38,15 @@ class StateReader {
   // (every field of x equal).
   const StateReading& at(const ModelState& x);
   // The ground reaction on the foot in stance with the law's hip torque
-  // (ModelDynamics::groundReaction), remembered like the reading; an engine
-  // that computed it with its derivatives hands it over with
-  // rememberGroundReaction.
+  // (ModelDynamics::groundReaction), remembered like the reading.
   Force2 groundReaction(const ModelState& x, ModelDynamics& dynamics);
-  void rememberGroundReaction(const ModelState& x, const Force2& grf);
+  // An engine that solved for the ground reaction with its derivatives at
+  // the state of the last at() hands it over (no comparison of the state
+  // again: this sits in the derivatives of every stance evaluation).
+  void rememberGroundReaction(const Force2& grf) {
+    grf_ = grf;
+    has_grf_ = true;
+  }
   // The laws' kink margins at x (HipTorqueLaw/FlightHipLaw::kinkMargin): in
   // stance the hip-torque law's, in XTSLIP's flight the flight law's, else 1.
   double kinkMargin(const ModelState& x);

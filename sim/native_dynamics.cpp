@@ -39,7 +39,7 @@ void NativeTslip::derivatives(const ModelState& x, double* qdot, double* udot) {
     // F_leg e + (tau / l) n, the sum of forces/leg_forces.h's two forces;
     // the same force is the takeoff witness's ground reaction.
     const Force2 f = masslessLegGrf(leg, r.signals.leg_force, tau);
-    reader_.rememberGroundReaction(x, f);
+    reader_.rememberGroundReaction(f);
     fx = f.x;
     fy = f.y;
     // (h - c) x F, the hip h = f + l e from the foot f (no sine or cosine again).
@@ -61,16 +61,16 @@ class NativeXtslip : public ModelDynamics {
   int coordinates() const override { return 4; }
   void derivatives(const ModelState& x, double* qdot, double* udot) override {
     const StateReading& r = reader_.at(x);
-    const XtslipAccelerations a = xtslipAccelerations(bodies_, x.q, x.u, loads(x, r.hip_torque));
+    const XtslipAccelerations a = xtslipAccelerations(bodies_, x.q, x.u, loads(x, r, r.hip_torque));
     // The takeoff witness's ground reaction at this state, with the law's torque.
-    if (inStance(x.hybrid.phase)) reader_.rememberGroundReaction(x, {a.grf.x, a.grf.y});
+    if (inStance(x.hybrid.phase)) reader_.rememberGroundReaction({a.grf.x, a.grf.y});
     for (int i = 0; i < 4; ++i) {
       qdot[i] = x.u[i];
       udot[i] = a.udot[i];
     }
   }
   Force2 groundReaction(const ModelState& x, double stance_hip_torque) override {
-    const Point2 grf = xtslipAccelerations(bodies_, x.q, x.u, loads(x, stance_hip_torque)).grf;
+    const Point2 grf = xtslipAccelerations(bodies_, x.q, x.u, loads(x, reader_.at(x), stance_hip_torque)).grf;
     return {grf.x, grf.y};
   }
   double touchDown(ModelState& x) override {
@@ -81,14 +81,15 @@ class NativeXtslip : public ModelDynamics {
   }
 
  private:
-  // The forces at x with this hip torque (the stance or the flight law's).
-  XtslipLoads loads(const ModelState& x, double hip_torque) const {
+  // The forces at x, read as r, with this hip torque (the stance or the
+  // flight law's).
+  static XtslipLoads loads(const ModelState& x, const StateReading& r, double hip_torque) {
     XtslipLoads out;
     out.hip_torque = hip_torque;
     if (!inStance(x.hybrid.phase)) return out;
     out.stance = true;
     out.foot_x = x.hybrid.foot_x;
-    out.leg_force = reader_.at(x).signals.leg_force;
+    out.leg_force = r.signals.leg_force;
     return out;
   }
 
