@@ -161,6 +161,9 @@ struct ModelParams {
   double leg_mass_ratio = 0;
 
   double totalMass() const { return trunk.mass + leg.mass; }
+  // I_h = J_l + m_l r_leg^2, the leg's inertia about the hip (kg m^2; 0 for
+  // the massless TSLIP leg).
+  double legInertiaAboutHip() const { return leg.inertia + leg.mass * leg.hip_to_com * leg.hip_to_com; }
   // Leg damping coefficient d = 2 d~ sqrt(m k) (N s/m), [P1] 2.1.2.
   double legDamping() const;
   // k~ = k l0 / (m g), [P1] 2.1.2.

@@ -14,12 +14,23 @@
 // r_VPP 0.05 m, lambda_max is 0.80 with these gains, 1.29 with k_p 2000,
 // k_d 250, and 2.0 with k_p 500, k_d 100 (measured).
 //
+// The same law in a form a reader can interpret: the leg's natural frequency
+// and damping ratio about the hip, with I_h = J_l + m_l r_leg^2 the leg's
+// inertia about the hip (the linearised leg alone, trunk held):
+//   omega = sqrt(k_p / I_h),  zeta = k_d / (2 sqrt(k_p I_h)),
+//   so k_p = omega^2 I_h,     k_d = 2 zeta omega I_h.
+// Our default gains are omega 31.6 rad/s, zeta 0.99 on the Table 1 leg
+// (I_h = 2.76 + 26 x 0.45^2 = 8.025 kg m^2). Scenarios give either form
+// (`<pd omega="20rad/s" zeta="0.7"/>`); the reader derives the other for the
+// summary (controllers/registry.cpp, resolvePdForms).
+//
 // `none`: no torque. TSLIP's massless leg is placed kinematically and never
 // asks its flight law.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "controllers/laws.h"
 
@@ -46,6 +57,23 @@ class PdFlightHip : public FlightHipLaw {
 
   double kp_, kd_, max_;
 };
+
+struct PdGains {
+  double kp, kd;  // N m/rad, N m s/rad
+};
+struct PdModes {
+  double omega, zeta;  // rad/s, 1
+};
+inline PdGains pdGainsOf(const PdModes& m, double hip_inertia) {
+  return {m.omega * m.omega * hip_inertia, 2.0 * m.zeta * m.omega * hip_inertia};
+}
+// Without inertia about the hip or without stiffness the leg has no natural
+// frequency: NaN.
+inline PdModes pdModesOf(const PdGains& g, double hip_inertia) {
+  if (!(hip_inertia > 0) || !(g.kp > 0))
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  return {std::sqrt(g.kp / hip_inertia), g.kd / (2.0 * std::sqrt(g.kp * hip_inertia))};
+}
 
 class NoFlightHipTorque : public FlightHipLaw {
  public:

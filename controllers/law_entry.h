@@ -127,6 +127,15 @@ struct LawEntry {
   // write instead.
   std::vector<ModelType> models;
   std::string wrong_model;
+  // Parameters that may be given in a second form (the flight PD's
+  // natural frequency and damping ratio instead of its gains): run by the
+  // reader once the model is read, with the names of the attributes the
+  // scenario gave. It derives each form from the other, so that summary.json
+  // shows both, or returns the problem of a form given in part or of both
+  // forms given.
+  std::function<std::optional<ParamProblem>(ParamValues&, const std::vector<std::string>& given,
+                                            const ModelParams&)>
+      resolve;
   // A design step before the run.
   std::optional<LinearDesign> design;
   std::function<DrawHints(const ParamValues&)> draws;

@@ -253,6 +253,43 @@ std::vector<LawEntry> heightLaws() {
   mlc.apex_height_target = [](const ParamValues& p) -> std::optional<double> { return p.at("apex_height"); };
   return {none, mlc};
 }
+// The flight PD's two forms (controllers/flight_hip.h): omega and zeta
+// together replace kp and kd; otherwise kp and kd (given or the defaults)
+// are the law, and omega and zeta are derived from them for the summary.
+std::optional<ParamProblem> resolvePdForms(const std::vector<ParamSpec>& specs, ParamValues& p,
+                                           const std::vector<std::string>& given, const ModelParams& model) {
+  const auto gave = [&](const char* name) { return std::find(given.begin(), given.end(), name) != given.end(); };
+  const double hip_inertia = model.legInertiaAboutHip();
+  if (!gave("omega") && !gave("zeta")) {
+    const PdModes modes = pdModesOf({p.at("kp"), p.at("kd")}, hip_inertia);
+    p["omega"] = modes.omega;
+    p["zeta"] = modes.zeta;
+    return std::nullopt;
+  }
+  if (gave("omega") != gave("zeta"))
+    return ParamProblem{gave("omega") ? "omega" : "zeta",
+                        "omega and zeta go together (the leg's natural frequency and damping ratio about the "
+                        "hip); give both, or the gains kp and kd"};
+  for (const char* gain : {"kp", "kd"})
+    if (gave(gain))
+      return ParamProblem{gain, "the gains are given twice: as omega and zeta, and as kp and kd; give one form"};
+  if (!(hip_inertia > 0))
+    return ParamProblem{"omega", "the leg has no inertia about the hip (leg inertia and mass 0), so no natural "
+                                 "frequency; give kp and kd"};
+  const PdGains gains = pdGainsOf({p.at("omega"), p.at("zeta")}, hip_inertia);
+  p["kp"] = gains.kp;
+  p["kd"] = gains.kd;
+  // The gains they make must be gains the law takes.
+  const ParamSpec inertia{"I_h", Unit::KilogramMeter2, 0.0, Range::closed(0.0, 1e9), ""};
+  for (const ParamSpec& spec : specs)
+    if ((spec.name == "kp" || spec.name == "kd") && !spec.inRange(p.at(spec.name)))
+      return ParamProblem{spec.name == "kp" ? "omega" : "zeta",
+                          "gives " + spec.name + " = " + formatValue(spec, p.at(spec.name)) + " " +
+                              unitSymbol(spec.unit) + " on this leg (I_h " + formatValue(inertia, hip_inertia) +
+                              " kg m^2), outside " + spec.name + "'s range " + spec.rangeText()};
+  return std::nullopt;
+}
+
 std::vector<LawEntry> flightHipLaws() {
   LawEntry none = entry("none", "no hip torque in flight", NoFlightHipTorque::kSensors);
   none.make = Factory<FlightHipLaw>(
@@ -267,6 +304,17 @@ std::vector<LawEntry> flightHipLaws() {
       {"max_torque", Unit::NewtonMeter, 400.0, Range::openClosed(0.0, 1e5),
        "saturation |tau| <= max_torque, [P1] 2.4.1: 400 N m"},
   };
+  ParamSpec omega{"omega", Unit::RadianPerSecond, kNaN, Range::openClosed(0.0, 1e3),
+                  "natural frequency of the leg about the hip, sqrt(kp / I_h) (with zeta, replaces kp, kd); "
+                  "default: from kp, kd"};
+  ParamSpec zeta{"zeta", Unit::None, kNaN, Range::closed(0.0, 100.0),
+                 "damping ratio of the leg about the hip, kd / (2 sqrt(kp I_h)) (with omega, replaces kp, kd); "
+                 "default: from kp, kd"};
+  omega.optional = zeta.optional = true;
+  pd.params.push_back(omega);
+  pd.params.push_back(zeta);
+  pd.resolve = [specs = pd.params](ParamValues& p, const std::vector<std::string>& given,
+                                   const ModelParams& model) { return resolvePdForms(specs, p, given, model); };
   pd.make = Factory<FlightHipLaw>([](const ParamValues& p, const LawContext&) {
     return std::make_unique<PdFlightHip>(p.at("kp"), p.at("kd"), p.at("max_torque"));
   });

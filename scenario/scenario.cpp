@@ -521,7 +521,7 @@ class Reader {
                                        "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
     s.model = model(find(c, "model"));
-    s.control = control(root, find(c, "control"), s.model.type);
+    s.control = control(root, find(c, "control"), s.model);
     s.initial = initial(find(c, "initial"), s.model.type);
     checkInitialFoot(root, find(c, "initial"), s);
     s.simulate = simulate(find(c, "simulate"));
@@ -1245,7 +1245,9 @@ class Reader {
   }
 
   // One law per slot the model has; the required slots must be given.
-  std::map<Slot, LawSelection> control(const XMLElement* root, const XMLElement* e, ModelType type) const {
+  std::map<Slot, LawSelection> control(const XMLElement* root, const XMLElement* e,
+                                       const ModelParams& model) const {
+    const ModelType type = model.type;
     Children c;
     if (e) {
       checkAttributes(e, tableOf("control"));
@@ -1263,17 +1265,22 @@ class Reader {
       if (!given && slotRequired(slot))
         failElem(e ? e : root, std::string(e ? "" : "has no <control>: ") + "needs <" + slotName(slot) +
                                    "> with one law element; registered: " + lawNames(slot));
-      laws[slot] = law(slot, given, type);
+      laws[slot] = law(slot, given, model);
     }
     return laws;
   }
 
-  LawSelection law(Slot slot, const XMLElement* e, ModelType type) const {
+  LawSelection law(Slot slot, const XMLElement* e, const ModelParams& model) const {
+    const ModelType type = model.type;
     if (!e) {
       const LawEntry* entry = findLaw(slot, defaultLawName(slot));
       if (!entry)
         throw std::logic_error(std::string("default law ") + defaultLawName(slot) + " not registered");
-      return {entry->name, read(nullptr, entry->params).numbers};
+      LawSelection choice{entry->name, read(nullptr, entry->params).numbers};
+      if (entry->resolve)
+        if (const std::optional<ParamProblem> problem = entry->resolve(choice.params, {}, model))
+          throw std::logic_error("default law " + entry->name + ": " + problem->message);
+      return choice;
     }
     checkAttributes(e, std::vector<std::string>{});
     checkNoText(e);
@@ -1288,9 +1295,20 @@ class Reader {
         std::find(entry->models.begin(), entry->models.end(), type) == entry->models.end())
       failElem(l,
                std::string("is not for <model type=\"") + modelTypeName(type) + "\">: " + entry->wrong_model);
-    const LawSelection choice{entry->name, read(l, entry->params).numbers};
+    LawSelection choice{entry->name, read(l, entry->params).numbers};
     checkListLengths(l, *entry, choice, type);
+    resolveForms(l, *entry, choice, model);
     return choice;
+  }
+
+  // A law's parameters given in another form (LawEntry::resolve), with the
+  // attributes the element gave.
+  void resolveForms(const XMLElement* e, const LawEntry& entry, LawSelection& law, const ModelParams& model) const {
+    if (!entry.resolve) return;
+    std::vector<std::string> given;
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) given.emplace_back(a->Name());
+    if (const std::optional<ParamProblem> problem = entry.resolve(law.params, given, model))
+      failAttr(e, problem->param, problem->message);
   }
 
   // The law's own model-dependent check (LawEntry::check): a wrong list
