@@ -4,7 +4,10 @@ project(vppsim VERSION 0.1 LANGUAGES CXX)
 # Planar legged locomotion (TSLIP / XTSLIP) on Simbody. One library per
 # folder, in layers (docs/architecture.md): each links only the one below it,
 # so an upward call fails to link, and tools/check_layers.sh (a test) refuses
-# an upward include.
+# an upward include. Their objects make the shared libvppsim, which the
+# vppsim executable and plugin laws link (app/CMakeLists.txt); its SDK,
+# CMake package and scenarios are installed by `cmake --install`, and
+# `cpack -G DEB` packs the same files.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +15,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# The layers' objects go into the shared library too, so they are compiled
+# position-independent, and with hidden visibility: libvppsim exports only
+# what VPPSIM_API marks (bodies/export.h), the SDK of docs/plugins.md.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+# The soname's number: raised with every release that breaks the SDK's
+# binary interface (docs/plugins.md, "What the SDK keeps stable").
+set(VPPSIM_SOVERSION 0)
+include(GNUInstallDirs)
 
 # Debian's libSimTK is built without NDEBUG; inline StateImpl code compiled
 # with NDEBUG disagrees with the library and crashes (docs/architecture.md,
@@ -54,6 +67,7 @@ add_subdirectory(scenario)
 add_subdirectory(study)
 add_subdirectory(output)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(VPPSIM_BUILD_TESTS)

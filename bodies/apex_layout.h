@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bodies/export.h"
 #include "bodies/parameters.h"
 
 namespace vppsim {
@@ -19,12 +20,12 @@ struct ApexLayout {
   std::size_t size() const { return names.size(); }
 };
 
-const ApexLayout& apexLayoutOf(ModelType type);
+VPPSIM_API const ApexLayout& apexLayoutOf(ModelType type);
 
 // The apex state as values in the layout's order (as apexVector, plain).
-std::vector<double> apexValues(const ApexState& a, const ApexLayout& layout);
+VPPSIM_API std::vector<double> apexValues(const ApexState& a, const ApexLayout& layout);
 // "phi, vx, phidot": every component but the height, the states X of
 // [P1] eq. (8) a VPP adaptation steers, for messages.
-std::string controlledStateNames(const ApexLayout& layout);
+VPPSIM_API std::string controlledStateNames(const ApexLayout& layout);
 
 }  // namespace vppsim

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "bodies/export.h"
 #include "bodies/signals.h"
 
 namespace vppsim {
@@ -76,18 +77,18 @@ inline constexpr UnitInfo kUnits[] = {
     {Unit::Count, "count", "an integer"},
 };
 
-const char* unitSymbol(Unit unit);
+VPPSIM_API const char* unitSymbol(Unit unit);
 // The unit with this symbol, or nothing.
-std::optional<Unit> unitFromSymbol(const std::string& symbol);
+VPPSIM_API std::optional<Unit> unitFromSymbol(const std::string& symbol);
 // How a value in this unit is written: "a plain number in SI units (m/s)".
-std::string unitWrittenAs(Unit unit);
+VPPSIM_API std::string unitWrittenAs(Unit unit);
 
 // Whether an end of a range belongs to it.
 enum class Bound : bool { Open, Closed };
 
 // The values a parameter may take, named as intervals are written:
 // Range::closed(0, 1) is [0, 1], Range::openClosed(0, 1e4) is (0, 1e4].
-struct Range {
+struct VPPSIM_API Range {
   double min;
   Bound min_bound;
   double max;
@@ -102,7 +103,7 @@ struct Range {
 
 // One declared, range-checked parameter: a scalar, or a list of numbers
 // written as one attribute ("8 1 1"), each element in the range.
-struct ParamSpec {
+struct VPPSIM_API ParamSpec {
   std::string name;
   Unit unit;
   double default_value;  // NaN: no default, the value is required
@@ -123,7 +124,7 @@ struct ParamSpec {
 
 // Parameter values of one element, after defaults are filled in: scalars by
 // name, and the list parameters beside them.
-struct ParamValues : std::map<std::string, double> {
+struct VPPSIM_API ParamValues : std::map<std::string, double> {
   using std::map<std::string, double>::map;
   std::map<std::string, std::vector<double>> lists;
   // The list, empty when it was not given.
@@ -131,7 +132,7 @@ struct ParamValues : std::map<std::string, double> {
 };
 
 // Formats a value in the parameter's unit for messages ("1.7", "110deg").
-std::string formatValue(const ParamSpec& spec, double value);
+VPPSIM_API std::string formatValue(const ParamSpec& spec, double value);
 
 enum class ModelType { Tslip, Xtslip };
 
@@ -151,7 +152,7 @@ struct LegParams {
   double hip_to_com = 0.0;  // r_leg, from the hip down the leg axis to the leg CoM, m
 };
 
-struct ModelParams {
+struct VPPSIM_API ModelParams {
   ModelType type = ModelType::Tslip;
   TrunkParams trunk;
   LegParams leg;
@@ -172,20 +173,20 @@ inline constexpr std::pair<ModelType, const char*> kModelTypeNames[] = {
     {ModelType::Tslip, "tslip"},
     {ModelType::Xtslip, "xtslip"},
 };
-const char* modelTypeName(ModelType type);
+VPPSIM_API const char* modelTypeName(ModelType type);
 // The model type of this name, or nothing.
-std::optional<ModelType> modelTypeFromName(const std::string& name);
+VPPSIM_API std::optional<ModelType> modelTypeFromName(const std::string& name);
 // Every name, in table order.
-std::vector<std::string> modelTypeNames();
+VPPSIM_API std::vector<std::string> modelTypeNames();
 
 // TSLIP defaults with k~ = 20 ([P1] 3.1.1: "we choose the intermediate value").
-ModelParams defaultTslipParams();
+VPPSIM_API ModelParams defaultTslipParams();
 // XTSLIP defaults, [P1] Table 1 XTSLIP column: trunk 54 kg, 10.6 kg m^2,
 // r_CoM 0.33 m; leg 26 kg, 2.76 kg m^2, r_leg 0.45 m; l0 1 m, g 9.81; k~ = 20
 // with the total mass 80 kg; d~ = 0.
-ModelParams defaultXtslipParams();
+VPPSIM_API ModelParams defaultXtslipParams();
 // The defaults of either type.
-ModelParams defaultParams(ModelType type);
+VPPSIM_API ModelParams defaultParams(ModelType type);
 
 // The leg-mass family of [P1] 3.2.1, type XTSLIP, leg mass ratio p in
 // [0, 0.5]: "the leg mass and inertia increasing from zero, as in the TSLIP
@@ -204,26 +205,26 @@ ModelParams defaultParams(ModelType type);
 // defaults. p = 0 gives the TSLIP masses, but validate() rejects a massless
 // XTSLIP leg: simulate p = 0 as type TSLIP. Throws std::invalid_argument
 // for p outside [0, 0.5].
-ModelParams xtslipFamily(double p);
+VPPSIM_API ModelParams xtslipFamily(double p);
 
 // k = k~ m g / l0 with m the total mass ([P1] 2.1.2).
-double stiffnessFromRelative(double relative_stiffness, const ModelParams& p);
+VPPSIM_API double stiffnessFromRelative(double relative_stiffness, const ModelParams& p);
 
 // Declarations of the <trunk>, <leg> and <gravity> attributes, with the
 // defaults of the model type. The XTSLIP leg adds mass, inertia and
 // hip_to_com to the TSLIP leg's attributes.
-const std::vector<ParamSpec>& trunkParamSpecs(ModelType type = ModelType::Tslip);
-const std::vector<ParamSpec>& legParamSpecs(ModelType type = ModelType::Tslip);
-const std::vector<ParamSpec>& gravityParamSpecs();
+VPPSIM_API const std::vector<ParamSpec>& trunkParamSpecs(ModelType type = ModelType::Tslip);
+VPPSIM_API const std::vector<ParamSpec>& legParamSpecs(ModelType type = ModelType::Tslip);
+VPPSIM_API const std::vector<ParamSpec>& gravityParamSpecs();
 // The <model leg_mass_ratio> attribute (XTSLIP only), p in (0, 0.5].
-const ParamSpec& legMassRatioSpec();
+VPPSIM_API const ParamSpec& legMassRatioSpec();
 
 // Cross-parameter checks that single ranges cannot express; throws
 // std::invalid_argument with the reason. Both types: masses, inertias,
 // rest length, stiffness and gravity positive and finite, trunk hip_to_com
 // >= 0, d~ >= 0 and d^2 < 4 k m. TSLIP: leg mass, inertia and hip_to_com 0.
 // XTSLIP: leg mass and inertia > 0, 0 < hip_to_com < rest_length.
-void validate(const ModelParams& params);
+VPPSIM_API void validate(const ModelParams& params);
 
 // Height of the foot above the ground at an apex state (CoM at apex.y, the
 // leg at its rest length l_0), for validating an initial apex before a
@@ -235,6 +236,6 @@ void validate(const ModelParams& params);
 // y - ((m_t r_CoM sin phi - m_l r_leg sin phi_l) / m). Zero or negative:
 // the foot is on or below the ground, where sim/hopper.cpp ends the
 // run at once as no_touchdown.
-double apexFootHeight(const ModelParams& params, const ApexState& apex, double placement_dir_y);
+VPPSIM_API double apexFootHeight(const ModelParams& params, const ApexState& apex, double placement_dir_y);
 
 }  // namespace vppsim

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bodies/export.h"
 namespace vppsim {
 
 enum class Phase : int {
@@ -23,10 +24,10 @@ enum class Phase : int {
 };
 inline bool inStance(Phase p) { return p == Phase::StanceCompression || p == Phase::StanceDecompression; }
 // The phase names of trajectory.csv and events.csv: "flight_ascent", ...
-const char* phaseName(Phase p);
+VPPSIM_API const char* phaseName(Phase p);
 // The phase of a name; nullopt for none.
-std::optional<Phase> phaseFromName(const std::string& name);
-const std::vector<Phase>& allPhases();
+VPPSIM_API std::optional<Phase> phaseFromName(const std::string& name);
+VPPSIM_API const std::vector<Phase>& allPhases();
 
 enum Sensor : std::uint32_t {
   kLegForce = 1u << 0,       // F_leg = F_s + F_d along the leg (N)
@@ -45,7 +46,7 @@ using SensorSet = std::uint32_t;
 constexpr SensorSet kFullState = (1u << 11) - 1;
 
 // Sensor names for catalogues, in bit order.
-std::vector<std::string> sensorNames(SensorSet set);
+VPPSIM_API std::vector<std::string> sensorNames(SensorSet set);
 
 // Every signal, in SI units and radians (conventions in docs/conventions.md).
 struct Signals {
@@ -70,7 +71,7 @@ struct ApexState {
   double phi_leg = 1.5707963267948966, phi_leg_rate = 0;  // vertical leg at rest
 };
 
-class SignalView {
+class VPPSIM_API SignalView {
  public:
   SignalView(const Signals& s, SensorSet declared) : s_(s), declared_(declared) {}
 

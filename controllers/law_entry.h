@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "bodies/export.h"
 #include "bodies/apex_layout.h"
 #include "bodies/parameters.h"
 #include "controllers/laws.h"
@@ -24,20 +25,20 @@ namespace vppsim {
 
 // The five places a law can sit in ([P1] Fig. 2), in the order of LawFactory.
 enum class Slot { LegPlacement, HipTorque, VppAdaptation, Height, FlightHip };
-const char* slotName(Slot slot);  // the XML element name: "leg_placement", ..., "flight_hip"
+VPPSIM_API const char* slotName(Slot slot);  // the XML element name: "leg_placement", ..., "flight_hip"
 // The law of a hopper built without one for the slot; a scenario that
 // leaves out a slot that is not required gets it.
-const char* defaultLawName(Slot slot);
+VPPSIM_API const char* defaultLawName(Slot slot);
 // Whether a scenario must name the slot's law (leg_placement, hip_torque).
-bool slotRequired(Slot slot);
+VPPSIM_API bool slotRequired(Slot slot);
 // Whether a model of this type has the slot (flight_hip: XTSLIP only).
-bool slotApplies(Slot slot, ModelType type);
+VPPSIM_API bool slotApplies(Slot slot, ModelType type);
 // The slots of a model type, in slot order: what a scenario of that type
 // holds and its summary lists.
-std::vector<Slot> slotsOf(ModelType type);
+VPPSIM_API std::vector<Slot> slotsOf(ModelType type);
 // The slot of an XML element name; nullopt for none.
-std::optional<Slot> slotFromName(const std::string& name);
-const std::vector<Slot>& allSlots();
+VPPSIM_API std::optional<Slot> slotFromName(const std::string& name);
+VPPSIM_API const std::vector<Slot>& allSlots();
 
 // Everything a factory may read besides the law's own parameters.
 struct LawContext {

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bodies/export.h"
 #include "bodies/parameters.h"
 #include "bodies/signals.h"
 
@@ -26,25 +27,25 @@ struct Direction2 {
 // reached (eVPPC where the hip torque cannot steer the ground force): the
 // hopper ends the run as the outcome law_failure with this message as its
 // reason. Never for parameters, which the reader checks before anything runs.
-class LawFailure : public std::runtime_error {
+class VPPSIM_API LawFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-class ControlLaw {
+class VPPSIM_API ControlLaw {
  public:
   virtual ~ControlLaw() = default;
   // The signals this law reads; its SignalView enforces it.
   virtual SensorSet sensors() const = 0;
 };
 
-class LegPlacementLaw : public ControlLaw {
+class VPPSIM_API LegPlacementLaw : public ControlLaw {
  public:
   // Direction from hip to foot during flight.
   virtual Direction2 footDirection(const SignalView& s) const = 0;
 };
 
-class HipTorqueLaw : public ControlLaw {
+class VPPSIM_API HipTorqueLaw : public ControlLaw {
  public:
   // Hip torque tau in stance, counter-clockwise on the trunk (N m).
   virtual double stanceTorque(const SignalView& s) const = 0;
@@ -54,7 +55,7 @@ class HipTorqueLaw : public ControlLaw {
   virtual double kinkMargin(const SignalView& s) const { return 1.0; }
 };
 
-class FlightHipLaw : public ControlLaw {
+class VPPSIM_API FlightHipLaw : public ControlLaw {
  public:
   // Hip torque in flight, counter-clockwise on the trunk (N m), that turns a
   // leg with mass towards the leg angle phi_l^d of the placement law (rad).
@@ -66,13 +67,13 @@ class FlightHipLaw : public ControlLaw {
   virtual double kinkMargin(const SignalView& s, double desired_leg_angle) const { return 1.0; }
 };
 
-class HeightLaw : public ControlLaw {
+class VPPSIM_API HeightLaw : public ControlLaw {
  public:
   // New leg rest length at maximum leg compression, or nothing to keep it.
   virtual std::optional<double> restLengthAtMaxCompression(const SignalView& s) const = 0;
 };
 
-class VppAdaptationLaw {
+class VPPSIM_API VppAdaptationLaw {
  public:
   virtual ~VppAdaptationLaw() = default;
   // VPP angle gamma for the stance after this apex (rad); nominal_gamma is

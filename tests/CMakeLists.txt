@@ -53,3 +53,10 @@ set_tests_properties(layers.refuses_upward_include PROPERTIES WILL_FAIL TRUE)
 add_test(NAME layers.refuses_simbody_in_the_reader
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_simbody)
 set_tests_properties(layers.refuses_simbody_in_the_reader PROPERTIES WILL_FAIL TRUE)
+
+# The .deb: Debian's runtime packages as its dependencies, and its vppsim,
+# unpacked, runs the default job (tests/deb_package_test.sh).
+add_test(NAME package.deb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/deb-package)
+set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
