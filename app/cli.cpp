@@ -13,10 +13,12 @@
 //   vppsim animate DIR [--speed S] [--fps F] [--from T] [--to T]   DIR/animation.gif of a run
 //                  [--variant NAME] [--frames K,K,...]   a comparison's variant; PNG frames instead
 //   vppsim bench                milliseconds per hop at several accuracies
+//   --plugin LIB (repeatable, with any subcommand) and the folders of VPPSIM_PLUGIN_PATH: plugin
+//                               laws, loaded before anything else (controllers/plugins.h)
 //
 // Exit status: 0 success (outcome "completed" or "time_limit": the run
 // ended at its hop or time limit, both set by the user); 1 an expectation
-// failed; 2 bad input (nothing is written); 4 an internal error or a
+// failed; 2 bad input, a plugin that cannot be loaded included (nothing is written); 4 an internal error or a
 // missing tool; a failed simulation, reported with its reason, has one
 // status per outcome: 3 fell, 5 no_touchdown, 6 no_takeoff,
 // 7 integrator_failure, 8 non_finite, 10 law_failure, and 9 when the study could not be set
@@ -24,6 +26,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -36,6 +40,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli.h"
+#include "controllers/plugins.h"
 #include "sim/hop_benchmark.h"
 #include "sim/hopper.h"
 #include "analysis/metrics.h"
@@ -321,6 +326,9 @@ struct Cli {
   AnimationOptions animation;
   std::string still_frames;  // --frames as written
   int bench_hops = 200;
+  // --plugin before the subcommand (the app's, first) and after it (the
+  // subcommand's): one list per option, so that neither replaces the other.
+  std::deque<std::vector<std::string>> plugin_lists;
 
   CLI::App* run = nullptr;
   CLI::App* sweep = nullptr;
@@ -416,6 +424,14 @@ void addBenchCommand(CLI::App& app, Cli& cli) {
   cli.bench = bench;
 }
 
+// Plugin libraries are the user's choice, never a scenario's
+// (docs/plugins.md): --plugin on the app and on every subcommand, so that it
+// may be given before or after the subcommand.
+void addPluginOption(CLI::App& app, Cli& cli) {
+  app.add_option("--plugin", cli.plugin_lists.emplace_back(),
+                 "load the plugin laws of this library (repeatable); VPPSIM_PLUGIN_PATH: folders to scan");
+}
+
 // Runs the subcommand given (none: the default job).
 int dispatch(const Cli& cli) {
   SweepRunOptions sweep_options;
@@ -453,6 +469,9 @@ int exitStatusForException() {
   } catch (const ScenarioError& e) {
     std::cerr << "vppsim: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const PluginError& e) {
+    std::cerr << "vppsim: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "vppsim: invalid input: " << e.what() << "\n";
     return kExitBadInput;
@@ -470,6 +489,7 @@ int vppsim::cliMain(int argc, char** argv) {
   app.require_subcommand(0, 1);
   Cli cli;
   app.add_flag("--force", cli.force, "the default job: replace the results in vppsim-out/");
+  addPluginOption(app, cli);
   addRunCommand(app, cli);
   addSweepCommand(app, cli);
   addCheckCommand(app, cli);
@@ -477,6 +497,7 @@ int vppsim::cliMain(int argc, char** argv) {
   addListCommand(app, cli);
   addAnimateCommand(app, cli);
   addBenchCommand(app, cli);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) addPluginOption(*sub, cli);
 
   try {
     app.parse(argc, argv);
@@ -485,6 +506,10 @@ int vppsim::cliMain(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   try {
+    const char* search_path = std::getenv("VPPSIM_PLUGIN_PATH");
+    std::vector<std::string> plugins;
+    for (const std::vector<std::string>& list : cli.plugin_lists) plugins.insert(plugins.end(), list.begin(), list.end());
+    loadPlugins(plugins, search_path ? search_path : "", std::cerr);
     return dispatch(cli);
   } catch (const std::exception&) {
     return exitStatusForException();

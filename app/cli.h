@@ -1,6 +1,6 @@
 // The vppsim command line as a function of libvppsim, so that the `vppsim`
-// executable is only app/main.cpp and the whole of vppsim lives in the one
-// shared library (docs/architecture.md, "The shared
+// executable is only app/main.cpp and every law, built in or loaded from a
+// plugin, lives in the one shared library (docs/architecture.md, "The shared
 // library and the SDK").
 #pragma once
 

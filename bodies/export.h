@@ -1,7 +1,8 @@
 // VPPSIM_API marks what libvppsim exports. The library is built with hidden
-// visibility, so that only the SDK (the law interfaces and the headers they
-// include) and the command line's entry are part of its binary interface;
-// everything else may change between releases without breaking a user. On Linux one attribute serves both the
+// visibility, so that only the SDK a plugin law links against (the headers
+// <vppsim/plugin.h> includes, docs/plugins.md) and the command line's entry
+// are part of its binary interface; everything else may change between
+// releases without breaking a plugin. On Linux one attribute serves both the
 // library and its users.
 #pragma once
 

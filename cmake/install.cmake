@@ -2,7 +2,7 @@
 # `cpack -G DEB` (docs/plugins.md, README "Install"):
 #   P/bin/vppsim, P/lib/libvppsim.so.0 (the executable finds the library and
 #   ../share/vppsim/scenarios from its own place, so the prefix can move),
-#   P/include/vppsim/ the SDK (the law interfaces and what they include),
+#   P/include/vppsim/ the SDK (plugin.h and the headers it includes),
 #   P/lib/cmake/vppsim/ the package of find_package(vppsim CONFIG),
 #   P/share/vppsim/scenarios/, P/share/doc/vppsim/.
 include(CMakePackageConfigHelpers)
@@ -10,9 +10,10 @@ include(CMakePackageConfigHelpers)
 install(TARGETS vppsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS vppsim_lib EXPORT vppsimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The SDK: the law interfaces and what they include, at their paths in
-# this tree. Nothing else is public.
-install(FILES controllers/laws.h controllers/law_entry.h
+# The SDK: <vppsim/plugin.h> and what it includes, at their paths in this
+# tree. Nothing else is public.
+install(FILES controllers/plugin.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vppsim)
+install(FILES controllers/plugin.h controllers/laws.h controllers/law_entry.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vppsim/controllers)
 install(FILES bodies/export.h bodies/signals.h bodies/parameters.h bodies/apex_layout.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vppsim/bodies)

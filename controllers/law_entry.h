@@ -2,7 +2,7 @@
 // its parameters and sensors, and the hooks through which the reader, the
 // hopper, the study and the outputs learn the law's specifics without naming
 // it. Only the standard library and vppsim's plain headers: this is the
-// interface a plugin law implements (issue 18). docs/adding-a-law.md walks
+// interface a plugin law implements (controllers/plugin.h). docs/adding-a-law.md walks
 // through one entry.
 #pragma once
 

@@ -272,14 +272,15 @@ std::vector<LawEntry> flightHipLaws() {
   });
   return {none, pd};
 }
-}  // namespace
 
-const std::vector<LawEntry>& lawsOf(Slot slot) {
-  static const std::vector<LawEntry> leg = sorted(legPlacementLaws());
-  static const std::vector<LawEntry> hip = sorted(hipTorqueLaws());
-  static const std::vector<LawEntry> vpp = sorted(vppAdaptationLaws());
-  static const std::vector<LawEntry> height = sorted(heightLaws());
-  static const std::vector<LawEntry> flight = sorted(flightHipLaws());
+// The tables, built-in laws first; a plugin's laws join them at start-up
+// (addPluginLaw), before anything reads them.
+std::vector<LawEntry>& table(Slot slot) {
+  static std::vector<LawEntry> leg = sorted(legPlacementLaws());
+  static std::vector<LawEntry> hip = sorted(hipTorqueLaws());
+  static std::vector<LawEntry> vpp = sorted(vppAdaptationLaws());
+  static std::vector<LawEntry> height = sorted(heightLaws());
+  static std::vector<LawEntry> flight = sorted(flightHipLaws());
   switch (slot) {
     case Slot::LegPlacement:
       return leg;
@@ -293,6 +294,22 @@ const std::vector<LawEntry>& lawsOf(Slot slot) {
       return flight;
   }
   return leg;
+}
+}  // namespace
+
+const std::vector<LawEntry>& lawsOf(Slot slot) { return table(slot); }
+
+void addPluginLaw(LawEntry entry) {
+  std::vector<LawEntry>& laws = table(slotOf(entry));
+  const auto at = std::upper_bound(laws.begin(), laws.end(), entry,
+                                   [](const LawEntry& a, const LawEntry& b) { return a.name < b.name; });
+  laws.insert(at, std::move(entry));
+}
+
+std::optional<Slot> slotOfLawNamed(const std::string& name) {
+  for (Slot slot : allSlots())
+    if (findLaw(slot, name)) return slot;
+  return std::nullopt;
 }
 
 const LawEntry* findLaw(Slot slot, const std::string& name) {

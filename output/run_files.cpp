@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controllers/plugins.h"
 #include "output/columns.h"
 #include "output/output_files.h"
 #include "output/output_folder.h"
@@ -300,12 +301,27 @@ std::string variantFolder(std::size_t k, const std::string& name) {
   return std::string(files::kVariants) + "/" + std::to_string(k + 1) + (slug.empty() ? "" : "-" + slug);
 }
 
+namespace {
+// The plugin libraries loaded (controllers/plugins.h): what a reader of
+// the results needs to run them again with the same laws. Written only when
+// there are some, so the summary of a run without plugins is as it was.
+void addPlugins(nlohmann::json& j) {
+  if (loadedPlugins().empty()) return;
+  nlohmann::json plugins = nlohmann::json::array();
+  for (const LoadedPlugin& p : loadedPlugins())
+    plugins.push_back(
+        {{"path", p.path}, {"name", p.name}, {"version", p.version}, {"sha256", p.sha256}, {"laws", p.laws}});
+  j["plugins"] = plugins;
+}
+}  // namespace
+
 void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
                        const std::vector<ExpectationResult>& expectations) {
   const std::filesystem::path d(dir);
   createFolder(d.string());
   nlohmann::json j;
   j["scenario"] = scenarioJson(sc);
+  addPlugins(j);
   if (sc.variants.empty()) {
     const StudyRun& run = runs.front();
     if (run.simulated) writeRunFiles(d, run.run, run.scenario.model.type);
@@ -333,6 +349,7 @@ void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepRe
                        const std::vector<ExpectationResult>& expectations) {
   nlohmann::json j;
   j["scenario"] = scenarioJson(sc);
+  addPlugins(j);
   nlohmann::json axes = nlohmann::json::array();
   for (const SweepParameter& a : sweep.axes) axes.push_back({{"path", a.path}, {"values", a.values}});
   std::size_t failed = 0;

@@ -10,6 +10,7 @@
 #include "analysis/robustness.h"
 #include "bodies/apex_layout.h"
 #include "bodies/units.h"
+#include "controllers/plugins.h"
 #include "events/outcome.h"
 #include "scenario/text_rules.h"
 
@@ -169,6 +170,18 @@ std::string join(const std::vector<std::string>& names) {
   return text;
 }
 
+// What the user loaded, for a message about a plugin law that is missing:
+// how to load one, the libraries loaded and those skipped, with why.
+std::string pluginsText() {
+  std::string loaded, skipped;
+  for (const LoadedPlugin& p : loadedPlugins()) loaded += (loaded.empty() ? "" : ", ") + p.path;
+  for (const SkippedPlugin& p : skippedPlugins())
+    skipped += (skipped.empty() ? "" : "; ") + p.path + " (" + p.reason + ")";
+  return "load the library that provides it with --plugin PATH, or put its folder on VPPSIM_PLUGIN_PATH "
+         "(loaded: " +
+         (loaded.empty() ? "none" : loaded) + (skipped.empty() ? "" : "; skipped: " + skipped) + ")";
+}
+
 // The <expect> children: their numeric and text attributes.
 const std::vector<SettingsTable>& expectSchemas() {
   static const TextSpec metric{"metric", true, "", allMetricNames(), "the metric checked"};
@@ -237,6 +250,15 @@ std::vector<SettingsTable> makeSettingsTables(ModelType type) {
        {{"name", true, "", {}, "titles the summary and the plots; no control characters, at most 100 bytes"}},
        "the root element"},
       {"description", {}, {}, "free text, kept in the summary; no attributes and no child elements"},
+      {"plugins",
+       {},
+       {},
+       "the plugin laws the scenario needs (docs/plugins.md), one <require> each: it names laws, never a "
+       "library; the user loads libraries with --plugin PATH or VPPSIM_PLUGIN_PATH"},
+      {"require",
+       {},
+       {{"name", true, "", {}, "a plugin law's namespaced name, e.g. lab.trunk_pd"}},
+       "a law that a loaded plugin library must provide; none does: exit status 2 before anything runs"},
       {"model",
        {legMassRatioSpec()},
        {{"type", false, modelTypeName(ModelType::Tslip), modelTypeNames(),
@@ -517,9 +539,10 @@ class Reader {
     checkAttributes(root, table);
     s.name = text(root, textOf(table, "name"));
     if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
-    const Children c = children(root, {"description", "model", "control", "initial", "simulate", "output",
-                                       "analysis", "compare", "sweep", "expect"});
+    const Children c = children(root, {"description", "plugins", "model", "control", "initial", "simulate",
+                                       "output", "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
+    s.plugin_laws = pluginLaws(find(c, "plugins"));
     s.model = model(find(c, "model"));
     s.control = control(root, find(c, "control"), s.model.type);
     s.initial = initial(find(c, "initial"), s.model.type);
@@ -1244,6 +1267,37 @@ class Reader {
              "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
   }
 
+  // The laws of <plugins><require name>, each registered by a library the
+  // user loaded. A scenario from someone else is untrusted: it names laws,
+  // never a library, and anything in <plugins> that could name one is
+  // refused with that reason.
+  std::vector<std::string> pluginLaws(const XMLElement* e) const {
+    std::vector<std::string> names;
+    if (!e) return names;
+    const std::string never_a_library =
+        "a scenario names the laws it needs, never a library: load libraries with --plugin PATH or "
+        "VPPSIM_PLUGIN_PATH (docs/plugins.md)";
+    if (const auto* a = e->FirstAttribute()) failAttr(e, a->Name(), "unknown attribute; " + never_a_library);
+    checkNoText(e);
+    const TextSpec& name_spec = textOf(tableOf("require"), "name");
+    for (const XMLElement* r = e->FirstChildElement(); r; r = r->NextSiblingElement()) {
+      if (std::strcmp(r->Name(), "require") != 0)
+        failElem(e, "unknown element <" + quotedForMessage(r->Name()) + ">; allowed: require. " + never_a_library,
+                 r);
+      for (const auto* a = r->FirstAttribute(); a; a = a->Next())
+        if (a->Name() != name_spec.name)
+          failAttr(r, a->Name(), "unknown attribute; allowed: " + name_spec.name + ". " + never_a_library);
+      children(r, {});
+      const std::string name = text(r, name_spec);
+      if (name.find('/') != std::string::npos || name.find(".so") != std::string::npos)
+        failAttr(r, name_spec.name, inQuotes(name) + " looks like a library; " + never_a_library);
+      if (!slotOfLawNamed(name))
+        failAttr(r, name_spec.name, "no loaded plugin provides the law " + inQuotes(name) + "; " + pluginsText());
+      names.push_back(name);
+    }
+    return names;
+  }
+
   // One law per slot the model has; the required slots must be given.
   std::map<Slot, LawSelection> control(const XMLElement* root, const XMLElement* e, ModelType type) const {
     Children c;
@@ -1283,7 +1337,10 @@ class Reader {
       failElem(e, "second law element <" + quotedForMessage(extra->Name()) + ">; give exactly one", extra);
     const LawEntry* entry = findLaw(slot, l->Name());
     if (!entry)
-      failElem(e, "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot), l);
+      failElem(e,
+               "unknown law <" + quotedForMessage(l->Name()) + ">; registered: " + lawNames(slot) +
+                   (std::strchr(l->Name(), '.') ? ". A plugin law? " + pluginsText() : ""),
+               l);
     if (!entry->models.empty() &&
         std::find(entry->models.begin(), entry->models.end(), type) == entry->models.end())
       failElem(l,

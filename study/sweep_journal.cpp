@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "analysis/metric_names.h"
+#include "controllers/plugins.h"
 #include "study/outcomes.h"
 #include "scenario/text_rules.h"
 
@@ -122,9 +123,34 @@ bool unseal(const std::string& line, std::string& text) {
   return hex16(fnv1a(text)) == line.substr(tab + 1);
 }
 
+// The plugin libraries loaded (controllers/plugins.h), one line each:
+// "name version sha256 path". The loader admits no blank in a name or a
+// version, so the first three words are the library's identity.
+std::string pluginsRecord() {
+  std::string text;
+  for (const LoadedPlugin& p : loadedPlugins())
+    text += (text.empty() ? "" : "\n") + p.name + ' ' + p.version + ' ' + p.sha256 + ' ' + p.path;
+  return text;
+}
+
+// What a resumed sweep must match: the libraries' names, versions and
+// SHA-256, not where they are now.
+std::string pluginsIdentity(const std::string& record) {
+  std::string identity;
+  for (const std::string& line : split(record, '\n')) {
+    std::size_t end = 0;
+    for (int word = 0; word < 3 && end != std::string::npos; ++word) end = line.find(' ', end + (word ? 1 : 0));
+    identity += line.substr(0, end) + '\n';
+  }
+  return record.empty() ? "" : identity;
+}
+
+// The header, with the plugins' record as a fifth field when some are
+// loaded: a sweep without plugins keeps the header it always had.
 std::string headerLine(const std::string& fingerprint, const std::string& scenario_name, std::size_t points) {
+  const std::string plugins = pluginsRecord();
   return sealed(std::string(kFormat) + '\t' + fingerprint + '\t' + std::to_string(points) + '\t' +
-                escape(scenario_name));
+                escape(scenario_name) + (plugins.empty() ? "" : '\t' + escape(plugins)));
 }
 
 std::runtime_error systemError(const std::string& what, const std::string& path) {
@@ -233,6 +259,8 @@ std::string sweepFingerprint(const Scenario& sc, const std::vector<std::string>&
     add("variants " + std::to_string(sc.sweep.variants.size()));
     for (const std::string& v : sc.sweep.variants) add(v);
   }
+  // Likewise only with plugins: their libraries decide the results too.
+  if (const std::string plugins = pluginsIdentity(pluginsRecord()); !plugins.empty()) add("plugins " + plugins);
   return hex16(hash);
 }
 
@@ -343,9 +371,23 @@ void checkHeader(const std::string& header_line, const std::string& path, const 
   std::string text;
   const std::vector<std::string> fields =
       unseal(header_line, text) ? split(text, '\t') : std::vector<std::string>{};
-  if (fields.size() != 4 || fields[0] != kFormat)
+  std::string theirs;
+  if ((fields.size() != 4 && fields.size() != 5) || fields[0] != kFormat ||
+      (fields.size() == 5 && !unescape(fields[4], theirs)))
     throw ScenarioError(path + ":1: is not a vppsim sweep journal of this version (" + kFormat +
                         "); move it away or use another --out");
+  // Before the fingerprint, which holds the plugins too: this says why.
+  const std::string ours = pluginsRecord();
+  if (pluginsIdentity(theirs) != pluginsIdentity(ours)) {
+    const auto with = [](const std::string& record) {
+      return record.empty() ? std::string("without plugin libraries")
+                            : "with the plugin libraries [" + escape(record) + "]";
+    };
+    throw ScenarioError(path + ":1: was written " + with(theirs) + ", and this vppsim runs " + with(ours) +
+                        " (name version sha256 path, \\n between libraries): a sweep resumes only with the "
+                        "same plugin libraries, byte for byte. Load those, or delete the journal (or use "
+                        "another --out) to start again");
+  }
   if (fields[1] != fingerprint || fields[2] != std::to_string(points))
     throw ScenarioError(path + ": belongs to another sweep (fingerprint " + fields[1] + " with " + fields[2] +
                         " points; this one is " + fingerprint + " with " + std::to_string(points) +

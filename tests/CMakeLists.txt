@@ -54,6 +54,20 @@ add_test(NAME layers.refuses_simbody_in_the_reader
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_simbody)
 set_tests_properties(layers.refuses_simbody_in_the_reader PROPERTIES WILL_FAIL TRUE)
 
+# Test plugins (tests/plugins/), built against the build tree's libvppsim as
+# an out-of-tree plugin is against an installed one; test_plugins.cpp loads
+# them. hold_trunk is built twice, so that loading both is a name clash.
+foreach(plugin hold_trunk other_api no_entry unnamespaced)
+  add_library(test_plugin_${plugin} MODULE plugins/${plugin}.cpp)
+endforeach()
+add_library(test_plugin_hold_trunk_again MODULE plugins/hold_trunk.cpp)
+foreach(plugin hold_trunk hold_trunk_again other_api no_entry unnamespaced)
+  target_link_libraries(test_plugin_${plugin} PRIVATE vppsim_lib)
+  add_dependencies(vppsim_tests test_plugin_${plugin})
+  string(TOUPPER ${plugin} upper)
+  target_compile_definitions(vppsim_tests PRIVATE TEST_PLUGIN_${upper}="$<TARGET_FILE:test_plugin_${plugin}>")
+endforeach()
+
 # The .deb: Debian's runtime packages as its dependencies, and its vppsim,
 # unpacked, runs the default job (tests/deb_package_test.sh).
 add_test(NAME package.deb

@@ -20,7 +20,7 @@ for package in libsimbody3.7 libtinyxml2-9 libstdc++6; do
   [[ $depends == *"$package"* ]] || fail "Depends ($depends) lacks $package"
 done
 dpkg-deb -x "$deb" "$work/root"
-for file in usr/bin/vppsim usr/include/vppsim/controllers/law_entry.h usr/lib/cmake/vppsim/vppsimConfig.cmake \
+for file in usr/bin/vppsim usr/include/vppsim/plugin.h usr/lib/cmake/vppsim/vppsimConfig.cmake \
   usr/share/vppsim/scenarios/tslip-fig6-compare.xml usr/share/doc/vppsim/architecture.md; do
   [ -e "$work/root/$file" ] || fail "the package lacks /$file"
 done
