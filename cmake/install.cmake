@@ -32,6 +32,7 @@ install(FILES ${PROJECT_BINARY_DIR}/vppsimConfig.cmake ${PROJECT_BINARY_DIR}/vpp
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vppsim/scenarios)
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY examples/plugin DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
 # The .deb: Debian 12's runtime packages of what libvppsim links, and
 # gnuplot for the plots (vppsim runs without it, and says so).

@@ -68,6 +68,15 @@ foreach(plugin hold_trunk hold_trunk_again other_api no_entry unnamespaced)
   target_compile_definitions(vppsim_tests PRIVATE TEST_PLUGIN_${upper}="$<TARGET_FILE:test_plugin_${plugin}>")
 endforeach()
 
+# The SDK as a researcher meets it: `cmake --install` into a prefix in the
+# build tree, the out-of-tree example (examples/plugin/) configured and built
+# against it with find_package(vppsim), its scenario and sweep run through
+# the installed vppsim (docs/plugins.md). Installing reuses what is built.
+add_test(NAME plugin.example_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin-example)
+set_tests_properties(plugin.example_out_of_tree PROPERTIES TIMEOUT 300)
+
 # The .deb: Debian's runtime packages as its dependencies, and its vppsim,
 # unpacked, runs the default job (tests/deb_package_test.sh).
 add_test(NAME package.deb

@@ -21,7 +21,7 @@ for package in libsimbody3.7 libtinyxml2-9 libstdc++6; do
 done
 dpkg-deb -x "$deb" "$work/root"
 for file in usr/bin/vppsim usr/include/vppsim/plugin.h usr/lib/cmake/vppsim/vppsimConfig.cmake \
-  usr/share/vppsim/scenarios/tslip-fig6-compare.xml usr/share/doc/vppsim/architecture.md; do
+  usr/share/vppsim/scenarios/tslip-fig6-compare.xml usr/share/doc/vppsim/plugins.md; do
   [ -e "$work/root/$file" ] || fail "the package lacks /$file"
 done
 ls "$work"/root/usr/lib/libvppsim.so.0 >/dev/null || fail "the package lacks libvppsim.so.0"
