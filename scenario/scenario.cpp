@@ -542,7 +542,7 @@ class Reader {
     const Children c = children(root, {"description", "plugins", "model", "control", "initial", "simulate",
                                        "output", "analysis", "compare", "sweep", "expect"});
     s.description = description(find(c, "description"));
-    s.plugin_laws = pluginLaws(find(c, "plugins"));
+    checkPluginLaws(find(c, "plugins"));
     s.model = model(find(c, "model"));
     s.control = control(root, find(c, "control"), s.model.type);
     s.initial = initial(find(c, "initial"), s.model.type);
@@ -1267,13 +1267,12 @@ class Reader {
              "must be in " + range.rangeText() + " (" + bound + "), got " + formatValue(range, value));
   }
 
-  // The laws of <plugins><require name>, each registered by a library the
-  // user loaded. A scenario from someone else is untrusted: it names laws,
-  // never a library, and anything in <plugins> that could name one is
-  // refused with that reason.
-  std::vector<std::string> pluginLaws(const XMLElement* e) const {
-    std::vector<std::string> names;
-    if (!e) return names;
+  // Each law of <plugins><require name> must be registered by a library the
+  // user loaded, before anything else of the file is read. A scenario from
+  // someone else is untrusted: it names laws, never a library, and anything
+  // in <plugins> that could name one is refused with that reason.
+  void checkPluginLaws(const XMLElement* e) const {
+    if (!e) return;
     const std::string never_a_library =
         "a scenario names the laws it needs, never a library: load libraries with --plugin PATH or "
         "VPPSIM_PLUGIN_PATH (docs/plugins.md)";
@@ -1293,9 +1292,7 @@ class Reader {
         failAttr(r, name_spec.name, inQuotes(name) + " looks like a library; " + never_a_library);
       if (!slotOfLawNamed(name))
         failAttr(r, name_spec.name, "no loaded plugin provides the law " + inQuotes(name) + "; " + pluginsText());
-      names.push_back(name);
     }
-    return names;
   }
 
   // One law per slot the model has; the required slots must be given.

@@ -137,9 +137,6 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string file;  // path it was read from ("" for built-ins)
-  // <plugins><require name>: the plugin laws the scenario needs, each
-  // registered by a loaded library (checked by the reader).
-  std::vector<std::string> plugin_laws;
   ModelParams model;
   std::map<Slot, LawSelection> control;  // every slot present (default "none"/"fixed")
   ApexState initial;                     // SI, radians
