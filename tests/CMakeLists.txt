@@ -53,3 +53,33 @@ set_tests_properties(layers.refuses_upward_include PROPERTIES WILL_FAIL TRUE)
 add_test(NAME layers.refuses_simbody_in_the_reader
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_simbody)
 set_tests_properties(layers.refuses_simbody_in_the_reader PROPERTIES WILL_FAIL TRUE)
+
+# Test plugins (tests/plugins/), built against the build tree's libvppsim as
+# an out-of-tree plugin is against an installed one; test_plugins.cpp loads
+# them. hold_trunk is built twice, so that loading both is a name clash.
+foreach(plugin hold_trunk other_api no_entry unnamespaced)
+  add_library(test_plugin_${plugin} MODULE plugins/${plugin}.cpp)
+endforeach()
+add_library(test_plugin_hold_trunk_again MODULE plugins/hold_trunk.cpp)
+foreach(plugin hold_trunk hold_trunk_again other_api no_entry unnamespaced)
+  target_link_libraries(test_plugin_${plugin} PRIVATE vppsim_lib)
+  add_dependencies(vppsim_tests test_plugin_${plugin})
+  string(TOUPPER ${plugin} upper)
+  target_compile_definitions(vppsim_tests PRIVATE TEST_PLUGIN_${upper}="$<TARGET_FILE:test_plugin_${plugin}>")
+endforeach()
+
+# The SDK as a researcher meets it: `cmake --install` into a prefix in the
+# build tree, the out-of-tree example (examples/plugin/) configured and built
+# against it with find_package(vppsim), its scenario and sweep run through
+# the installed vppsim (docs/plugins.md). Installing reuses what is built.
+add_test(NAME plugin.example_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin-example)
+set_tests_properties(plugin.example_out_of_tree PROPERTIES TIMEOUT 300)
+
+# The .deb: Debian's runtime packages as its dependencies, and its vppsim,
+# unpacked, runs the default job (tests/deb_package_test.sh).
+add_test(NAME package.deb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/deb-package)
+set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
