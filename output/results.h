@@ -27,6 +27,10 @@ namespace vppsim {
 // CSV files in dir/variants/<k>-<name>/ (see docs/conventions.md).
 void writeStudyOutputs(const std::string& dir, const Scenario& scenario, const std::vector<StudyRun>& runs,
                        const std::vector<ExpectationResult>& expectations);
+// The text of that summary.json (the Python module's run() returns it
+// without writing a file).
+std::string studySummaryJson(const Scenario& scenario, const std::vector<StudyRun>& runs,
+                             const std::vector<ExpectationResult>& expectations);
 // summary.json of a sweep (sweep.csv is written by output/sweep_output.h).
 void writeSweepSummary(const std::string& dir, const Scenario& scenario, const SweepResult& sweep,
                        const std::vector<ExpectationResult>& expectations);

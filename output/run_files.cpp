@@ -315,34 +315,43 @@ void addPlugins(nlohmann::json& j) {
 }
 }  // namespace
 
-void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
-                       const std::vector<ExpectationResult>& expectations) {
-  const std::filesystem::path d(dir);
-  createFolder(d.string());
+std::string studySummaryJson(const Scenario& sc, const std::vector<StudyRun>& runs,
+                             const std::vector<ExpectationResult>& expectations) {
   nlohmann::json j;
   j["scenario"] = scenarioJson(sc);
   addPlugins(j);
   if (sc.variants.empty()) {
-    const StudyRun& run = runs.front();
-    if (run.simulated) writeRunFiles(d, run.run, run.scenario.model.type);
-    const nlohmann::json one = runJson(run);
+    const nlohmann::json one = runJson(runs.front());
     for (const auto& [key, value] : one.items()) j[key] = value;
   } else {
     nlohmann::json variants = nlohmann::json::array();
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::string folder = variantFolder(k, runs[k].name);
-      if (runs[k].simulated) writeRunFiles(d / folder, runs[k].run, runs[k].scenario.model.type);
       nlohmann::json v = runJson(runs[k]);
       v["name"] = runs[k].name;
-      v["folder"] = folder;
+      v["folder"] = variantFolder(k, runs[k].name);
       variants.push_back(v);
     }
     j["variants"] = variants;
-    writeFileAtomically((d / files::kCompare).string(), compareCsv(runs));
   }
   j["expectations"] = expectationsJson(expectations);
   j["units"] = "SI, angles in radians";
-  writeFileAtomically((d / files::kSummary).string(), j.dump(2) + "\n");
+  return j.dump(2) + "\n";
+}
+
+void writeStudyOutputs(const std::string& dir, const Scenario& sc, const std::vector<StudyRun>& runs,
+                       const std::vector<ExpectationResult>& expectations) {
+  const std::filesystem::path d(dir);
+  createFolder(d.string());
+  if (sc.variants.empty()) {
+    const StudyRun& run = runs.front();
+    if (run.simulated) writeRunFiles(d, run.run, run.scenario.model.type);
+  } else {
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k].simulated)
+        writeRunFiles(d / variantFolder(k, runs[k].name), runs[k].run, runs[k].scenario.model.type);
+    writeFileAtomically((d / files::kCompare).string(), compareCsv(runs));
+  }
+  writeFileAtomically((d / files::kSummary).string(), studySummaryJson(sc, runs, expectations));
 }
 
 void writeSweepSummary(const std::string& dir, const Scenario& sc, const SweepResult& sweep,
