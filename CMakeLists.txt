@@ -69,6 +69,18 @@ add_subdirectory(output)
 add_subdirectory(app)
 include(cmake/install.cmake)
 
+# The Python module (python/, docs/python.md), for Debian's /usr/bin/python3
+# with pybind11-dev: built when both are found, unless turned off.
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built and tested for")
+find_package(pybind11 CONFIG QUIET)
+option(VPPSIM_BUILD_PYTHON "Build the Python module vppsim (python/)" ${pybind11_FOUND})
+if(VPPSIM_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "VPPSIM_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
+
 option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(VPPSIM_BUILD_TESTS)
   enable_testing()

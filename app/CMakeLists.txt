@@ -2,7 +2,8 @@
 #
 # The shared library is the objects of every layer (compiled -fPIC with
 # hidden visibility, top-level CMakeLists.txt) and the command line
-# (cli.cpp); it exports only what VPPSIM_API marks. The layers stay static
+# (cli.cpp) and the embedding interface of the Python module (embed.cpp); it
+# exports only what VPPSIM_API marks. The layers stay static
 # libraries too, for the unit tests, the benchmark and the fuzzer, so an
 # upward call still fails to link. The executable is main.cpp alone: the
 # registry a plugin adds its laws to is the library's, and there is only one.
@@ -11,7 +12,7 @@ set(layer_objects)
 foreach(layer bodies controllers forces events sim analysis scenario study output)
   list(APPEND layer_objects $<TARGET_OBJECTS:vppsim_${layer}>)
 endforeach()
-add_library(vppsim_lib SHARED cli.cpp ${layer_objects})
+add_library(vppsim_lib SHARED cli.cpp embed.cpp ${layer_objects})
 add_library(vppsim::vppsim ALIAS vppsim_lib)
 set_target_properties(vppsim_lib PROPERTIES
   OUTPUT_NAME vppsim EXPORT_NAME vppsim

@@ -17,6 +17,9 @@ packages=(
   libopenmpi-dev openmpi-bin        # MPI for distributed sweeps (mpirun); vppsim builds without it
   clang libclang-rt-14-dev          # libFuzzer and its sanitizer runtimes (tools/fuzz.sh)
   llvm-14                           # llvm-symbolizer: sanitizer stacks with names (tools/lsan.supp matches them)
+  pybind11-dev python3-dev          # the Python module vppsim (python/), for /usr/bin/python3
+  python3-numpy python3-pytest      # its arrays and its tests (tests/python/)
+  python3-matplotlib                # the plots of docs/python.md
 )
 
 missing=()

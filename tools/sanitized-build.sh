@@ -9,7 +9,10 @@
 # tests run with it too, it only counts). -O1 with line tables only: the
 # build takes about 4 minutes on 2 cores against 33 for gcc's -O2 -g, and
 # the stacks still name file and line. CMakeLists.txt strips -DNDEBUG, as
-# libSimTK needs. Google Benchmark is left out.
+# libSimTK needs. Google Benchmark is left out, and so is the Python
+# module: an instrumented extension needs the ASan runtime preloaded into
+# /usr/bin/python3, which is not instrumented (the pytest suite runs in the
+# plain build).
 configure_sanitized_build() {
   local root=$1 build=$2
   local cxx=${CXX_SANITIZE:-clang++} cc=${CC_SANITIZE:-clang}
@@ -22,7 +25,7 @@ configure_sanitized_build() {
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link $sanitize" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
-    -DVPPSIM_FUZZ=ON -DVPPSIM_BUILD_TESTS=ON -DVPPSIM_BUILD_BENCH=OFF >/dev/null
+    -DVPPSIM_FUZZ=ON -DVPPSIM_BUILD_TESTS=ON -DVPPSIM_BUILD_BENCH=OFF -DVPPSIM_BUILD_PYTHON=OFF >/dev/null
 }
 
 # The sanitizer runtimes name the frames of a report through llvm-symbolizer.
