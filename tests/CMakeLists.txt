@@ -83,3 +83,16 @@ add_test(NAME package.deb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/deb-package)
 set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
+
+# The Python module (python/, docs/python.md): its pytest suite against the
+# command line, and every ```python block of docs/python.md in order. Any
+# nonzero exit fails, pytest's 5 ("no tests collected") included.
+if(VPPSIM_BUILD_PYTHON)
+  set(python_env ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+    VPPSIM_BINARY=$<TARGET_FILE:vppsim> PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+  add_test(NAME python.pytest
+    COMMAND ${python_env} ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python.doc
+    COMMAND ${python_env} bash ${CMAKE_CURRENT_SOURCE_DIR}/run_python_doc.sh ${PROJECT_SOURCE_DIR}/docs/python.md
+      ${PYTHON_EXECUTABLE})
+endif()
