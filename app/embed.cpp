@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/lqr_design.h"
 #include "analysis/stability.h"
 #include "controllers/plugins.h"
 #include "controllers/registry.h"
@@ -178,6 +179,20 @@ RunOutput run(const ScenarioRef& ref, const std::string& out_dir, bool force) {
   });
 }
 
+// The scenario's laws as runStudy builds its hopper from them: a law with a
+// design step (VPPC-LQR without a gain) gets its designed gain, from the
+// same start and settings (study/study.cpp, applyDesignStep).
+ControlSelection designedControl(const Scenario& sc) {
+  ControlSelection control(sc.control.begin(), sc.control.end());
+  const std::optional<Slot> slot = designStepSlot(control);
+  if (!slot) return control;
+  LqrDesignSettings settings = lqrDesignSettings(control.at(*slot));
+  settings.engine = sc.simulate.engine;
+  const LqrDesign design = designLqr(sc.model, control, nominalFixedPoint(sc), settings);
+  if (!design.ok) throw std::runtime_error("the design step failed: " + design.failure);
+  return withDesignedGain(control, design);
+}
+
 struct ReturnMap::Impl {
   ScenarioRef ref;  // keeps the scenario the hopper was built from
   const Scenario& sc;
@@ -193,7 +208,7 @@ struct ReturnMap::Impl {
   explicit Impl(const ScenarioRef& scenario)
       : ref(scenario),
         sc(ref.scenario()),
-        hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end())),
+        hopper(sc.model, designedControl(sc)),
         map(hopper, settingsOf(sc)) {}
 };
 

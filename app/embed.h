@@ -84,8 +84,9 @@ struct RunOutput {
 VPPSIM_API RunOutput run(const ScenarioRef& scenario, const std::string& out_dir, bool force);
 
 // The apex return map of the scenario's hopper, built once (study's
-// stability analysis builds it the same way: <analysis accuracy>, the
-// <simulate> engine). Calls are serialised: the hopper is not shared.
+// stability analysis builds it the same way: the laws after their design
+// step, <analysis accuracy>, the <simulate> engine; a failed design throws
+// std::runtime_error). Calls are serialised: the hopper is not shared.
 class VPPSIM_API ReturnMap {
  public:
   explicit ReturnMap(const ScenarioRef& scenario);

@@ -156,8 +156,9 @@ class ApexMap:
     S is the apex vector of docs/conventions.md: TSLIP [y, phi, vx, phidot],
     XTSLIP [y, phi_leg, phi, vx, phi_leg_rate, phidot] (names: .names), in
     m, rad, m/s, rad/s. The map is integrated at <analysis accuracy> on the
-    <simulate> engine, as the stability analysis does. The scenario's laws
-    are used as written (a VPPC-LQR needs its gain given).
+    <simulate> engine, with the laws the study runs (a VPPC-LQR without a
+    gain is designed first; a failed design raises RuntimeError), as the
+    stability analysis does.
 
     F(S) returns the next apex as a numpy array and raises HopFailure when
     the hop reaches no apex; F.hop(S) returns (next or None, outcome,

@@ -7,6 +7,7 @@ import json
 import math
 import os
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -83,6 +84,18 @@ def test_apex_map_gives_the_stability_analysis_numbers():
     assert F.fixed_point()["lambda_max"] == table["lambda_max"][0]
 
 
+def test_apex_map_of_a_designed_law_gives_the_study_lambda_max(tmp_path):
+    # VPPC-LQR without a gain: designed as the study designs it, so the
+    # map's lambda_max is the summary's ([P1] Fig. 6, 0.92977).
+    lqr = tmp_path / "lqr.xml"
+    lqr.write_text(open(FIG6).read().replace("<fixed/>", '<lqr weights="8 1 1" r="0"/>')
+                   .replace("<expect ", "<analysis><stability/></analysis><expect "))
+    summary = vppsim.run(lqr, set={"simulate@hops": 1, "simulate@engine": "native"}).summary
+    F = vppsim.ApexMap(lqr, set={"simulate@engine": "native"})
+    assert F.fixed_point()["lambda_max"] == summary["metrics"]["lambda_max"]
+    assert abs(summary["metrics"]["lambda_max"] - 0.92977) < 1e-3
+
+
 def test_a_failed_hop_raises_with_its_outcome():
     F = vppsim.ApexMap(FIG6)
     falling = np.array([1.125, math.radians(200), 0.0, 0.0])  # the trunk upside down
@@ -128,17 +141,24 @@ def test_a_sweep_equals_the_cli_sweep_csv(cli, tmp_path):
 
 
 def test_calls_release_the_gil():
-    # A hop computed on another thread while this one counts: the count goes
-    # on only if the hop does not hold the GIL.
-    F = vppsim.ApexMap(FIG6)
-    S = F.start
-    ticks = []
-    worker = threading.Thread(target=lambda: [F(S) for _ in range(20)])
+    # A run on another thread while this one keeps time: holding the GIL, the
+    # run would stop this thread for its whole length; released, this
+    # thread's longest pause is far shorter than the run.
+    took = []
+
+    def work():
+        start = time.perf_counter()
+        vppsim.run(FIG6, set={"simulate@hops": 20})
+        took.append(time.perf_counter() - start)
+
+    worker = threading.Thread(target=work)
+    last, longest = time.perf_counter(), 0.0
     worker.start()
     while worker.is_alive():
-        ticks.append(1)
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
     worker.join()
-    assert len(ticks) > 1000
+    assert longest < 0.5 * took[0], (longest, took[0])
 
 
 def test_laws_are_the_catalogue(cli):
