@@ -5,12 +5,18 @@
 // benchmarks). Counters report integration steps and derivative evaluations
 // (realize() calls on Simbody) per hop; `vppsim bench` prints the same
 // figures with the apex-state error and the ratio of the engines.
+// BM_ApexMapCall* time one call of the apex return map as the stability
+// analysis and the Python module's ApexMap make it (the Fig. 6 scenario at
+// <analysis accuracy>, from the hop in place): bench/python_apex_map.py
+// times the same call from Python (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "analysis/apex_map.h"
 #include "sim/hopper.h"
 #include "scenario/scenario.h"
+#include "study/study.h"
 
 namespace {
 using namespace vppsim;
@@ -43,10 +49,25 @@ void hops(benchmark::State& state, const char* file, Engine engine) {
 
 constexpr const char* kTslip = VPPSIM_SCENARIO_DIR "/tslip-fig6-vppc-fp.xml";
 constexpr const char* kXtslip = VPPSIM_SCENARIO_DIR "/xtslip-fig11-compare.xml";
+void apexMapCalls(benchmark::State& state, Engine engine) {
+  const Scenario sc = readScenarioFile(kTslip);
+  Hopper hopper(sc.model, ControlSelection(sc.control.begin(), sc.control.end()));
+  ApexMapSettings settings;
+  settings.accuracy = sc.analysis.accuracy;
+  settings.engine = engine;
+  const ApexMap map(hopper, settings);
+  const Eigen::VectorXd start = nominalFixedPoint(sc);
+  for (auto _ : state) benchmark::DoNotOptimize(map(start));
+}
+
 void BM_TslipHop(benchmark::State& state) { hops(state, kTslip, Engine::Simbody); }
 void BM_XtslipHop(benchmark::State& state) { hops(state, kXtslip, Engine::Simbody); }
 void BM_TslipHopNative(benchmark::State& state) { hops(state, kTslip, Engine::Native); }
 void BM_XtslipHopNative(benchmark::State& state) { hops(state, kXtslip, Engine::Native); }
+void BM_ApexMapCall(benchmark::State& state) { apexMapCalls(state, Engine::Simbody); }
+void BM_ApexMapCallNative(benchmark::State& state) { apexMapCalls(state, Engine::Native); }
+BENCHMARK(BM_ApexMapCall)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ApexMapCallNative)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TslipHop)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_XtslipHop)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TslipHopNative)->Arg(6)->Arg(8)->Arg(10)->Unit(benchmark::kMicrosecond);
