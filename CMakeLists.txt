@@ -67,10 +67,10 @@ add_subdirectory(scenario)
 add_subdirectory(study)
 add_subdirectory(output)
 add_subdirectory(app)
-include(cmake/install.cmake)
 
 # The Python module (python/, docs/python.md), for Debian's /usr/bin/python3
-# with pybind11-dev: built when both are found, unless turned off.
+# with pybind11-dev: built when both are found, unless turned off; before
+# the install rules, whose .deb recommends what it needs.
 set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built and tested for")
 find_package(pybind11 CONFIG QUIET)
 option(VPPSIM_BUILD_PYTHON "Build the Python module vppsim (python/)" ${pybind11_FOUND})
@@ -80,6 +80,8 @@ if(VPPSIM_BUILD_PYTHON)
   endif()
   add_subdirectory(python)
 endif()
+
+include(cmake/install.cmake)
 
 option(VPPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(VPPSIM_BUILD_TESTS)

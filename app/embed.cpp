@@ -3,8 +3,8 @@
 #include "app/embed.h"
 
 #include <cmath>
-#include <limits>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <regex>
@@ -40,8 +40,9 @@ InputError inputError(const std::string& message) {
   return InputError(message, "", 0);
 }
 
-// Runs f, turning the exceptions the CLI reports as bad input (exit status
-// 2) into InputError with the same text.
+// Runs f, turning the scenario and plugin errors the CLI reports as bad
+// input (exit status 2) into InputError with the same text. Its other bad
+// input, std::invalid_argument, reaches Python as a ValueError (pybind11).
 template <class F>
 auto asInput(F&& f) -> decltype(f()) {
   try {
@@ -141,8 +142,7 @@ ScenarioRef readScenario(const std::string& path, const std::vector<std::string>
 RunOutput run(const ScenarioRef& ref, const std::string& out_dir, bool force) {
   return asInput([&] {
     const Scenario& sc = ref.scenario();
-    if (ref.hasSweep())
-      throw ScenarioError(sc.file + ": has a <sweep>; vppsim.sweep() runs it");
+    if (ref.hasSweep()) throw ScenarioError(sc.file + ": has a <sweep>; vppsim.sweep() runs it");
     StudyOptions options = studyOptionsOf(sc);
     // The samples of each run (one list per variant).
     std::vector<std::vector<TrajectorySample>> kept(std::max<std::size_t>(1, sc.variants.size()));
@@ -298,7 +298,8 @@ SweepOutput sweep(const ScenarioRef& ref, unsigned threads) {
     for (const std::string& m : result.metrics) {
       Column c{m, false, {}, {}};
       for (const SweepPoint& p : result.points)
-        c.numbers.push_back(isOkOutcome(p.outcome) ? p.metrics.at(m) : std::numeric_limits<double>::quiet_NaN());
+        c.numbers.push_back(isOkOutcome(p.outcome) ? p.metrics.at(m)
+                                                   : std::numeric_limits<double>::quiet_NaN());
       table.push_back(std::move(c));
     }
     Column reason{"reason", true, {}, {}};
@@ -315,17 +316,17 @@ std::string catalogueJson() {
     for (const LawEntry& law : lawsOf(slot)) {
       nlohmann::json params = nlohmann::json::array();
       for (const ParamSpec& p : law.params)
-        params.push_back({{"name", p.name},
-                          {"unit", unitSymbol(p.unit)},
-                          {"default", std::isfinite(p.default_value) ? nlohmann::json(p.default_value)
-                                                                      : nlohmann::json()},
-                          {"range", p.rangeText()},
-                          {"min", p.range.min},
-                          {"max", p.range.max},
-                          {"list", p.list},
-                          {"optional", p.optional},
-                          {"required", p.required()},
-                          {"meaning", p.meaning}});
+        params.push_back(
+            {{"name", p.name},
+             {"unit", unitSymbol(p.unit)},
+             {"default", std::isfinite(p.default_value) ? nlohmann::json(p.default_value) : nlohmann::json()},
+             {"range", p.rangeText()},
+             {"min", p.range.min},
+             {"max", p.range.max},
+             {"list", p.list},
+             {"optional", p.optional},
+             {"required", p.required()},
+             {"meaning", p.meaning}});
       nlohmann::json models = nlohmann::json::array();
       for (ModelType t : law.models) models.push_back(modelTypeName(t));
       laws.push_back({{"name", law.name}, {"summary", law.summary}, {"models", models}, {"params", params}});

@@ -29,7 +29,7 @@ class VPPSIM_API InputError : public std::runtime_error {
  public:
   InputError(const std::string& message, std::string file, int line);
   const std::string& file() const { return file_; }  // "" when the message names none
-  int line() const { return line_; }                  // 0 when the message names none
+  int line() const { return line_; }                 // 0 when the message names none
 
  private:
   std::string file_;
@@ -54,9 +54,9 @@ class VPPSIM_API ScenarioRef {
   std::string name() const;
   std::string description() const;
   std::string file() const;
-  std::string model() const;                    // "tslip" or "xtslip"
-  std::vector<std::string> apexNames() const;   // the apex vector's components
-  std::vector<std::string> variants() const;    // of a <compare>; empty without one
+  std::string model() const;                   // "tslip" or "xtslip"
+  std::vector<std::string> apexNames() const;  // the apex vector's components
+  std::vector<std::string> variants() const;   // of a <compare>; empty without one
   bool hasSweep() const;
 
  private:

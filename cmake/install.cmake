@@ -4,7 +4,8 @@
 #   ../share/vppsim/scenarios from its own place, so the prefix can move),
 #   P/include/vppsim/ the SDK (plugin.h and the headers it includes),
 #   P/lib/cmake/vppsim/ the package of find_package(vppsim CONFIG),
-#   P/share/vppsim/scenarios/, P/share/doc/vppsim/.
+#   P/share/vppsim/scenarios/, P/share/doc/vppsim/, and the Python module in
+#   P/lib/python3/dist-packages/vppsim/ (python/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 
 install(TARGETS vppsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -47,6 +48,12 @@ if(MPI_C_FOUND)
   string(APPEND deb_depends ", libopenmpi3")
 endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS ${deb_depends})
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot")
+# The Python module (python/) needs /usr/bin/python3 and numpy; the
+# command line runs without them.
+if(VPPSIM_BUILD_PYTHON)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot, python3, python3-numpy")
+else()
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

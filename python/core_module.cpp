@@ -79,10 +79,9 @@ PYBIND11_MODULE(_core, m) {
 
   // A ValueError, as bad input is; .file and .line say where (None when the
   // message names none).
-  static py::handle scenario_error =
-      PyErr_NewExceptionWithDoc("vppsim.ScenarioError",
-                                "Bad input, with the CLI's message: .file and .line say where (or None).",
-                                PyExc_ValueError, nullptr);
+  static py::handle scenario_error = PyErr_NewExceptionWithDoc(
+      "vppsim.ScenarioError", "Bad input, with the CLI's message: .file and .line say where (or None).",
+      PyExc_ValueError, nullptr);
   m.attr("ScenarioError") = scenario_error;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -103,9 +102,11 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("apex_names", &ScenarioRef::apexNames)
       .def_property_readonly("variants", &ScenarioRef::variants)
       .def_property_readonly("has_sweep", &ScenarioRef::hasSweep)
-      .def("__repr__", [](const ScenarioRef& s) { return "<vppsim.Scenario " + s.name() + " from " + s.file() + ">"; });
+      .def("__repr__",
+           [](const ScenarioRef& s) { return "<vppsim.Scenario " + s.name() + " from " + s.file() + ">"; });
 
-  m.def("read_scenario", &readScenario, py::arg("path"), py::arg("sets"), py::call_guard<py::gil_scoped_release>());
+  m.def("read_scenario", &readScenario, py::arg("path"), py::arg("sets"),
+        py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "run",
