@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <regex>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -306,6 +307,14 @@ SweepOutput sweep(const ScenarioRef& ref, unsigned threads) {
     for (const SweepPoint& p : result.points) reason.texts.push_back(p.reason);
     table.push_back(std::move(reason));
     return SweepOutput{std::move(table), result.threads, result.seconds};
+  });
+}
+
+std::string loadPlugins(const std::vector<std::string>& paths, const std::string& search_path) {
+  return asInput([&] {
+    std::ostringstream log;
+    vppsim::loadPlugins(paths, search_path, log);
+    return log.str();
   });
 }
 

@@ -136,6 +136,12 @@ struct SweepOutput {
 };
 VPPSIM_API SweepOutput sweep(const ScenarioRef& scenario, unsigned threads);
 
+// --plugin paths and VPPSIM_PLUGIN_PATH's folders, loaded as the CLI loads
+// them before anything reads the registry (controllers/plugins.h); returns
+// the lines the CLI prints on stderr. A library that cannot be loaded
+// throws InputError.
+VPPSIM_API std::string loadPlugins(const std::vector<std::string>& paths, const std::string& search_path);
+
 // The catalogue `vppsim list` prints, as JSON text: per slot its laws, each
 // with its parameters (unit, default, range, meaning).
 VPPSIM_API std::string catalogueJson();

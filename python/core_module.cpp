@@ -188,5 +188,6 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("scenario"), py::arg("threads"));
 
+  m.def("load_plugins", &loadPlugins, py::arg("paths"), py::arg("search_path"));
   m.def("catalogue_json", &catalogueJson);
 }

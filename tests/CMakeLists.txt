@@ -89,7 +89,8 @@ set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
 # nonzero exit fails, pytest's 5 ("no tests collected") included.
 if(VPPSIM_BUILD_PYTHON)
   set(python_env ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
-    VPPSIM_BINARY=$<TARGET_FILE:vppsim> PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+    VPPSIM_BINARY=$<TARGET_FILE:vppsim> VPPSIM_TEST_PLUGIN=$<TARGET_FILE:test_plugin_hold_trunk>
+    PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
   add_test(NAME python.pytest
     COMMAND ${python_env} ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   add_test(NAME python.doc

@@ -18,7 +18,7 @@ ScenarioError = _core.ScenarioError
 Scenario = _core.Scenario
 
 __all__ = ["ScenarioError", "HopFailure", "Scenario", "Result", "ApexMap",
-           "read_scenario", "run", "sweep", "laws", "bundled_scenario"]
+           "read_scenario", "run", "sweep", "laws", "load_plugins", "bundled_scenario"]
 
 
 class HopFailure(RuntimeError):
@@ -226,6 +226,18 @@ def sweep(scenario_or_path, threads=0, set=None):
     except ImportError:
         return table
     return pandas.DataFrame(table)
+
+
+def load_plugins(paths=(), search_path=None):
+    """Loads plugin laws (docs/plugins.md) as `vppsim --plugin PATH` does:
+    each library of paths (a failure raises ScenarioError), then the *.so
+    files of search_path's folders (':'-separated; default: the
+    VPPSIM_PLUGIN_PATH variable; one that fails is skipped). Call it once,
+    before reading any scenario. Returns the lines the CLI prints on stderr,
+    what was loaded and what skipped and why."""
+    if search_path is None:
+        search_path = os.environ.get("VPPSIM_PLUGIN_PATH", "")
+    return _core.load_plugins([os.fspath(p) for p in paths], search_path)
 
 
 def laws():

@@ -6,6 +6,8 @@ hops, a 10-point native sweep): the whole file takes a few seconds."""
 import json
 import math
 import os
+import subprocess
+import sys
 import threading
 import time
 
@@ -175,3 +177,17 @@ def test_laws_are_the_catalogue(cli):
 def test_a_bundled_scenario_by_its_name():
     assert vppsim.bundled_scenario("tslip-fig6-vppc-fp.xml") == FIG6
     assert vppsim.run("tslip-fig6-vppc-fp.xml", set={"simulate@hops": 1}).outcome == "completed"
+
+
+def test_plugins_load_as_the_cli_loads_them(cli):
+    # In a process of its own: a loaded law stays in the registry.
+    plugin = os.environ["VPPSIM_TEST_PLUGIN"]
+    script = ("import sys, vppsim; print(vppsim.load_plugins([sys.argv[1]], ''), end=''); "
+              "print([l['name'] for s in vppsim.laws() for l in s['laws'] if l['name'].startswith('test.')])")
+    done = subprocess.run([sys.executable, "-c", script, plugin], capture_output=True, text=True, check=True)
+    listing = cli("--plugin", plugin, "list")
+    assert done.stdout.splitlines()[:-1] == listing.stderr.splitlines()
+    assert done.stdout.splitlines()[-1] == "['test.hold_trunk']"
+    missing = "import vppsim; vppsim.load_plugins(['/nonexistent/lib.so'], '')"
+    failed = subprocess.run([sys.executable, "-c", missing], capture_output=True, text=True)
+    assert "vppsim.ScenarioError" in failed.stderr and "/nonexistent/lib.so" in failed.stderr
