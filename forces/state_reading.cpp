@@ -26,6 +26,8 @@ void StateReader::read(const ModelState& x) {
       r.desired_leg_angle = flightTargetLegAngle(r.signals.leg_angle, r.foot_direction);
       const FlightHipLaw& law = *control_.flight_hip;
       r.hip_torque = law.flightTorque(SignalView(r.signals, law.sensors()), r.desired_leg_angle);
+    } else {
+      r.hip_torque = 0;  // TSLIP's massless leg takes no torque in flight
     }
   }
   state_ = x;

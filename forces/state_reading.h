@@ -22,10 +22,10 @@ namespace vppsim {
 
 struct StateReading {
   Signals signals;  // model.readSignals(x, 0, -1): in stance with the leg below
-  // Stance.
+  // Stance (left from the last stance reading in flight).
   StanceLeg leg;          // model.stanceLeg(x)
   double hip_torque = 0;  // the hip-torque law's in stance; XTSLIP's flight hip torque in flight (N m)
-  // Flight.
+  // Flight (left from the last flight reading in stance).
   Direction2 foot_direction{0, -1};  // the leg placement law's hip -> foot
   double desired_leg_angle = 0;      // XTSLIP: the flight hip law's target leg angle (rad)
 };
