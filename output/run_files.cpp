@@ -187,6 +187,47 @@ nlohmann::json settlingJson(const Settling& settling) {
   return j;
 }
 
+// Each claim with its conditions (the value, the test, whether it holds)
+// and the probes' values it was computed from (study/claims.h).
+nlohmann::json claimsJson(const std::vector<Claim>& claims, const std::vector<ClaimResult>& results) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const ClaimResult& r = results[k];
+    nlohmann::json conditions = nlohmann::json::array();
+    for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+      const ClaimCondition& spec = claims[k].conditions[c];
+      nlohmann::json j = {{"name", r.conditions[c].name},
+                          {"probe", spec.probe},
+                          {"value", jsonNumber(r.conditions[c].value)},
+                          {"tested", spec.tested()},
+                          {"holds", r.conditions[c].holds}};
+      if (spec.tested()) {
+        j["at_least"] = jsonNumber(spec.at_least);
+        j["at_most"] = jsonNumber(spec.at_most);
+      }
+      if (!std::isnan(spec.below)) j["below"] = jsonNumber(spec.below);
+      conditions.push_back(j);
+    }
+    nlohmann::json probes = nlohmann::json::array();
+    for (std::size_t p = 0; p < r.probes.size(); ++p) {
+      const ClaimProbeResult& probe = r.probes[p];
+      nlohmann::json values = nlohmann::json::array();
+      for (double v : probe.values) values.push_back(jsonNumber(v));
+      nlohmann::json j = {
+          {"name", probe.name}, {"metrics", probe.metrics}, {"values", values}, {"failures", probe.failures}};
+      if (const auto& axis = claims[k].probes[p].axis)
+        j["axis"] = {{"path", axis->path}, {"values", axis->values}};
+      probes.push_back(j);
+    }
+    list.push_back({{"name", r.name},
+                    {"text", r.text},
+                    {"holds", r.holds},
+                    {"conditions", conditions},
+                    {"probes", probes}});
+  }
+  return list;
+}
+
 // One run's part of summary.json: outcome, configuration, metrics, analyses.
 // A settling time that does not exist is left out of "metrics"; its reason
 // is under "settling_time".
@@ -207,6 +248,7 @@ nlohmann::json runJson(const StudyRun& run) {
   if (run.lqr) j[run.lqr->summary_key] = lqrJson(*run.lqr);
   if (run.stability) j["stability"] = stabilityJson(*run.stability);
   if (run.robustness) j["robustness"] = robustnessJson(*run.robustness);
+  if (!run.claims.empty()) j["claims"] = claimsJson(run.scenario.claims, run.claims);
   if (run.vpp_estimate) {
     const VppEstimate& v = *run.vpp_estimate;
     j["vpp_estimate"] = {{"ok", v.ok},

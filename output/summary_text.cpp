@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "bodies/units.h"
@@ -16,6 +17,7 @@ namespace {
 
 // Console numbers: 6 significant digits (text_rules.h), never float noise.
 std::string num(double v) { return formatForPeople(v); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // An apex vector with its component names and units, angles in degrees.
 std::string apexText(const std::vector<std::string>& names, const Eigen::VectorXd& x) {
@@ -158,11 +160,35 @@ void analysesText(std::ostringstream& os, const StudyRun& run) {
   }
 }
 
+// Each claim, whether it holds, and each condition's value against its test.
+void claimsText(std::ostringstream& os, const StudyRun& run) {
+  std::size_t held = 0;
+  for (std::size_t k = 0; k < run.claims.size(); ++k) {
+    const ClaimResult& r = run.claims[k];
+    held += r.holds ? 1 : 0;
+    os << "claim     " << r.name << ": " << (r.holds ? "holds" : "does not hold") << "\n          ";
+    for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+      const ClaimCondition& spec = run.scenario.claims[k].conditions[c];
+      os << (c ? ", " : "") << r.conditions[c].name << " " << num(r.conditions[c].value);
+      if (spec.at_least > -kInf && spec.at_most < kInf)
+        os << " (in " << num(spec.at_least) << ".." << num(spec.at_most) << ")";
+      else if (spec.at_least > -kInf)
+        os << " (>= " << num(spec.at_least) << ")";
+      else if (spec.at_most < kInf)
+        os << " (<= " << num(spec.at_most) << ")";
+      if (spec.tested() && !r.conditions[c].holds) os << " fails";
+    }
+    os << "\n";
+  }
+  if (!run.claims.empty()) os << "claims    " << held << " of " << run.claims.size() << " hold\n";
+}
+
 void runText(std::ostringstream& os, const StudyRun& run) {
   os << "outcome   " << run.outcome() << (run.reason().empty() ? "" : " (" + run.reason() + ")") << "\n";
   if (run.lqr && run.lqr->ok) lqrText(os, *run.lqr);
   if (run.simulated) simulationText(os, run);
   analysesText(os, run);
+  claimsText(os, run);
 }
 }  // namespace
 

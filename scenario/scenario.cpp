@@ -214,6 +214,63 @@ const std::vector<SettingsTable>& expectSchemas() {
   return schemas;
 }
 
+// The measures of a <condition>, in ClaimMeasure order.
+inline constexpr std::pair<ClaimMeasure, const char*> kClaimMeasureNames[] = {
+    {ClaimMeasure::Min, "min"},
+    {ClaimMeasure::Max, "max"},
+    {ClaimMeasure::ArgMin, "argmin"},
+    {ClaimMeasure::ArgMax, "argmax"},
+    {ClaimMeasure::Count, "count"},
+    {ClaimMeasure::Span, "span"},
+    {ClaimMeasure::Change, "change"},
+    {ClaimMeasure::Undefined, "undefined"},
+    {ClaimMeasure::MaxRelativeDifference, "max_relative_difference"},
+};
+
+std::vector<std::string> claimMeasureNames() {
+  std::vector<std::string> names;
+  for (const auto& [measure, name] : kClaimMeasureNames) names.emplace_back(name);
+  return names;
+}
+
+// <claims> and its parts (docs/claims.md).
+const std::vector<SettingsTable>& claimSchemas() {
+  static const ParamSpec bound_below = [] {
+    ParamSpec spec{"below", Unit::None, kNoDefault, Range::open(-kInf, kInf),
+                   "count and span: only the values below this; default: every defined value"};
+    spec.optional = true;
+    return spec;
+  }();
+  static const std::vector<SettingsTable> schemas = {
+      {"claims", {}, {}, "holds one <claim> per statement tested at each configuration (docs/claims.md)"},
+      {"claim",
+       {},
+       {{"name", true, "", {}, "the column claim.<name>: letters, digits and '_', unique"},
+        {"text", true, "", {}, "the paper's statement, and how the conditions read it"}},
+       "a statement: holds (1) when every tested <condition> holds, else 0; holds <probe>s and "
+       "<condition>s"},
+      {"probe",
+       {},
+       {{"name", true, "", {}, "unique in the claim; conditions name it"},
+        {"metrics", true, "", allMetricNames(), "the metrics measured at each of the probe's points", true}},
+       "the configuration changed by its <control> slots and <set>s (as a <variant>), at each value of "
+       "its <parameter> if it has one"},
+      {"condition",
+       {bound_below,
+        {"at_least", Unit::None, -kInf, Range::closed(-kInf, kInf), "the test: the measure is at least this"},
+        {"at_most", Unit::None, kInf, Range::closed(-kInf, kInf), "the test: the measure is at most this"}},
+       {{"name", false, "", {}, "the column claim.<claim>.<name>; default <probe>_<measure>"},
+        {"probe", true, "", {}, "the probe whose values are reduced"},
+        {"measure", true, "", claimMeasureNames(),
+         "min, max, argmin, argmax (the axis value at the min or max), count (values below 'below'), span "
+         "(the axis extent of those values), change (last minus first), undefined (values that are not "
+         "numbers), max_relative_difference (against probe 'other', point by point)"},
+        {"other", false, "", {}, "max_relative_difference: the second probe, with the same points"}},
+       "one measure of a probe; tested with at_least and/or at_most, reported only without them"},
+  };
+  return schemas;
+}
+
 const std::vector<ParamSpec>& vppEstimateSpecs() {
   static const std::vector<ParamSpec> specs = {
       {"min_force", Unit::Newton, AnalysisOptions{}.vpp_min_force, Range::closed(0.0, 1e6),
@@ -236,6 +293,7 @@ TextSpec required(TextSpec spec) {
 std::vector<std::string> sweepMetricChoices() {
   std::vector<std::string> names = allMetricNames();
   names.emplace_back(kEigenvalueMetricGroup);
+  names.emplace_back(kClaimsMetricGroup);
   return names;
 }
 
@@ -312,7 +370,7 @@ std::vector<SettingsTable> makeSettingsTables(ModelType type) {
        sweepSpecs(),
        {{"metrics", true, "", sweepMetricChoices(),
          "the metrics of sweep.csv; eig_abs: eig_abs_1..n, the eigenvalue magnitudes of the apex map, sorted "
-         "descending",
+         "descending; claims: every column of the scenario's <claims> (docs/claims.md)",
          true}},
        "a grid of scenarios, one axis per <parameter>"},
       {"parameter",
@@ -344,6 +402,7 @@ std::vector<SettingsTable> makeSettingsTables(ModelType type) {
        "checks of the result; holds <near>, <less>, <greater>, <settling_time>"},
   };
   for (const SettingsTable& t : expectSchemas()) tables.push_back(t);
+  for (const SettingsTable& t : claimSchemas()) tables.push_back(t);
   return tables;
 }
 
@@ -540,7 +599,7 @@ class Reader {
     s.name = text(root, textOf(table, "name"));
     if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
     const Children c = children(root, {"description", "plugins", "model", "control", "initial", "simulate",
-                                       "output", "analysis", "compare", "sweep", "expect"});
+                                       "output", "analysis", "compare", "sweep", "claims", "expect"});
     s.description = description(find(c, "description"));
     checkPluginLaws(find(c, "plugins"));
     s.model = model(find(c, "model"));
@@ -553,8 +612,10 @@ class Reader {
     std::vector<std::string> variant_names;
     if (const XMLElement* compare = find(c, "compare"))
       for (const XMLElement* v : variants(compare)) variant_names.push_back(v->Attribute("name"));
+    s.claims = claims(find(c, "claims"));
+    const std::vector<std::string> claim_metrics = claimMetricNames(s.claims);
     if (const XMLElement* sw = find(c, "sweep")) {
-      s.sweep = sweep(sw, s.model.type, s.analysis);
+      s.sweep = sweep(sw, s.model.type, s.analysis, claim_metrics);
       // One variant dimension: the <compare>'s variants or the law axis.
       if (s.sweep.law_slot && !variant_names.empty())
         failElem(sw,
@@ -565,8 +626,154 @@ class Reader {
       else
         s.sweep.variants = variant_names;
     }
-    s.expects = expects(find(c, "expect"), variant_names, s.sweep, s.model.type);
+    s.expects = expects(find(c, "expect"), variant_names, s.sweep, s.model.type, claim_metrics);
     return s;
+  }
+
+  // <claims>: each claim's probes and conditions, checked; the probes'
+  // scenarios are read for each configuration (readClaimProbes).
+  std::vector<Claim> claims(const XMLElement* e) const {
+    std::vector<Claim> list;
+    if (!e) return list;
+    checkAttributes(e, tableOf("claims"));
+    checkNoText(e);
+    std::set<std::string> names;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (std::strcmp(c->Name(), "claim") != 0)
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: claim", c);
+      Claim claim = this->claim(c);
+      if (!names.insert(claim.name).second)
+        failAttr(c, "name", "duplicate claim name " + inQuotes(claim.name) + "; names must be unique");
+      list.push_back(std::move(claim));
+    }
+    if (list.empty()) failElem(e, "needs at least one <claim>");
+    return list;
+  }
+
+  // A claim's or condition's name becomes a column and a plot's file name.
+  void checkColumnName(const XMLElement* e, const char* attr, const std::string& name) const {
+    constexpr std::size_t kLongest = 40;
+    bool ok = !name.empty() && name.size() <= kLongest;
+    for (char ch : name) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+    if (!ok)
+      failAttr(e, attr,
+               "got " + inQuotes(name) + "; expected 1 to " + std::to_string(kLongest) +
+                   " letters, digits and '_' (it names a column and a plot)");
+  }
+
+  Claim claim(const XMLElement* e) const {
+    const SettingsTable& table = tableOf("claim");
+    checkAttributes(e, table);
+    checkNoText(e);
+    Claim claim;
+    claim.name = text(e, textOf(table, "name"));
+    checkColumnName(e, "name", claim.name);
+    claim.text = text(e, textOf(table, "text"));
+    if (const std::string problem = freeTextProblem(claim.text); !problem.empty())
+      failAttr(e, "text", problem);
+    std::vector<const XMLElement*> condition_elements;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (std::strcmp(c->Name(), "probe") == 0) {
+        ClaimProbe probe = this->probe(c);
+        for (const ClaimProbe& p : claim.probes)
+          if (p.name == probe.name)
+            failAttr(c, "name", "duplicate probe name " + inQuotes(probe.name) + " in this claim");
+        claim.probes.push_back(std::move(probe));
+      } else if (std::strcmp(c->Name(), "condition") == 0) {
+        condition_elements.push_back(c);
+      } else {
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: probe, condition", c);
+      }
+    }
+    if (claim.probes.empty()) failElem(e, "needs at least one <probe>");
+    if (condition_elements.empty()) failElem(e, "needs at least one <condition>");
+    bool tested = false;
+    for (const XMLElement* c : condition_elements) {
+      ClaimCondition condition = this->condition(c, claim);
+      for (const ClaimCondition& other : claim.conditions)
+        if (other.name == condition.name)
+          failAttr(c, "name", "duplicate condition name " + inQuotes(condition.name) + " in this claim");
+      tested = tested || condition.tested();
+      claim.conditions.push_back(condition);
+    }
+    if (!tested) failElem(e, "has no tested <condition> (one with at_least or at_most): it could not fail");
+    return claim;
+  }
+
+  // A <probe>: its metrics and axis; its <control> and <set>s are checked
+  // here and applied per configuration (applyVariant).
+  ClaimProbe probe(const XMLElement* e) const {
+    const SettingsTable& table = tableOf("probe");
+    checkAttributes(e, table);
+    checkNoText(e);
+    ClaimProbe probe;
+    probe.name = text(e, textOf(table, "name"));
+    checkColumnName(e, "name", probe.name);
+    probe.metrics = words(text(e, textOf(table, "metrics")));
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (std::strcmp(c->Name(), "set") == 0) {
+        setOverride(c);
+      } else if (std::strcmp(c->Name(), "parameter") == 0) {
+        if (probe.axis) failElem(e, "has a second <parameter>; a probe sweeps at most one", c);
+        if (c->Attribute("slot")) failAttr(c, "slot", "a probe's <parameter> sweeps a path, not a law axis");
+        probe.axis = sweepParameter(c);
+      } else if (std::strcmp(c->Name(), "control") != 0) {
+        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: set, control, parameter",
+                 c);
+      }
+    }
+    return probe;
+  }
+
+  ClaimCondition condition(const XMLElement* e, const Claim& claim) const {
+    const SettingsTable& table = tableOf("condition");
+    const Values v = read(e, table.attributes, table.texts);
+    ClaimCondition c;
+    c.probe = v.texts.at("probe");
+    c.other = v.texts.at("other");
+    for (const auto& [measure, name] : kClaimMeasureNames)
+      if (v.texts.at("measure") == name) c.measure = measure;
+    c.below = v.numbers.at("below");
+    c.at_least = v.numbers.at("at_least");
+    c.at_most = v.numbers.at("at_most");
+    c.name = v.texts.at("name").empty() ? c.probe + "_" + v.texts.at("measure") : v.texts.at("name");
+    checkColumnName(e, v.texts.at("name").empty() ? "probe" : "name", c.name);
+    const auto probeNamed = [&](const std::string& name, const char* attr) -> const ClaimProbe& {
+      std::vector<std::string> known;
+      for (const ClaimProbe& p : claim.probes) {
+        if (p.name == name) return p;
+        known.push_back(p.name);
+      }
+      failAttr(e, attr, "no probe " + inQuotes(name) + " in this claim; its probes: " + join(known));
+    };
+    const ClaimProbe& probe = probeNamed(c.probe, "probe");
+    const bool along_axis = c.measure == ClaimMeasure::ArgMin || c.measure == ClaimMeasure::ArgMax ||
+                            c.measure == ClaimMeasure::Span || c.measure == ClaimMeasure::Change;
+    if (along_axis && !probe.axis)
+      failAttr(e, "measure",
+               inQuotes(v.texts.at("measure")) + " reads the probe's axis, and probe " +
+                   inQuotes(probe.name) + " has no <parameter>");
+    if (along_axis && probe.metrics.size() != 1)
+      failAttr(e, "measure",
+               inQuotes(v.texts.at("measure")) + " needs a probe with one metric; " + inQuotes(probe.name) +
+                   " has " + std::to_string(probe.metrics.size()));
+    if (!std::isnan(c.below) && c.measure != ClaimMeasure::Count && c.measure != ClaimMeasure::Span)
+      failAttr(e, "below", "only count and span take a threshold");
+    if (c.measure == ClaimMeasure::MaxRelativeDifference) {
+      if (c.other.empty()) failAttr(e, "other", "required by max_relative_difference");
+      const ClaimProbe& other = probeNamed(c.other, "other");
+      const std::size_t n = probe.axis ? probe.axis->values.size() : 1;
+      const std::size_t m = other.axis ? other.axis->values.size() : 1;
+      if (n * probe.metrics.size() != m * other.metrics.size())
+        failAttr(e, "other",
+                 "probe " + inQuotes(other.name) + " has " + std::to_string(m * other.metrics.size()) +
+                     " values, " + inQuotes(probe.name) + " " + std::to_string(n * probe.metrics.size()) +
+                     "; they are compared point by point");
+    } else if (!c.other.empty()) {
+      failAttr(e, "other", "only max_relative_difference compares two probes");
+    }
+    if (c.at_least > c.at_most) failAttr(e, "at_least", "is above at_most: the condition could never hold");
+    return c;
   }
 
   // A <set path="a/b@attr" value="v"/> of a <variant>, as an override that
@@ -621,13 +828,14 @@ class Reader {
   }
 
   // A <sweep>'s attributes and parameters; the grid points are read later.
-  SweepOptions sweep(const XMLElement* e, ModelType type, const AnalysisOptions& analysis) const {
+  SweepOptions sweep(const XMLElement* e, ModelType type, const AnalysisOptions& analysis,
+                     const std::vector<std::string>& claim_metrics) const {
     const SettingsTable& table = tableOf("sweep");
     checkAttributes(e, table);
     checkNoText(e);
     SweepOptions o;
     o.threads = static_cast<unsigned>(number(e, numberOf(table, "threads")).value_or(0.0));
-    o.metrics = sweepMetrics(e, type, analysis);
+    o.metrics = sweepMetrics(e, type, analysis, claim_metrics);
     std::set<std::string> paths;
     std::vector<const XMLElement*> numeric;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
@@ -651,14 +859,23 @@ class Reader {
   // metrics="...": known names, and the group eig_abs as eig_abs_1..n, n the
   // apex map's dimension without the neutral eigenvalue when it is excluded
   // (so that eig_abs_1 is lambda_max).
-  std::vector<std::string> sweepMetrics(const XMLElement* e, ModelType type,
-                                        const AnalysisOptions& analysis) const {
+  std::vector<std::string> sweepMetrics(const XMLElement* e, ModelType type, const AnalysisOptions& analysis,
+                                        const std::vector<std::string>& claim_metrics) const {
     std::vector<std::string> list;
     const std::string metrics = text(e, {"metrics", true, "", {}, ""});
     const std::size_t n = apexLayoutOf(type).size() - (analysis.exclude_neutral ? 1 : 0);
     for (const std::string& m : words(metrics)) {
       if (m == kEigenvalueMetricGroup) {
         for (const std::string& name : eigenvalueMetricNames(n)) list.push_back(name);
+        continue;
+      }
+      if (m == kClaimsMetricGroup ||
+          std::find(claim_metrics.begin(), claim_metrics.end(), m) != claim_metrics.end()) {
+        if (claim_metrics.empty()) failAttr(e, "metrics", inQuotes(m) + ": the scenario has no <claims>");
+        if (m == kClaimsMetricGroup)
+          list.insert(list.end(), claim_metrics.begin(), claim_metrics.end());
+        else
+          list.push_back(m);
         continue;
       }
       if (const std::size_t k = eigenvalueMetricIndex(m); k > 0) {
@@ -674,7 +891,10 @@ class Reader {
       if (!known)
         failAttr(e, "metrics",
                  "unknown metric " + inQuotes(m) + "; known: " + join(allMetricNames()) + ", " +
-                     kEigenvalueMetricGroup + " (eig_abs_1..n)");
+                     kEigenvalueMetricGroup + " (eig_abs_1..n)" +
+                     (claim_metrics.empty()
+                          ? std::string()
+                          : ", " + std::string(kClaimsMetricGroup) + " (" + join(claim_metrics) + ")"));
       list.push_back(m);
     }
     if (list.empty()) failAttr(e, "metrics", "empty; name at least one metric");
@@ -755,6 +975,26 @@ class Reader {
     return list;
   }
 
+  // The override that puts a probe's axis at its k-th value.
+  Override probeOverride(const XMLElement* parameter, const SweepParameter& axis, std::size_t k) const {
+    Override o = parseOverride(axis.path + "=" + axis.texts[k]);
+    o.origin = where(parameter) + ": <parameter path=" + inQuotes(axis.path) + "> value " +
+               quotedForMessage(axis.texts[k]);
+    return o;
+  }
+
+  // Every probe point is a whole scenario, read at each configuration (the
+  // scenario, each variant, each grid point) before anything runs: their
+  // number is bounded as a sweep's grid is.
+  void checkClaimBudget(const XMLElement* claims_element, std::size_t per_configuration,
+                        std::size_t configurations) const {
+    if (per_configuration <= kMaxSweepPoints / configurations) return;
+    failElem(claims_element, "has " + std::to_string(per_configuration) + " probe points at each of " +
+                                 std::to_string(configurations) + " configurations: more than " +
+                                 std::to_string(kMaxSweepPoints) +
+                                 " scenarios in all, the most a file may expand to");
+  }
+
   // A value of at="path@attr=value" in SI, written as the swept attribute
   // is (an angle with its unit), so that it names the grid point meant.
   double atValue(const XMLElement* e, const SweepOptions& o, std::size_t axis, const std::string& text,
@@ -820,14 +1060,16 @@ class Reader {
   }
 
   // A copy of base's <scenario> root in doc, without the parts a variant or a
-  // grid point does not read (<compare>, <sweep>, <expect>, <description>):
+  // grid point does not read (<compare>, <sweep>, <expect>, <description>,
+  // <claims>, whose probes are read separately: readClaimProbes):
   // copying only what is read keeps the work per variant and per point
   // independent of how many there are.
   XMLElement* adoptBase(const Reader& base, const XMLElement* root, XMLDocument& doc) {
     XMLElement* copy = remember(base, root, root->ShallowClone(&doc))->ToElement();
     for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
       if (std::strcmp(c->Name(), "compare") != 0 && std::strcmp(c->Name(), "sweep") != 0 &&
-          std::strcmp(c->Name(), "expect") != 0 && std::strcmp(c->Name(), "description") != 0)
+          std::strcmp(c->Name(), "expect") != 0 && std::strcmp(c->Name(), "description") != 0 &&
+          std::strcmp(c->Name(), "claims") != 0)
         copy->InsertEndChild(adopt(base, c, doc));
     doc.InsertEndChild(copy);
     return copy;
@@ -1281,8 +1523,9 @@ class Reader {
     const TextSpec& name_spec = textOf(tableOf("require"), "name");
     for (const XMLElement* r = e->FirstChildElement(); r; r = r->NextSiblingElement()) {
       if (std::strcmp(r->Name(), "require") != 0)
-        failElem(e, "unknown element <" + quotedForMessage(r->Name()) + ">; allowed: require. " + never_a_library,
-                 r);
+        failElem(
+            e, "unknown element <" + quotedForMessage(r->Name()) + ">; allowed: require. " + never_a_library,
+            r);
       for (const auto* a = r->FirstAttribute(); a; a = a->Next())
         if (a->Name() != name_spec.name)
           failAttr(r, a->Name(), "unknown attribute; allowed: " + name_spec.name + ". " + never_a_library);
@@ -1291,7 +1534,8 @@ class Reader {
       if (name.find('/') != std::string::npos || name.find(".so") != std::string::npos)
         failAttr(r, name_spec.name, inQuotes(name) + " looks like a library; " + never_a_library);
       if (!slotOfLawNamed(name))
-        failAttr(r, name_spec.name, "no loaded plugin provides the law " + inQuotes(name) + "; " + pluginsText());
+        failAttr(r, name_spec.name,
+                 "no loaded plugin provides the law " + inQuotes(name) + "; " + pluginsText());
     }
   }
 
@@ -1357,10 +1601,12 @@ class Reader {
 
   // A law's parameters given in another form (LawEntry::resolve), with the
   // attributes the element gave.
-  void resolveForms(const XMLElement* e, const LawEntry& entry, LawSelection& law, const ModelParams& model) const {
+  void resolveForms(const XMLElement* e, const LawEntry& entry, LawSelection& law,
+                    const ModelParams& model) const {
     if (!entry.resolve) return;
     std::vector<std::string> given;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) given.emplace_back(a->Name());
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
+      given.emplace_back(a->Name());
     if (const std::optional<ParamProblem> problem = entry.resolve(law.params, given, model))
       failAttr(e, problem->param, problem->message);
   }
@@ -1479,7 +1725,8 @@ class Reader {
   }
 
   std::vector<Expectation> expects(const XMLElement* e, const std::vector<std::string>& variant_names,
-                                   const SweepOptions& sweep_options, ModelType type) const {
+                                   const SweepOptions& sweep_options, ModelType type,
+                                   const std::vector<std::string>& claim_metrics) const {
     std::vector<Expectation> list;
     if (!e) return list;
     checkAttributes(e, tableOf("expect"));
@@ -1504,7 +1751,7 @@ class Reader {
         if (s.element == c->Name()) schema = &s;
       if (!schema)
         failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
-      Expectation x = expectation(c, *schema);
+      Expectation x = expectation(c, *schema, claim_metrics);
       resolveAt(c, x, sweep_options, type);
       if (variant_names.empty() && !x.variant.empty())
         failAttr(c, "variant", "only a scenario with a <compare> has variants");
@@ -1679,7 +1926,11 @@ class Reader {
     }
   }
 
-  Expectation expectation(const XMLElement* e, const SettingsTable& schema) const {
+  // A metric may also be a column of the scenario's claims.
+  Expectation expectation(const XMLElement* e, SettingsTable schema,
+                          const std::vector<std::string>& claim_metrics) const {
+    for (TextSpec& t : schema.texts)
+      if (t.name == "metric") t.choices.insert(t.choices.end(), claim_metrics.begin(), claim_metrics.end());
     const Values v = read(e, schema.attributes, schema.texts);
     const ParamValues& n = v.numbers;
     Expectation x;
@@ -1715,6 +1966,18 @@ class Reader {
   std::map<const XMLNode*, const XMLNode*> original_;
 };
 }  // namespace
+
+std::vector<std::string> claimMetricNames(const std::vector<Claim>& claims) {
+  std::vector<std::string> names;
+  if (claims.empty()) return names;
+  names.emplace_back(kClaimsHeldMetric);
+  for (const Claim& c : claims) {
+    names.push_back("claim." + c.name);
+    for (const ClaimCondition& condition : c.conditions)
+      names.push_back("claim." + c.name + "." + condition.name);
+  }
+  return names;
+}
 
 const std::vector<SettingsTable>& scenarioSettingsTables(ModelType type) {
   static const std::vector<SettingsTable> tslip = makeSettingsTables(ModelType::Tslip);
@@ -1972,6 +2235,41 @@ std::vector<const XMLElement*> variantElements(const XMLElement* root) {
   return list;
 }
 
+// The scenarios of each claim's probes at one configuration: config_root is
+// its document (a document of config_reader, every override applied), and
+// claims_element the file's <claims>, which Reader::claims has checked. Each
+// probe point is the configuration with the probe's <control> slots and
+// <set>s and its axis value applied last, read like any scenario.
+void readClaimProbes(const Reader& config_reader, const XMLElement* config_root,
+                     const XMLElement* claims_element, std::vector<Claim>& claims, const std::string& name) {
+  const XMLElement* claim_element = claims_element->FirstChildElement("claim");
+  for (Claim& claim : claims) {
+    const XMLElement* probe_element = claim_element->FirstChildElement("probe");
+    for (ClaimProbe& probe : claim.probes) {
+      const XMLElement* parameter = probe_element->FirstChildElement("parameter");
+      const std::size_t n = probe.axis ? probe.axis->texts.size() : 1;
+      for (std::size_t k = 0; k < n; ++k) {
+        XMLDocument doc;
+        Reader reader(name);
+        XMLElement* copy = reader.adoptBase(config_reader, config_root, doc);
+        std::vector<Override> sets = applyVariant(reader, config_reader, probe_element, copy);
+        if (probe.axis) sets.push_back(config_reader.probeOverride(parameter, *probe.axis, k));
+        reader.applyOverrides(copy, sets);
+        probe.points.push_back(reader.read(copy));
+      }
+      probe_element = probe_element->NextSiblingElement("probe");
+    }
+    claim_element = claim_element->NextSiblingElement("claim");
+  }
+}
+
+std::size_t probePointsOf(const std::vector<Claim>& claims) {
+  std::size_t n = 0;
+  for (const Claim& c : claims)
+    for (const ClaimProbe& p : c.probes) n += p.axis ? p.axis->values.size() : 1;
+  return n;
+}
+
 // The scenario of variant k of the sweep's variant dimension (k < 0: the
 // base): a copy of the base document (with the command-line overrides
 // applied) with a <variant>'s slots in place of the base's and its <set>s
@@ -1989,7 +2287,12 @@ Scenario readVariantOf(const Reader& base, const XMLElement* root, const SweepOp
     sets = applyVariant(reader, base, variantElements(root)[static_cast<std::size_t>(k)], copy);
   sets.insert(sets.end(), after.begin(), after.end());
   reader.applyOverrides(copy, sets);
-  return reader.read(copy);
+  Scenario scenario = reader.read(copy);
+  if (const XMLElement* claims = root->FirstChildElement("claims")) {
+    scenario.claims = base.claims(claims);
+    readClaimProbes(reader, copy, claims, scenario.claims, name);
+  }
+  return scenario;
 }
 
 // The scenario at one grid point of the <sweep> in variant k (k < 0: none):
@@ -2022,6 +2325,30 @@ void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions&
     }
   }
 }
+
+// The number of grid points per variant of the scenario's <sweep> (1
+// without one), checked against kMaxSweepPoints before each multiplication,
+// so that it cannot overflow.
+std::size_t sweepGridSize(const XMLElement* root, const SweepOptions& sweep, const std::string& name) {
+  std::size_t total = 1;
+  std::string shape;
+  if (!sweep.variants.empty()) {
+    shape = std::to_string(sweep.variants.size()) + " variants";
+    total = sweep.variants.size();
+  }
+  for (const SweepParameter& p : sweep.parameters) {
+    shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
+    if (total > kMaxSweepPoints / p.values.size())
+      total = kMaxSweepPoints + 1;
+    else
+      total *= p.values.size();
+  }
+  if (total > kMaxSweepPoints)
+    throw ScenarioError(name + ":" + std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
+                        ": <sweep> grid of " + shape + " points: more than " +
+                        std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
+  return sweep.parameters.empty() ? 1 : total / std::max<std::size_t>(1, sweep.variants.size());
+}
 }  // namespace
 
 Scenario readScenarioText(const std::string& xml, const std::string& name_for_messages,
@@ -2035,6 +2362,15 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   reader.applyOverrides(root, overrides);
   Scenario scenario = reader.read(root);
   SweepOptions& sweep = scenario.sweep;
+  // Each grid point is a whole scenario, read and kept before anything runs.
+  const std::size_t grid = sweepGridSize(root, sweep, name_for_messages);
+  const std::size_t variants = std::max<std::size_t>(1, sweep.variants.size());
+  // The claims' probes at each configuration: the base, each variant, each grid point.
+  if (const XMLElement* claims = root->FirstChildElement("claims")) {
+    reader.checkClaimBudget(claims, probePointsOf(scenario.claims),
+                            1 + sweep.variants.size() + (sweep.parameters.empty() ? 0 : variants * grid));
+    readClaimProbes(reader, root, claims, scenario.claims, name_for_messages);
+  }
   // The variants of a <compare>, or of a law axis: `run --base` compares them.
   if (sweep.law_slot)
     for (std::size_t k = 0; k < sweep.variants.size(); ++k)
@@ -2046,31 +2382,9 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
         {variant_elements[k]->Attribute("name"),
          readVariantOf(reader, root, sweep, static_cast<int>(k), {}, name_for_messages)});
   if (!sweep.parameters.empty()) {
-    // Each grid point is a whole scenario, read and kept before anything
-    // runs; the count is checked before each multiplication, so that it
-    // cannot overflow.
-    std::size_t total = 1;
-    std::string shape;
-    if (!sweep.variants.empty()) {
-      shape = std::to_string(sweep.variants.size()) + " variants";
-      total = sweep.variants.size();
-    }
-    for (const SweepParameter& p : sweep.parameters) {
-      shape += (shape.empty() ? "" : " x ") + std::to_string(p.values.size());
-      if (total > kMaxSweepPoints / p.values.size())
-        total = kMaxSweepPoints + 1;
-      else
-        total *= p.values.size();
-    }
-    if (total > kMaxSweepPoints)
-      throw ScenarioError(name_for_messages + ":" +
-                          std::to_string(root->FirstChildElement("sweep")->GetLineNum()) +
-                          ": <sweep> grid of " + shape + " points: more than " +
-                          std::to_string(kMaxSweepPoints) + ", the most a sweep may have");
     for (SweepParameter& p : sweep.parameters)
       p.label = axisLabelOf(p, scenario.model.type, sweep.variants.empty() ? "" : sweep.variants.front());
-    readSweepPoints(reader, root, sweep, total / std::max<std::size_t>(1, sweep.variants.size()),
-                    name_for_messages);
+    readSweepPoints(reader, root, sweep, grid, name_for_messages);
   }
   return scenario;
 }

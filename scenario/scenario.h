@@ -78,6 +78,7 @@ struct AnalysisOptions {
 
 struct Variant;
 struct SweepGridPoint;
+struct Claim;
 
 // <sweep>: one axis per <parameter>.
 struct SweepParameter {
@@ -146,6 +147,9 @@ struct Scenario {
   std::vector<Variant> variants;  // <compare>: empty when there is none
   SweepOptions sweep;
   std::vector<Expectation> expects;
+  // <claims>: statements about this configuration, each computed from
+  // scenarios of its own (study/claims.h); empty when there are none.
+  std::vector<Claim> claims;
 };
 
 // One <variant> of a <compare>: the whole scenario with the variant's
@@ -154,6 +158,52 @@ struct Variant {
   std::string name;
   Scenario scenario;
 };
+
+// <claims> (docs/claims.md): a paper's qualitative statement turned into a
+// test that vppsim computes for one configuration. Each claim runs its
+// probes, scenarios derived from the configuration (a <variant>'s <control>
+// slots and <set>s, optionally swept along one <parameter>), and holds when
+// every condition on what they measured holds. The thresholds are the
+// study file's, never the program's.
+struct ClaimProbe {
+  std::string name;
+  std::vector<std::string> metrics;    // metric names, each measured at every probe point
+  std::optional<SweepParameter> axis;  // the probe's own sweep; none: one point
+  std::vector<Scenario> points;        // one per axis value (one without an axis)
+};
+
+// What a condition reduces its probe's values to (docs/claims.md):
+// undefined values (a failed point, no settling time) are left out of the
+// reductions over values, and counted by Undefined.
+enum class ClaimMeasure { Min, Max, ArgMin, ArgMax, Count, Span, Change, Undefined, MaxRelativeDifference };
+
+struct ClaimCondition {
+  std::string name;   // the column's last part: claim.<claim>.<name>
+  std::string probe;  // the probe it reads
+  std::string other;  // MaxRelativeDifference: the probe compared with
+  ClaimMeasure measure = ClaimMeasure::Min;
+  // Count, Span: only the values below this; NaN: every defined value.
+  double below = std::numeric_limits<double>::quiet_NaN();
+  double at_least = -std::numeric_limits<double>::infinity();  // the test: at_least <= value <= at_most
+  double at_most = std::numeric_limits<double>::infinity();
+  bool tested() const {
+    return at_least > -std::numeric_limits<double>::infinity() ||
+           at_most < std::numeric_limits<double>::infinity();
+  }
+};
+
+struct Claim {
+  std::string name;  // the column claim.<name>: 1 holds, 0 does not
+  std::string text;  // the paper's statement, and the reading of it
+  std::vector<ClaimProbe> probes;
+  std::vector<ClaimCondition> conditions;
+};
+
+// The metric columns a scenario's claims give (study/claims.h):
+// claims_held, then claim.<name> and claim.<name>.<condition> per claim.
+inline constexpr const char* kClaimsMetricGroup = "claims";
+inline constexpr const char* kClaimsHeldMetric = "claims_held";
+std::vector<std::string> claimMetricNames(const std::vector<Claim>& claims);
 
 // One point of a <sweep> grid: its parameter values and the scenario read
 // with them (validated like any scenario before anything is simulated).

@@ -87,6 +87,7 @@ StudyOptions studyOptionsOf(const Scenario& sc, Progress::Mode progress) {
   o.stability = sc.analysis.stability;
   o.robustness = sc.analysis.robustness;
   o.vpp_estimate = sc.analysis.vpp_estimate;
+  o.claims = !sc.claims.empty();
   return o;
 }
 
@@ -363,6 +364,10 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   out.name = name.empty() ? sc.name : name;
   out.scenario = sc;
   for (const auto& m : allMetricNames()) out.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+  if (options.claims) {
+    out.claims = evaluateClaims(sc.claims);
+    putClaimMetrics(out.claims, out.metrics);
+  }
   const Eigen::VectorXd start = nominalFixedPoint(sc);
 
   ControlSelection control(sc.control.begin(), sc.control.end());

@@ -11,6 +11,8 @@
 //      map); search the robustness limits ([P1] Definition 1).
 //   3. Collect the metrics by name: the run metrics (analysis/metrics.h),
 //      lambda_max, dvx_max, dphi_max, dphidot_max, vpp.r_vpp, vpp.rms_miss.
+//   4. Its <claims>, when asked: each evaluated from probes of its own
+//      (study/claims.h), whatever the design step or the run gave.
 // The VPP estimate ([P2] App. B) uses the stance samples of the trajectory
 // after the first skip_hops hops.
 // The fixed point search starts from <analysis fixed_point>, or from
@@ -40,6 +42,7 @@
 #include "analysis/robustness.h"
 #include "analysis/stability.h"
 #include "analysis/vpp_estimate.h"
+#include "study/claims.h"
 #include "study/progress.h"
 #include "scenario/scenario.h"
 
@@ -65,6 +68,7 @@ struct StudyOptions {
   bool stability = false;
   bool robustness = false;
   bool vpp_estimate = false;  // needs the trajectory
+  bool claims = false;        // evaluate the scenario's <claims> (study/claims.h)
   // When set, each run streams its trajectory to the sink this makes while it
   // runs; it is never held in memory (RunResult::trajectory stays empty).
   TrajectorySinks trajectory_sinks;
@@ -88,7 +92,8 @@ struct StudyRun {
   std::optional<StabilityResult> stability;
   std::optional<RobustnessResult> robustness;
   std::optional<VppEstimate> vpp_estimate;
-  Settling settling;  // of the simulation, against its reference (settlesAgainstOwnFixedPoint)
+  Settling settling;                // of the simulation, against its reference (settlesAgainstOwnFixedPoint)
+  std::vector<ClaimResult> claims;  // StudyOptions::claims: each claim, its columns also in metrics
   Metrics metrics;
 
   // The design step's failure outcome ("lqr_design_failed"), or the run's

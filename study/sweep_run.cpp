@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "analysis/metric_names.h"
+#include "study/claims.h"
 #include "study/outcomes.h"
 #include "study/parallel.h"
 #include "study/study.h"
@@ -29,7 +30,9 @@ bool anyOf(const std::vector<std::string>& chosen, const std::vector<std::string
   return false;
 }
 
-SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>& metrics) {
+// The point's own metrics (not its claims'): what the study of the
+// scenario itself measures. No metric: nothing is run.
+SweepPoint studyOwnMetrics(const Scenario& sc, const std::vector<std::string>& metrics) {
   StudyOptions options;
   options.vpp_estimate = anyOf(metrics, vppEstimateMetricNames());
   options.trajectory = options.vpp_estimate;
@@ -38,12 +41,11 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
   for (const std::string& m : metrics) options.stability = options.stability || eigenvalueMetricIndex(m) > 0;
   options.robustness = anyOf(metrics, robustnessMetricNames());
   SweepPoint point;
-  point.variant = grid.variant;
-  point.values = grid.values;
   point.outcome = studyOutcomeName(StudyOutcome::Ok);
+  if (metrics.empty()) return point;
   StudyRun run;
   try {
-    run = runStudy(grid.scenario, options);
+    run = runStudy(sc, options);
   } catch (const std::exception& e) {
     // Bad parameter combinations are rejected when the scenario is read;
     // whatever still goes wrong at one point is that point's outcome.
@@ -68,6 +70,39 @@ SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>
     else
       point.metrics[m] = k <= magnitudes.size() ? magnitudes[k - 1] : std::nan("");
   }
+  return point;
+}
+
+bool isClaimMetric(const Scenario& sc, const std::string& m) {
+  const std::vector<std::string> names = claimMetricNames(sc.claims);
+  return std::find(names.begin(), names.end(), m) != names.end();
+}
+}  // namespace
+
+SweepPoint studyMetrics(const Scenario& sc, const std::vector<std::string>& metrics) {
+  std::vector<std::string> own;
+  bool claims = false;
+  for (const std::string& m : metrics) {
+    if (isClaimMetric(sc, m))
+      claims = true;
+    else
+      own.push_back(m);
+  }
+  SweepPoint point = studyOwnMetrics(sc, own);
+  if (claims && isOkOutcome(point.outcome)) {
+    Metrics values;
+    putClaimMetrics(evaluateClaims(sc.claims), values);
+    for (const std::string& m : metrics)
+      if (values.count(m)) point.metrics[m] = values.at(m);
+  }
+  return point;
+}
+
+namespace {
+SweepPoint studyPoint(const SweepGridPoint& grid, const std::vector<std::string>& metrics) {
+  SweepPoint point = studyMetrics(grid.scenario, metrics);
+  point.variant = grid.variant;
+  point.values = grid.values;
   return point;
 }
 

@@ -34,6 +34,11 @@ struct SweepRunOptions {
   std::vector<std::string> overrides;
 };
 
+// One configuration studied for the given metrics, as a grid point is
+// (values and variant left empty): its outcome, and the metrics when it is
+// ok; claim columns (claimMetricNames) evaluate the scenario's claims.
+SweepPoint studyMetrics(const Scenario& sc, const std::vector<std::string>& metrics);
+
 // On this process's threads. With a journal, the points it already holds
 // are taken from it (checked against the grid: a ScenarioError otherwise)
 // and only the others are computed; a line on stderr says so, even when
