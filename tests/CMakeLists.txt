@@ -27,6 +27,12 @@ foreach(study ${study_files})
   add_test(NAME study.${name} COMMAND vppsim validate ${study})
 endforeach()
 
+# The coarse version of the flight-gain claims map (issue 20): its omega
+# axis cut to 2 of 13 values, the expectations checked (a few seconds).
+add_test(NAME study.xtslip-flight-gain-claims.coarse
+  COMMAND vppsim check ${PROJECT_SOURCE_DIR}/scenarios/studies/xtslip-flight-gain-claims.xml
+    --set "sweep/parameter@values=28rad/s 40rad/s")
+
 # Every shell block of docs/tutorial.md runs, in order, as a new user would.
 add_test(NAME tutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh
   ${PROJECT_SOURCE_DIR}/docs/tutorial.md $<TARGET_FILE:vppsim>)
