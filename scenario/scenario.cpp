@@ -661,13 +661,19 @@ class Reader {
                    " letters, digits and '_' (it names a column and a plot)");
   }
 
-  Claim claim(const XMLElement* e) const {
-    const SettingsTable& table = tableOf("claim");
+  // A <claim>'s or <probe>'s attributes checked, and its name.
+  std::string checkedName(const XMLElement* e, const SettingsTable& table) const {
     checkAttributes(e, table);
     checkNoText(e);
+    const std::string name = text(e, textOf(table, "name"));
+    checkColumnName(e, "name", name);
+    return name;
+  }
+
+  Claim claim(const XMLElement* e) const {
+    const SettingsTable& table = tableOf("claim");
     Claim claim;
-    claim.name = text(e, textOf(table, "name"));
-    checkColumnName(e, "name", claim.name);
+    claim.name = checkedName(e, table);
     claim.text = text(e, textOf(table, "text"));
     if (const std::string problem = freeTextProblem(claim.text); !problem.empty())
       failAttr(e, "text", problem);
@@ -704,11 +710,8 @@ class Reader {
   // here and applied per configuration (applyVariant).
   ClaimProbe probe(const XMLElement* e) const {
     const SettingsTable& table = tableOf("probe");
-    checkAttributes(e, table);
-    checkNoText(e);
     ClaimProbe probe;
-    probe.name = text(e, textOf(table, "name"));
-    checkColumnName(e, "name", probe.name);
+    probe.name = checkedName(e, table);
     probe.metrics = words(text(e, textOf(table, "metrics")));
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (std::strcmp(c->Name(), "set") == 0) {
