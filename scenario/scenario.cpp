@@ -960,22 +960,72 @@ class Reader {
     }
   }
 
-  // One grid point's overrides, named after the <parameter> in messages.
-  // law: the point's law of the law axis, for the paths "control/<slot>/*@attr".
-  std::vector<Override> pointOverrides(const XMLElement* sweep_element, const SweepOptions& o,
-                                       const std::vector<std::size_t>& index, const std::string& law) const {
-    std::vector<Override> list;
+  // The overrides of the swept values, by axis: [a][i] sets axis a to its
+  // value i, named after the <parameter> in messages. Made once per variant,
+  // not per grid point. law: the variant's law of the law axis, for the
+  // paths "control/<slot>/*@attr".
+  std::vector<std::vector<Override>> axisOverrides(const XMLElement* sweep_element, const SweepOptions& o,
+                                                   const std::string& law) const {
+    std::vector<std::vector<Override>> axes;
     const XMLElement* p = sweep_element->FirstChildElement("parameter");
     for (std::size_t a = 0; a < o.parameters.size(); ++a, p = p->NextSiblingElement("parameter")) {
       while (p->Attribute("slot")) p = p->NextSiblingElement("parameter");
       const SweepParameter& axis = o.parameters[a];
-      const std::string& value = axis.texts[index[a]];
-      Override ov = parseOverride(withLaw(axis.path, law) + "=" + value);
-      ov.origin =
-          where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
-      list.push_back(ov);
+      std::vector<Override>& list = axes.emplace_back();
+      for (const std::string& value : axis.texts) {
+        Override ov = parseOverride(withLaw(axis.path, law) + "=" + value);
+        ov.origin =
+            where(p) + ": <parameter path=" + inQuotes(axis.path) + "> value " + quotedForMessage(value);
+        list.push_back(std::move(ov));
+      }
     }
-    return list;
+    return axes;
+  }
+
+  // Whether every element on the override's path is in the document below
+  // root: then applying it only sets an attribute, which readWith can undo.
+  static bool reaches(const XMLElement* root, const Override& o) {
+    for (const std::string& name : splitPath(o.path))
+      if (!(root = root->FirstChildElement(name.c_str()))) return false;
+    return true;
+  }
+
+  // read_document() with the overrides applied, after which their
+  // attributes are set back as they were, so that one copy of a variant's
+  // document serves all its grid points. Each override must reach an element
+  // the document has: creating elements is not undone here.
+  template <typename Read>
+  Scenario withValues(XMLElement* root, const std::vector<const Override*>& overrides,
+                      const Read& read_document) {
+    struct Saved {
+      XMLElement* element;
+      const std::string& attribute;
+      std::optional<std::string> value;   // none: the attribute was absent
+      std::optional<std::string> set_by;  // none: not set by an override
+    };
+    std::vector<Saved> saved;
+    for (const Override* o : overrides) {
+      XMLElement* e = root;
+      for (const std::string& name : splitPath(o->path)) e = e->FirstChildElement(name.c_str());
+      Saved s{e, o->attribute, std::nullopt, std::nullopt};
+      if (const char* value = e->Attribute(o->attribute.c_str())) s.value = value;
+      if (const auto it = set_by_.find({e, o->attribute}); it != set_by_.end()) s.set_by = it->second;
+      saved.push_back(std::move(s));
+      e->SetAttribute(o->attribute.c_str(), o->value.c_str());
+      set_by_[{e, o->attribute}] = overrideText(*o);
+    }
+    Scenario scenario = read_document();
+    for (auto s = saved.rbegin(); s != saved.rend(); ++s) {
+      if (s->value)
+        s->element->SetAttribute(s->attribute.c_str(), s->value->c_str());
+      else
+        s->element->DeleteAttribute(s->attribute.c_str());
+      if (s->set_by)
+        set_by_[{s->element, s->attribute}] = *s->set_by;
+      else
+        set_by_.erase({s->element, s->attribute});
+    }
+    return scenario;
   }
 
   // The override that puts a probe's axis at its k-th value.
@@ -2273,57 +2323,90 @@ std::size_t probePointsOf(const std::vector<Claim>& claims) {
   return n;
 }
 
-// The scenario of variant k of the sweep's variant dimension (k < 0: the
+// The document of variant k of the sweep's variant dimension (k < 0: the
 // base): a copy of the base document (with the command-line overrides
 // applied) with a <variant>'s slots in place of the base's and its <set>s
 // applied after the overrides, or with the law axis's law k put into its
-// slot (Reader::putLaw); `after` (a grid point's values) is applied last.
-Scenario readVariantOf(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
-                       const std::vector<Override>& after, const std::string& name) {
-  XMLDocument doc;
-  Reader reader(name);
-  XMLElement* copy = reader.adoptBase(base, root, doc);
-  std::vector<Override> sets;
-  if (k >= 0 && sweep.law_slot)
-    reader.putLaw(copy, *sweep.law_slot, sweep.variants[static_cast<std::size_t>(k)]);
-  else if (k >= 0)
-    sets = applyVariant(reader, base, variantElements(root)[static_cast<std::size_t>(k)], copy);
-  sets.insert(sets.end(), after.begin(), after.end());
-  reader.applyOverrides(copy, sets);
-  Scenario scenario = reader.read(copy);
-  if (const XMLElement* claims = root->FirstChildElement("claims")) {
-    scenario.claims = base.claims(claims);
-    readClaimProbes(reader, copy, claims, scenario.claims, name);
+// slot (Reader::putLaw).
+class VariantDocument {
+ public:
+  VariantDocument(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
+                  const std::string& name)
+      : base_(base),
+        base_root_(root),
+        sweep_(sweep),
+        k_(k),
+        name_(name),
+        reader_(name),
+        root_(reader_.adoptBase(base, root, doc_)) {
+    std::vector<Override> sets;
+    if (k >= 0 && sweep.law_slot)
+      reader_.putLaw(root_, *sweep.law_slot, sweep.variants[static_cast<std::size_t>(k)]);
+    else if (k >= 0)
+      sets = applyVariant(reader_, base, variantElements(root)[static_cast<std::size_t>(k)], root_);
+    reader_.applyOverrides(root_, sets);
   }
-  return scenario;
-}
 
-// The scenario at one grid point of the <sweep> in variant k (k < 0: none):
-// the variant's document with the point's values applied last.
-Scenario readSweepPoint(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
-                        const std::vector<std::size_t>& index, const std::string& name) {
-  const std::string law = k >= 0 && sweep.law_slot ? sweep.variants[static_cast<std::size_t>(k)] : "";
-  return readVariantOf(base, root, sweep, k,
-                       base.pointOverrides(root->FirstChildElement("sweep"), sweep, index, law), name);
-}
+  // The scenario of the document as it is, with the file's claims, whose
+  // probes start from this document.
+  Scenario read() const {
+    Scenario scenario = reader_.read(root_);
+    if (const XMLElement* claims = base_root_->FirstChildElement("claims")) {
+      scenario.claims = base_.claims(claims);
+      readClaimProbes(reader_, root_, claims, scenario.claims, name_);
+    }
+    return scenario;
+  }
+
+  // The scenario with a grid point's values applied last. Values on
+  // elements the document has are set and undone (Reader::withValues); a
+  // point with a value that creates an element gets a copy of its own.
+  Scenario readPoint(const std::vector<const Override*>& values) {
+    for (const Override* o : values)
+      if (!Reader::reaches(root_, *o)) {
+        VariantDocument copy(base_, base_root_, sweep_, k_, name_);
+        std::vector<Override> list;
+        for (const Override* v : values) list.push_back(*v);
+        copy.reader_.applyOverrides(copy.root_, list);
+        return copy.read();
+      }
+    return reader_.withValues(root_, values, [this] { return read(); });
+  }
+
+ private:
+  const Reader& base_;
+  const XMLElement* base_root_;
+  const SweepOptions& sweep_;
+  int k_;
+  std::string name_;
+  XMLDocument doc_;
+  Reader reader_;
+  XMLElement* root_;
+};
 
 // Every grid point of the sweep, variant slowest (docs/conventions.md).
 void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions& sweep, std::size_t total,
                      const std::string& name) {
   const int variants = static_cast<int>(sweep.variants.size());
   for (int v = variants > 0 ? 0 : -1; v < std::max(variants, 0); ++v) {
+    const std::string law = v >= 0 && sweep.law_slot ? sweep.variants[static_cast<std::size_t>(v)] : "";
+    const std::vector<std::vector<Override>> values =
+        reader.axisOverrides(root->FirstChildElement("sweep"), sweep, law);
+    VariantDocument variant(reader, root, sweep, v, name);
     std::vector<std::size_t> index(sweep.parameters.size(), 0);
+    std::vector<const Override*> point_values(sweep.parameters.size());
     for (std::size_t k = 0; k < total; ++k) {
       std::size_t rest = k;
       for (std::size_t a = sweep.parameters.size(); a-- > 0;) {
         index[a] = rest % sweep.parameters[a].values.size();
         rest /= sweep.parameters[a].values.size();
+        point_values[a] = &values[a][index[a]];
       }
       SweepGridPoint point;
       for (std::size_t a = 0; a < index.size(); ++a)
         point.values.push_back(sweep.parameters[a].values[index[a]]);
       point.variant = v >= 0 ? sweep.variants[static_cast<std::size_t>(v)] : "";
-      point.scenario = readSweepPoint(reader, root, sweep, v, index, name);
+      point.scenario = variant.readPoint(point_values);
       sweep.points.push_back(std::move(point));
     }
   }
@@ -2377,13 +2460,14 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   // The variants of a <compare>, or of a law axis: `run --base` compares them.
   if (sweep.law_slot)
     for (std::size_t k = 0; k < sweep.variants.size(); ++k)
-      scenario.variants.push_back({sweep.variants[k], readVariantOf(reader, root, sweep, static_cast<int>(k),
-                                                                    {}, name_for_messages)});
+      scenario.variants.push_back(
+          {sweep.variants[k],
+           VariantDocument(reader, root, sweep, static_cast<int>(k), name_for_messages).read()});
   const std::vector<const XMLElement*> variant_elements = variantElements(root);
   for (std::size_t k = 0; k < variant_elements.size(); ++k)
     scenario.variants.push_back(
         {variant_elements[k]->Attribute("name"),
-         readVariantOf(reader, root, sweep, static_cast<int>(k), {}, name_for_messages)});
+         VariantDocument(reader, root, sweep, static_cast<int>(k), name_for_messages).read()});
   if (!sweep.parameters.empty()) {
     for (SweepParameter& p : sweep.parameters)
       p.label = axisLabelOf(p, scenario.model.type, sweep.variants.empty() ? "" : sweep.variants.front());
