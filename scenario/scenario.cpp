@@ -425,13 +425,6 @@ const ParamSpec& numberOf(const SettingsTable& table, const std::string& name) {
   throw std::logic_error("<" + table.element + "> declares no number " + name);
 }
 
-std::vector<std::string> attributeNames(const SettingsTable& table) {
-  std::vector<std::string> names;
-  for (const ParamSpec& p : table.attributes) names.push_back(p.name);
-  for (const TextSpec& t : table.texts) names.push_back(t.name);
-  return names;
-}
-
 // Input text for a message, in double quotes: at most kMaxQuotedLength
 // bytes, control characters and bytes that are not UTF-8 escaped.
 std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(text) + "\""; }
@@ -443,29 +436,21 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 // A plain decimal number and nothing else: strtod alone would also accept
-// leading blanks, hex, "nan" and "inf".
-// Why a well-formed number cannot be read as a double, or "": strtod
-// turns 1e-400 into 0 and 1e400 into infinity, and a value below the
-// smallest normal double has lost digits; each would be a silently
-// different number.
-std::string representationProblem(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return "";
+// leading blanks, hex, "nan" and "inf". With `problem`, why a well-formed
+// number cannot be read as a double, or "": strtod turns 1e-400 into 0 and
+// 1e400 into infinity, and a value below the smallest normal double has
+// lost digits; each would be a silently different number.
+std::optional<double> parsePlain(const std::string& text, std::string* problem = nullptr) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size()) return "";  // malformed: said by the caller
-  if (std::isinf(v)) return "too large for a double (at most 1.8e308)";
-  if (errno == ERANGE && std::fabs(v) < std::numeric_limits<double>::min())
-    return std::string("too small for a double: it would be read as ") + (v == 0 ? "0" : "a denormal") +
-           " (the smallest normal magnitude is 2.2e-308; write 0 for zero)";
-  return "";
-}
-
-std::optional<double> parsePlain(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  if (end != text.c_str() + text.size()) return std::nullopt;  // malformed: said by the caller
+  if (problem && std::isinf(v)) *problem = "too large for a double (at most 1.8e308)";
+  if (problem && errno == ERANGE && std::fabs(v) < std::numeric_limits<double>::min())
+    *problem = std::string("too small for a double: it would be read as ") + (v == 0 ? "0" : "a denormal") +
+               " (the smallest normal magnitude is 2.2e-308; write 0 for zero)";
+  if (!std::isfinite(v)) return std::nullopt;
   return v;
 }
 
@@ -911,7 +896,7 @@ class Reader {
   // variant dimension; each law must be registered for the slot, and the
   // model's checks apply when each variant is read.
   void lawAxis(const XMLElement* p, ModelType type, SweepOptions& o) const {
-    checkAttributes(p, {"slot", "laws"});
+    checkAttributes(p, std::vector<std::string>{"slot", "laws"});
     children(p, {});
     if (o.law_slot) failElem(p, "a second law axis; a sweep has at most one");
     const SettingsTable& table = tableOf("parameter");
@@ -1273,7 +1258,23 @@ class Reader {
   }
 
   void checkAttributes(const XMLElement* e, const SettingsTable& table) const {
-    checkAttributes(e, attributeNames(table));
+    checkAttributes(e, table.attributes, table.texts);
+  }
+
+  // Each attribute is declared in numbers or texts; the list of names is
+  // made only for the message.
+  void checkAttributes(const XMLElement* e, const std::vector<ParamSpec>& numbers,
+                       const std::vector<TextSpec>& texts = {}) const {
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+      const auto named = [&](const auto& spec) { return spec.name == a->Name(); };
+      if (std::none_of(numbers.begin(), numbers.end(), named) &&
+          std::none_of(texts.begin(), texts.end(), named)) {
+        std::vector<std::string> allowed;
+        for (const auto& spec : numbers) allowed.push_back(spec.name);
+        for (const auto& spec : texts) allowed.push_back(spec.name);
+        checkAttributes(e, allowed);
+      }
+    }
   }
 
   void checkAttributes(const XMLElement* e, const std::vector<std::string>& allowed) const {
@@ -1330,21 +1331,22 @@ class Reader {
   // One number in the parameter's unit, degrees converted for angles. A
   // non-zero angle or rate must carry its unit.
   double convert(const XMLElement* e, const ParamSpec& spec, const std::string& raw) const {
-    const std::string got = "got " + inQuotes(raw);
+    // Built only for a message: most numbers are fine.
+    const auto got = [&] { return "got " + inQuotes(raw); };
     const WrittenNumber w = splitUnit(raw);
     checkSuffix(e, spec, raw, w.suffix);
-    if (const std::string problem = representationProblem(w.number); !problem.empty())
-      failAttr(e, spec.name, got + ": " + problem);
-    const std::optional<double> plain = parsePlain(w.number);
+    std::string problem;
+    const std::optional<double> plain = parsePlain(w.number, &problem);
+    if (!problem.empty()) failAttr(e, spec.name, got() + ": " + problem);
     if (!plain)
       failAttr(e, spec.name,
-               "malformed number, " + got + "; expected " + unitWrittenAs(spec.unit) +
+               "malformed number, " + got() + "; expected " + unitWrittenAs(spec.unit) +
                    (spec.list ? ", or a list of them separated by blanks" : ""));
     const double value = *plain * suffixScale(w.suffix);
     if (w.suffix.empty() && isAngular(spec.unit) && value != 0)
       failAttr(e, spec.name, bareAngleProblem(spec.unit, raw, value));
     if (spec.unit == Unit::Count && value != std::floor(value))
-      failAttr(e, spec.name, "must be an integer, " + got);
+      failAttr(e, spec.name, "must be an integer, " + got());
     if (!spec.inRange(value))
       failAttr(e, spec.name,
                std::string(spec.list ? "each element " : "") + "must be in " + spec.rangeText() + ", got " +
@@ -1357,15 +1359,15 @@ class Reader {
   void checkSuffix(const XMLElement* e, const ParamSpec& spec, const std::string& raw,
                    const std::string& suffix) const {
     if (suffix.empty()) return;
-    const std::string got = "got " + inQuotes(raw);
+    const auto got = [&] { return "got " + inQuotes(raw); };
     const bool rate = endsWith(suffix, "/s");
     if (spec.unit == Unit::Radian && rate)
-      failAttr(e, spec.name, got + "; an angle is written with suffix rad or deg");
+      failAttr(e, spec.name, got() + "; an angle is written with suffix rad or deg");
     if (spec.unit == Unit::RadianPerSecond && !rate)
-      failAttr(e, spec.name, got + "; an angular rate is written with suffix rad/s or deg/s");
+      failAttr(e, spec.name, got() + "; an angular rate is written with suffix rad/s or deg/s");
     if (!isAngular(spec.unit))
       failAttr(e, spec.name,
-               got + ", but \"" + suffix +
+               got() + ", but \"" + suffix +
                    "\" is allowed only on angles and angular rates; this value is in " +
                    unitSymbol(spec.unit) + ", write " + unitWrittenAs(spec.unit));
   }
@@ -1382,10 +1384,11 @@ class Reader {
   }
 
   std::string text(const XMLElement* e, const TextSpec& spec) const {
-    const std::string allowed = spec.choices.empty() ? "any non-empty text" : join(spec.choices);
+    // Built only for a message.
+    const auto allowed = [&] { return spec.choices.empty() ? "any non-empty text" : join(spec.choices); };
     const char* raw = e ? e->Attribute(spec.name.c_str()) : nullptr;
     if (!raw) {
-      if (spec.required) failAttr(e, spec.name, "required, allowed: " + allowed);
+      if (spec.required) failAttr(e, spec.name, "required, allowed: " + allowed());
       return spec.default_value;
     }
     const auto allowedWord = [&](const std::string& word) {
@@ -1394,12 +1397,12 @@ class Reader {
     };
     if (spec.list) {
       for (const std::string& word : words(raw))
-        if (!allowedWord(word)) failAttr(e, spec.name, inQuotes(word) + " is not one of: " + allowed);
-      if (words(raw).empty()) failAttr(e, spec.name, "empty; give at least one of: " + allowed);
+        if (!allowedWord(word)) failAttr(e, spec.name, inQuotes(word) + " is not one of: " + allowed());
+      if (words(raw).empty()) failAttr(e, spec.name, "empty; give at least one of: " + allowed());
       return raw;
     }
     if (*raw == '\0' || !allowedWord(raw))
-      failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed);
+      failAttr(e, spec.name, "got " + inQuotes(raw) + ", allowed: " + allowed());
     return raw;
   }
 
@@ -1408,10 +1411,7 @@ class Reader {
   Values read(const XMLElement* e, const std::vector<ParamSpec>& numbers,
               const std::vector<TextSpec>& texts = {}) const {
     if (e) {
-      std::vector<std::string> allowed;
-      for (const auto& s : numbers) allowed.push_back(s.name);
-      for (const auto& s : texts) allowed.push_back(s.name);
-      checkAttributes(e, allowed);
+      checkAttributes(e, numbers, texts);
       children(e, {});
     }
     Values v;
@@ -1505,9 +1505,7 @@ class Reader {
       if (p.type == ModelType::Tslip)
         for (const char* name : {"mass", "inertia", "hip_to_com"})
           if (e->Attribute(name)) failAttr(e, name, "the TSLIP leg is massless; use <model type=\"xtslip\">");
-      std::vector<std::string> allowed;
-      for (const auto& s : specs) allowed.push_back(s.name);
-      checkAttributes(e, allowed);
+      checkAttributes(e, specs);
       children(e, {});
     }
     ParamValues v;
@@ -1683,7 +1681,7 @@ class Reader {
   void checkInitialFoot(const XMLElement* root, const XMLElement* initial_element, const Scenario& s) const {
     const ParamSpec angle{"", Unit::Radian, 0, Range::closed(0, 0), ""};
     double dir_y = -1;
-    std::string leg;
+    std::optional<Direction2> placed;  // the TSLIP leg's direction
     if (s.model.type == ModelType::Tslip) {
       const LawSelection& choice = s.control.at(Slot::LegPlacement);
       const LawEntry* entry = findLaw(Slot::LegPlacement, choice.name);
@@ -1695,14 +1693,15 @@ class Reader {
       apex.com_vx = s.initial.vx;
       apex.rest_length = apex.leg_length = s.model.leg.rest_length;
       const auto law = makeLaw<LegPlacementLaw>(*entry, choice.params, LawContext{s.model});
-      const Direction2 d = law->footDirection(SignalView(apex, law->sensors()));
-      dir_y = d.y;
-      leg = "placed by <" + choice.name + "> at leg angle " + formatValue(angle, std::atan2(-d.y, -d.x));
-    } else {
-      leg = "at leg_angle " + formatValue(angle, s.initial.phi_leg);
+      placed = law->footDirection(SignalView(apex, law->sensors()));
+      dir_y = placed->y;
     }
     const double clearance = apexFootHeight(s.model, s.initial, dir_y);
     if (clearance > 0) return;
+    const std::string leg = placed
+                                ? "placed by <" + s.control.at(Slot::LegPlacement).name + "> at leg angle " +
+                                      formatValue(angle, std::atan2(-placed->y, -placed->x))
+                                : "at leg_angle " + formatValue(angle, s.initial.phi_leg);
     ParamSpec height = apexSpecs(s.model.type)[0];
     height.range.min = s.initial.y - clearance;
     height.range.min_bound = Bound::Open;
