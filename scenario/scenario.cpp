@@ -130,7 +130,7 @@ const std::vector<ParamSpec>& analysisSpecs() {
 
 // The apex-state components of <analysis fixed_point>, in the model's
 // vector order ([P1] eq. 1; bodies/legged_model.h).
-std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
+std::vector<ParamSpec> makeApexComponentSpecs(ModelType type) {
   const ApexLayout& layout = apexLayoutOf(type);
   std::vector<ParamSpec> specs(layout.size());
   const auto put = [&](int index, Unit unit, Range range) {
@@ -145,6 +145,12 @@ std::vector<ParamSpec> apexComponentSpecs(ModelType type) {
   put(layout.phi_leg, Unit::Radian, Range::open(0.0, kPi));
   put(layout.phi_leg_rate, Unit::RadianPerSecond, Range::closed(-50.0, 50.0));
   return specs;
+}
+
+const std::vector<ParamSpec>& apexComponentSpecs(ModelType type) {
+  static const std::vector<ParamSpec> tslip = makeApexComponentSpecs(ModelType::Tslip);
+  static const std::vector<ParamSpec> xtslip = makeApexComponentSpecs(ModelType::Xtslip);
+  return type == ModelType::Xtslip ? xtslip : tslip;
 }
 
 const std::vector<ParamSpec>& stabilitySpecs() {
@@ -555,11 +561,14 @@ struct Values {
   std::map<std::string, std::string> texts;
 };
 
-using Children = std::map<std::string, const XMLElement*>;
+// An element's children by name, at most one of each of the few names it
+// allows (Reader::children): a list is cheaper than a map for so few.
+using Children = std::vector<const XMLElement*>;
 
-const XMLElement* find(const Children& c, const std::string& name) {
-  const auto it = c.find(name);
-  return it == c.end() ? nullptr : it->second;
+const XMLElement* find(const Children& c, const char* name) {
+  for (const XMLElement* e : c)
+    if (std::strcmp(e->Name(), name) == 0) return e;
+  return nullptr;
 }
 
 // Validates one document. Remembers which nodes and attributes the overrides
@@ -1266,7 +1275,8 @@ class Reader {
   void checkAttributes(const XMLElement* e, const std::vector<ParamSpec>& numbers,
                        const std::vector<TextSpec>& texts = {}) const {
     for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
-      const auto named = [&](const auto& spec) { return spec.name == a->Name(); };
+      const char* name = a->Name();
+      const auto named = [&](const auto& spec) { return spec.name == name; };
       if (std::none_of(numbers.begin(), numbers.end(), named) &&
           std::none_of(texts.begin(), texts.end(), named)) {
         std::vector<std::string> allowed;
@@ -1298,13 +1308,14 @@ class Reader {
   Children children(const XMLElement* e, const std::vector<std::string>& allowed) const {
     checkNoText(e);
     Children found;
+    found.reserve(allowed.size());
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      bool known = false;
-      for (const auto& name : allowed) known = known || name == c->Name();
-      if (!known)
-        failElem(e, "unknown element <" + quotedForMessage(c->Name()) + ">; allowed: " + join(allowed), c);
-      if (!found.emplace(c->Name(), c).second)
-        failElem(e, std::string("duplicate element <") + c->Name() + ">; it may appear once", c);
+      const char* name = c->Name();
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        failElem(e, "unknown element <" + quotedForMessage(name) + ">; allowed: " + join(allowed), c);
+      if (find(found, name))
+        failElem(e, std::string("duplicate element <") + name + ">; it may appear once", c);
+      found.push_back(c);
     }
     return found;
   }
@@ -1836,7 +1847,7 @@ class Reader {
     checkAttributes(e, table);
     o.accuracy = number(e, numberOf(table, "accuracy")).value_or(o.accuracy);
     o.refine = text(e, textOf(table, "refine")) == "true";
-    const std::vector<ParamSpec> specs = apexComponentSpecs(type);
+    const std::vector<ParamSpec>& specs = apexComponentSpecs(type);
     if (const char* raw = e->Attribute("fixed_point")) {
       const std::vector<std::string> parts = words(raw);
       if (parts.size() != specs.size())
