@@ -504,8 +504,11 @@ struct WrittenNumber {
 };
 
 WrittenNumber splitUnit(const std::string& text) {
-  for (const char* suffix : {"rad/s", "deg/s", "rad", "deg"})
-    if (endsWith(text, suffix)) return {text.substr(0, text.size() - std::strlen(suffix)), suffix};
+  for (const char* suffix : {"rad/s", "deg/s", "rad", "deg"}) {
+    const std::size_t n = std::strlen(suffix);
+    if (text.size() >= n && text.compare(text.size() - n, n, suffix) == 0)
+      return {text.substr(0, text.size() - n), suffix};
+  }
   return {text, ""};
 }
 
