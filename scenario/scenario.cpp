@@ -425,6 +425,21 @@ const TextSpec& textOf(const SettingsTable& table, const std::string& name) {
   throw std::logic_error("<" + table.element + "> declares no text " + name);
 }
 
+// <stability>'s text attributes on a model of this type: hold names one of
+// its apex components.
+const std::vector<TextSpec>& stabilityTexts(ModelType type) {
+  const auto make = [](ModelType t) {
+    const SettingsTable& table = tableOf("stability");
+    TextSpec hold = textOf(table, "hold");
+    hold.choices = {""};
+    for (const auto& name : apexLayoutOf(t).names) hold.choices.push_back(name);
+    return std::vector<TextSpec>{hold, textOf(table, "exclude_neutral")};
+  };
+  static const std::vector<TextSpec> tslip = make(ModelType::Tslip);
+  static const std::vector<TextSpec> xtslip = make(ModelType::Xtslip);
+  return type == ModelType::Xtslip ? xtslip : tslip;
+}
+
 const ParamSpec& numberOf(const SettingsTable& table, const std::string& name) {
   for (const ParamSpec& p : table.attributes)
     if (p.name == name) return p;
@@ -564,13 +579,13 @@ struct Values {
   std::map<std::string, std::string> texts;
 };
 
-// An element's children by name, at most one of each of the few names it
-// allows (Reader::children): a list is cheaper than a map for so few.
-using Children = std::vector<const XMLElement*>;
+// An element's children with their names, at most one of each of the few
+// names it allows (Reader::children): a list is cheaper than a map for so few.
+using Children = std::vector<std::pair<const char*, const XMLElement*>>;
 
 const XMLElement* find(const Children& c, const char* name) {
-  for (const XMLElement* e : c)
-    if (std::strcmp(e->Name(), name) == 0) return e;
+  for (const auto& [child_name, child] : c)
+    if (std::strcmp(child_name, name) == 0) return child;
   return nullptr;
 }
 
@@ -595,8 +610,10 @@ class Reader {
     checkAttributes(root, table);
     s.name = text(root, textOf(table, "name"));
     if (const std::string problem = nameProblem(s.name); !problem.empty()) failAttr(root, "name", problem);
-    const Children c = children(root, {"description", "plugins", "model", "control", "initial", "simulate",
-                                       "output", "analysis", "compare", "sweep", "claims", "expect"});
+    static const std::vector<std::string> allowed = {"description", "plugins",  "model",  "control",
+                                                     "initial",     "simulate", "output", "analysis",
+                                                     "compare",     "sweep",    "claims", "expect"};
+    const Children c = children(root, allowed);
     s.description = description(find(c, "description"));
     checkPluginLaws(find(c, "plugins"));
     s.model = model(find(c, "model"));
@@ -1318,7 +1335,7 @@ class Reader {
         failElem(e, "unknown element <" + quotedForMessage(name) + ">; allowed: " + join(allowed), c);
       if (find(found, name))
         failElem(e, std::string("duplicate element <") + name + ">; it may appear once", c);
-      found.push_back(c);
+      found.emplace_back(name, c);
     }
     return found;
   }
@@ -1476,7 +1493,8 @@ class Reader {
         failAttr(e, "leg_mass_ratio", "only for <model type=\"xtslip\">; the TSLIP leg is massless");
       p = xtslipFamily(*number(e, legMassRatioSpec()));
     }
-    const Children c = children(e, {"trunk", "leg", "gravity"});
+    static const std::vector<std::string> allowed = {"trunk", "leg", "gravity"};
+    const Children c = children(e, allowed);
     const ParamValues trunk =
         read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type), {{"mass", p.trunk.mass},
                                                                       {"inertia", p.trunk.inertia},
@@ -1611,8 +1629,11 @@ class Reader {
     Children c;
     if (e) {
       checkAttributes(e, tableOf("control"));
-      std::vector<std::string> names;
-      for (Slot slot : allSlots()) names.push_back(slotName(slot));
+      static const std::vector<std::string> names = [] {
+        std::vector<std::string> list;
+        for (Slot slot : allSlots()) list.push_back(slotName(slot));
+        return list;
+      }();
       c = children(e, names);
     }
     for (Slot slot : allSlots())
@@ -1739,7 +1760,8 @@ class Reader {
     const XMLElement* apex = nullptr;
     if (e) {
       checkAttributes(e, tableOf("initial"));
-      apex = find(children(e, {"apex"}), "apex");
+      static const std::vector<std::string> allowed = {"apex"};
+      apex = find(children(e, allowed), "apex");
     }
     if (apex && type == ModelType::Tslip)
       for (const char* name : {"leg_angle", "leg_rate"})
@@ -1859,15 +1881,12 @@ class Reader {
                      std::to_string(parts.size()));
       for (std::size_t i = 0; i < parts.size(); ++i) o.fixed_point.push_back(convert(e, specs[i], parts[i]));
     }
-    const Children c = children(e, {"stability", "robustness", "vpp_estimate"});
+    static const std::vector<std::string> allowed = {"stability", "robustness", "vpp_estimate"};
+    const Children c = children(e, allowed);
     if (const XMLElement* st = find(c, "stability")) {
       o.stability = true;
-      std::vector<std::string> holdable = {""};
-      for (const auto& name : apexLayoutOf(type).names) holdable.push_back(name);
       const SettingsTable& table = tableOf("stability");
-      TextSpec hold = textOf(table, "hold");
-      hold.choices = holdable;
-      const Values v = read(st, table.attributes, {hold, textOf(table, "exclude_neutral")});
+      const Values v = read(st, table.attributes, stabilityTexts(type));
       o.steps = v.numbers.list("steps");
       o.hold = v.texts.at("hold");
       o.exclude_neutral = v.texts.at("exclude_neutral") == "true";
