@@ -996,21 +996,24 @@ class Reader {
     return axes;
   }
 
-  // Whether every element on the override's path is in the document below
-  // root: then applying it only sets an attribute, which readWith can undo.
-  static bool reaches(const XMLElement* root, const Override& o) {
+  // The element at the end of the override's path below root, or null when
+  // the document lacks one on the way: with the element, applying the
+  // override only sets an attribute, which withValues can undo.
+  static XMLElement* reached(XMLElement* root, const Override& o) {
     for (const std::string& name : splitPath(o.path))
-      if (!(root = root->FirstChildElement(name.c_str()))) return false;
-    return true;
+      if (!(root = root->FirstChildElement(name.c_str()))) return nullptr;
+    return root;
   }
+
+  // An override with the element it sets (reached).
+  using Target = std::pair<XMLElement*, const Override*>;
 
   // read_document() with the overrides applied, after which their
   // attributes are set back as they were, so that one copy of a variant's
-  // document serves all its grid points. Each override must reach an element
-  // the document has: creating elements is not undone here.
+  // document serves all its grid points. Each override comes with the
+  // element it sets: creating elements is not undone here.
   template <typename Read>
-  Scenario withValues(XMLElement* root, const std::vector<const Override*>& overrides,
-                      const Read& read_document) {
+  Scenario withValues(const std::vector<Target>& overrides, const Read& read_document) {
     struct Saved {
       XMLElement* element;
       const std::string& attribute;
@@ -1018,9 +1021,7 @@ class Reader {
       std::optional<std::string> set_by;  // none: not set by an override
     };
     std::vector<Saved> saved;
-    for (const Override* o : overrides) {
-      XMLElement* e = root;
-      for (const std::string& name : splitPath(o->path)) e = e->FirstChildElement(name.c_str());
+    for (const auto& [e, o] : overrides) {
       Saved s{e, o->attribute, std::nullopt, std::nullopt};
       if (const char* value = e->Attribute(o->attribute.c_str())) s.value = value;
       if (const auto it = set_by_.find({e, o->attribute}); it != set_by_.end()) s.set_by = it->second;
@@ -2394,15 +2395,19 @@ class VariantDocument {
   // elements the document has are set and undone (Reader::withValues); a
   // point with a value that creates an element gets a copy of its own.
   Scenario readPoint(const std::vector<const Override*>& values) {
-    for (const Override* o : values)
-      if (!Reader::reaches(root_, *o)) {
+    std::vector<Reader::Target> targets;
+    for (const Override* o : values) {
+      XMLElement* e = Reader::reached(root_, *o);
+      if (!e) {
         VariantDocument copy(base_, base_root_, sweep_, k_, name_);
         std::vector<Override> list;
         for (const Override* v : values) list.push_back(*v);
         copy.reader_.applyOverrides(copy.root_, list);
         return copy.read();
       }
-    return reader_.withValues(root_, values, [this] { return read(); });
+      targets.emplace_back(e, o);
+    }
+    return reader_.withValues(targets, [this] { return read(); });
   }
 
  private:
@@ -2420,6 +2425,7 @@ class VariantDocument {
 void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions& sweep, std::size_t total,
                      const std::string& name) {
   const int variants = static_cast<int>(sweep.variants.size());
+  sweep.points.reserve(total * std::max<std::size_t>(1, sweep.variants.size()));
   for (int v = variants > 0 ? 0 : -1; v < std::max(variants, 0); ++v) {
     const std::string law = v >= 0 && sweep.law_slot ? sweep.variants[static_cast<std::size_t>(v)] : "";
     const std::vector<std::vector<Override>> values =

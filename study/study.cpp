@@ -363,7 +363,14 @@ StudyRun runStudy(const Scenario& sc, const StudyOptions& options, const std::st
   StudyRun out;
   out.name = name.empty() ? sc.name : name;
   out.scenario = sc;
-  for (const auto& m : allMetricNames()) out.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+  // Every metric unknown (NaN) until a step computes it; the map is made
+  // once and copied, which is cheaper than building it per sweep point.
+  static const Metrics unknown = [] {
+    Metrics metrics;
+    for (const auto& m : allMetricNames()) metrics[m] = std::numeric_limits<double>::quiet_NaN();
+    return metrics;
+  }();
+  out.metrics = unknown;
   if (options.claims) {
     out.claims = evaluateClaims(sc.claims);
     putClaimMetrics(out.claims, out.metrics);
