@@ -1438,14 +1438,20 @@ class Reader {
     return raw;
   }
 
+  // A leaf element (if given) has only declared attributes, and no children
+  // or text.
+  void checkLeaf(const XMLElement* e, const std::vector<ParamSpec>& numbers,
+                 const std::vector<TextSpec>& texts = {}) const {
+    if (!e) return;
+    checkAttributes(e, numbers, texts);
+    children(e, {});
+  }
+
   // A leaf element's attributes, defaults filled in. e may be null (element
   // absent) only when nothing is required.
   Values read(const XMLElement* e, const std::vector<ParamSpec>& numbers,
               const std::vector<TextSpec>& texts = {}) const {
-    if (e) {
-      checkAttributes(e, numbers, texts);
-      children(e, {});
-    }
+    checkLeaf(e, numbers, texts);
     Values v;
     for (const ParamSpec& spec : numbers) {
       if (spec.list) {
@@ -1496,12 +1502,12 @@ class Reader {
     }
     static const std::vector<std::string> allowed = {"trunk", "leg", "gravity"};
     const Children c = children(e, allowed);
-    const ParamValues trunk =
-        read(find(c, "trunk"), withDefaults(trunkParamSpecs(p.type), {{"mass", p.trunk.mass},
-                                                                      {"inertia", p.trunk.inertia},
-                                                                      {"hip_to_com", p.trunk.hip_to_com}}))
-            .numbers;
-    p.trunk = {trunk.at("mass"), trunk.at("inertia"), trunk.at("hip_to_com")};
+    // Absent <trunk> attributes keep the values of p (the model type's
+    // defaults, or the leg-mass family's).
+    const XMLElement* trunk = find(c, "trunk");
+    checkLeaf(trunk, trunkParamSpecs(p.type));
+    for (const ParamSpec& spec : trunkParamSpecs(p.type))
+      if (const std::optional<double> x = number(trunk, spec)) trunkField(p.trunk, spec.name) = *x;
     p.gravity = read(find(c, "gravity"), gravityParamSpecs()).numbers.at("g");
     readLeg(find(c, "leg"), p);
     p.leg_mass_ratio = p.leg.mass / p.totalMass();
@@ -1514,13 +1520,12 @@ class Reader {
   }
 
   // specs with the defaults replaced by the values of the model being read.
-  static std::vector<ParamSpec> withDefaults(std::vector<ParamSpec> specs,
-                                             const std::map<std::string, double>& defaults) {
-    for (ParamSpec& spec : specs) {
-      const auto it = defaults.find(spec.name);
-      if (it != defaults.end()) spec.default_value = it->second;
-    }
-    return specs;
+  // The field of the trunk's parameters that a <trunk> attribute sets.
+  static double& trunkField(TrunkParams& trunk, const std::string& name) {
+    if (name == "mass") return trunk.mass;
+    if (name == "inertia") return trunk.inertia;
+    if (name == "hip_to_com") return trunk.hip_to_com;
+    throw std::logic_error("<trunk> declares " + name + ", which the model has no field for");
   }
 
   // Leg stiffness is given either directly or relative to m g / l_0 with m
@@ -1528,12 +1533,15 @@ class Reader {
   // gravity, read before, and the leg mass, read here first. Absent
   // attributes keep the values of p (the model type's defaults).
   void readLeg(const XMLElement* e, ModelParams& p) const {
-    const std::vector<ParamSpec> specs =
-        withDefaults(legParamSpecs(p.type), {{"rest_length", p.leg.rest_length},
-                                             {"damping_ratio", p.leg.damping_ratio},
-                                             {"mass", p.leg.mass},
-                                             {"inertia", p.leg.inertia},
-                                             {"hip_to_com", p.leg.hip_to_com}});
+    const std::vector<ParamSpec>& specs = legParamSpecs(p.type);
+    const auto kept = [&](const ParamSpec& spec) {
+      if (spec.name == "rest_length") return p.leg.rest_length;
+      if (spec.name == "damping_ratio") return p.leg.damping_ratio;
+      if (spec.name == "mass") return p.leg.mass;
+      if (spec.name == "inertia") return p.leg.inertia;
+      if (spec.name == "hip_to_com") return p.leg.hip_to_com;
+      return spec.default_value;
+    };
     if (e) {
       if (p.type == ModelType::Tslip)
         for (const char* name : {"mass", "inertia", "hip_to_com"})
@@ -1546,7 +1554,7 @@ class Reader {
     for (const ParamSpec& spec : specs) {
       const std::optional<double> x = number(e, spec);
       if (x) given.insert(spec.name);
-      v[spec.name] = x.value_or(spec.default_value);
+      v[spec.name] = x.value_or(kept(spec));
     }
     if (given.count("stiffness") && given.count("relative_stiffness")) {
       const bool relative_overridden = set_by_.count({e, "relative_stiffness"}) > 0;
