@@ -2368,14 +2368,16 @@ std::size_t probePointsOf(const std::vector<Claim>& claims) {
 // base): a copy of the base document (with the command-line overrides
 // applied) with a <variant>'s slots in place of the base's and its <set>s
 // applied after the overrides, or with the law axis's law k put into its
-// slot (Reader::putLaw).
+// slot (Reader::putLaw). claims: the file's claims as Reader::claims read
+// them, without probe points; each scenario read gets them with its own.
 class VariantDocument {
  public:
-  VariantDocument(const Reader& base, const XMLElement* root, const SweepOptions& sweep, int k,
-                  const std::string& name)
+  VariantDocument(const Reader& base, const XMLElement* root, const SweepOptions& sweep,
+                  const std::vector<Claim>& claims, int k, const std::string& name)
       : base_(base),
         base_root_(root),
         sweep_(sweep),
+        claims_(claims),
         k_(k),
         name_(name),
         reader_(name),
@@ -2392,9 +2394,9 @@ class VariantDocument {
   // probes start from this document.
   Scenario read() const {
     Scenario scenario = reader_.read(root_);
-    if (const XMLElement* claims = base_root_->FirstChildElement("claims")) {
-      scenario.claims = base_.claims(claims);
-      readClaimProbes(reader_, root_, claims, scenario.claims, name_);
+    if (!claims_.empty()) {
+      scenario.claims = claims_;
+      readClaimProbes(reader_, root_, base_root_->FirstChildElement("claims"), scenario.claims, name_);
     }
     return scenario;
   }
@@ -2407,7 +2409,7 @@ class VariantDocument {
     for (const Override* o : values) {
       XMLElement* e = Reader::reached(root_, *o);
       if (!e) {
-        VariantDocument copy(base_, base_root_, sweep_, k_, name_);
+        VariantDocument copy(base_, base_root_, sweep_, claims_, k_, name_);
         std::vector<Override> list;
         for (const Override* v : values) list.push_back(*v);
         copy.reader_.applyOverrides(copy.root_, list);
@@ -2422,6 +2424,7 @@ class VariantDocument {
   const Reader& base_;
   const XMLElement* base_root_;
   const SweepOptions& sweep_;
+  const std::vector<Claim>& claims_;
   int k_;
   std::string name_;
   XMLDocument doc_;
@@ -2430,15 +2433,15 @@ class VariantDocument {
 };
 
 // Every grid point of the sweep, variant slowest (docs/conventions.md).
-void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions& sweep, std::size_t total,
-                     const std::string& name) {
+void readSweepPoints(const Reader& reader, const XMLElement* root, SweepOptions& sweep,
+                     const std::vector<Claim>& claims, std::size_t total, const std::string& name) {
   const int variants = static_cast<int>(sweep.variants.size());
   sweep.points.reserve(total * std::max<std::size_t>(1, sweep.variants.size()));
   for (int v = variants > 0 ? 0 : -1; v < std::max(variants, 0); ++v) {
     const std::string law = v >= 0 && sweep.law_slot ? sweep.variants[static_cast<std::size_t>(v)] : "";
     const std::vector<std::vector<Override>> values =
         reader.axisOverrides(root->FirstChildElement("sweep"), sweep, law);
-    VariantDocument variant(reader, root, sweep, v, name);
+    VariantDocument variant(reader, root, sweep, claims, v, name);
     std::vector<std::size_t> index(sweep.parameters.size(), 0);
     std::vector<const Override*> point_values(sweep.parameters.size());
     for (std::size_t k = 0; k < total; ++k) {
@@ -2497,27 +2500,32 @@ Scenario readScenarioText(const std::string& xml, const std::string& name_for_me
   // Each grid point is a whole scenario, read and kept before anything runs.
   const std::size_t grid = sweepGridSize(root, sweep, name_for_messages);
   const std::size_t variants = std::max<std::size_t>(1, sweep.variants.size());
-  // The claims' probes at each configuration: the base, each variant, each grid point.
-  if (const XMLElement* claims = root->FirstChildElement("claims")) {
-    reader.checkClaimBudget(claims, probePointsOf(scenario.claims),
-                            1 + sweep.variants.size() + (sweep.parameters.empty() ? 0 : variants * grid));
-    readClaimProbes(reader, root, claims, scenario.claims, name_for_messages);
+  const std::vector<const XMLElement*> variant_elements = variantElements(root);
+  // The claims as read, before the base's probe points are added: every
+  // variant and grid point gets its own.
+  const std::vector<Claim> claims = scenario.claims;
+  // The claims' probes at each configuration: the base, each variant of a
+  // <compare> or law axis, each grid point.
+  if (const XMLElement* claims_element = root->FirstChildElement("claims")) {
+    const std::size_t variants_read = sweep.law_slot ? sweep.variants.size() : variant_elements.size();
+    reader.checkClaimBudget(claims_element, probePointsOf(claims),
+                            1 + variants_read + (sweep.parameters.empty() ? 0 : variants * grid));
+    readClaimProbes(reader, root, claims_element, scenario.claims, name_for_messages);
   }
   // The variants of a <compare>, or of a law axis: `run --base` compares them.
   if (sweep.law_slot)
     for (std::size_t k = 0; k < sweep.variants.size(); ++k)
       scenario.variants.push_back(
           {sweep.variants[k],
-           VariantDocument(reader, root, sweep, static_cast<int>(k), name_for_messages).read()});
-  const std::vector<const XMLElement*> variant_elements = variantElements(root);
+           VariantDocument(reader, root, sweep, claims, static_cast<int>(k), name_for_messages).read()});
   for (std::size_t k = 0; k < variant_elements.size(); ++k)
     scenario.variants.push_back(
         {variant_elements[k]->Attribute("name"),
-         VariantDocument(reader, root, sweep, static_cast<int>(k), name_for_messages).read()});
+         VariantDocument(reader, root, sweep, claims, static_cast<int>(k), name_for_messages).read()});
   if (!sweep.parameters.empty()) {
     for (SweepParameter& p : sweep.parameters)
       p.label = axisLabelOf(p, scenario.model.type, sweep.variants.empty() ? "" : sweep.variants.front());
-    readSweepPoints(reader, root, sweep, grid, name_for_messages);
+    readSweepPoints(reader, root, sweep, claims, grid, name_for_messages);
   }
   return scenario;
 }

@@ -73,17 +73,14 @@ SweepPoint studyOwnMetrics(const Scenario& sc, const std::vector<std::string>& m
   return point;
 }
 
-bool isClaimMetric(const Scenario& sc, const std::string& m) {
-  const std::vector<std::string> names = claimMetricNames(sc.claims);
-  return std::find(names.begin(), names.end(), m) != names.end();
-}
 }  // namespace
 
 SweepPoint studyMetrics(const Scenario& sc, const std::vector<std::string>& metrics) {
+  const std::vector<std::string> claim_metrics = claimMetricNames(sc.claims);
   std::vector<std::string> own;
   bool claims = false;
   for (const std::string& m : metrics) {
-    if (isClaimMetric(sc, m))
+    if (std::find(claim_metrics.begin(), claim_metrics.end(), m) != claim_metrics.end())
       claims = true;
     else
       own.push_back(m);

@@ -131,6 +131,15 @@ TEST(Claims, TheReaderRefusesWhatCouldNotBeComputedOrCouldNotFail) {
                             "from=\"0.02\" to=\"0.2\" steps=\"10\"/></sweep>")),
       "t.xml:7: <claims> has 10000 probe points at each of 11 configurations: more than 100000 "
       "scenarios in all, the most a file may expand to");
+  // The variants of a <compare> are configurations too.
+  std::string compare = "<compare>";
+  for (int k = 1; k <= 10; ++k) compare += "<variant name=\"v" + std::to_string(k) + "\"/>";
+  EXPECT_EQ(errorOf(claimScenario("<probe name=\"fp\" metrics=\"lambda_max\"><parameter path=\"control/"
+                                  "leg_placement/vbla@mu\" from=\"0.3\" to=\"0.4\" steps=\"10000\"/></probe>"
+                                  "<condition probe=\"fp\" measure=\"min\" at_most=\"1\"/>",
+                                  compare + "</compare>")),
+            "t.xml:7: <claims> has 10000 probe points at each of 11 configurations: more than 100000 "
+            "scenarios in all, the most a file may expand to");
 }
 
 TEST(Claims, AClaimHoldsOnlyWhenEveryTestedConditionHolds) {
