@@ -30,6 +30,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <utility>
 
 namespace vppsim {
@@ -452,7 +453,8 @@ std::string inQuotes(const std::string& text) { return "\"" + quotedForMessage(t
 
 std::string componentList(ModelType type) { return "[" + join(apexLayoutOf(type).names) + "]"; }
 
-bool endsWith(const std::string& s, const std::string& suffix) {
+// A string_view suffix: no string is built for a literal.
+bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
@@ -519,11 +521,8 @@ struct WrittenNumber {
 };
 
 WrittenNumber splitUnit(const std::string& text) {
-  for (const char* suffix : {"rad/s", "deg/s", "rad", "deg"}) {
-    const std::size_t n = std::strlen(suffix);
-    if (text.size() >= n && text.compare(text.size() - n, n, suffix) == 0)
-      return {text.substr(0, text.size() - n), suffix};
-  }
+  for (std::string_view suffix : {"rad/s", "deg/s", "rad", "deg"})
+    if (endsWith(text, suffix)) return {text.substr(0, text.size() - suffix.size()), std::string(suffix)};
   return {text, ""};
 }
 
